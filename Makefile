@@ -1,0 +1,38 @@
+# Two entry points (README quick start): `make reproduce` and `make test`.
+# Both create or refresh the local virtual environment .venv from the pinned
+# versions in requirements.lock, so the numbers come from the tested stack.
+PYTHON ?= python3.11
+VENV   := .venv
+BIN    := $(VENV)/bin
+STAMP  := $(VENV)/.installed
+CORES  ?= 2
+
+.PHONY: reproduce test baselines-check baselines-update benchmark report clean
+
+$(STAMP): requirements.lock pyproject.toml
+	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --upgrade pip
+	$(BIN)/python -m pip install --quiet -c requirements.lock -e '.[test]'
+	touch $(STAMP)
+
+reproduce: $(STAMP)
+	$(BIN)/snakemake --cores $(CORES)
+
+report: reproduce
+	$(BIN)/snakemake --cores $(CORES) --report report.html
+
+test: $(STAMP)
+	$(BIN)/python -m pytest
+
+baselines-check: $(STAMP)
+	$(BIN)/snakemake --cores $(CORES) baselines_check
+
+baselines-update: $(STAMP)
+	$(BIN)/snakemake --cores $(CORES) metrics_all
+	$(BIN)/dascs-repro baselines update --metrics results/metrics --config config/config.yaml --baselines tests/baselines
+
+benchmark: $(STAMP)
+	$(BIN)/python benchmarks/run_benchmark.py
+
+clean:
+	rm -rf results/sim results/metrics results/tables results/audit results/tuning paper_figures/*/ logs .snakemake report.html
