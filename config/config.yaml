@@ -1,0 +1,116 @@
+# The one file a user edits. Every value the paper leaves open is named and commented
+# here; config/schema.yaml types, ranges and documents every key. Units: SI (m, kg, s,
+# N, rad) unless a key's name says otherwise (_deg, _mm).
+
+plant:
+  geometry:                        # Table 1
+    base_radius: 0.36              # r_B, m
+    platform_radius: 0.27          # r_A, m
+    home_height: 0.5               # initial height of frame {A} above {B}, m
+    base_offset_angle_deg: 2.5     # theta_B of eq. (29): angle between B1 and B2
+    platform_offset_angle_deg: 10  # theta_A of eq. (29): angle between A1 and A2
+    # Reading of eqs. (28)-(29). "literal" (as printed: pairs at 0/120/240 deg on both
+    # platforms) has leg-Jacobian condition number 30.6 at the home pose and its legs
+    # 1, 3, 5 lie in radial planes (no moment about z); "conventional" (base pairs at
+    # 0/120/240 deg, platform pairs at 60/180/300 deg, pair separated by the offset
+    # angle) has 2.46. The paper's Figures 2-3 show a regular hexapod and it says each
+    # pair is "distributed symmetrically with a separation angle of 120 deg", so the
+    # conventional reading is the default. Condition numbers: rotational columns scaled
+    # by r_A (geometry.condition_number).
+    joint_layout: conventional
+  platform:                        # Table 1 (a disk: I_zz = m r_A^2 / 2, I_xx = m r_A^2 / 4)
+    mass: 4.92                     # kg
+    inertia: [0.09, 0.09, 0.18]    # I_xx, I_yy, I_zz about the centre of mass, kg m^2
+  leg:
+    cylinder_mass: 10.29           # Table 1, kg
+    # Not in the paper (chosen: a steel ball-screw actuator of the size that fits the
+    # 0.54-0.64 m leg lengths of the circle): solid cylinders along the leg axis.
+    cylinder_length: 0.40          # m, from the base joint b_i
+    cylinder_radius: 0.04          # m
+    piston_mass: 2.0               # kg (ball-screw shaft and rod end)
+    piston_length: 0.40            # m, ending at the platform joint a_i
+    piston_radius: 0.015           # m
+    min_length: 0.45               # stroke limits of the leg, m: a desired leg length
+    max_length: 0.75               # outside them is a configuration error
+  gravity: 9.81                    # m/s^2, along -z
+  # Largest actuator force magnitude, N; a run that commands more fails with a clear
+  # error. null: unlimited (the paper states no limit).
+  actuator_force_limit: null
+
+solver:                            # Exudyn implicit generalized-alpha, fixed step
+  step: 0.001                      # s (the paper does not state its solver step)
+  spectral_radius: 0.8             # rho_inf: 1 = no numerical damping
+  newton_relative_tolerance: 1.0e-8
+  newton_absolute_tolerance: 1.0e-10
+  modified_newton: true            # reuse the Jacobian while Newton contracts
+
+controllers:
+  # Gains shared by every controller, so the comparison is fair: DASCS adds only alpha
+  # and beta. The paper gives none of these numbers; they were chosen by the procedure
+  # in README "How the gains were chosen" (python -m dascs_repro tune).
+  common:
+    reference_model:               # eq. (18): omega, zeta of every leg (paper: 10, 1)
+      omega: 10.0                  # rad/s
+      zeta: 1.0
+    # Q of the Lyapunov equation (24). diag(omega^2, 1) gives P2/P3 = omega, so that
+    # Omega = P2 (r + r'/omega) weights position and velocity errors alike at the
+    # reference model's bandwidth. Here P2 = 0.5, P3 = 0.05.
+    lyapunov_Q: [[100.0, 0.0], [0.0, 1.0]]
+    initial_gains:                 # f(0) N, k0(0) N/m, k1(0) N s/m, a(0) N/m, b(0) N s/m, c(0) N s^2/m
+      f: 0.0
+      k0: 20000.0
+      k1: 400.0
+      a: 0.0
+      b: 0.0
+      c: 0.0
+    integral_rates:                # eta_1, gamma_1, lambda_1, mu_1, rho_1, sigma_1 of eq. (25)
+      f: 2.0e+5
+      k0: 1.0e+10
+      k1: 1.0e+8
+      a: 0.0
+      b: 0.0
+      c: 0.0
+    proportional_rates:            # eta_2, gamma_2, lambda_2, mu_2, rho_2, sigma_2 of eq. (25)
+      f: 0.0
+      k0: 0.0
+      k1: 0.0
+      a: 0.0
+      b: 0.0
+      c: 0.0
+  SMRAC:
+    type: smrac                    # Seraji's decentralized MRAC, ref. [30]
+  DASCS:
+    type: dascs
+    alpha: 5.0                     # eqs. (13)-(14), 1/s
+    beta: 1.0                      # eq. (8), m/s (eps is dimensionless)
+    # eq. (13) as printed uses eps_n - eps_(n-1) for every leg, which breaks eq. (14);
+    # "consistent" uses eps_i - eps_(i-1) as eqs. (8) and (14) require. "literal" is
+    # kept selectable.
+    coupling_reading: consistent
+
+scenarios:
+  paper:                           # Section 4.2: circle, 40 kg payload at t = 3 s
+    trajectory:
+      type: circle                 # eq. (42)-(43)
+      radius: 0.1                  # m
+      frequency: 1.0               # Hz (x = 0.1 cos(2 pi t))
+      center: [0.0, 0.0, 0.5]      # m
+    payload:
+      mass: 40.0                   # kg
+      time: 3.0                    # s
+      # Not in the paper: the payload's own inertia about its centre of mass, placed
+      # at the platform's centre of mass (a solid cylinder r = 0.1 m, h = 0.1 m).
+      inertia: [0.1333, 0.1333, 0.2]
+    duration: 10.0                 # s (the paper's figures are not legible; its text
+                                   # needs >= 8 s: "takes 5 s" after t = 3 s)
+    sample_period: 0.001           # controller sample period, s (multiple of solver.step)
+    # "desired": every body starts on the desired pose and velocity of t = 0, so
+    # X(0) = X_m(0) = 0 as eq. (20) assumes; "rest": at the desired pose, at rest.
+    initial_condition: desired
+    controllers: [SMRAC, DASCS]
+
+metrics:
+  # |error| band of the settling time after the payload: mm for X, Y, Z and q_e; units
+  # of 1e-3 for eps. 0.5 mm is 1/6 of the paper's DASCS maximum leg error.
+  settling_band: 0.5
+  settling_hold: 1.0               # s the error must stay inside the band to count

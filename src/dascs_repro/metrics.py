@@ -1,0 +1,230 @@
+"""Error statistics of one simulated run, the numbers behind Table 2 (paper Section 4.2).
+
+A run is the time series of ``results/sim/{scenario}/{controller}.csv.gz`` (DESIGN.md,
+"Data contracts"). Its metrics are tidy rows, one per reported quantity, in the order
+of Table 2: ``X Y Z qe1..qe6 eps1..eps6``.
+
+Units (DESIGN.md): the pose errors X, Y, Z = desired - actual and the tracking errors
+q_e (eq. 6) are reported in mm; the dimensionless synchronization errors eps (eq. 7)
+are reported as 1000·eps (unit string ``"1e-3"``), i.e. q_e in mm over q_d in m, the
+only reading under which the paper's "mm" for eps is numerically meaningful.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import tempfile
+from collections.abc import Iterable, Iterator
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+__all__ = [
+    "LEGS", "QUANTITIES", "UNITS", "MM_PER_M", "EPS_SCALE", "METRIC_COLUMNS",
+    "SeriesError", "require_columns", "required_series_columns", "quantity_values",
+    "compute_metrics", "write_metrics", "read_metrics", "atomic_output",
+]
+
+#: Leg numbers, in the ring order of eq. (7).
+LEGS = tuple(range(1, 7))
+#: Reported quantities, in the row order of Table 2.
+QUANTITIES = ("X", "Y", "Z", *(f"qe{i}" for i in LEGS), *(f"eps{i}" for i in LEGS))
+#: Conversion from the time-series unit (m) to the reported unit (mm).
+MM_PER_M = 1000.0
+#: eps (dimensionless) is reported as EPS_SCALE·eps, unit string ``"1e-3"``.
+EPS_SCALE = 1000.0
+#: Unit string of each reported quantity.
+UNITS = {q: ("1e-3" if q.startswith("eps") else "mm") for q in QUANTITIES}
+
+#: Pose errors X, Y, Z: (desired column, actual column) of the time series.
+_POSE_ERRORS = {"X": ("x_d", "x"), "Y": ("y_d", "y"), "Z": ("z_d", "z")}
+_STATS = ("max_abs", "mean_abs", "rms")
+#: Columns of a metrics table, in order.
+METRIC_COLUMNS = (
+    "quantity", "unit", *_STATS,
+    *(f"{s}_before" for s in _STATS), *(f"{s}_after" for s in _STATS),
+    "settled", "settling_time",
+)
+#: Slack (s) on the settling hold, so that t_end - t_enter = hold is not lost to rounding
+#: of sample times k·dt; far below any control sample time.
+_TIME_SLACK = 1e-9
+
+
+class SeriesError(ValueError):
+    """A time series or metrics table that breaks the DESIGN.md contract."""
+
+
+def require_columns(frame: pd.DataFrame, columns: Iterable[str], what: str) -> None:
+    """Raise :class:`SeriesError` naming every column of ``columns`` missing in ``frame``."""
+    missing = [c for c in columns if c not in frame.columns]
+    if missing:
+        raise SeriesError(f"{what} lacks column(s) {', '.join(missing)}")
+
+
+def required_series_columns() -> tuple[str, ...]:
+    """Time-series columns that :func:`compute_metrics` reads."""
+    pose = [c for pair in _POSE_ERRORS.values() for c in pair]
+    return ("t", *pose, *(f"qe{i}" for i in LEGS), *(f"eps{i}" for i in LEGS))
+
+
+def quantity_values(series: pd.DataFrame) -> np.ndarray:
+    """Reported quantities sample by sample, in reported units.
+
+    Parameters
+    ----------
+    series : DataFrame
+        Time series of the DESIGN.md contract (must hold
+        :func:`required_series_columns`).
+
+    Returns
+    -------
+    values : ndarray, shape (n_samples, 15)
+        Columns in :data:`QUANTITIES` order: X, Y, Z = (desired - actual) in mm,
+        q_e (eq. 6) in mm, 1000·eps (eq. 7).
+    """
+    require_columns(series, required_series_columns(), "time series")
+    pose = np.column_stack([series[d].to_numpy(float) - series[a].to_numpy(float)
+                            for d, a in _POSE_ERRORS.values()])
+    qe = series[[f"qe{i}" for i in LEGS]].to_numpy(float)
+    eps = series[[f"eps{i}" for i in LEGS]].to_numpy(float)
+    return np.hstack([pose * MM_PER_M, qe * MM_PER_M, eps * EPS_SCALE])
+
+
+def compute_metrics(series: pd.DataFrame, payload_time: float | None,
+                    settling_band: float, settling_hold: float) -> pd.DataFrame:
+    """Max, mean and RMS of the absolute errors, whole run and around the payload step.
+
+    Parameters
+    ----------
+    series : DataFrame, shape (n_samples, ...)
+        One run (DESIGN.md time-series contract), one row per control sample, ``t`` (s)
+        strictly increasing. Reads ``t``, ``x_d y_d z_d x y z``, ``qe1..qe6`` (m) and
+        ``eps1..eps6`` (dimensionless).
+    payload_time : float or None
+        Time (s) the payload is applied (paper: 3 s). ``None``: no payload; then the
+        ``*_before``/``*_after`` statistics and ``settling_time`` are NaN and
+        ``settled`` is False.
+    settling_band : float
+        Half-width of the settling band, in the unit of each row (mm, or 1e-3 for eps).
+    settling_hold : float
+        Minimum time (s) the value must have stayed inside the band before the run ends.
+
+    Returns
+    -------
+    metrics : DataFrame, shape (15, 13)
+        One row per :data:`QUANTITIES`, columns :data:`METRIC_COLUMNS`.
+
+    Raises
+    ------
+    SeriesError
+        A needed column is missing (the message names it), the series is empty, or
+        ``t`` is not finite and strictly increasing.
+    ValueError
+        A negative or non-finite band or hold, or a non-finite ``payload_time``.
+
+    Notes
+    -----
+    Samples are taken as equally weighted (uniform control sampling), so ``mean_abs`` is
+    the sample mean of |v| and ``rms`` is sqrt(mean(v²)); NaN samples propagate. The
+    windows are ``t < payload_time`` (before) and ``t >= payload_time`` (after); an empty
+    window gives NaN. ``settling_time`` = t_enter - payload_time, where t_enter is the
+    first sample from which |v| <= settling_band holds to the end of the run (NaN counts
+    as outside); ``settled`` requires t_end - t_enter >= settling_hold. The value is
+    therefore within one sample time of the continuous-time band entry.
+    """
+    for name, value in (("settling_band", settling_band), ("settling_hold", settling_hold)):
+        if not (np.isfinite(value) and value >= 0):
+            raise ValueError(f"{name} must be finite and >= 0, got {value!r}")
+    if payload_time is not None and not np.isfinite(payload_time):
+        raise ValueError(f"payload_time must be finite or None, got {payload_time!r}")
+    values = quantity_values(series)
+    t = series["t"].to_numpy(float)
+    if t.size == 0:
+        raise SeriesError("time series has no samples")
+    if not (np.all(np.isfinite(t)) and np.all(np.diff(t) > 0)):
+        raise SeriesError("time series column t must be finite and strictly increasing")
+
+    table = {"quantity": list(QUANTITIES), "unit": [UNITS[q] for q in QUANTITIES]}
+    table.update(zip(_STATS, _window_stats(values)))
+    n_q = len(QUANTITIES)
+    if payload_time is None:
+        nan = np.full(n_q, np.nan)
+        for window in ("before", "after"):
+            table.update({f"{s}_{window}": nan for s in _STATS})
+        settled, settling_time = np.zeros(n_q, bool), nan
+    else:
+        after = t >= payload_time
+        table.update({f"{s}_before": v for s, v in zip(_STATS, _window_stats(values[~after]))})
+        table.update({f"{s}_after": v for s, v in zip(_STATS, _window_stats(values[after]))})
+        settled, settling_time = _settling(t[after], values[after], payload_time,
+                                           settling_band, settling_hold)
+    table["settled"] = settled
+    table["settling_time"] = settling_time
+    return pd.DataFrame(table, columns=list(METRIC_COLUMNS))
+
+
+def write_metrics(metrics: pd.DataFrame, path: str | os.PathLike) -> Path:
+    """Write a metrics table as CSV, atomically (temp file in the same folder, then rename).
+
+    Floats are written in Python's shortest round-trip form, so :func:`read_metrics`
+    returns exactly the numbers written. Returns the path written.
+    """
+    require_columns(metrics, METRIC_COLUMNS, "metrics table")
+    path = Path(path)
+    with atomic_output(path) as tmp:
+        metrics.loc[:, list(METRIC_COLUMNS)].to_csv(tmp, index=False)
+    return path
+
+
+def read_metrics(path: str | os.PathLike) -> pd.DataFrame:
+    """Read a table written by :func:`write_metrics` (``quantity``/``unit`` as strings)."""
+    metrics = pd.read_csv(path, dtype={"quantity": str, "unit": str, "settled": bool})
+    require_columns(metrics, METRIC_COLUMNS, f"metrics file {path}")
+    return metrics
+
+
+@contextlib.contextmanager
+def atomic_output(path: str | os.PathLike) -> Iterator[Path]:
+    """Yield a temporary path beside ``path``; on success rename it onto ``path``.
+
+    On any exception the temporary file is removed and ``path`` is left untouched, so a
+    crash never leaves a partial output. Writers must not infer the format from the
+    temporary name's suffix (``.tmp``).
+    """
+    path = Path(path)
+    fd, tmp_name = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    os.close(fd)
+    tmp = Path(tmp_name)
+    try:
+        yield tmp
+        os.replace(tmp, path)
+    finally:
+        tmp.unlink(missing_ok=True)
+
+
+def _window_stats(values: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Max |v|, mean |v| and RMS per column of ``values`` (n, k); NaN for n = 0."""
+    if values.shape[0] == 0:
+        nan = np.full(values.shape[1], np.nan)
+        return nan, nan, nan
+    magnitude = np.abs(values)
+    return (magnitude.max(axis=0), magnitude.mean(axis=0),
+            np.sqrt(np.mean(values ** 2, axis=0)))
+
+
+def _settling(t_after: np.ndarray, values_after: np.ndarray, payload_time: float,
+              band: float, hold: float) -> tuple[np.ndarray, np.ndarray]:
+    """Settled flags and settling times (s) per column, from the samples t >= payload."""
+    n, k = values_after.shape
+    if n == 0:
+        return np.zeros(k, bool), np.full(k, np.nan)
+    outside = ~(np.abs(values_after) <= band)          # NaN counts as outside
+    any_outside = outside.any(axis=0)
+    last_outside = n - 1 - np.argmax(outside[::-1], axis=0)
+    enter = np.where(any_outside, last_outside + 1, 0)  # first index of the final stay
+    inside_at_end = enter < n
+    t_enter = t_after[np.minimum(enter, n - 1)]
+    settled = inside_at_end & (t_after[-1] - t_enter >= hold - _TIME_SLACK)
+    return settled, np.where(settled, t_enter - payload_time, np.nan)

@@ -1,0 +1,256 @@
+"""Exudyn multibody model of the 6-DOF CKCM manipulator (paper Section 4.1, Table 1).
+
+Bodies and joints (redundant coordinates, implicit generalized-alpha solver):
+
+* platform: one rigid body, Table 1 mass and inertia, frame {A} at its centre of mass;
+* leg i: a cylinder body joined to the ground at b_i by a Cardan (universal) joint, and
+  a piston body sliding in it along the leg axis (prismatic joint) and joined to the
+  platform at a_i by a spherical joint;
+* actuator i: a massless spring-damper of zero stiffness and damping between b_i (on the
+  cylinder) and a_i (on the piston) whose ``force`` parameter carries the actuator force
+  of eq. (15) along the leg line; its length is the leg length q_i;
+* gravity along -z on every body.
+
+6 bodies x 6 coordinates + platform 6 = 78; constraints 6 x (4 + 5 + 3) = 72: 6 DOF with
+no redundant constraint (checked by :meth:`StewartPlant.degrees_of_freedom`).
+
+Payload (paper: 40 kg at t = 3 s, "suddenly applied at the centre of mass"): the
+platform body's mass and inertia parameters are raised at the event, so the payload
+brings its weight *and* its inertia and moves rigidly with the platform from then on. The
+platform's velocity is kept across the event: the payload lands co-moving with the
+platform (no impact impulse), which is the mildest reading of "suddenly applied".
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import exudyn as exu
+import exudyn.utilities as exu_util
+import numpy as np
+
+from .geometry import Geometry, euler_zyx_from_rotation, leg_vectors, rotation_zyx
+
+__all__ = ["PlantState", "StewartPlant", "build_plant", "leg_frame"]
+
+
+@dataclass
+class PlantState:
+    """State read from the multibody model at one instant.
+
+    Attributes
+    ----------
+    pose : ndarray, shape (6,)
+        x, y, z, roll, pitch, yaw of the platform frame {A} (m, rad).
+    velocity, angular_velocity : ndarray, shape (3,)
+        Of the platform, base frame (m/s, rad/s).
+    q, q_dot : ndarray, shape (6,)
+        Leg lengths |a_i - b_i| and their rates (m, m/s).
+    """
+
+    pose: np.ndarray
+    velocity: np.ndarray
+    angular_velocity: np.ndarray
+    q: np.ndarray
+    q_dot: np.ndarray
+
+
+def leg_frame(axis: np.ndarray) -> np.ndarray:
+    """Rotation matrix whose third column is the unit leg axis (columns u1, u2, n)."""
+    n = axis / np.linalg.norm(axis)
+    helper = np.array([1.0, 0.0, 0.0]) if abs(n[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
+    u1 = np.cross(helper, n)
+    u1 /= np.linalg.norm(u1)
+    return np.column_stack([u1, np.cross(n, u1), n])
+
+
+def _cylinder_inertia(mass: float, length: float, radius: float):
+    """Solid cylinder along the local z axis, inertia about its centre of mass."""
+    transverse = mass * (3 * radius**2 + length**2) / 12.0
+    axial = mass * radius**2 / 2.0
+    local = np.diag([transverse, transverse, axial])
+    return exu_util.RigidBodyInertia(mass=mass, inertiaTensor=local)
+
+
+def _inertia_vector(diagonal) -> list[float]:
+    """Exudyn's 6-vector [Ixx, Iyy, Izz, Iyz, Ixz, Ixy] of a diagonal tensor."""
+    return [float(diagonal[0]), float(diagonal[1]), float(diagonal[2]), 0.0, 0.0, 0.0]
+
+
+class StewartPlant:
+    """The assembled Exudyn model with force input and state output at every step.
+
+    Build it with :func:`build_plant`. Leg order is 1..6 on the last axis everywhere.
+    """
+
+    def __init__(self, system_container, mbs, geometry, platform, bodies, actuators,
+                 platform_cfg, gravity):
+        self.system_container = system_container
+        self.mbs = mbs
+        self.geometry = geometry
+        self.platform = platform
+        self.bodies = bodies
+        self.gravity = gravity
+        self.platform_node = mbs.GetObject(platform)["nodeNumber"]
+        self.actuators = actuators
+        self.platform_mass = float(platform_cfg["mass"])
+        self.platform_inertia = np.asarray(platform_cfg["inertia"], dtype=float)
+        self.payload_added = False
+
+    # -- input -----------------------------------------------------------------------
+    def set_leg_forces(self, forces: np.ndarray) -> None:
+        """Apply actuator forces (N, positive pushes the platform away from the base).
+
+        Exudyn's spring-damper ``force`` is positive in tension, hence the sign.
+        """
+        for actuator, force in zip(self.actuators, forces):
+            self.mbs.SetObjectParameter(actuator, "force", -float(force))
+
+    def add_payload(self, mass: float, inertia) -> None:
+        """Add a rigid payload at the platform's centre of mass (weight and inertia)."""
+        self.mbs.SetObjectParameter(self.platform, "physicsMass", self.platform_mass + mass)
+        total = self.platform_inertia + np.asarray(inertia, dtype=float)
+        self.mbs.SetObjectParameter(self.platform, "physicsInertia", _inertia_vector(total))
+        self.payload_added = True
+
+    # -- output ----------------------------------------------------------------------
+    def read_state(self) -> PlantState:
+        """Platform pose and twist from the platform node; leg lengths and rates from it.
+
+        q_i = |p + R a_i - b_i| is exact whenever the joint constraints hold (the closure
+        test compares it with the actuators' own measured distance).
+        """
+        mbs, node = self.mbs, self.platform_node
+        out = exu.OutputVariableType
+        position = np.asarray(mbs.GetNodeOutput(node, out.Position))
+        rotation = np.asarray(mbs.GetNodeOutput(node, out.RotationMatrix)).reshape(3, 3)
+        velocity = np.asarray(mbs.GetNodeOutput(node, out.Velocity))
+        omega = np.asarray(mbs.GetNodeOutput(node, out.AngularVelocity))
+        a_world = self.geometry.platform_joints @ rotation.T
+        legs = a_world + position - self.geometry.base_joints
+        q = np.linalg.norm(legs, axis=1)
+        a_velocity = velocity + np.cross(omega, a_world)
+        q_dot = np.einsum("ij,ij->i", legs, a_velocity) / q
+        pose = np.concatenate([position, euler_zyx_from_rotation(rotation)])
+        return PlantState(pose, velocity, omega, q, q_dot)
+
+    def measured_leg_lengths(self) -> np.ndarray:
+        """Leg lengths as the actuator connectors measure them (closure checks)."""
+        return np.array([
+            self.mbs.GetObjectOutput(a, exu.OutputVariableType.Distance) for a in self.actuators
+        ])
+
+    def degrees_of_freedom(self) -> dict:
+        """Exudyn's DOF count: ``{'dof': ..., 'redundantConstraints': ..., ...}``."""
+        return dict(exu.ComputeSystemDegreeOfFreedom(self.mbs))
+
+    def mechanical_energy(self) -> float:
+        """Kinetic plus gravitational potential energy of all bodies (J)."""
+        energy = 0.0
+        for body in self.bodies:
+            obj = self.mbs.GetObject(body)
+            node = obj["nodeNumber"]
+            m = obj["physicsMass"]
+            inertia = np.asarray(obj["physicsInertia"])[:3]
+            v = np.asarray(self.mbs.GetNodeOutput(node, exu.OutputVariableType.Velocity))
+            w_local = np.asarray(
+                self.mbs.GetNodeOutput(node, exu.OutputVariableType.AngularVelocityLocal))
+            z = self.mbs.GetNodeOutput(node, exu.OutputVariableType.Position)[2]
+            energy += 0.5 * m * v @ v + 0.5 * w_local @ (inertia * w_local) + m * self.gravity * z
+        return energy
+
+
+def _leg_initial_velocities(b, a, a_velocity, com_cylinder, com_piston):
+    """Velocities of one leg's bodies consistent with its joints.
+
+    The leg swings about b with omega perpendicular to the leg and the piston slides
+    along it: v_a = q_dot n + omega x (a - b).
+    """
+    leg = a - b
+    q = np.linalg.norm(leg)
+    n = leg / q
+    omega = np.cross(n, a_velocity) / q
+    q_dot = n @ a_velocity
+    v_cylinder = np.cross(omega, com_cylinder - b)
+    v_piston = q_dot * n + np.cross(omega, com_piston - b)
+    return omega, v_cylinder, v_piston
+
+
+def build_plant(geometry: Geometry, plant_cfg: dict, initial_pose, initial_velocity,
+                initial_angular_velocity) -> StewartPlant:
+    """Create and assemble the multibody model at a given initial pose and twist.
+
+    Parameters
+    ----------
+    geometry : Geometry
+        Joint coordinates a_i, b_i.
+    plant_cfg : dict
+        ``plant`` block of the config: ``platform`` (mass, inertia), ``leg``
+        (cylinder/piston mass, length, radius), ``gravity``.
+    initial_pose : array_like, shape (6,)
+        Platform pose at t = 0; every leg body is placed consistently with it.
+    initial_velocity, initial_angular_velocity : array_like, shape (3,)
+        Platform twist at t = 0 (base frame); the legs get the consistent velocities.
+    """
+    g = float(plant_cfg["gravity"])
+    gravity = [0.0, 0.0, -g]
+    leg_cfg = plant_cfg["leg"]
+    platform_cfg = plant_cfg["platform"]
+
+    system_container = exu.SystemContainer()
+    mbs = system_container.AddSystem()
+    ground = mbs.CreateGround()
+
+    pose = np.asarray(initial_pose, dtype=float)
+    R0 = rotation_zyx(pose[3], pose[4], pose[5])
+    v0 = np.asarray(initial_velocity, dtype=float)
+    w0 = np.asarray(initial_angular_velocity, dtype=float)
+    platform = mbs.CreateRigidBody(
+        name="platform",
+        referencePosition=pose[:3],
+        referenceRotationMatrix=R0,
+        initialVelocity=v0,
+        initialAngularVelocity=w0,
+        inertia=exu_util.RigidBodyInertia(
+            mass=float(platform_cfg["mass"]), inertiaTensor=np.diag(platform_cfg["inertia"])),
+        gravity=gravity,
+    )
+    bodies = [platform]
+    actuators = []
+    a_world_all = leg_vectors(geometry, pose) + geometry.base_joints
+    for i in range(6):
+        b = geometry.base_joints[i]
+        a = a_world_all[i]
+        frame = leg_frame(a - b)
+        n = frame[:, 2]
+        com_cylinder = b + n * leg_cfg["cylinder_length"] / 2.0
+        com_piston = a - n * leg_cfg["piston_length"] / 2.0
+        a_velocity = v0 + np.cross(w0, a - pose[:3])
+        omega, v_cyl, v_pis = _leg_initial_velocities(b, a, a_velocity, com_cylinder, com_piston)
+        cylinder = mbs.CreateRigidBody(
+            name=f"cylinder{i + 1}", referencePosition=com_cylinder, referenceRotationMatrix=frame,
+            initialVelocity=v_cyl, initialAngularVelocity=omega, gravity=gravity,
+            inertia=_cylinder_inertia(leg_cfg["cylinder_mass"], leg_cfg["cylinder_length"],
+                                      leg_cfg["cylinder_radius"]))
+        piston = mbs.CreateRigidBody(
+            name=f"piston{i + 1}", referencePosition=com_piston, referenceRotationMatrix=frame,
+            initialVelocity=v_pis, initialAngularVelocity=omega, gravity=gravity,
+            inertia=_cylinder_inertia(leg_cfg["piston_mass"], leg_cfg["piston_length"],
+                                      leg_cfg["piston_radius"]))
+        # Cardan joint: translations and the spin about the leg axis locked; the two
+        # rotations normal to the leg are free (EXUDYN_NOTES: no universal-joint object).
+        mbs.CreateGenericJoint(itemNumbers=[ground, cylinder], position=b,
+                               rotationMatrixAxes=frame, constrainedAxes=[1, 1, 1, 0, 0, 1],
+                               useGlobalFrame=True, show=False)
+        mbs.CreatePrismaticJoint(itemNumbers=[cylinder, piston], position=(a + b) / 2.0,
+                                 axis=n, useGlobalFrame=True, show=False)
+        mbs.CreateSphericalJoint(itemNumbers=[piston, platform], position=a, show=False)
+        actuators.append(mbs.CreateSpringDamper(
+            itemNumbers=[cylinder, piston],
+            localPosition0=[0.0, 0.0, -leg_cfg["cylinder_length"] / 2.0],
+            localPosition1=[0.0, 0.0, leg_cfg["piston_length"] / 2.0],
+            stiffness=0.0, damping=0.0, force=0.0, show=False))
+        bodies += [cylinder, piston]
+    mbs.Assemble()
+    return StewartPlant(system_container, mbs, geometry, platform, bodies, actuators,
+                        platform_cfg, g)

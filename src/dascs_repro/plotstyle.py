@@ -1,0 +1,133 @@
+"""The one plot style of figures 8-14: column-width sizes, colours, payload marker, saving.
+
+Figures are built as :class:`matplotlib.figure.Figure` objects on an Agg canvas (no
+pyplot, no global backend switch), and saved by :func:`save` as PDF and PNG with the
+metadata that would change between runs removed, so repeated runs give identical bytes.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import os
+from collections.abc import Iterable, Iterator
+from pathlib import Path
+
+import matplotlib as mpl
+from matplotlib.axes import Axes
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
+from matplotlib.transforms import blended_transform_factory
+
+from .metrics import atomic_output
+
+__all__ = ["COLUMN_WIDTH", "DPI", "RC_PARAMS", "CONTROLLER_COLORS", "FALLBACK_COLORS",
+           "LEG_COLORS", "DESIRED_STYLE", "style_context", "new_figure", "controller_colors",
+           "mark_payload", "save"]
+
+#: Single-column width of a two-column journal page (in).
+COLUMN_WIDTH = 3.5
+#: Raster resolution of the PNG files (dots per inch).
+DPI = 200
+#: Paper Section 4.2: DASCS in red, SMRAC in blue.
+CONTROLLER_COLORS = {"DASCS": "#d62728", "SMRAC": "#1f77b4"}
+#: Further controllers, in order of appearance (no red or blue).
+FALLBACK_COLORS = ("#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f",
+                   "#bcbd22", "#17becf")
+#: Legs 1..6 within one controller's figure (Okabe-Ito, colour-blind safe).
+LEG_COLORS = ("#0072b2", "#d55e00", "#009e73", "#cc79a7", "#e69f00", "#56b4e9")
+#: The desired trajectory: black dashed.
+DESIRED_STYLE = {"color": "black", "linestyle": "--", "linewidth": 0.9}
+_PAYLOAD_STYLE = {"color": "0.35", "linestyle": "--", "linewidth": 0.8}
+
+#: Sizes legible at column width (8 pt text, 7 pt ticks and legends); DejaVu fonts ship
+#: with matplotlib, so the output does not depend on the fonts of the machine.
+RC_PARAMS = {
+    "font.family": "DejaVu Sans",
+    "mathtext.fontset": "dejavusans",
+    "font.size": 8,
+    "axes.titlesize": 8,
+    "axes.labelsize": 8,
+    "xtick.labelsize": 7,
+    "ytick.labelsize": 7,
+    "legend.fontsize": 7,
+    "legend.frameon": False,
+    "lines.linewidth": 1.0,
+    "axes.linewidth": 0.6,
+    "axes.grid": True,
+    "grid.linewidth": 0.4,
+    "grid.alpha": 0.5,
+    "savefig.dpi": DPI,
+    "pdf.fonttype": 42,          # embed TrueType, text stays selectable
+    "svg.hashsalt": "dascs-repro",
+    "svg.fonttype": "none",
+    "path.simplify": True,
+}
+_PNG_METADATA = {"Software": None}
+_PDF_METADATA = {"Creator": None, "Producer": None, "CreationDate": None}
+
+
+@contextlib.contextmanager
+def style_context() -> Iterator[None]:
+    """Apply :data:`RC_PARAMS` for the duration of the block (global rcParams untouched)."""
+    with mpl.rc_context(RC_PARAMS):
+        yield
+
+
+def new_figure(height: float, width: float = COLUMN_WIDTH) -> Figure:
+    """A constrained-layout figure of ``width`` × ``height`` in on an Agg canvas.
+
+    Call inside :func:`style_context` so its text takes the shared style.
+    """
+    fig = Figure(figsize=(width, height), layout="constrained")
+    FigureCanvasAgg(fig)
+    return fig
+
+
+def controller_colors(names: Iterable[str]) -> dict[str, str]:
+    """Colour per controller: :data:`CONTROLLER_COLORS`, else :data:`FALLBACK_COLORS` in order.
+
+    Deterministic: the same list of names always gives the same colours.
+    """
+    colors, k = {}, 0
+    for name in names:
+        if name in CONTROLLER_COLORS:
+            colors[name] = CONTROLLER_COLORS[name]
+        else:
+            colors[name] = FALLBACK_COLORS[k % len(FALLBACK_COLORS)]
+            k += 1
+    return colors
+
+
+def mark_payload(ax: Axes, payload_time: float | None, label: str | None = "payload") -> None:
+    """Vertical dashed line at the payload time, with ``label`` at the top (None: no text).
+
+    Does nothing when ``payload_time`` is None (a run without payload).
+    """
+    if payload_time is None:
+        return
+    ax.axvline(payload_time, **_PAYLOAD_STYLE, zorder=1)
+    if label:
+        ax.text(payload_time, 0.98, f" {label}", transform=blended_transform_factory(
+            ax.transData, ax.transAxes), ha="left", va="top", fontsize="small",
+            color=_PAYLOAD_STYLE["color"])
+
+
+def save(fig: Figure, stem: str | os.PathLike) -> list[Path]:
+    """Write ``stem.pdf`` and ``stem.png`` (DPI 200) atomically, then close ``fig``.
+
+    Creation dates and software versions are left out of the metadata, so the same
+    figure always gives the same bytes. Returns the two paths (PDF first).
+    """
+    paths = []
+    try:
+        with style_context():
+            for fmt, metadata in (("pdf", _PDF_METADATA), ("png", _PNG_METADATA)):
+                path = Path(f"{stem}.{fmt}")
+                with atomic_output(path) as tmp:
+                    fig.savefig(tmp, format=fmt, dpi=DPI, metadata=metadata)
+                paths.append(path)
+    finally:
+        if fig.canvas.manager is not None:     # a pyplot figure: release it
+            import matplotlib.pyplot as plt
+            plt.close(fig)
+    return paths

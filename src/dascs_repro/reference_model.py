@@ -1,0 +1,45 @@
+"""Reference model (eqs. 18-20) and the Lyapunov matrix P of eq. (24)."""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy.linalg import expm, solve_continuous_lyapunov
+
+__all__ = ["reference_matrix", "lyapunov_matrix", "omega_weights", "reference_response"]
+
+
+def reference_matrix(omega: float, zeta: float) -> np.ndarray:
+    """D of eq. (19): r_m'' + 2 omega zeta r_m' + omega^2 r_m = 0 in state space."""
+    return np.array([[0.0, 1.0], [-omega**2, -2.0 * omega * zeta]])
+
+
+def lyapunov_matrix(D: np.ndarray, Q: np.ndarray) -> np.ndarray:
+    """Symmetric positive definite P with P D + D^T P = -Q (eq. 24).
+
+    Raises
+    ------
+    ValueError
+        If D is not Hurwitz or Q is not symmetric positive definite: then eq. (24) has
+        no positive definite solution and the adaptation laws of eq. (25) lose their
+        Lyapunov guarantee.
+    """
+    D = np.asarray(D, dtype=float)
+    Q = np.asarray(Q, dtype=float)
+    if not np.all(np.linalg.eigvals(D).real < 0):
+        raise ValueError(f"reference model matrix D = {D.tolist()} is not Hurwitz "
+                         "(needs omega > 0 and zeta > 0)")
+    if not np.allclose(Q, Q.T) or np.any(np.linalg.eigvalsh(0.5 * (Q + Q.T)) <= 0):
+        raise ValueError(f"Lyapunov weight Q = {Q.tolist()} is not symmetric positive definite")
+    return solve_continuous_lyapunov(D.T, -Q)
+
+
+def omega_weights(omega: float, zeta: float, Q) -> tuple[float, float]:
+    """(P2, P3) of the adaptation signal Omega = P2 r + P3 r_dot (eq. 25)."""
+    P = lyapunov_matrix(reference_matrix(omega, zeta), np.asarray(Q, dtype=float))
+    return float(P[0, 1]), float(P[1, 1])
+
+
+def reference_response(omega: float, zeta: float, x0, t) -> np.ndarray:
+    """X_m(t) = exp(D t) X_m(0) of eq. (20), shape (len(t), 2)."""
+    D = reference_matrix(omega, zeta)
+    return np.array([expm(D * tk) @ np.asarray(x0, dtype=float) for tk in np.atleast_1d(t)])

@@ -1,0 +1,209 @@
+"""Closed-loop runner: Exudyn plant + desired trajectory + controller + payload event.
+
+One call of :func:`run_closed_loop` simulates one scenario under one controller and
+returns the DESIGN.md time series (one row per control sample) and the run's metadata.
+:func:`write_run` writes both atomically (temporary files renamed on success), so a
+failed run never leaves a file that looks like a result.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import platform as _platform
+import time
+from importlib import metadata as _metadata
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from .controllers import make_controller
+from .geometry import geometry_from_config
+from .plant import build_plant
+from .solver import newton_statistics, simulation_settings, solve
+from .trajectories import angular_velocity, desired_leg_motion, desired_pose
+
+__all__ = ["SimulationError", "run_config", "run_closed_loop", "write_run", "TIME_SERIES_COLUMNS"]
+
+POSE_NAMES = ("x", "y", "z", "roll", "pitch", "yaw")
+LEGS = range(1, 7)
+TIME_SERIES_COLUMNS = (
+    ["t"] + [f"{p}_d" for p in POSE_NAMES] + list(POSE_NAMES)
+    + [f"qd{i}" for i in LEGS] + [f"q{i}" for i in LEGS] + [f"qdot{i}" for i in LEGS]
+    + [f"qe{i}" for i in LEGS] + [f"eps{i}" for i in LEGS] + [f"force{i}" for i in LEGS]
+)
+#: Packages whose versions are recorded with every run (they can move the numbers).
+RECORDED_PACKAGES = ("exudyn", "numpy", "scipy", "pandas")
+#: CSV float format: 12 significant digits keep errors of 1e-9 m exact to 1e-3 relative.
+CSV_FLOAT_FORMAT = "%.12g"
+
+
+class SimulationError(RuntimeError):
+    """A run that diverged, went non-finite or broke an actuator limit."""
+
+
+def run_config(config: dict, scenario: str, controller: str) -> dict:
+    """Everything one run depends on, resolved from the full config (JSON-serializable).
+
+    A scenario may override ``plant.geometry.joint_layout`` with its own ``joint_layout``.
+    """
+    sc = config["scenarios"][scenario]
+    plant = json.loads(json.dumps(config["plant"]))
+    if "joint_layout" in sc:
+        plant["geometry"]["joint_layout"] = sc["joint_layout"]
+    return {
+        "scenario": scenario,
+        "controller": controller,
+        "plant": plant,
+        "solver": config["solver"],
+        "controller_config": config["controllers"][controller],
+        "common_gains": config["controllers"]["common"],
+        "trajectory": sc["trajectory"],
+        "payload": sc.get("payload"),
+        "duration": sc["duration"],
+        "sample_period": sc["sample_period"],
+        "initial_condition": sc["initial_condition"],
+    }
+
+
+def _package_versions() -> dict:
+    versions = {"python": _platform.python_version()}
+    for name in RECORDED_PACKAGES:
+        versions[name] = _metadata.version(name)
+    return versions
+
+
+def run_closed_loop(rc: dict) -> tuple[pd.DataFrame, dict]:
+    """Simulate one resolved run config (:func:`run_config`).
+
+    Returns
+    -------
+    series : DataFrame
+        Columns :data:`TIME_SERIES_COLUMNS`, rows at t_k = k * sample_period,
+        k = 0 .. duration/sample_period - 1 (the state at the start of each control
+        interval and the force held over it).
+    meta : dict
+        Resolved config, package versions, wall time, solver statistics and the
+        simulated geometry (``base_joints``, ``platform_joints``).
+
+    Raises
+    ------
+    SimulationError
+        Solver failure, non-finite state or force, or a force above
+        ``plant.actuator_force_limit``; the message names scenario, controller, time and
+        cause.
+    """
+    label = f"scenario {rc['scenario']!r}, controller {rc['controller']!r}"
+    geometry = geometry_from_config(rc["plant"]["geometry"])
+    h = float(rc["solver"]["step"])
+    ts = float(rc["sample_period"])
+    steps_per_sample = int(round(ts / h))
+    n = int(round(rc["duration"] / ts))
+    t = np.arange(n) * ts
+    pose_d, rate_d, acc_d = desired_pose(rc["trajectory"], t)
+    qd, qd_dot, qd_ddot = desired_leg_motion(geometry, pose_d, rate_d, acc_d)
+
+    p0, v0 = pose_d[0], rate_d[:1]
+    if rc["initial_condition"] == "rest":
+        v0 = np.zeros_like(v0)
+    plant = build_plant(geometry, rc["plant"], p0, v0[0, :3], angular_velocity(pose_d[:1], v0)[0])
+    controller = make_controller(rc["controller_config"], rc["common_gains"], ts)
+    payload = rc.get("payload") or None
+    force_limit = rc["plant"].get("actuator_force_limit")
+
+    pose = np.full((n, 6), np.nan)
+    q = np.full((n, 6), np.nan)
+    q_dot = np.full((n, 6), np.nan)
+    eps = np.full((n, 6), np.nan)
+    force = np.full((n, 6), np.nan)
+    failure = []
+    k_done = [-1]
+
+    def pre_step(mbs, t_end):
+        step = int(round(t_end / h)) - 1  # Exudyn passes the time at the end of the step
+        if step % steps_per_sample:
+            return True
+        k = step // steps_per_sample
+        if k >= n:
+            return True
+        try:
+            state = plant.read_state()
+            if not (np.all(np.isfinite(state.pose)) and np.all(np.isfinite(state.q_dot))):
+                raise SimulationError("non-finite plant state")
+            if payload and payload["mass"] > 0 and not plant.payload_added \
+                    and t[k] >= payload["time"] - 0.5 * h:
+                plant.add_payload(payload["mass"], payload["inertia"])
+            out = controller.step(state.q, state.q_dot, qd[k], qd_dot[k], qd_ddot[k])
+            if not np.all(np.isfinite(out.force)):
+                raise SimulationError("non-finite actuator force")
+            if force_limit is not None and np.max(np.abs(out.force)) > force_limit:
+                leg = int(np.argmax(np.abs(out.force))) + 1
+                raise SimulationError(f"actuator force {out.force[leg - 1]:.1f} N on leg {leg} "
+                                      f"exceeds plant.actuator_force_limit = {force_limit} N")
+            plant.set_leg_forces(out.force)
+        except SimulationError as err:
+            failure.append(f"{err} at t = {t[k]:.4f} s")
+            return False
+        pose[k], q[k], q_dot[k], eps[k], force[k] = state.pose, state.q, state.q_dot, out.eps, out.force
+        k_done[0] = k
+        return True
+
+    settings = simulation_settings(rc["solver"], rc["duration"])
+    wall = time.perf_counter()
+    try:
+        finished = solve(plant, settings, pre_step)
+    except Exception as err:  # Exudyn raises on Newton failure ("SolveDynamic terminated")
+        finished = False
+        failure.append(f"solver failure ({type(err).__name__}: {err}) after t = {t[max(k_done[0], 0)]:.4f} s")
+    wall = time.perf_counter() - wall
+    if failure or not finished or k_done[0] != n - 1:
+        cause = failure[0] if failure else (
+            f"solver stopped after t = {t[max(k_done[0], 0)]:.4f} s (Newton did not converge)")
+        raise SimulationError(f"{label}: {cause}")
+
+    data = {"t": t}
+    for j, name in enumerate(POSE_NAMES):
+        data[f"{name}_d"] = pose_d[:, j]
+    for j, name in enumerate(POSE_NAMES):
+        data[name] = pose[:, j]
+    for prefix, values in (("qd", qd), ("q", q), ("qdot", q_dot), ("qe", qd - q), ("eps", eps),
+                           ("force", force)):
+        for i in LEGS:
+            data[f"{prefix}{i}"] = values[:, i - 1]
+    series = pd.DataFrame(data, columns=TIME_SERIES_COLUMNS)
+
+    meta = {
+        "run_config": rc,
+        "versions": _package_versions(),
+        "wall_time_s": wall,
+        "solver_statistics": newton_statistics(plant) | {"dof": plant.degrees_of_freedom()["degreeOfFreedom"]},
+        "base_joints": geometry.base_joints.tolist(),
+        "platform_joints": geometry.platform_joints.tolist(),
+        "legs": rc["plant"]["leg"],
+        "payload": payload,
+    }
+    return series, meta
+
+
+def _json_default(value):
+    if isinstance(value, np.generic):
+        return value.item()
+    raise TypeError(f"not JSON serializable: {type(value).__name__}")
+
+
+def write_run(series: pd.DataFrame, meta: dict, csv_path, json_path) -> None:
+    """Write the time series (gzip CSV, mtime 0 so bytes are reproducible) and metadata.
+
+    Both go to temporary files in the target directory first and are renamed only when
+    both are complete.
+    """
+    csv_path, json_path = Path(csv_path), Path(json_path)
+    csv_path.parent.mkdir(parents=True, exist_ok=True)
+    tmp_csv = csv_path.with_name(f".{csv_path.name}.tmp")
+    tmp_json = json_path.with_name(f".{json_path.name}.tmp")
+    series.to_csv(tmp_csv, index=False, float_format=CSV_FLOAT_FORMAT,
+                  compression={"method": "gzip", "mtime": 0})
+    tmp_json.write_text(json.dumps(meta, indent=2, sort_keys=True, default=_json_default) + "\n")
+    os.replace(tmp_csv, csv_path)
+    os.replace(tmp_json, json_path)

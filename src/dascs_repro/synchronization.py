@@ -1,0 +1,54 @@
+"""Synchronization and cross-coupling errors of paper Section 2 (eqs. 6-8, 13-14).
+
+Arrays have the six legs on the last axis; leg i's neighbours on the ring are i-1 and
+i+1 (leg 6 wraps to leg 1), as in eq. (3) and eq. (7).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = ["COUPLING_READINGS", "tracking_errors", "synchronization_errors",
+           "synchronization_errors_rate", "coupling_difference"]
+
+#: Readings of the synchronization term that drives leg i (see :func:`coupling_difference`).
+COUPLING_READINGS = ("consistent", "literal")
+
+
+def tracking_errors(q_desired, q):
+    """Tracking errors q_e = q_d - q (eq. 6)."""
+    return np.asarray(q_desired) - np.asarray(q)
+
+
+def synchronization_errors(q_error, q_desired):
+    """Synchronization errors eps_i = p_i q_ei - p_{i+1} q_e(i+1), p_i = 1/q_di (eq. 7).
+
+    Dimensionless: a leg-length error over a leg length.
+    """
+    scaled = np.asarray(q_error) / np.asarray(q_desired)
+    return scaled - np.roll(scaled, -1, axis=-1)
+
+
+def synchronization_errors_rate(q_error, q_error_rate, q_desired, q_desired_rate):
+    """Time derivative of eq. (7), from the error rates (no differencing)."""
+    q_desired = np.asarray(q_desired)
+    scaled_rate = (np.asarray(q_error_rate) - np.asarray(q_error) * np.asarray(q_desired_rate)
+                   / q_desired) / q_desired
+    return scaled_rate - np.roll(scaled_rate, -1, axis=-1)
+
+
+def coupling_difference(eps, reading: str = "consistent"):
+    """The synchronization difference that leg i integrates in eqs. (8) and (13).
+
+    ``consistent``: eps_i - eps_(i-1) for every leg, as in eq. (8); this is the only
+    reading under which the identity r_i = u_i - q_i = e*_i + alpha int e*_i of eq. (14)
+    holds. ``literal``: eq. (13) as printed uses eps_n - eps_(n-1) (the last leg's
+    difference) in every leg's command u_i; then eq. (14) holds for leg n only.
+    """
+    eps = np.asarray(eps)
+    own = eps - np.roll(eps, 1, axis=-1)
+    if reading == "consistent":
+        return own
+    if reading == "literal":
+        return np.broadcast_to(own[..., -1:], own.shape).copy()
+    raise ValueError(f"coupling reading {reading!r} is not one of {COUPLING_READINGS}")
