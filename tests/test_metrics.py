@@ -1,0 +1,193 @@
+"""Metrics of synthetic runs with closed-form values (dascs_repro.metrics)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from dascs_repro import metrics as m
+from synthetic_series import make_series, uniform_time
+
+#: Dyadic sample time: every k·DT and the payload time 3 s are exact binary floats, so
+#: "t >= payload_time" splits exactly where the test says it does.
+DT = 2.0 ** -10
+PAYLOAD = 3.0
+DURATION = 6.0
+M_PER_PERIOD = 1024  # samples per period of a 1 Hz sine at DT
+
+
+def row(metrics: pd.DataFrame, quantity: str) -> pd.Series:
+    return metrics.set_index("quantity").loc[quantity]
+
+
+@pytest.fixture(scope="module")
+def t():
+    return uniform_time(DURATION, DT)
+
+
+def test_rows_units_and_columns(t):
+    out = m.compute_metrics(make_series(t), PAYLOAD, 0.1, 0.5)
+    assert list(out["quantity"]) == ["X", "Y", "Z", *(f"qe{i}" for i in range(1, 7)),
+                                     *(f"eps{i}" for i in range(1, 7))]
+    assert list(out["unit"]) == ["mm"] * 9 + ["1e-3"] * 6
+    assert list(out.columns) == list(m.METRIC_COLUMNS)
+    assert out["settled"].dtype == bool
+
+
+def test_sine_closed_form(t):
+    """A·sin(ωt) over whole periods: max A, mean 2A/π, rms A/√2."""
+    amp_m = 2e-3                                   # 2 mm
+    s = np.sin(2 * np.pi * t)
+    out = m.compute_metrics(make_series(t, {"qe1": amp_m * s, "X": amp_m * s,
+                                            "eps1": 5e-4 * s}),
+                            PAYLOAD, 0.1, 0.5)
+    for quantity, amp in (("qe1", 2.0), ("X", 2.0), ("eps1", 0.5)):
+        r = row(out, quantity)
+        # The peak t = 1/4 s is a sample (256·DT), so max is exact to rounding.
+        assert r["max_abs"] == pytest.approx(amp, rel=1e-12)
+        # Uniform sampling over whole periods: sum sin² = M/2 exactly (discrete
+        # orthogonality), so the RMS is A/√2 to rounding.
+        assert r["rms"] == pytest.approx(amp / math.sqrt(2), rel=1e-12)
+        # Discrete mean of |sin| over M samples per period is 2·cot(π/M)/M (exact); it
+        # differs from the continuous 2/π by a relative 1 - x·cot(x) = x²/3 + x⁴/45 + ...
+        # with x = π/M (3.1e-6 here); 1 % slack covers the higher-order terms.
+        discrete = 2 / M_PER_PERIOD / math.tan(math.pi / M_PER_PERIOD)
+        assert r["mean_abs"] == pytest.approx(amp * discrete, rel=1e-12)
+        bound = 1.01 * (math.pi / M_PER_PERIOD) ** 2 / 3
+        assert abs(r["mean_abs"] / (amp * 2 / math.pi) - 1) <= bound
+        # Each window (3 whole periods) has the same closed form.
+        assert r["rms_before"] == pytest.approx(amp / math.sqrt(2), rel=1e-12)
+        assert r["rms_after"] == pytest.approx(amp / math.sqrt(2), rel=1e-12)
+        assert r["mean_abs_after"] == pytest.approx(amp * discrete, rel=1e-12)
+        # Never inside a 0.1 band at the end: not settled.
+        assert not r["settled"] and np.isnan(r["settling_time"])
+
+
+def test_units_scale(t):
+    out = m.compute_metrics(make_series(t, {"Y": 2e-3, "qe6": -3e-3, "eps4": 5e-4}),
+                            None, 0.1, 0.5)
+    assert row(out, "Y")["max_abs"] == pytest.approx(2.0, rel=1e-12)      # m -> mm
+    assert row(out, "qe6")["mean_abs"] == pytest.approx(3.0, rel=1e-12)   # |.|, mm
+    assert row(out, "eps4")["rms"] == pytest.approx(0.5, rel=1e-12)      # 1000·eps
+
+
+def decay(t, step_m=4e-3, tau=0.2):
+    return np.where(t >= PAYLOAD, step_m * np.exp(-(t - PAYLOAD) / tau), 0.0)
+
+
+def test_exponential_settling_within_one_sample(t):
+    """Step S at the payload, decaying as exp(-(t-tp)/τ): enters band b at τ·ln(S/b)."""
+    step_mm, tau, band = 4.0, 0.2, 0.1
+    out = m.compute_metrics(make_series(t, {"qe2": decay(t, step_mm / 1000, tau)}),
+                            PAYLOAD, band, 1.0)
+    r = row(out, "qe2")
+    t_star = tau * math.log(step_mm / band)        # 0.7378 s
+    assert r["settled"]
+    assert t_star <= r["settling_time"] < t_star + DT
+    assert r["max_abs_before"] == 0.0 and r["max_abs_after"] == pytest.approx(step_mm)
+    # A leg with no error is inside the band at the payload sample itself.
+    assert row(out, "qe1")["settled"] and row(out, "qe1")["settling_time"] == 0.0
+
+
+def test_settling_hold_not_met(t):
+    """Entry at ~3.74 s leaves ~2.26 s to the end (5.999 s): a 2.3 s hold fails."""
+    out = m.compute_metrics(make_series(t, {"qe2": decay(t)}), PAYLOAD, 0.1, 2.3)
+    r = row(out, "qe2")
+    assert not r["settled"] and np.isnan(r["settling_time"])
+    assert row(m.compute_metrics(make_series(t, {"qe2": decay(t)}), PAYLOAD, 0.1, 2.2),
+               "qe2")["settled"]
+
+
+def test_never_settling_and_nan_is_outside(t):
+    never = 1e-3 * np.sin(2 * np.pi * t)
+    spoilt = np.where(t == t[-1], np.nan, 0.0)     # NaN at the last sample
+    out = m.compute_metrics(make_series(t, {"qe3": never, "qe4": spoilt}), PAYLOAD, 0.1, 0.5)
+    for q in ("qe3", "qe4"):
+        assert not row(out, q)["settled"] and np.isnan(row(out, q)["settling_time"])
+
+
+@pytest.mark.parametrize("payload, n_before", [(PAYLOAD, 3072), (PAYLOAD + DT / 2, 3073)])
+def test_windows_split_at_payload(t, payload, n_before):
+    """The sample at t == payload_time belongs to the after window."""
+    step = np.where(t < payload, 1e-3, 5e-3)       # 1 mm before, 5 mm after
+    assert np.count_nonzero(t < payload) == n_before
+    r = row(m.compute_metrics(make_series(t, {"qe4": step}), payload, 0.1, 0.5), "qe4")
+    assert r["max_abs_before"] == pytest.approx(1.0) and r["mean_abs_before"] == pytest.approx(1.0)
+    assert r["rms_after"] == pytest.approx(5.0) and r["mean_abs_after"] == pytest.approx(5.0)
+    n_after = t.size - n_before
+    assert r["mean_abs"] == pytest.approx((n_before * 1.0 + n_after * 5.0) / t.size, rel=1e-12)
+
+
+def test_no_payload_gives_nan_windows(t):
+    out = m.compute_metrics(make_series(t, {"qe1": 1e-3}), None, 0.1, 0.5)
+    window_cols = [c for c in out.columns if c.endswith(("_before", "_after"))]
+    assert len(window_cols) == 6
+    assert out[window_cols + ["settling_time"]].isna().all().all()
+    assert not out["settled"].any()
+    assert row(out, "qe1")["max_abs"] == pytest.approx(1.0)
+
+
+def test_payload_after_run_end(t):
+    out = m.compute_metrics(make_series(t, {"qe1": 1e-3}), DURATION + 1, 0.1, 0.5)
+    assert out["max_abs_after"].isna().all() and not out["settled"].any()
+    assert row(out, "qe1")["max_abs_before"] == pytest.approx(1.0)
+
+
+def test_missing_columns_are_named(t):
+    series = make_series(t).drop(columns=["qe3", "x_d"])
+    with pytest.raises(ValueError, match="x_d, qe3"):
+        m.compute_metrics(series, PAYLOAD, 0.1, 0.5)
+
+
+@pytest.mark.parametrize("bad", [
+    dict(series_t=lambda t: t[::-1]),
+    dict(series_t=lambda t: np.where(t == t[5], np.nan, t)),
+])
+def test_bad_time_axis(t, bad):
+    series = make_series(t)
+    series["t"] = bad["series_t"](t)
+    with pytest.raises(ValueError, match="strictly increasing"):
+        m.compute_metrics(series, PAYLOAD, 0.1, 0.5)
+
+
+@pytest.mark.parametrize("band, hold", [(-0.1, 0.5), (0.1, np.nan)])
+def test_bad_settling_arguments(t, band, hold):
+    with pytest.raises(ValueError, match="settling_"):
+        m.compute_metrics(make_series(t), PAYLOAD, band, hold)
+
+
+def test_write_read_round_trip_exact(t, tmp_path):
+    out = m.compute_metrics(make_series(t, {"qe2": decay(t), "eps3": 1e-4 / 3}),
+                            PAYLOAD, 0.1, 1.0)
+    path = m.write_metrics(out, tmp_path / "DASCS.csv")
+    back = m.read_metrics(path)
+    pd.testing.assert_frame_equal(back, out, check_exact=True, check_dtype=False)
+    assert back["unit"].tolist() == out["unit"].tolist()   # "1e-3" stays a string
+    assert back["settled"].dtype == bool
+    assert [p.name for p in tmp_path.iterdir()] == ["DASCS.csv"]
+
+
+def test_failed_write_leaves_old_file(t, tmp_path, monkeypatch):
+    path = tmp_path / "DASCS.csv"
+    path.write_text("old\n")
+
+    def crash(self, target, **kwargs):
+        with open(target, "w") as fh:
+            fh.write("partial")
+        raise RuntimeError("disk full")
+
+    monkeypatch.setattr(pd.DataFrame, "to_csv", crash)
+    with pytest.raises(RuntimeError, match="disk full"):
+        m.write_metrics(m.compute_metrics(make_series(t), PAYLOAD, 0.1, 0.5), path)
+    assert path.read_text() == "old\n"
+    assert [p.name for p in tmp_path.iterdir()] == ["DASCS.csv"]
+
+
+def test_read_metrics_rejects_other_csv(tmp_path):
+    path = tmp_path / "x.csv"
+    path.write_text("quantity,max_abs\nX,1\n")
+    with pytest.raises(ValueError, match="mean_abs"):
+        m.read_metrics(path)

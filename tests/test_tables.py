@@ -1,0 +1,133 @@
+"""Table 2 side by side (dascs_repro.tables) on hand-made metrics."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from dascs_repro import metrics as m
+from dascs_repro import tables
+
+PAPER_CSV = Path(__file__).resolve().parents[1] / "config" / "paper" / "table2.csv"
+PAPER_ORDER = ["X", "Y", "Z", *(f"qe{i}" for i in range(1, 7)),
+               *(f"eps{i}" for i in range(1, 7))]
+
+
+def fake_metrics(max_abs, mean_abs, order=m.QUANTITIES) -> pd.DataFrame:
+    """A metrics table with the given max/mean per quantity (other columns NaN)."""
+    out = pd.DataFrame({"quantity": list(order), "unit": [m.UNITS[q] for q in order]})
+    for col in m.METRIC_COLUMNS[2:]:
+        out[col] = np.nan
+    out["max_abs"], out["mean_abs"] = np.asarray(max_abs, float), np.asarray(mean_abs, float)
+    out["settled"] = False
+    return out
+
+
+@pytest.fixture(scope="module")
+def paper():
+    return tables.read_paper_table2(PAPER_CSV)
+
+
+@pytest.fixture
+def table(paper):
+    """DASCS = 2 × paper (ratio exactly 2), SMRAC = 1.2 mm everywhere, plus a PID."""
+    dascs = fake_metrics(2 * paper["DASCS_max"].astype(float), 2 * paper["DASCS_mean"].astype(float),
+                         order=paper["quantity"])
+    smrac = fake_metrics(np.full(15, 1.2), np.full(15, 0.25))
+    # Reversed row order: build_table2 must align by quantity, not by position.
+    pid = fake_metrics(np.arange(15.0), np.arange(15.0) / 10)[::-1].reset_index(drop=True)
+    return tables.build_table2({"SMRAC": smrac, "DASCS": dascs, "PID": pid}, paper)
+
+
+def test_paper_read_as_strings(paper):
+    assert paper["quantity"].tolist() == PAPER_ORDER
+    assert paper.set_index("quantity").loc["qe1", "DASCS_max"] == "3.0340"
+    assert tables.paper_controllers(paper) == ["SMRAC", "DASCS"]
+
+
+def test_rows_in_paper_order_with_units(table):
+    assert table["quantity"].tolist() == PAPER_ORDER
+    assert table["unit"].tolist() == ["mm"] * 9 + ["1e-3"] * 6
+
+
+def test_columns_and_hand_ratios(table):
+    expected = ["quantity", "unit"]
+    for ctrl in ("SMRAC", "DASCS"):
+        for stat in ("max", "mean"):
+            expected += [f"{ctrl}_{stat}_{k}" for k in ("paper", "ours", "ratio")]
+    expected += ["PID_max_ours", "PID_mean_ours"]           # not in the paper: ours only
+    assert table.columns.tolist() == expected
+    r = table.set_index("quantity")
+    # SMRAC X: 1.2 mm against the printed 4.6 mm; mean 0.25 against 0.508.
+    assert r.loc["X", "SMRAC_max_ratio"] == pytest.approx(1.2 / 4.6, rel=1e-15)
+    assert r.loc["X", "SMRAC_mean_ratio"] == pytest.approx(0.25 / 0.508, rel=1e-15)
+    assert r.loc["qe1", "DASCS_max_paper"] == "3.0340"      # printed digits kept
+    assert r.loc["qe1", "DASCS_max_ours"] == pytest.approx(6.068)
+    assert (table["DASCS_max_ratio"] == 2.0).all() and (table["DASCS_mean_ratio"] == 2.0).all()
+    # PID aligned by name despite its reversed rows: eps6 is index 14.
+    assert r.loc["eps6", "PID_max_ours"] == 14.0 and r.loc["X", "PID_mean_ours"] == 0.0
+
+
+def test_missing_quantity_is_named(paper):
+    short = fake_metrics(np.ones(14), np.ones(14), order=m.QUANTITIES[:-1])
+    with pytest.raises(ValueError, match="eps6"):
+        tables.build_table2({"DASCS": short}, paper)
+
+
+def test_empty_metrics_rejected(paper):
+    with pytest.raises(ValueError, match="at least one controller"):
+        tables.build_table2({}, paper)
+
+
+def test_non_numeric_paper_value(paper):
+    bad = paper.copy()
+    bad.loc[0, "DASCS_max"] = "0.96o2"
+    with pytest.raises(ValueError, match="DASCS_max"):
+        tables.build_table2({"DASCS": fake_metrics(np.ones(15), np.ones(15))}, bad)
+
+
+def test_write_three_files(table, tmp_path):
+    paths = tables.write_table2(table, tmp_path / "table2_paper")
+    assert [p.name for p in paths] == ["table2_paper.csv", "table2_paper.md", "table2_paper.tex"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == sorted(p.name for p in paths)
+
+    csv = pd.read_csv(paths[0], dtype={"quantity": str, "unit": str, "DASCS_max_paper": str})
+    assert csv["quantity"].tolist() == PAPER_ORDER
+    assert csv.loc[3, "DASCS_max_paper"] == "3.0340"
+    assert csv["SMRAC_max_ratio"].tolist() == table["SMRAC_max_ratio"].tolist()  # exact
+
+    md = [ln for ln in paths[1].read_text(encoding="utf-8").splitlines() if ln]
+    assert len(md) == 2 + 15                                 # header, rule, rows
+    n_cols = len(table.columns)
+    assert all(ln.startswith("|") and ln.endswith("|") and ln.count("|") == n_cols + 1
+               for ln in md)
+    assert "SMRAC max paper" in md[0] and "PID mean ours" in md[0]
+    assert "PID max paper" not in md[0]
+    assert md[2].split("|")[1].strip() == "X" and md[-1].split("|")[1].strip() == "ε_6"
+
+    tex = paths[2].read_text(encoding="utf-8")
+    lines = tex.splitlines()
+    assert lines[0] == r"\begin{tabular}{l" + "r" * (n_cols - 2) + "}"
+    assert lines[-1] == r"\end{tabular}"
+    assert r"\toprule" in lines and r"\midrule" in lines and r"\bottomrule" in lines
+    body = lines[lines.index(r"\midrule") + 1: lines.index(r"\bottomrule")]
+    assert len(body) == 15
+    assert all(ln.endswith(r"\\") and ln.count("&") == n_cols - 2 for ln in body)
+    assert body[9].startswith(r"$\varepsilon_1$ ($10^{-3}$) & 1.8325 &")
+    assert body[3].startswith(r"$q_{e1}$ (mm) & 6.2 & 1.2 & 0.194 &")  # 1.2/6.2
+
+
+def test_latex_escapes_controller_names(paper):
+    tex = tables.table2_latex(tables.build_table2(
+        {"PID_v2&50%": fake_metrics(np.ones(15), np.ones(15))}, paper))
+    assert r"\multicolumn{2}{c}{PID\_v2\&50\%}" in tex
+    assert "PID_v2" not in tex
+
+
+def test_nan_rendered_as_dash(paper):
+    md = tables.table2_markdown(tables.build_table2(
+        {"DASCS": fake_metrics(np.full(15, np.nan), np.ones(15))}, paper))
+    assert "| – |" in md
