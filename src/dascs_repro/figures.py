@@ -31,7 +31,7 @@ from matplotlib.figure import Figure
 from . import plotstyle
 from .metrics import EPS_SCALE, LEGS, MM_PER_M, require_columns
 
-__all__ = ["FIGURE_STEMS", "plot_sync_errors_overlay", "plot_leg_errors",
+__all__ = ["FIGURE_STEMS", "figure_stems", "plot_sync_errors_overlay", "plot_leg_errors",
            "plot_xy_tracking", "plot_xyz_tracking", "make_all_figures"]
 
 #: Per-leg error kinds: column prefix, scale to the plotted unit, axis label.
@@ -130,6 +130,12 @@ def plot_xyz_tracking(series: Mapping[str, pd.DataFrame]) -> Figure:
     return _path_figure(series, three_d=True)
 
 
+def figure_stems(controllers) -> list[str]:
+    """Stems :func:`make_all_figures` writes for a scenario run with ``controllers``."""
+    missing = {stem for stem, _, ctrl in _PER_CONTROLLER if ctrl not in controllers}
+    return [stem for stem in FIGURE_STEMS if stem not in missing]
+
+
 def make_all_figures(series: Mapping[str, pd.DataFrame], out_dir: str | os.PathLike,
                      payload_time: float | None) -> list[Path]:
     """Write figures 8-14 (:data:`FIGURE_STEMS`, each ``.pdf`` and ``.png``) to ``out_dir``.
@@ -167,9 +173,8 @@ def make_all_figures(series: Mapping[str, pd.DataFrame], out_dir: str | os.PathL
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     paths = []
-    for stem in FIGURE_STEMS:
-        if stem in builders:
-            paths += plotstyle.save(builders[stem](), out_dir / stem)
+    for stem in figure_stems(series):
+        paths += plotstyle.save(builders[stem](), out_dir / stem)
     return paths
 
 

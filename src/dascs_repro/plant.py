@@ -108,9 +108,9 @@ class StewartPlant:
 
     def add_payload(self, mass: float, inertia) -> None:
         """Add a rigid payload at the platform's centre of mass (weight and inertia)."""
-        self.mbs.SetObjectParameter(self.platform, "physicsMass", self.platform_mass + mass)
+        self.mbs.SetObjectParameter(self.platform, "mass", self.platform_mass + mass)
         total = self.platform_inertia + np.asarray(inertia, dtype=float)
-        self.mbs.SetObjectParameter(self.platform, "physicsInertia", _inertia_vector(total))
+        self.mbs.SetObjectParameter(self.platform, "inertia", _inertia_vector(total))
         self.payload_added = True
 
     # -- output ----------------------------------------------------------------------
@@ -150,8 +150,8 @@ class StewartPlant:
         for body in self.bodies:
             obj = self.mbs.GetObject(body)
             node = obj["nodeNumber"]
-            m = obj["physicsMass"]
-            inertia = np.asarray(obj["physicsInertia"])[:3]
+            m = obj["mass"]
+            inertia = np.asarray(obj["inertia"])[:3]
             v = np.asarray(self.mbs.GetNodeOutput(node, exu.OutputVariableType.Velocity))
             w_local = np.asarray(
                 self.mbs.GetNodeOutput(node, exu.OutputVariableType.AngularVelocityLocal))

@@ -28,8 +28,8 @@ def simulation_settings(solver_cfg: dict, duration: float) -> exu.SimulationSett
     settings.linearSolver.solverType = exu.LinearSolverType.EigenSparse
     settings.solution.file.write = False
     settings.solution.sensors.writePeriod = duration
-    settings.displayStatistics = False
-    settings.displayComputationTime = False
+    settings.show.statistics = False
+    settings.show.computationTime = False
     return settings
 
 

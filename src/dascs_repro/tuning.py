@@ -73,7 +73,7 @@ def coordinate_search(evaluate_many, start: dict, parameters, multipliers, passe
     for _ in range(passes):
         for p in parameters:
             base = best[p] if best[p] != 0 else floor[p]
-            candidates = [dict(best, **{p: base * m}) for m in multipliers]
+            candidates = [{**best, p: base * m} for m in multipliers]
             if best[p] == 0:
                 candidates.append(dict(best))
             js = evaluate_many(candidates)

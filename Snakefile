@@ -1,0 +1,25 @@
+# Reproduction of "Decentralized Adaptive Control of Closed-Kinematic Chain Mechanism
+# Manipulators" (DASCS vs SMRAC on a 6-DOF Stewart platform). Run: `make reproduce`
+# (or `snakemake --cores 2` inside the project's virtual environment).
+from snakemake.utils import min_version
+
+min_version("9.0")
+
+
+configfile: "config/config.yaml"
+
+
+report: "workflow/report/workflow.rst"
+
+
+include: "workflow/rules/common.smk"
+include: "workflow/rules/simulate.smk"
+include: "workflow/rules/metrics.smk"
+include: "workflow/rules/tables.smk"
+include: "workflow/rules/figures.smk"
+include: "workflow/rules/audit.smk"
+
+
+rule all:
+    input:
+        all_outputs(),

@@ -1,0 +1,197 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+description: >
+  Configuration of the DASCS reproduction pipeline. Every key is required unless marked
+  optional; unknown keys are rejected (a typo such as `paylod` is an error, not a
+  silently ignored key). SI units unless the key's name says otherwise.
+type: object
+additionalProperties: false
+required: [plant, solver, controllers, scenarios, metrics]
+
+$defs:
+  positive: {type: number, exclusiveMinimum: 0}
+  nonnegative: {type: number, minimum: 0}
+  vector3:
+    type: array
+    items: {type: number}
+    minItems: 3
+    maxItems: 3
+  positive_vector3:
+    type: array
+    items: {type: number, exclusiveMinimum: 0}
+    minItems: 3
+    maxItems: 3
+  gain_set:
+    description: One value per adaptive gain of eq. (15)/(25).
+    type: object
+    additionalProperties: false
+    required: [f, k0, k1, a, b, c]
+    properties:
+      f: {type: number, description: auxiliary signal f}
+      k0: {type: number, description: position feedback gain k0}
+      k1: {type: number, description: velocity feedback gain k1}
+      a: {type: number, description: feedforward gain a (on u)}
+      b: {type: number, description: feedforward gain b (on u')}
+      c: {type: number, description: feedforward gain c (on u'')}
+  rate_set:
+    description: Adaptation rates of eq. (25); zero or positive.
+    type: object
+    additionalProperties: false
+    required: [f, k0, k1, a, b, c]
+    properties:
+      f: {$ref: "#/$defs/nonnegative"}
+      k0: {$ref: "#/$defs/nonnegative"}
+      k1: {$ref: "#/$defs/nonnegative"}
+      a: {$ref: "#/$defs/nonnegative"}
+      b: {$ref: "#/$defs/nonnegative"}
+      c: {$ref: "#/$defs/nonnegative"}
+
+properties:
+  plant:
+    type: object
+    additionalProperties: false
+    required: [geometry, platform, leg, gravity, actuator_force_limit]
+    properties:
+      geometry:
+        description: Table 1 geometry.
+        type: object
+        additionalProperties: false
+        required: [base_radius, platform_radius, home_height, base_offset_angle_deg,
+                   platform_offset_angle_deg, joint_layout]
+        properties:
+          base_radius: {$ref: "#/$defs/positive", description: "r_B, m"}
+          platform_radius: {$ref: "#/$defs/positive", description: "r_A, m"}
+          home_height: {$ref: "#/$defs/positive", description: "height of {A} over {B} at home, m"}
+          base_offset_angle_deg: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 120,
+                                  description: "theta_B of eq. (29), deg"}
+          platform_offset_angle_deg: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 120,
+                                      description: "theta_A of eq. (29), deg"}
+          joint_layout: {enum: [literal, conventional],
+                         description: "reading of eqs. (28)-(29); see config.yaml"}
+      platform:
+        type: object
+        additionalProperties: false
+        required: [mass, inertia]
+        properties:
+          mass: {$ref: "#/$defs/positive", description: "kg"}
+          inertia: {$ref: "#/$defs/positive_vector3", description: "I_xx, I_yy, I_zz, kg m^2"}
+      leg:
+        type: object
+        additionalProperties: false
+        required: [cylinder_mass, cylinder_length, cylinder_radius, piston_mass,
+                   piston_length, piston_radius, min_length, max_length]
+        properties:
+          cylinder_mass: {$ref: "#/$defs/positive", description: "kg"}
+          cylinder_length: {$ref: "#/$defs/positive", description: "m"}
+          cylinder_radius: {$ref: "#/$defs/positive", description: "m"}
+          piston_mass: {$ref: "#/$defs/positive", description: "kg"}
+          piston_length: {$ref: "#/$defs/positive", description: "m"}
+          piston_radius: {$ref: "#/$defs/positive", description: "m"}
+          min_length: {$ref: "#/$defs/positive", description: "shortest leg, m"}
+          max_length: {$ref: "#/$defs/positive", description: "longest leg, m"}
+      gravity: {$ref: "#/$defs/nonnegative", description: "m/s^2 along -z"}
+      actuator_force_limit:
+        description: "largest |force| a leg may command, N; null = unlimited"
+        anyOf: [{type: "null"}, {$ref: "#/$defs/positive"}]
+  solver:
+    type: object
+    additionalProperties: false
+    required: [step, spectral_radius, newton_relative_tolerance, newton_absolute_tolerance,
+               modified_newton]
+    properties:
+      step: {$ref: "#/$defs/positive", description: "fixed time step, s"}
+      spectral_radius: {type: number, minimum: 0, maximum: 1,
+                        description: "rho_inf of generalized-alpha"}
+      newton_relative_tolerance: {$ref: "#/$defs/positive"}
+      newton_absolute_tolerance: {$ref: "#/$defs/positive"}
+      modified_newton: {type: boolean}
+  controllers:
+    description: "`common`: gains shared by every controller; every other key names a controller."
+    type: object
+    required: [common]
+    properties:
+      common:
+        type: object
+        additionalProperties: false
+        required: [reference_model, lyapunov_Q, initial_gains, integral_rates,
+                   proportional_rates]
+        properties:
+          reference_model:
+            type: object
+            additionalProperties: false
+            required: [omega, zeta]
+            properties:
+              omega: {$ref: "#/$defs/positive", description: "rad/s"}
+              zeta: {$ref: "#/$defs/positive"}
+          lyapunov_Q:
+            description: "Q of eq. (24): 2x2 symmetric positive definite"
+            type: array
+            minItems: 2
+            maxItems: 2
+            items: {type: array, items: {type: number}, minItems: 2, maxItems: 2}
+          initial_gains: {$ref: "#/$defs/gain_set"}
+          integral_rates: {$ref: "#/$defs/rate_set"}
+          proportional_rates: {$ref: "#/$defs/rate_set"}
+    additionalProperties:
+      type: object
+      additionalProperties: false
+      required: [type]
+      properties:
+        type: {enum: [smrac, dascs], description: "controller family"}
+        alpha: {$ref: "#/$defs/nonnegative", description: "DASCS alpha, 1/s"}
+        beta: {$ref: "#/$defs/nonnegative", description: "DASCS beta, m/s"}
+        coupling_reading: {enum: [consistent, literal]}
+  scenarios:
+    type: object
+    minProperties: 1
+    propertyNames: {pattern: "^[A-Za-z0-9_-]+$"}
+    additionalProperties:
+      type: object
+      additionalProperties: false
+      required: [trajectory, payload, duration, sample_period, initial_condition, controllers]
+      properties:
+        trajectory:
+          type: object
+          required: [type, center]
+          properties:
+            type: {enum: [circle, helix, rotation]}
+            center: {$ref: "#/$defs/vector3", description: "m"}
+            radius: {$ref: "#/$defs/nonnegative", description: "circle/helix radius, m"}
+            frequency: {$ref: "#/$defs/positive", description: "Hz"}
+            phase_deg: {type: number}
+            vertical_amplitude: {$ref: "#/$defs/nonnegative", description: "helix, m"}
+            vertical_frequency: {$ref: "#/$defs/positive", description: "helix, Hz"}
+            amplitude_deg: {$ref: "#/$defs/vector3", description: "rotation: roll, pitch, yaw amplitude, deg"}
+          additionalProperties: false
+        payload:
+          description: "null: no payload"
+          anyOf:
+            - {type: "null"}
+            - type: object
+              additionalProperties: false
+              required: [mass, time, inertia]
+              properties:
+                mass: {$ref: "#/$defs/positive", description: "kg"}
+                time: {$ref: "#/$defs/nonnegative", description: "s"}
+                inertia:
+                  type: array
+                  items: {type: number, minimum: 0}
+                  minItems: 3
+                  maxItems: 3
+                  description: "own inertia about its centre, kg m^2"
+        duration: {$ref: "#/$defs/positive", description: "s"}
+        sample_period: {$ref: "#/$defs/positive", description: "controller sample period, s"}
+        initial_condition: {enum: [desired, rest]}
+        controllers:
+          type: array
+          items: {type: string}
+          minItems: 1
+          uniqueItems: true
+        joint_layout: {enum: [literal, conventional],
+                       description: "optional override of plant.geometry.joint_layout"}
+  metrics:
+    type: object
+    additionalProperties: false
+    required: [settling_band, settling_hold]
+    properties:
+      settling_band: {$ref: "#/$defs/positive", description: "mm (1e-3 for eps)"}
+      settling_hold: {$ref: "#/$defs/nonnegative", description: "s"}

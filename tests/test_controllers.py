@@ -1,0 +1,149 @@
+"""Controllers on simple plants with known answers (paper eqs. 7-8, 13-15, 18-25)."""
+import numpy as np
+import pytest
+
+from dascs_repro.controllers import DASCS, SMRAC, AdaptiveLaw, make_controller
+from dascs_repro.reference_model import lyapunov_matrix, omega_weights, reference_matrix
+from dascs_repro.synchronization import (coupling_difference, synchronization_errors,
+                                         synchronization_errors_rate)
+
+TS = 1e-3
+#: Six independent 1-DOF plants m x'' + c x' + d(t) = T with different, unknown-to-the-
+#: controller masses, dampings and a step disturbance d at t = 1 s.
+MASS = np.array([2.0, 3.0, 4.0, 2.5, 3.5, 5.0])
+DAMPING = np.array([5.0, 2.0, 8.0, 1.0, 4.0, 6.0])
+STEP = np.array([30.0, -20.0, 40.0, 25.0, -35.0, 50.0])
+GAINS = dict(initial_gains=dict(f=0.0, k0=2e4, k1=400.0, a=0.0, b=0.0, c=0.0),
+             integral_rates=dict(f=2e5, k0=1e10, k1=1e8, a=0.0, b=0.0, c=0.0),
+             proportional_rates=dict(f=0.0, k0=0.0, k1=0.0, a=0.0, b=0.0, c=0.0))
+
+
+def _law():
+    P2, P3 = omega_weights(10.0, 1.0, [[100.0, 0.0], [0.0, 1.0]])
+    return AdaptiveLaw(P2, P3, GAINS["initial_gains"], GAINS["integral_rates"],
+                       GAINS["proportional_rates"], TS)
+
+
+def _reference(t):
+    w = 2 * np.pi * 0.5
+    phase = np.arange(6) * 0.3
+    return (0.55 + 0.02 * np.sin(w * t + phase), 0.02 * w * np.cos(w * t + phase),
+            -0.02 * w**2 * np.sin(w * t + phase))
+
+
+def _simulate(controller, duration=4.0, substeps=10):
+    """RK4 substeps of the plants under a zero-order-held force; returns t, qe, r."""
+    n = int(round(duration / TS))
+    qd0, qd_dot0, _ = _reference(0.0)
+    x, v = qd0.copy(), qd_dot0.copy()  # X(0) = X_m(0) = 0
+    t_log, qe_log, r_log = np.arange(n) * TS, np.empty((n, 6)), np.empty((n, 6))
+    for k in range(n):
+        t = k * TS
+        qd, qd_dot, qd_ddot = _reference(t)
+        out = controller.step(x, v, qd, qd_dot, qd_ddot)
+        qe_log[k], r_log[k] = qd - x, out.r
+        h = TS / substeps
+        for j in range(substeps):
+            tj = t + j * h
+            acc = lambda tt, vv: (out.force - DAMPING * vv - STEP * (tt >= 1.0)) / MASS  # noqa: E731
+            k1x, k1v = v, acc(tj, v)
+            k2x, k2v = v + h / 2 * k1v, acc(tj + h / 2, v + h / 2 * k1v)
+            k3x, k3v = v + h / 2 * k2v, acc(tj + h / 2, v + h / 2 * k2v)
+            k4x, k4v = v + h * k3v, acc(tj + h, v + h * k3v)
+            x = x + h / 6 * (k1x + 2 * k2x + 2 * k3x + k4x)
+            v = v + h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v)
+    return t_log, qe_log, r_log
+
+
+@pytest.mark.parametrize("make", [lambda: SMRAC(_law()), lambda: DASCS(_law(), 5.0, 1.0)],
+                         ids=["SMRAC", "DASCS"])
+def test_adaptation_rejects_unknown_plant_and_step(make):
+    t, qe, r = _simulate(make())
+    # X_m(0) = X(0) = 0, so the reference model's response is X_m = 0 and E = -X (eq. 21).
+    after_step = (t >= 1.0) & (t < 1.5)
+    final = t >= 3.5
+    peak = np.max(np.abs(qe[after_step]))
+    assert peak > 1e-4  # the step disturbance does move the plants (>0.1 mm) ...
+    assert np.max(np.abs(qe[final])) < 0.05 * peak  # ... and adaptation removes 95 % of it
+    assert np.max(np.abs(r[final])) < 0.05 * np.max(np.abs(r[after_step]))  # |E| -> 0
+
+
+def test_dascs_at_zero_alpha_beta_is_smrac_exactly():
+    rng = np.random.default_rng(3)
+    smrac, dascs = SMRAC(_law()), DASCS(_law(), 0.0, 0.0)
+    for _ in range(200):
+        args = [0.55 + 1e-3 * rng.standard_normal(6), 1e-2 * rng.standard_normal(6),
+                0.55 + 1e-3 * rng.standard_normal(6), 1e-2 * rng.standard_normal(6),
+                rng.standard_normal(6)]
+        a, b = smrac.step(*args), dascs.step(*args)
+        np.testing.assert_array_equal(a.force, b.force)
+        np.testing.assert_array_equal(a.gains, b.gains)
+
+
+def test_synchronization_errors_hand_example():
+    qd = np.array([0.5, 0.4, 0.5, 0.25, 0.5, 0.2])
+    qe = np.array([0.001, 0.002, -0.001, 0.0005, 0.0, 0.001])
+    # p_i q_ei = [0.002, 0.005, -0.002, 0.002, 0, 0.005]
+    eps = synchronization_errors(qe, qd)
+    np.testing.assert_allclose(eps, [-0.003, 0.007, -0.004, 0.002, -0.005, 0.003], atol=1e-15)
+    # eq. (8): eps_i - eps_(i-1), leg 1 wraps to leg 6
+    np.testing.assert_allclose(coupling_difference(eps), [-0.006, 0.010, -0.011, 0.006, -0.007, 0.008],
+                               atol=1e-15)
+    # literal eq. (13): eps_6 - eps_5 for every leg
+    np.testing.assert_allclose(coupling_difference(eps, "literal"), np.full(6, 0.008), atol=1e-15)
+    assert abs(eps.sum()) < 1e-15  # ring differences sum to zero
+
+
+def test_synchronization_rate_is_the_derivative():
+    t = np.linspace(0, 1, 20001)
+    qd = 0.5 + 0.05 * np.sin(np.outer(t, np.arange(1, 7)))
+    qd_dot = 0.05 * np.arange(1, 7) * np.cos(np.outer(t, np.arange(1, 7)))
+    qe = 1e-3 * np.cos(3 * np.outer(t, np.ones(6)) + np.arange(6))
+    qe_dot = -3e-3 * np.sin(3 * np.outer(t, np.ones(6)) + np.arange(6))
+    rate = synchronization_errors_rate(qe, qe_dot, qd, qd_dot)
+    numeric = np.gradient(synchronization_errors(qe, qd), t, axis=0)
+    np.testing.assert_allclose(rate[5:-5], numeric[5:-5], atol=1e-8)  # O(dt^2) differencing
+
+
+def test_cross_coupling_error_and_eq14_identity():
+    """e* (eq. 8) and r = u - q = e* + alpha int e* (eq. 14) on a known trajectory."""
+    alpha, beta = 3.0, 2.0
+    ctrl = DASCS(_law(), alpha, beta)
+    t = np.arange(2000) * TS
+    qd = 0.5 + 0.01 * np.sin(np.outer(t, np.arange(1, 7)))
+    q = qd - 1e-3 * np.sin(5 * np.outer(t, np.ones(6)) + np.arange(6))
+    int_sync = np.zeros(6)
+    int_estar = np.zeros(6)
+    prev = None
+    for k in range(t.size):
+        out = ctrl.step(q[k], np.zeros(6), qd[k], np.zeros(6), np.zeros(6))
+        qe = qd[k] - q[k]
+        diff = coupling_difference(synchronization_errors(qe, qd[k]))
+        if prev is not None:
+            int_sync += 0.5 * TS * (diff + prev[0])
+        e_star = qe + beta * int_sync
+        if prev is not None:
+            int_estar += 0.5 * TS * (e_star + prev[1])
+        prev = (diff, e_star)
+        np.testing.assert_allclose(out.r, e_star + alpha * int_estar, rtol=0, atol=1e-15)
+
+
+def test_lyapunov_solution_and_errors():
+    D = reference_matrix(10.0, 1.0)
+    Q = np.array([[100.0, 0.0], [0.0, 1.0]])
+    P = lyapunov_matrix(D, Q)
+    np.testing.assert_allclose(P @ D + D.T @ P, -Q, atol=1e-12)
+    np.testing.assert_allclose([P[0, 1], P[1, 1]], [0.5, 0.05], atol=1e-14)  # by hand: q1/2w^2, (q2+2P2)/4w
+    assert np.all(np.linalg.eigvalsh(P) > 0)
+    with pytest.raises(ValueError, match="not Hurwitz"):
+        lyapunov_matrix(reference_matrix(10.0, -0.1), Q)
+    with pytest.raises(ValueError, match="not symmetric positive definite"):
+        lyapunov_matrix(D, [[1.0, 0.0], [0.0, -1.0]])
+
+
+def test_make_controller_types(config):
+    common = config["controllers"]["common"]
+    assert isinstance(make_controller({"type": "smrac"}, common, TS), SMRAC)
+    assert isinstance(make_controller({"type": "dascs", "alpha": 1, "beta": 1}, common, TS), DASCS)
+    with pytest.raises(ValueError, match="'pid' is not one of"):
+        make_controller({"type": "pid"}, common, TS)

@@ -1,0 +1,92 @@
+"""The Exudyn multibody plant: DOF, closure, statics, payload, energy (Section 4.1)."""
+import copy
+
+import numpy as np
+import pytest
+
+from dascs_repro.geometry import leg_lengths, leg_vectors
+from dascs_repro.plant import build_plant
+from dascs_repro.simulate import run_closed_loop, run_config
+from dascs_repro.solver import simulation_settings, solve
+from dascs_repro.statics import static_leg_forces
+from dascs_repro.trajectories import angular_velocity, desired_pose
+
+pytestmark = pytest.mark.slow
+
+
+def _plant(config, geometry, pose=None, velocity=(0, 0, 0), omega=(0, 0, 0), gravity=None):
+    plant_cfg = copy.deepcopy(config["plant"])
+    if gravity is not None:
+        plant_cfg["gravity"] = gravity
+    pose = geometry.home_pose if pose is None else pose
+    return build_plant(geometry, plant_cfg, pose, velocity, omega), plant_cfg
+
+
+def test_six_dof_no_redundant_constraints(config, geometry):
+    plant, _ = _plant(config, geometry)
+    dof = plant.degrees_of_freedom()
+    assert dof["degreeOfFreedom"] == 6
+    assert dof["redundantConstraints"] == 0
+
+
+def test_closure_along_the_paper_circle(config, geometry):
+    """Measured actuator lengths equal IK of the simulated platform pose (< 1e-6 m)."""
+    traj = config["scenarios"]["paper"]["trajectory"]
+    p0, v0, _ = desired_pose(traj, 0.0)
+    plant, plant_cfg = _plant(config, geometry, p0[0], v0[0, :3], angular_velocity(p0, v0)[0])
+    step = config["solver"]["step"]
+    worst = [0.0]
+    f_static = static_leg_forces(geometry, plant_cfg, geometry.home_pose)
+
+    def pre_step(mbs, t_end):
+        t = t_end - step
+        pose, rate, _ = desired_pose(traj, t)
+        state = plant.read_state()
+        worst[0] = max(worst[0], np.max(np.abs(plant.measured_leg_lengths()
+                                                 - leg_lengths(geometry, state.pose))))
+        q_d = leg_lengths(geometry, pose[0])
+        plant.set_leg_forces(f_static + 2e4 * (q_d - state.q) - 400 * state.q_dot)
+        return True
+
+    assert solve(plant, simulation_settings(config["solver"], 1.0), pre_step)
+    assert worst[0] < 1e-6
+    assert np.max(np.abs(plant.read_state().pose[:2])) > 0.05  # it did move on the circle
+
+
+def _hold_home(config, payload_time=1.0, duration=3.0):
+    cfg = copy.deepcopy(config)
+    sc = cfg["scenarios"]["paper"]
+    sc["trajectory"] = {"type": "circle", "radius": 0.0, "frequency": 1.0, "center": [0, 0, 0.5]}
+    sc["payload"]["time"] = payload_time
+    sc["duration"] = duration
+    return run_closed_loop(run_config(cfg, "paper", "SMRAC"))
+
+
+def test_statics_and_payload_weight(config, geometry):
+    series, _ = _hold_home(config)
+    forces = series[[f"force{i}" for i in range(1, 7)]].to_numpy()
+    before = forces[(series.t > 0.8) & (series.t < 1.0)].mean(axis=0)
+    after = forces[series.t > 2.8].mean(axis=0)
+    expected_before = static_leg_forces(geometry, config["plant"], geometry.home_pose)
+    expected_after = static_leg_forces(geometry, config["plant"], geometry.home_pose, 40.0)
+    # The adaptive f has settled to within 0.5 N per leg (0.5 % of the loaded value).
+    np.testing.assert_allclose(before, expected_before, atol=0.5)
+    np.testing.assert_allclose(after, expected_after, atol=0.5)
+    n = leg_vectors(geometry, geometry.home_pose)
+    n_z = n[:, 2] / np.linalg.norm(n, axis=1)
+    # Summed vertical component rises by the payload's weight 40 * 9.81 N.
+    assert abs((after - before) @ n_z - 40.0 * config["plant"]["gravity"]) < 1.0
+
+
+def test_energy_without_gravity_or_actuation(config, geometry):
+    """rho_inf = 1 (no numerical damping): energy drifts < 0.1 % over 1 s of free motion."""
+    traj = config["scenarios"]["paper"]["trajectory"]
+    p0, v0, _ = desired_pose(traj, 0.0)
+    omega = np.array([0.3, -0.2, 0.5])
+    plant, _ = _plant(config, geometry, p0[0], v0[0, :3], omega, gravity=0.0)
+    e0 = plant.mechanical_energy()
+    solver = dict(config["solver"], spectral_radius=1.0)
+    assert solve(plant, simulation_settings(solver, 1.0))
+    e1 = plant.mechanical_energy()
+    assert e0 > 0.5  # J: the legs and platform really move
+    assert abs(e1 - e0) / e0 < 1e-3

@@ -1,0 +1,52 @@
+# Shared work: validate the config before any job runs, wildcard constraints, and the
+# input functions of the other rules. Logic lives in the dascs_repro package.
+import json
+from pathlib import Path
+
+from snakemake.utils import validate
+
+from dascs_repro.config import validate_config
+from dascs_repro.figures import figure_stems
+from dascs_repro.simulate import run_config
+
+validate_config(config)  # names the offending key; raises before the DAG is built
+validate(config, schema="../../config/schema.yaml")
+
+SCENARIOS = list(config["scenarios"])
+CONTROLLERS = [c for c in config["controllers"] if c != "common"]
+
+
+wildcard_constraints:
+    scenario="|".join(SCENARIOS),
+    controller="|".join(CONTROLLERS),
+
+
+def scenario_controllers(scenario):
+    return config["scenarios"][scenario]["controllers"]
+
+
+def payload_time(scenario):
+    payload = config["scenarios"][scenario]["payload"]
+    return None if payload is None else payload["time"]
+
+
+def series_of(scenario):
+    return {c: f"results/sim/{scenario}/{c}.csv.gz" for c in scenario_controllers(scenario)}
+
+
+def metrics_of(scenario):
+    return {c: f"results/metrics/{scenario}/{c}.csv" for c in scenario_controllers(scenario)}
+
+
+def figure_files(scenario):
+    return [f"paper_figures/{scenario}/{stem}.{ext}"
+            for stem in figure_stems(scenario_controllers(scenario)) for ext in ("pdf", "png")]
+
+
+def all_outputs():
+    outputs = ["results/audit/paper_audit.json", "results/audit/paper_audit.md"]
+    for s in SCENARIOS:
+        outputs += list(metrics_of(s).values())
+        outputs += [f"results/tables/table2_{s}.{ext}" for ext in ("csv", "md", "tex")]
+        outputs += figure_files(s)
+    return outputs

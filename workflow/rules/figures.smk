@@ -1,0 +1,22 @@
+# One rule per scenario: which of figures 9-12 exist depends on the scenario's
+# controllers (figure_stems), and a rule's outputs cannot depend on a wildcard's value.
+for _scenario in SCENARIOS:
+
+    rule:
+        name:
+            f"figures_{_scenario}"
+        input:
+            **series_of(_scenario),
+        output:
+            [report(f, caption="../report/figure.rst", category="Figures 8-14",
+                    subcategory=_scenario)
+             if f.endswith(".png") else f
+             for f in figure_files(_scenario)],
+        params:
+            payload_time=payload_time(_scenario),
+            out_dir=f"paper_figures/{_scenario}",
+            controllers=scenario_controllers(_scenario),
+        log:
+            f"logs/figures/{_scenario}.log",
+        script:
+            "../scripts/figures.py"

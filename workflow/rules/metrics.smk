@@ -1,0 +1,18 @@
+rule metrics:
+    input:
+        series="results/sim/{scenario}/{controller}.csv.gz",
+    output:
+        "results/metrics/{scenario}/{controller}.csv",
+    params:
+        payload_time=lambda w: payload_time(w.scenario),
+        settling_band=config["metrics"]["settling_band"],
+        settling_hold=config["metrics"]["settling_hold"],
+    log:
+        "logs/metrics/{scenario}/{controller}.log",
+    script:
+        "../scripts/metrics.py"
+
+
+rule metrics_all:
+    input:
+        [m for s in SCENARIOS for m in metrics_of(s).values()],

@@ -1,0 +1,12 @@
+rule simulate:
+    output:
+        series="results/sim/{scenario}/{controller}.csv.gz",
+        meta="results/sim/{scenario}/{controller}.json",
+    params:
+        # The whole resolved run config: editing any value a run depends on reruns
+        # exactly the runs that use it (Snakemake's params rerun trigger).
+        run_config=lambda w: run_config(config, w.scenario, w.controller),
+    log:
+        "logs/simulate/{scenario}/{controller}.log",
+    script:
+        "../scripts/simulate.py"

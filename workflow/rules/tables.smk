@@ -1,0 +1,15 @@
+rule table2:
+    input:
+        unpack(lambda w: metrics_of(w.scenario)),
+        paper="config/paper/table2.csv",
+    output:
+        csv=report("results/tables/table2_{scenario}.csv", caption="../report/table2.rst",
+                   category="Table 2", subcategory="{scenario}"),
+        md="results/tables/table2_{scenario}.md",
+        tex="results/tables/table2_{scenario}.tex",
+    params:
+        controllers=lambda w: scenario_controllers(w.scenario),
+    log:
+        "logs/tables/{scenario}.log",
+    script:
+        "../scripts/table2.py"

@@ -1,0 +1,11 @@
+"""Adapter: figures 8-14 of one scenario (see dascs_repro.figures)."""
+import sys
+
+sys.stderr = open(snakemake.log[0], "w")  # noqa: F821 - injected by Snakemake
+
+import pandas as pd
+
+from dascs_repro.figures import make_all_figures
+
+series = {c: pd.read_csv(snakemake.input[c]) for c in snakemake.params.controllers}
+make_all_figures(series, snakemake.params.out_dir, snakemake.params.payload_time)

@@ -1,0 +1,12 @@
+"""Adapter: our Table 2 beside the paper's (see dascs_repro.tables)."""
+import sys
+from pathlib import Path
+
+sys.stderr = open(snakemake.log[0], "w")  # noqa: F821 - injected by Snakemake
+
+from dascs_repro.metrics import read_metrics
+from dascs_repro.tables import build_table2, read_paper_table2, write_table2
+
+metrics = {c: read_metrics(snakemake.input[c]) for c in snakemake.params.controllers}
+table = build_table2(metrics, read_paper_table2(snakemake.input.paper))
+write_table2(table, Path(snakemake.output.csv).with_suffix(""))
