@@ -58,18 +58,18 @@ controllers:
     lyapunov_Q: [[100.0, 0.0], [0.0, 1.0]]
     initial_gains:                 # f(0) N, k0(0) N/m, k1(0) N s/m, a(0) N/m, b(0) N s/m, c(0) N s^2/m
       f: 0.0
-      k0: 20000.0
-      k1: 400.0
+      k0: 1.0e+4
+      k1: 350.0
       a: 0.0
       b: 0.0
       c: 0.0
     integral_rates:                # eta_1, gamma_1, lambda_1, mu_1, rho_1, sigma_1 of eq. (25)
-      f: 2.0e+5
-      k0: 1.0e+10
-      k1: 1.0e+8
-      a: 0.0
-      b: 0.0
-      c: 0.0
+      f: 1.0e+5
+      k0: 1.0e+9
+      k1: 1.0e+7
+      a: 1.0e+4
+      b: 1.0e+3
+      c: 1.0e+3
     proportional_rates:            # eta_2, gamma_2, lambda_2, mu_2, rho_2, sigma_2 of eq. (25)
       f: 0.0
       k0: 0.0

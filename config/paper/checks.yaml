@@ -1,4 +1,4 @@
-# What the audit compares (dascs_repro.audit.consistency, .physics, .equations). Only
+# What the audit compares (dascs_repro.audit.consistency, .physics, .claims). Only
 # the rules live here; the numbers come from table1.yaml, table2.csv and text_claims.yaml.
 # References: table1:<key>, numbers:<id>, lists:<id>, table2:<quantity>:<column>.
 
@@ -43,7 +43,10 @@ units:
     Y: {dimension: length, basis: "platform position error (eq. 31)"}
     Z: {dimension: length, basis: "platform position error (eq. 31)"}
     qe: {dimension: length, basis: "q_e = q_d - q, a leg-length error (eq. 6)"}
-    eps: {dimension: dimensionless, basis: "ε_i = p_i q_ei - p_(i+1) q_e(i+1) with p_i = 1/q_di (eq. 7): length over length"}
+    eps:
+      dimension: dimensionless
+      basis: "ε_i = p_i q_ei - p_(i+1) q_e(i+1) with p_i = 1/q_di (eq. 7): length over length"
+      reading: "the printed numbers are meaningful only as q_e in mm over q_d in m, i.e. 1000·ε; the claims compare them with our 1000·ε (unit '1e-3')"
     ratio: {dimension: dimensionless, basis: "a ratio of two tracking errors"}
 
 # Physical parameters of Table 1 recomputed from others; the printed value must equal the
@@ -64,15 +67,6 @@ physics:
     formula: "m * r**2 / 4"
     inputs: {m: table1:platform_mass, r: table1:platform_radius}
     printed: table1:platform_Iyy
-
-# Joint-layout conditioning (eqs. 28-29): a layout whose leg Jacobian (rotational columns
-# divided by the platform radius) has a 2-norm condition number above this anywhere on the
-# paper's circle (eq. 42) is reported as badly conditioned. Our choice: the usual
-# Gough-Stewart layout with Table 1's dimensions stays near 2.6 on the circle.
-joint_layout:
-  max_condition_number: 10
-  circle_samples: 72
-  circle: {radius: numbers:circle_radius, height: numbers:circle_height}
 
 # Our pipeline's geometry config (keys) against the paper (Table 1 entries).
 setup:

@@ -68,3 +68,51 @@ identities:
     printed: "(k0 + alpha)*es + alpha*k0*Ies + k1*esd"
     reference: "k0*r + k1*rd"
     corrected: "(k0 + alpha*k1)*es + alpha*k0*Ies + k1*esd"
+
+# Checks computed by dascs_repro.audit.equations with the package's own kinematics and
+# synchronization code; here only what they report and where.
+numeric_checks:
+  command_identity:
+    id: EQ13-literal-coupling
+    passed_id: EQ14-identity-consistent-reading
+    severity: major
+    location: "Section 3, eq. (13)"
+    quote: 'u_i(t) = q_{di}(t) + \beta \int_0^t [\varepsilon_n(w) - \varepsilon_{n-1}(w)]dw + \alpha \int_0^t e_i^*(w)dw'
+    printed: "β ∫ [ε_n(w) - ε_(n-1)(w)] dw in the command u_i of every leg i"
+    expected: "β ∫ [ε_i(w) - ε_(i-1)(w)] dw, the synchronization term of e*_i in eq. (8)"
+    # A smooth synthetic six-leg motion (no plant): the identity is algebraic.
+    alpha: 2.0
+    beta: 5.0
+  joint_layout:
+    id: EQ28-29-literal-layout
+    passed_id: EQ28-29-conventional-layout
+    severity: major
+    location: "Section 4.1, eqs. (28)-(29)"
+    quote: '\Lambda_i = 60(i-1) \text{ deg}; \lambda_i = 60(i-1) \text{ deg}, \text{ for } i = 1, 3, 5'
+    printed: "Λ_i = λ_i = 60(i-1) deg for i = 1, 3, 5 and Λ_i = Λ_(i-1) + θ_B, λ_i = λ_(i-1) + θ_A for i = 2, 4, 6: base and platform joint pairs at the same angles"
+    expected: "platform pairs turned 60 deg against the base pairs, each leg joining neighbouring pairs (the usual Gough-Stewart layout)"
+    # Badly conditioned: 2-norm condition number of the leg Jacobian (rotational columns
+    # divided by the platform radius) above this anywhere on the circle of eq. (42). Our
+    # choice: the usual layout with Table 1's dimensions stays near 2.6 there.
+    max_condition_number: 10.0
+    circle_samples: 72
+    circle: {radius: numbers:circle_radius, height: numbers:circle_height}
+  inverse_kinematics:
+    id: EQ41-closed-form
+    severity: major
+    location: "Section 4.1, eq. (41)"
+    quote: 'q_i^2 = x^2 + y^2 + z^2 + r_A^2 + r_B^2 + 2(r_{11}a_{ix} + r_{12}a_{iy})(x - b_{ix})'
+    printed: "closed-form q_i^2 of eq. (41)"
+    expected: "q_i = |R a_i + d - b_i| (eqs. 34-36)"
+    # Agreement required, m: far above round-off of 0.5 m legs, far below any error the
+    # paper reports (micrometres).
+    tolerance: 1.0e-12
+    max_angle_deg: 20.0
+    random_poses: 200
+  reference_model:
+    id: EQ19-reference-model
+    severity: major
+    location: "Section 3, eqs. (18)-(19) and (24), with ω_i, ζ_i of Section 4.2, paragraph 2"
+    quote: 'it is sufficient to choose ζ_i and ω_i such that the matrix D becomes Hurwitz'
+    printed: "D = [[0, 1], [-ω², -2ωζ]] with ω = 10 rad/s, ζ = 1"
+    expected: "D Hurwitz, and P of eq. (24) with P_2, P_3 > 0 (Ω(t) after eq. 25)"

@@ -40,19 +40,28 @@ class PlantState:
 
     Attributes
     ----------
-    pose : ndarray, shape (6,)
-        x, y, z, roll, pitch, yaw of the platform frame {A} (m, rad).
+    position : ndarray, shape (3,)
+        Origin of the platform frame {A} in the base frame, m.
+    rotation : ndarray, shape (3, 3)
+        Orientation of {A}; :func:`~dascs_repro.geometry.euler_zyx_from_rotation` gives
+        roll, pitch, yaw.
     velocity, angular_velocity : ndarray, shape (3,)
         Of the platform, base frame (m/s, rad/s).
     q, q_dot : ndarray, shape (6,)
         Leg lengths |a_i - b_i| and their rates (m, m/s).
     """
 
-    pose: np.ndarray
+    position: np.ndarray
+    rotation: np.ndarray
     velocity: np.ndarray
     angular_velocity: np.ndarray
     q: np.ndarray
     q_dot: np.ndarray
+
+    @property
+    def pose(self) -> np.ndarray:
+        """x, y, z, roll, pitch, yaw (m, rad)."""
+        return np.concatenate([self.position, euler_zyx_from_rotation(self.rotation)])
 
 
 def leg_frame(axis: np.ndarray) -> np.ndarray:
@@ -128,11 +137,15 @@ class StewartPlant:
         omega = np.asarray(mbs.GetNodeOutput(node, out.AngularVelocity))
         a_world = self.geometry.platform_joints @ rotation.T
         legs = a_world + position - self.geometry.base_joints
-        q = np.linalg.norm(legs, axis=1)
-        a_velocity = velocity + np.cross(omega, a_world)
-        q_dot = np.einsum("ij,ij->i", legs, a_velocity) / q
-        pose = np.concatenate([position, euler_zyx_from_rotation(rotation)])
-        return PlantState(pose, velocity, omega, q, q_dot)
+        q = np.sqrt(np.einsum("ij,ij->i", legs, legs))
+        ax, ay, az = a_world[:, 0], a_world[:, 1], a_world[:, 2]
+        wx, wy, wz = omega
+        # v + omega x a_world, written out (np.cross costs ~10 us per call here)
+        vx = velocity[0] + wy * az - wz * ay
+        vy = velocity[1] + wz * ax - wx * az
+        vz = velocity[2] + wx * ay - wy * ax
+        q_dot = (legs[:, 0] * vx + legs[:, 1] * vy + legs[:, 2] * vz) / q
+        return PlantState(position, rotation, velocity, omega, q, q_dot)
 
     def measured_leg_lengths(self) -> np.ndarray:
         """Leg lengths as the actuator connectors measure them (closure checks)."""

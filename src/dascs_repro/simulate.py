@@ -19,7 +19,7 @@ import numpy as np
 import pandas as pd
 
 from .controllers import make_controller
-from .geometry import geometry_from_config
+from .geometry import euler_zyx_from_rotation, geometry_from_config
 from .plant import build_plant
 from .solver import newton_statistics, simulation_settings, solve
 from .trajectories import angular_velocity, desired_leg_motion, desired_pose
@@ -112,7 +112,8 @@ def run_closed_loop(rc: dict) -> tuple[pd.DataFrame, dict]:
     payload = rc.get("payload") or None
     force_limit = rc["plant"].get("actuator_force_limit")
 
-    pose = np.full((n, 6), np.nan)
+    position = np.full((n, 3), np.nan)
+    rotation = np.full((n, 3, 3), np.nan)
     q = np.full((n, 6), np.nan)
     q_dot = np.full((n, 6), np.nan)
     eps = np.full((n, 6), np.nan)
@@ -129,7 +130,7 @@ def run_closed_loop(rc: dict) -> tuple[pd.DataFrame, dict]:
             return True
         try:
             state = plant.read_state()
-            if not (np.all(np.isfinite(state.pose)) and np.all(np.isfinite(state.q_dot))):
+            if not (np.all(np.isfinite(state.position)) and np.all(np.isfinite(state.q_dot))):
                 raise SimulationError("non-finite plant state")
             if payload and payload["mass"] > 0 and not plant.payload_added \
                     and t[k] >= payload["time"] - 0.5 * h:
@@ -145,7 +146,8 @@ def run_closed_loop(rc: dict) -> tuple[pd.DataFrame, dict]:
         except SimulationError as err:
             failure.append(f"{err} at t = {t[k]:.4f} s")
             return False
-        pose[k], q[k], q_dot[k], eps[k], force[k] = state.pose, state.q, state.q_dot, out.eps, out.force
+        position[k], rotation[k] = state.position, state.rotation
+        q[k], q_dot[k], eps[k], force[k] = state.q, state.q_dot, out.eps, out.force
         k_done[0] = k
         return True
 
@@ -162,6 +164,7 @@ def run_closed_loop(rc: dict) -> tuple[pd.DataFrame, dict]:
             f"solver stopped after t = {t[max(k_done[0], 0)]:.4f} s (Newton did not converge)")
         raise SimulationError(f"{label}: {cause}")
 
+    pose = np.concatenate([position, euler_zyx_from_rotation(rotation)], axis=1)
     data = {"t": t}
     for j, name in enumerate(POSE_NAMES):
         data[f"{name}_d"] = pose_d[:, j]

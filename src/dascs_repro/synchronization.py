@@ -13,6 +13,9 @@ __all__ = ["COUPLING_READINGS", "tracking_errors", "synchronization_errors",
 
 #: Readings of the synchronization term that drives leg i (see :func:`coupling_difference`).
 COUPLING_READINGS = ("consistent", "literal")
+#: Ring neighbours of legs 1..6: i+1 and i-1 (fancy indexing is ~5x faster than np.roll).
+_NEXT = np.array([1, 2, 3, 4, 5, 0])
+_PREV = np.array([5, 0, 1, 2, 3, 4])
 
 
 def tracking_errors(q_desired, q):
@@ -26,7 +29,7 @@ def synchronization_errors(q_error, q_desired):
     Dimensionless: a leg-length error over a leg length.
     """
     scaled = np.asarray(q_error) / np.asarray(q_desired)
-    return scaled - np.roll(scaled, -1, axis=-1)
+    return scaled - scaled[..., _NEXT]
 
 
 def synchronization_errors_rate(q_error, q_error_rate, q_desired, q_desired_rate):
@@ -34,21 +37,22 @@ def synchronization_errors_rate(q_error, q_error_rate, q_desired, q_desired_rate
     q_desired = np.asarray(q_desired)
     scaled_rate = (np.asarray(q_error_rate) - np.asarray(q_error) * np.asarray(q_desired_rate)
                    / q_desired) / q_desired
-    return scaled_rate - np.roll(scaled_rate, -1, axis=-1)
+    return scaled_rate - scaled_rate[..., _NEXT]
 
 
 def coupling_difference(eps, reading: str = "consistent"):
-    """The synchronization difference that leg i integrates in eqs. (8) and (13).
+    """The synchronization difference that leg i integrates in its command u_i (eq. 13).
 
-    ``consistent``: eps_i - eps_(i-1) for every leg, as in eq. (8); this is the only
-    reading under which the identity r_i = u_i - q_i = e*_i + alpha int e*_i of eq. (14)
-    holds. ``literal``: eq. (13) as printed uses eps_n - eps_(n-1) (the last leg's
-    difference) in every leg's command u_i; then eq. (14) holds for leg n only.
+    ``consistent``: eps_i - eps_(i-1) for every leg, the difference of eq. (8); this is
+    the only reading under which the identity r_i = u_i - q_i = e*_i + alpha int e*_i of
+    eq. (14) holds. ``literal``: eq. (13) as printed uses eps_n - eps_(n-1) (the last
+    leg's difference) in every leg's command; then eq. (14) holds for leg n only. The
+    cross-coupling error e* of eq. (8) always uses the consistent difference.
     """
     eps = np.asarray(eps)
-    own = eps - np.roll(eps, 1, axis=-1)
+    own = eps - eps[..., _PREV]
     if reading == "consistent":
         return own
     if reading == "literal":
-        return np.broadcast_to(own[..., -1:], own.shape).copy()
+        return np.repeat(own[..., -1:], own.shape[-1], axis=-1)
     raise ValueError(f"coupling reading {reading!r} is not one of {COUPLING_READINGS}")

@@ -3,8 +3,13 @@
 The paper gives no gain. We choose them with one objective applied identically to both
 controllers and never by comparing one against the other:
 
-    J = mean over the six legs of RMS(q_e) in mm over the whole scenario
-        (a run that fails counts as J = inf).
+    J = max over sample periods (T_s, 2 T_s) of
+        [mean over the six legs of RMS(q_e) in mm over the whole scenario]
+    (a run that fails counts as J = inf).
+
+Taking the worse of T_s and 2 T_s demands a stability margin: gains that are only stable
+at the nominal 1 ms sampling (the unbounded "high gain" optimum of the nominal J) are
+rejected, as any real servo loop would reject them.
 
 Stage 1 -- the gains common to every controller -- is a coordinate search on the
 logarithm of each common gain, evaluated with SMRAC (which is DASCS at alpha = beta = 0,
@@ -29,6 +34,8 @@ from .simulate import SimulationError, run_closed_loop, run_config
 __all__ = ["objective", "coordinate_search", "tune", "COMMON_PARAMETERS", "MULTIPLIERS",
            "ALPHA_GRID", "BETA_GRID"]
 
+#: Sample periods, as multiples of the scenario's, at which each candidate must perform.
+ROBUSTNESS_SAMPLE_FACTORS = (1, 2)
 #: Common gains searched in stage 1, as paths into ``controllers.common``.
 COMMON_PARAMETERS = (
     ("initial_gains", "k0"), ("initial_gains", "k1"),
@@ -46,18 +53,23 @@ BETA_GRID = (0.0, 1.0, 3.0, 10.0, 30.0, 100.0)  # m/s
 
 
 def objective(series) -> float:
-    """J = mean over legs of RMS(q_e), mm."""
+    """Mean over legs of RMS(q_e), mm, of one run."""
     qe = series[[f"qe{i}" for i in range(1, 7)]].to_numpy() * 1000.0
     return float(np.mean(np.sqrt(np.mean(qe**2, axis=0))))
 
 
 def _evaluate(args) -> float:
     config, scenario, controller = args
-    try:
-        series, _ = run_closed_loop(run_config(config, scenario, controller))
-    except SimulationError:
-        return float("inf")
-    return objective(series)
+    worst = 0.0
+    for factor in ROBUSTNESS_SAMPLE_FACTORS:
+        cfg = copy.deepcopy(config)
+        cfg["scenarios"][scenario]["sample_period"] *= factor
+        try:
+            series, _ = run_closed_loop(run_config(cfg, scenario, controller))
+        except SimulationError:
+            return float("inf")
+        worst = max(worst, objective(series))
+    return worst
 
 
 def coordinate_search(evaluate_many, start: dict, parameters, multipliers, passes, floor=None):

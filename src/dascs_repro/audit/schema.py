@@ -1,0 +1,153 @@
+"""JSON schemas of the paper data files under ``config/paper/`` (see its README.md).
+
+Validated once when the paper is loaded (:func:`dascs_repro.audit.paper_data.load_paper`);
+the checks then trust the data.
+"""
+
+from __future__ import annotations
+
+__all__ = ["FILE_SCHEMAS"]
+
+_STR = {"type": "string"}
+_TEXT = {"type": "string", "minLength": 1}
+_REF = {"type": "string", "pattern": r"^(table1|numbers|statements|table2):[^:]+(:[^:]+)?$",
+        "description": "reference to a transcribed value, e.g. table1:base_radius"}
+_DECIMAL = {"type": "string", "pattern": r"^-?[0-9]+(\.[0-9]+)?$",
+            "description": "a number written as printed, e.g. '0.0860'"}
+_SEVERITY = {"enum": ["minor", "major"]}
+_IDS = {"type": "array", "items": _TEXT, "minItems": 1}
+_EXPR_OR_MATRIX = {"oneOf": [_TEXT, {"type": "array", "minItems": 1,
+                                     "items": {"type": "array", "items": _TEXT, "minItems": 1}}]}
+
+
+def _obj(required: dict, optional: dict | None = None, description: str = "") -> dict:
+    """Closed object schema: ``required`` and ``optional`` properties, nothing else."""
+    schema = {"type": "object", "required": sorted(required),
+              "properties": {**required, **(optional or {})}, "additionalProperties": False}
+    if description:
+        schema["description"] = description
+    return schema
+
+
+def _located(required: dict, optional: dict | None = None, description: str = "") -> dict:
+    """Object with an ``id`` and a ``location`` in the paper."""
+    return _obj({"id": _TEXT, "location": _TEXT, **required}, optional, description)
+
+
+_TABLE1 = _obj({
+    "caption": _TEXT, "location": _TEXT,
+    "rows": {"type": "array",
+             "items": _obj({"key": _TEXT, "label": _TEXT, "value": _DECIMAL, "unit": _STR})},
+}, description="Table 1 of the paper, as printed")
+
+_TEXT_FILE = _obj({}, {
+    "lists": {"type": "array", "items": _located(
+        {"what": _TEXT, "quantity": _TEXT, "unit": _STR,
+         "values": {"type": "array", "items": _DECIMAL, "minItems": 1},
+         "expected_count": {"type": "integer", "minimum": 1}, "count_basis": _TEXT,
+         "quote": _TEXT},
+        description="a list of numbers the text prints, one per leg")},
+    "numbers": {"type": "array", "items": _located(
+        {"what": _TEXT, "value": _DECIMAL, "unit": _STR, "quote": _TEXT})},
+    "statements": {"type": "array", "items": _obj(
+        {"id": _TEXT, "key": _TEXT, "reading": _TEXT},
+        {"ref": _REF, "scale": _DECIMAL, "subtract": _REF, "value": _TEXT,
+         "location": _TEXT, "quote": _TEXT},
+        description="one statement about `key`: a transcribed number (ref) or a reading (value)")},
+    "restatements": {"type": "array", "items": _located(
+        {"kind": {"enum": ["internal", "equation"]}, "severity": _SEVERITY, "what": _TEXT,
+         "printed": _TEXT, "quote": _TEXT, "reference": _TEXT, "reference_location": _TEXT},
+        {"reference_quote": _TEXT})},
+    "index_ranges": {"type": "array", "items": _located(
+        {"kind": {"enum": ["internal", "equation"]}, "severity": _SEVERITY, "family": _TEXT,
+         "defined": {"type": "array", "items": {"type": "integer"}, "minItems": 2, "maxItems": 2},
+         "defined_location": _TEXT,
+         "mentioned": {"type": "array", "items": {"type": "integer"}, "minItems": 2, "maxItems": 2},
+         "quote": _TEXT})},
+})
+
+_NUMERIC_CHECK = {"id": _TEXT, "severity": _SEVERITY, "location": _TEXT, "quote": _TEXT,
+                  "printed": _TEXT, "expected": _TEXT}
+_POSITIVE = {"type": "number", "exclusiveMinimum": 0}
+_COUNT = {"type": "integer", "minimum": 1}
+
+_EQUATIONS = _obj({}, {
+    "identities": {"type": "array", "items": _located(
+        {"kind": {"enum": ["internal", "equation"]}, "severity": _SEVERITY, "what": _TEXT,
+         "derivation": _TEXT, "quote": _TEXT, "printed": _EXPR_OR_MATRIX,
+         "reference": _EXPR_OR_MATRIX},
+        {"definitions": {"type": "object", "additionalProperties": _TEXT},
+         "corrected": _EXPR_OR_MATRIX})},
+    "numeric_checks": _obj({}, {
+        "command_identity": _obj({**_NUMERIC_CHECK, "passed_id": _TEXT, "alpha": _POSITIVE,
+                                  "beta": _POSITIVE}),
+        "joint_layout": _obj({**_NUMERIC_CHECK, "passed_id": _TEXT,
+                              "max_condition_number": _POSITIVE, "circle_samples": _COUNT,
+                              "circle": _obj({"radius": _REF, "height": _REF})}),
+        "inverse_kinematics": _obj({**_NUMERIC_CHECK, "tolerance": _POSITIVE,
+                                    "max_angle_deg": _POSITIVE, "random_poses": _COUNT}),
+        "reference_model": _obj(_NUMERIC_CHECK),
+    }),
+})
+
+_ROWS = {"type": "array", "items": _TEXT, "minItems": 1}
+_COLUMN_ROWS = _obj({"column": _TEXT, "rows": _ROWS})
+
+_CHECKS = _obj({}, {
+    "text_vs_table": {"type": "array", "items": _obj({"list": _TEXT, "column": _TEXT,
+                                                       "rows": _ROWS})},
+    "derived": {"type": "array", "items": _obj({
+        "id": _TEXT, "list": _TEXT, "numerator": _COLUMN_ROWS, "denominator": _COLUMN_ROWS,
+        "scale": _DECIMAL,
+        "rounding_candidates": {"type": "array", "minItems": 1,
+                                "items": {"enum": ["half_up", "half_even", "floor", "ceiling"]}},
+    }, {"alternatives": _obj({"numerator": _TEXT, "denominator": _TEXT})})},
+    "duplicates": _obj({"min_significant_digits": {"type": "integer", "minimum": 1},
+                        "columns": _ROWS}),
+    "units": _obj({
+        "printed": {"type": "object", "additionalProperties": _TEXT},
+        "quantities": {"type": "object",
+                       "additionalProperties": _obj({"dimension": _TEXT, "basis": _TEXT},
+                                                     {"reading": _TEXT})},
+    }),
+    "physics": {"type": "array", "items": _obj({
+        "id": _TEXT, "what": _TEXT, "formula": _TEXT,
+        "inputs": {"type": "object", "additionalProperties": _REF}, "printed": _REF})},
+    "setup": _obj({"geometry": {"type": "object", "additionalProperties": _REF},
+                   "payload_time": _REF}),
+})
+
+_CLAIM_COMMON = {"id": _TEXT, "location": _TEXT, "statement": _TEXT, "reading": _TEXT,
+                 "quantities": _ROWS}
+_CONTROLLER_COLUMNS = {"type": "object", "additionalProperties": _TEXT}
+_CLAIM = {"oneOf": [
+    _obj({**_CLAIM_COMMON, "test": {"const": "compare"}, "lower": _TEXT, "higher": _TEXT,
+          "metrics": _ROWS},
+         {"paper_columns": {"type": "object", "additionalProperties": _CONTROLLER_COLUMNS}}),
+    _obj({**_CLAIM_COMMON, "test": {"const": "ratio"}, "numerator": _TEXT,
+          "denominator": _TEXT, "metric": _TEXT},
+         {"paper_columns": _CONTROLLER_COLUMNS, "min": _DECIMAL, "max": _DECIMAL,
+          "range_from": _obj({"list": _TEXT, "scale": _DECIMAL}),
+          "relative_tolerance": _DECIMAL}),
+    _obj({**_CLAIM_COMMON, "test": {"const": "settled"}, "controller": _TEXT,
+          "expected": {"type": "boolean"}}),
+    _obj({**_CLAIM_COMMON, "test": {"const": "settling_within"}, "controller": _TEXT,
+          "bound": _REF}),
+]}
+
+_CLAIMS = _obj({"claims": {"type": "array", "items": _CLAIM}})
+
+_NEEDED = _obj({"parameters": {"type": "array", "items": _located(
+    {"name": _TEXT, "needed_by": _TEXT, "severity": _SEVERITY},
+    {"stated_by": {"type": "array", "items": _REF, "minItems": 1},
+     "absent_patterns": _IDS, "detail": _TEXT, "our_choice": _TEXT})}})
+
+#: Schema of each YAML file of the paper data, by file name.
+FILE_SCHEMAS = {
+    "table1.yaml": _TABLE1,
+    "text_claims.yaml": _TEXT_FILE,
+    "equations.yaml": _EQUATIONS,
+    "checks.yaml": _CHECKS,
+    "claims.yaml": _CLAIMS,
+    "needed_parameters.yaml": _NEEDED,
+}

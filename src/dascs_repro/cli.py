@@ -1,0 +1,73 @@
+"""Command line: ``dascs-repro <command>`` (or ``python -m dascs_repro <command>``)."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from .config import ConfigError, load_config
+
+__all__ = ["main"]
+
+
+def _simulate(args) -> None:
+    from .simulate import run_closed_loop, run_config, write_run
+
+    config = load_config(args.config)
+    series, meta = run_closed_loop(run_config(config, args.scenario, args.controller))
+    out = Path(args.out_dir) / args.scenario
+    write_run(series, meta, out / f"{args.controller}.csv.gz", out / f"{args.controller}.json")
+    print(f"{args.scenario}/{args.controller}: {len(series)} samples, "
+          f"wall {meta['wall_time_s']:.2f} s -> {out}")
+
+
+def _tune(args) -> None:
+    from .tuning import tune, write_tuning
+
+    result = tune(load_config(args.config), args.scenario, workers=args.workers)
+    Path(args.out).parent.mkdir(parents=True, exist_ok=True)
+    write_tuning(result, args.out)
+    summary = {k: result[k] for k in ("objective", "common", "common_J_smrac", "alpha", "beta",
+                                      "dascs_J")}
+    print(json.dumps(summary, indent=2))
+
+
+def _validate(args) -> None:
+    load_config(args.config)
+    print(f"{args.config}: valid")
+
+
+def _parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="dascs-repro", description=__doc__)
+    sub = parser.add_subparsers(dest="command", required=True)
+
+    p = sub.add_parser("simulate", help="run one scenario under one controller")
+    p.add_argument("--config", default="config/config.yaml")
+    p.add_argument("--scenario", default="paper")
+    p.add_argument("--controller", required=True)
+    p.add_argument("--out-dir", default="results/sim")
+    p.set_defaults(func=_simulate)
+
+    p = sub.add_parser("tune", help="rerun the gain-selection procedure (dascs_repro.tuning)")
+    p.add_argument("--config", default="config/config.yaml")
+    p.add_argument("--scenario", default="paper")
+    p.add_argument("--workers", type=int, default=2)
+    p.add_argument("--out", default="results/tuning/tuning.json")
+    p.set_defaults(func=_tune)
+
+    p = sub.add_parser("validate", help="check a config file and exit")
+    p.add_argument("--config", default="config/config.yaml")
+    p.set_defaults(func=_validate)
+    return parser
+
+
+def main(argv=None) -> int:
+    args = _parser().parse_args(argv)
+    try:
+        args.func(args)
+    except ConfigError as err:
+        print(f"configuration error: {err}", file=sys.stderr)
+        return 2
+    return 0
