@@ -11,8 +11,11 @@ Taking the worse of T_s and 2 T_s demands a stability margin: gains that are onl
 at the nominal 1 ms sampling (the unbounded "high gain" optimum of the nominal J) are
 rejected, as any real servo loop would reject them.
 
-Stage 1 -- the gains common to every controller -- is a coordinate search on the
-logarithm of each common gain, evaluated with SMRAC (which is DASCS at alpha = beta = 0,
+The initial feedback gains k0(0), k1(0) are not searched: they are a conventional servo
+design (config comment), because a search over them only finds the stiffest loop the
+sampling tolerates, and then neither adaptation nor synchronization matters any more.
+Stage 1 -- the adaptation rates common to every controller -- is a coordinate search on
+the logarithm of each rate, evaluated with SMRAC (which is DASCS at alpha = beta = 0,
 so any advantage DASCS shows afterwards is not given to it by the common gains).
 Stage 2 chooses DASCS's own alpha and beta on a grid, with the same J and the stage-1
 common gains fixed. Candidates are evaluated in parallel processes; results are
@@ -38,15 +41,13 @@ __all__ = ["objective", "coordinate_search", "tune", "COMMON_PARAMETERS", "MULTI
 ROBUSTNESS_SAMPLE_FACTORS = (1, 2)
 #: Common gains searched in stage 1, as paths into ``controllers.common``.
 COMMON_PARAMETERS = (
-    ("initial_gains", "k0"), ("initial_gains", "k1"),
     ("integral_rates", "f"), ("integral_rates", "k0"), ("integral_rates", "k1"),
     ("integral_rates", "a"), ("integral_rates", "b"), ("integral_rates", "c"),
 )
 #: Factors tried on each coordinate per pass (a zero value is tried at FLOOR_VALUES).
 MULTIPLIERS = (0.1, 0.3, 1.0, 3.0, 10.0)
 #: Value a parameter that is currently zero is moved to when it is searched.
-FLOOR_VALUES = {"initial_gains": {"k0": 1e3, "k1": 10.0},
-                "integral_rates": {"f": 1e4, "k0": 1e8, "k1": 1e6, "a": 1e4, "b": 1e3, "c": 1e3}}
+FLOOR_VALUES = {"integral_rates": {"f": 1e4, "k0": 1e8, "k1": 1e6, "a": 1e4, "b": 1e3, "c": 1e3}}
 PASSES = 2
 ALPHA_GRID = (0.0, 1.0, 2.0, 5.0, 10.0, 20.0, 50.0)  # 1/s
 BETA_GRID = (0.0, 1.0, 3.0, 10.0, 30.0, 100.0)  # m/s

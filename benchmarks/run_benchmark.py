@@ -1,0 +1,193 @@
+"""Benchmark of the reproduction (issue #7): prints one table and writes JSON.
+
+Usage (from the repository root, inside the project venv; `make benchmark` does this)::
+
+    python benchmarks/run_benchmark.py [--repeat 3] [--skip-pipeline] [--out benchmarks/out/benchmark.json]
+
+Measured, each repeated ``--repeat`` times (min and median reported):
+
+* closed loop: the paper scenario (10 s at the configured step) per controller;
+* open loop, same motion: the forces the closed loop applied, replayed into a fresh plant
+  with no controller (the solver's own cost plus a minimal force-setting callback);
+* controller share = 1 - open/closed, per controller;
+* one controller step alone (six legs), in microseconds, on the recorded inputs;
+* Newton iterations per step; peak resident memory of one run (separate process);
+* the whole default ``snakemake --cores 2`` from clean in a temporary copy;
+* an 8-run sweep (4 scenarios x 2 controllers) at ``--cores 1`` and ``--cores 2``:
+  parallel efficiency = T1 / (2 T2).
+
+Targets (never asserted in tests): closed loop <= 1.5 s per 10 s run; controller and
+state exchange <= 15 % of it; controller step <= 20 us; default pipeline <= 30 s;
+parallel efficiency >= 85 %.
+"""
+
+from __future__ import annotations
+
+import argparse
+import copy
+import json
+import resource
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from dascs_repro.config import load_config
+from dascs_repro.controllers import make_controller
+from dascs_repro.geometry import geometry_from_config
+from dascs_repro.plant import build_plant
+from dascs_repro.simulate import run_closed_loop, run_config
+from dascs_repro.solver import newton_statistics, simulation_settings, solve
+from dascs_repro.trajectories import angular_velocity, desired_leg_motion, desired_pose
+
+ROOT = Path(__file__).resolve().parents[1]
+FORCE_COLUMNS = [f"force{i}" for i in range(1, 7)]
+
+
+def _timed(fn, repeat):
+    times, result = [], None
+    for _ in range(repeat):
+        start = time.perf_counter()
+        result = fn()
+        times.append(time.perf_counter() - start)
+    return {"min": min(times), "median": statistics.median(times)}, result
+
+
+def open_loop_replay(rc: dict, forces: np.ndarray) -> dict:
+    """Replay recorded forces into a fresh plant (same motion, no controller)."""
+    geometry = geometry_from_config(rc["plant"]["geometry"])
+    h = rc["solver"]["step"]
+    steps_per_sample = int(round(rc["sample_period"] / h))
+    pose, rate, _ = desired_pose(rc["trajectory"], 0.0)
+    if rc["initial_condition"] == "rest":
+        rate = np.zeros_like(rate)
+    plant = build_plant(geometry, rc["plant"], pose[0], rate[0, :3], angular_velocity(pose, rate)[0])
+    payload = rc.get("payload")
+
+    def pre_step(mbs, t_end):
+        step = int(round(t_end / h)) - 1
+        if step % steps_per_sample == 0 and step // steps_per_sample < len(forces):
+            k = step // steps_per_sample
+            if payload and not plant.payload_added and k * rc["sample_period"] >= payload["time"] - 0.5 * h:
+                plant.add_payload(payload["mass"], payload["inertia"])
+            plant.set_leg_forces(forces[k])
+        return True
+
+    solve(plant, simulation_settings(rc["solver"], rc["duration"]), pre_step)
+    return newton_statistics(plant)
+
+
+def controller_step_us(rc: dict, series, repeat: int) -> float:
+    """Microseconds per controller step (six legs) on the recorded measurements."""
+    geometry = geometry_from_config(rc["plant"]["geometry"])
+    t = series["t"].to_numpy()
+    pose, rate, acc = desired_pose(rc["trajectory"], t)
+    qd, qd_dot, qd_ddot = desired_leg_motion(geometry, pose, rate, acc)
+    q = series[[f"q{i}" for i in range(1, 7)]].to_numpy()
+    q_dot = series[[f"qdot{i}" for i in range(1, 7)]].to_numpy()
+    best = float("inf")
+    for _ in range(repeat):
+        ctrl = make_controller(rc["controller_config"], rc["common_gains"], rc["sample_period"])
+        start = time.perf_counter()
+        for k in range(len(t)):
+            ctrl.step(q[k], q_dot[k], qd[k], qd_dot[k], qd_ddot[k])
+        best = min(best, (time.perf_counter() - start) / len(t) * 1e6)
+    return best
+
+
+def peak_memory_mb(controller: str) -> float:
+    """Peak RSS of one closed-loop run in a fresh process, MB."""
+    code = ("import resource, yaml; from dascs_repro.simulate import run_config, run_closed_loop;"
+            "from dascs_repro.config import load_config;"
+            f"c = load_config({str(ROOT / 'config/config.yaml')!r});"
+            f"run_closed_loop(run_config(c, 'paper', {controller!r}));"
+            "print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    return int(out.stdout.strip().splitlines()[-1]) / 1024.0
+
+
+def _repo_copy(config: dict | None = None) -> Path:
+    tmp = Path(tempfile.mkdtemp(prefix="dascs-bench-"))
+    for item in ("Snakefile", "workflow", "config"):
+        src = ROOT / item
+        (shutil.copytree if src.is_dir() else shutil.copy)(src, tmp / item)
+    if config is not None:
+        (tmp / "config" / "config.yaml").write_text(yaml.safe_dump(config, sort_keys=False))
+    return tmp
+
+
+def _snakemake_wall(workdir: Path, cores: int, targets=()) -> float:
+    start = time.perf_counter()
+    subprocess.run([sys.executable, "-m", "snakemake", "--cores", str(cores), "--quiet", "all",
+                    *targets], cwd=workdir, check=True, capture_output=True)
+    return time.perf_counter() - start
+
+
+def sweep_config(config: dict) -> dict:
+    """Four variants of the paper scenario (payload time) x two controllers = 8 runs."""
+    cfg = copy.deepcopy(config)
+    base = cfg["scenarios"]["paper"]
+    cfg["scenarios"] = {f"sweep{k}": copy.deepcopy(base) | {"payload": dict(base["payload"], time=2.0 + k)}
+                        for k in range(4)}
+    return cfg
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--repeat", type=int, default=3)
+    parser.add_argument("--skip-pipeline", action="store_true",
+                        help="skip the Snakemake timings (pipeline from clean, sweep)")
+    parser.add_argument("--out", default=str(ROOT / "benchmarks" / "out" / "benchmark.json"))
+    args = parser.parse_args()
+    config = load_config(ROOT / "config" / "config.yaml")
+    results = {"repeat": args.repeat, "controllers": {}}
+    for controller in config["scenarios"]["paper"]["controllers"]:
+        rc = run_config(config, "paper", controller)
+        closed, (series, meta) = _timed(lambda: run_closed_loop(rc), args.repeat)
+        forces = series[FORCE_COLUMNS].to_numpy()
+        opened, _ = _timed(lambda: open_loop_replay(rc, forces), args.repeat)
+        stats = meta["solver_statistics"]
+        results["controllers"][controller] = {
+            "closed_loop_s": closed, "open_loop_s": opened,
+            "controller_share": 1.0 - opened["min"] / closed["min"],
+            "controller_step_us": controller_step_us(rc, series, args.repeat),
+            "newton_iterations_per_step": stats["newton_iterations"] / stats["steps"],
+            "peak_memory_mb": peak_memory_mb(controller),
+            "simulated_s": rc["duration"],
+        }
+    if not args.skip_pipeline:
+        results["pipeline_from_clean_s"] = _snakemake_wall(_repo_copy(), 2)
+        sweep = sweep_config(config)
+        t1 = _snakemake_wall(_repo_copy(sweep), 1, ["metrics_all"])
+        t2 = _snakemake_wall(_repo_copy(sweep), 2, ["metrics_all"])
+        results["sweep8"] = {"cores1_s": t1, "cores2_s": t2, "parallel_efficiency": t1 / (2 * t2)}
+    Path(args.out).parent.mkdir(parents=True, exist_ok=True)
+    Path(args.out).write_text(json.dumps(results, indent=2) + "\n")
+    _print_table(results)
+
+
+def _print_table(r: dict) -> None:
+    print(f"{'quantity':44s} " + " ".join(f"{c:>14s}" for c in r["controllers"]))
+    rows = [("closed loop, 10 s run: min / median (s)", lambda c: f"{c['closed_loop_s']['min']:.2f} / {c['closed_loop_s']['median']:.2f}"),
+            ("open loop, same motion: min / median (s)", lambda c: f"{c['open_loop_s']['min']:.2f} / {c['open_loop_s']['median']:.2f}"),
+            ("controller + state exchange share", lambda c: f"{100 * c['controller_share']:.1f} %"),
+            ("controller step alone (us, six legs)", lambda c: f"{c['controller_step_us']:.1f}"),
+            ("Newton iterations per step", lambda c: f"{c['newton_iterations_per_step']:.2f}"),
+            ("peak memory of one run (MB)", lambda c: f"{c['peak_memory_mb']:.0f}")]
+    for label, fmt in rows:
+        print(f"{label:44s} " + " ".join(f"{fmt(c):>14s}" for c in r["controllers"].values()))
+    if "pipeline_from_clean_s" in r:
+        print(f"{'default snakemake --cores 2 from clean (s)':44s} {r['pipeline_from_clean_s']:14.1f}")
+        s = r["sweep8"]
+        print(f"{'8-run sweep: cores 1 / cores 2 (s)':44s} {s['cores1_s']:9.1f} / {s['cores2_s']:.1f}")
+        print(f"{'parallel efficiency on 2 cores':44s} {100 * s['parallel_efficiency']:13.1f} %")
+
+
+if __name__ == "__main__":
+    main()
