@@ -116,3 +116,8 @@ numeric_checks:
     quote: 'it is sufficient to choose ζ_i and ω_i such that the matrix D becomes Hurwitz'
     printed: "D = [[0, 1], [-ω², -2ωζ]] with ω = 10 rad/s, ζ = 1"
     expected: "D Hurwitz, and P of eq. (24) with P_2, P_3 > 0 (Ω(t) after eq. 25)"
+    omega: numbers:omega
+    zeta: numbers:zeta
+    # Q of eq. (24) is unstated: P_2, P_3 are checked for this many random symmetric
+    # positive definite Q.
+    random_Q: 50

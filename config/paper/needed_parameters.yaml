@@ -11,49 +11,49 @@ parameters:
     location: "Section 3, sentence after eq. (25) 'where η_1, γ_1, λ_1, μ_1, ρ_1, σ_1 are positive constant and η_2, ... are zero or positive constant'"
     severity: major
     absent_patterns: ['\\eta_[12]\s*=', '\\gamma_[12]\s*=', '\\mu_[12]\s*=', '\\rho_[12]\s*=', '\\sigma_[12]\s*=']
-    our_choice: "config/config.yaml controllers (shared by DASCS and SMRAC)"
+    our_choice: "config/config.yaml controllers.common.integral_rates, proportional_rates (shared by DASCS and SMRAC)"
   - id: UNSTATED-initial-gains
     name: "initial gains f(0), k_0(0), k_1(0), a(0), b(0), c(0)"
     needed_by: "eq. (25)"
     location: "Section 3, sentence after eq. (25) '... f(0), k_0(0), k_1(0), a(0), b(0), c(0) ... can be set arbitrarily.'"
     severity: major
     absent_patterns: ['f\(0\)\s*=', 'k_0\(0\)\s*=', 'k_1\(0\)\s*=']
-    our_choice: "config/config.yaml controllers"
+    our_choice: "config/config.yaml controllers.common.initial_gains"
   - id: UNSTATED-alpha
     name: "α, the integral constant of the command u_i and generalized error r_i"
     needed_by: "eqs. (13)-(14)"
     location: "Section 3, sentence after eq. (13) 'where ... α is a positive constant'"
     severity: major
     absent_patterns: ['\\alpha\s*=\s*[0-9]']
-    our_choice: "config/config.yaml controllers.DASCS"
+    our_choice: "config/config.yaml controllers.DASCS.alpha"
   - id: UNSTATED-beta
     name: "β, the coupling gain of the cross-coupling errors"
     needed_by: "eqs. (8) and (13)"
     location: "Section 2, sentence after eq. (8) 'where β is a positive coupling parameter'"
     severity: major
     absent_patterns: ['\\beta\s*=\s*[0-9]']
-    our_choice: "config/config.yaml controllers.DASCS"
+    our_choice: "config/config.yaml controllers.DASCS.beta"
   - id: UNSTATED-Q
     name: "Q of the Lyapunov equation, hence P_2, P_3 of Ω(t)"
     needed_by: "eqs. (24)-(25)"
     location: "Section 3, eq. (24) 'for any arbitrary symmetric positive definite matrix Q' and Ω(t) = P_2 r + P_3 ṙ after eq. (25)"
     severity: major
     absent_patterns: ['Q\s*=\s*(\\begin|\\mathrm\{diag|diag|I\b|[0-9])', 'P_2\s*=', 'P_3\s*=']
-    our_choice: "config/config.yaml controllers"
+    our_choice: "config/config.yaml controllers.common.lyapunov_Q"
   - id: UNSTATED-smrac-settings
     name: "the SMRAC's gains and whether they equal the DASCS's"
     needed_by: "Section 4.2 comparison"
     location: "Section 4.2, paragraph 2, sentence 'For comparison purpose, ... the traditional MRAC scheme (SMRAC) developed by Seraji in [30] were employed ...'"
     severity: major
     absent_patterns: ['same (adaptation )?gains', 'identical gains']
-    our_choice: "config/config.yaml: both controllers share every common gain (DESIGN.md)"
+    our_choice: "config/config.yaml controllers.common: both controllers share every common gain (DESIGN.md)"
   - id: UNSTATED-sample-time
     name: "control sample time (or continuous-time control)"
     needed_by: "the simulation of Section 4.2"
     location: "Section 4.2, paragraph 1 (simulation set-up)"
     severity: major
     absent_patterns: ['sampl(e|ing) (time|period|rate)', 'time step', 'step size', '\bkHz\b', '\bms\b']
-    our_choice: "config/config.yaml scenarios.paper.dt"
+    our_choice: "config/config.yaml scenarios.paper.sample_period"
   - id: UNSTATED-duration
     name: "simulated duration"
     needed_by: "Table 2 averages (their window) and the settling claims"
@@ -68,21 +68,21 @@ parameters:
     severity: minor
     absent_patterns: ['solver', 'ode45', 'ode23', 'ode15', 'fixed-step', 'variable-step', 'tolerance', 'R2019[ab]']
     detail: "The release is given as 'SimMechanics version 2019' and 'MATLAB-Simulink version 19', two different forms, neither a release name (R2019a or R2019b)."
-    our_choice: "Exudyn plant; solver settings in config/config.yaml"
+    our_choice: "Exudyn plant; config/config.yaml solver"
   - id: UNSTATED-piston-mass
     name: "mass of the moving part of each leg (piston/rod), and how the 10.29 kg leg mass splits"
     needed_by: "the multibody model (eq. 9)"
     location: "Section 4.2, Table 1 (gives only 'Mass of the leg cylinder (kg) 10.29')"
     severity: major
     absent_patterns: ['piston', 'rod mass', 'mass of the (leg )?rod']
-    our_choice: "config/config.yaml plant.legs"
+    our_choice: "config/config.yaml plant.leg.piston_mass"
   - id: UNSTATED-leg-inertias
     name: "inertias, lengths and centres of mass of the leg cylinders and pistons"
     needed_by: "the multibody model (eq. 9)"
     location: "Section 4.2, Table 1 (platform inertias only)"
     severity: major
     absent_patterns: ['inertia of the (leg|cylinder|piston)', 'leg inertia', 'cylinder length']
-    our_choice: "config/config.yaml plant.legs"
+    our_choice: "config/config.yaml plant.leg (cylinder and piston lengths and radii)"
   - id: UNSTATED-payload-application
     name: "how the 40 kg payload lands: its inertia, whether mass and weight switch on at once, ramp or impact"
     needed_by: "the payload test of Section 4.2"
@@ -96,28 +96,28 @@ parameters:
     location: "Section 3, sentence after eq. (20) 'which is under the assumption that the initial values of the actual and the desired trajectory are identical', and Section 4.2, eq. (42)"
     severity: major
     absent_patterns: ['initial (pose|position) of the (moving )?platform', 'starts? (at|from) the (home|centre|center)']
-    our_choice: "config/config.yaml scenarios.paper (initial conditions)"
+    our_choice: "config/config.yaml scenarios.paper.initial_condition"
   - id: UNSTATED-actuator-model
     name: "actuator model: DC motor and ball-screw parameters, force limits (the simulation applies T_i directly?)"
     needed_by: "eqs. (9)-(15) and Section 4.1 ('Each link is a linear actuator consisting of a DC motor and a linear ball screw drive')"
     location: "Section 4.1, paragraph 1, sentence 'Each link is a linear actuator consisting of a DC motor and a linear ball screw drive ...'"
     severity: minor
     absent_patterns: ['screw lead', 'lead of the', 'motor constant', 'torque constant', 'gear ratio', 'force limit', 'saturat']
-    our_choice: "config/config.yaml plant (ideal force actuators)"
+    our_choice: "config/config.yaml plant.actuator_force_limit (ideal force actuators)"
   - id: UNSTATED-friction
     name: "friction of joints and actuators (h_i of eq. (10))"
     needed_by: "eq. (10)"
     location: "Section 3, eq. (10)"
     severity: minor
     absent_patterns: ['friction coefficient', 'viscous', 'coulomb']
-    our_choice: "config/config.yaml plant"
+    our_choice: "none: the plant models no friction (dascs_repro.plant)"
   - id: UNSTATED-gravity
     name: "gravitational acceleration and its direction"
     needed_by: "G(q) of eq. (9)"
     location: "Section 3, eq. (9)"
     severity: minor
     absent_patterns: ['9\.8', 'gravitational acceleration']
-    our_choice: "config/config.yaml plant (9.81 m/s², -z)"
+    our_choice: "config/config.yaml plant.gravity (along -z)"
   - id: UNSTATED-error-statistics
     name: "definitions of Table 2's 'Maximum Errors' and 'Average Errors' (mean of |e| or of e, RMS; time window) and of X, Y, Z errors"
     needed_by: "Table 2"
@@ -131,7 +131,7 @@ parameters:
     location: "Section 4.2, paragraphs 3 and 5"
     severity: minor
     absent_patterns: ['settling (band|criterion|threshold|tolerance)', 'steady[- ]state (band|criterion|threshold|tolerance)', '\d+\s*%\s*band']
-    our_choice: "config/config.yaml metrics (settling band, hold)"
+    our_choice: "config/config.yaml metrics.settling_band, settling_hold"
   - id: STATED-geometry
     name: "base and platform radii, initial height, offset angles θ_B and θ_A"
     needed_by: "eqs. (26)-(29)"

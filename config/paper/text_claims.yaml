@@ -159,16 +159,19 @@ numbers:
 # Statements about one quantity (`key`) made in different places. Each takes its value
 # from a transcribed number (`ref`, optionally `scale`d and minus a `subtract`ed number)
 # or, for a non-numeric reading, states it (`value`, with its own location and quote).
-# Statements with the same key must agree.
+# Statements with the same key must agree; a disagreement is `major` when one of its
+# statements says so (default `minor`).
 statements:
   - id: settling-takes-5s
     key: dascs_settling_after_payload
     ref: numbers:dascs_settling_duration
+    severity: major
     reading: "'takes 5 s' after the payload: converged 5 s after the payload time"
   - id: settling-from-3p5s
     key: dascs_settling_after_payload
     ref: numbers:dascs_steady_state_time
     subtract: numbers:payload_time
+    severity: major
     reading: "'after t ≥ 3.5 s' is an absolute time: converged 3.5 - 3 = 0.5 s after the payload"
   - id: payload-time-paragraph-2
     key: payload_time
@@ -250,6 +253,15 @@ restatements:
     quote: 'e_i^*(t) + \beta \int_0^t e_i^*(w) dw \\ \dot{e}_i^*(t) + \beta e_i^*(t)'
     reference: 'e_i^*(t) + \alpha \int_0^t e_i^*(w) dw \\ \dot{e}_i^*(t) + \alpha e_i^*(t)'
     reference_location: "Section 3, eq. (14) r_i = e_i^* + α ∫ e_i^* and its time derivative (β is the coupling gain of eq. (8))"
+  - id: EQ-barbalat-lemma
+    kind: equation
+    severity: major
+    what: "Barbalat's lemma, on which the convergence ε_i → 0 rests (the printed form is false: f(t) = sin t is uniformly continuous with bounded derivative and does not tend to 0)"
+    printed: 'suppose that $f: [0, \infty] \rightarrow \mathbb{R}$ is uniformly continuous and its derivative is bounded. Then, $f(t) \rightarrow 0$ as $t \rightarrow \infty$ holds.'
+    location: "Section 3, sentence 'From Barbalat's Lemma [36], suppose that f: [0, ∞] → R is uniformly continuous and its derivative is bounded. Then, f(t) → 0 as t → ∞ holds.'"
+    quote: 'From Barbalat''s Lemma [36], suppose that $f: [0, \infty] \rightarrow \mathbb{R}$ is uniformly continuous and its derivative is bounded. Then, $f(t) \rightarrow 0$ as $t \rightarrow \infty$ holds.'
+    reference: 'suppose that $f$ has a finite limit as $t \rightarrow \infty$ and $\dot{f}$ is uniformly continuous. Then, $\dot{f}(t) \rightarrow 0$ as $t \rightarrow \infty$.'
+    reference_location: "Barbalat's lemma as usually stated (e.g. Slotine and Li, Applied Nonlinear Control, 1991, section on Barbalat's lemma); applied to ∫ε: ε → 0 needs ∫ε to converge and ε uniformly continuous"
 
 # Indexed symbol families: the indices a passage names must lie in the family's range.
 index_ranges:

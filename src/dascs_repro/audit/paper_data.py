@@ -38,7 +38,7 @@ _REFERENCE = re.compile(r"^(table1|numbers|statements|table2):")
 _YAML_FIELDS = {"table1.yaml": "table1", "text_claims.yaml": "text",
                 "equations.yaml": "equations", "checks.yaml": "checks",
                 "claims.yaml": "claims", "needed_parameters.yaml": "needed"}
-_EMPTY = {"table1": {"caption": "", "location": "Table 1", "rows": []}, "text": {},
+_EMPTY = {"table1": {"caption": "Table 1", "location": "Table 1", "rows": []}, "text": {},
           "equations": {}, "checks": {}, "claims": {"claims": []}, "needed": {"parameters": []}}
 
 
@@ -103,6 +103,15 @@ class PaperData:
     def decimal(self, ref: str) -> Decimal:
         """The number a reference names."""
         return to_decimal(self.printed(ref))
+
+    def unit(self, ref: str) -> str:
+        """Printed unit of a Table 1 entry or text number ('' for other references)."""
+        source, key, _ = _split(ref)
+        if source == "table1":
+            return _by_key(self.table1["rows"], key)["unit"]
+        if source == "numbers":
+            return _by_id(self.text.get("numbers", []), key, "number")["unit"]
+        return ""
 
     def location(self, ref: str) -> str:
         """Where in the paper the referenced value stands."""

@@ -12,7 +12,7 @@ from dataclasses import asdict, dataclass, field
 
 __all__ = [
     "KINDS", "SEVERITIES", "VERDICTS", "AuditError", "Finding", "PassedCheck",
-    "ClaimResult", "format_number",
+    "ClaimResult", "format_number", "format_value",
 ]
 
 #: Finding kinds (DESIGN.md), in report order.
@@ -71,8 +71,9 @@ class ClaimResult:
     """A Section 4.2 claim with its verdict on the paper's numbers and on ours.
 
     ``rows`` hold the compared numbers, one dict per quantity and metric with keys
-    ``quantity, metric, unit_paper, unit_ours, paper, ours, ok``; ``paper`` and ``ours``
-    map a controller (or ``ratio``, ``bound``, ``settled``...) to a value.
+    ``quantity, metric, unit_paper, unit_ours, paper, paper_ok, ours, ok``; ``paper`` and
+    ``ours`` map a controller (or ``ratio``, ``bound``, ``settled``...) to a value, and
+    ``paper_ok``/``ok`` say whether the row holds (None: cannot be tested).
     """
 
     id: str
@@ -100,3 +101,12 @@ def format_number(value: float, digits: int = TEXT_DIGITS) -> str:
     if not math.isfinite(value):
         return str(value)
     return f"{value:.{digits}g}"
+
+
+def format_value(value) -> str:
+    """A number, flag or string of a claim row for texts; ``n/a`` for None."""
+    if value is None:
+        return "n/a"
+    if isinstance(value, bool | str):
+        return str(value)
+    return format_number(value)

@@ -52,7 +52,7 @@ _TEXT_FILE = _obj({}, {
     "statements": {"type": "array", "items": _obj(
         {"id": _TEXT, "key": _TEXT, "reading": _TEXT},
         {"ref": _REF, "scale": _DECIMAL, "subtract": _REF, "value": _TEXT,
-         "location": _TEXT, "quote": _TEXT},
+         "location": _TEXT, "quote": _TEXT, "severity": _SEVERITY},
         description="one statement about `key`: a transcribed number (ref) or a reading (value)")},
     "restatements": {"type": "array", "items": _located(
         {"kind": {"enum": ["internal", "equation"]}, "severity": _SEVERITY, "what": _TEXT,
@@ -86,7 +86,8 @@ _EQUATIONS = _obj({}, {
                               "circle": _obj({"radius": _REF, "height": _REF})}),
         "inverse_kinematics": _obj({**_NUMERIC_CHECK, "tolerance": _POSITIVE,
                                     "max_angle_deg": _POSITIVE, "random_poses": _COUNT}),
-        "reference_model": _obj(_NUMERIC_CHECK),
+        "reference_model": _obj({**_NUMERIC_CHECK, "omega": _REF, "zeta": _REF,
+                                 "random_Q": _COUNT}),
     }),
 })
 

@@ -1,0 +1,107 @@
+"""Consistency of the paper's statements with each other (text_claims.yaml,
+needed_parameters.yaml).
+
+Statements about one quantity made in different places, objects printed twice,
+index ranges of symbol families, and the parameters a reproduction needs.
+"""
+
+from __future__ import annotations
+
+import re
+
+from .paper_data import PaperData
+from .records import Finding, PassedCheck
+
+__all__ = ["check_statements", "check_restatements", "check_index_ranges",
+           "check_needed_parameters"]
+
+
+def check_statements(paper: PaperData) -> list[Finding | PassedCheck]:
+    """Statements sharing a ``key`` must have one value in the key's common basis.
+
+    E.g. "takes 5 s" after the payload and "after t >= 3.5 s" with the payload at
+    t = 3 s state 5 s and 0.5 s for the same settling time.
+    """
+    groups: dict[str, list[dict]] = {}
+    for statement in paper.text.get("statements", []):
+        groups.setdefault(statement["key"], []).append(statement)
+    results = []
+    for key, statements in groups.items():
+        values = [paper.statement_value(s["id"]) for s in statements]
+        described = [f"{_unit(paper, s, v)} ({s['id']}: {s['reading']})"
+                     for s, v in zip(statements, values)]
+        locations = "; ".join(dict.fromkeys(paper.location(f"statements:{s['id']}")
+                                            for s in statements))
+        if len(set(values)) == 1:
+            results.append(PassedCheck(f"AGREE-{key}", "statements", locations,
+                                       f"{len(values)} statements agree: {'; '.join(described)}"))
+            continue
+        severity = "major" if any(s.get("severity") == "major" for s in statements) else "minor"
+        results.append(Finding(
+            f"CONTRADICTION-{key}", "internal", locations,
+            " vs ".join(_unit(paper, s, v) for s, v in zip(statements, values)),
+            f"one value of {key}",
+            f"The paper states different values of {key}: {'; '.join(described)}.", severity))
+    return results
+
+
+def check_restatements(paper: PaperData) -> list[Finding | PassedCheck]:
+    """An object printed twice must read the same (whitespace ignored)."""
+    results = []
+    for item in paper.text.get("restatements", []):
+        printed, reference = item["printed"], item["reference"]
+        if _squeeze(printed) == _squeeze(reference):
+            results.append(PassedCheck(item["id"], "restatement", item["location"],
+                                       f"{item['what']}: {printed}, as in {item['reference_location']}"))
+            continue
+        results.append(Finding(
+            item["id"], item["kind"], item["location"], printed, reference,
+            f"{item['what'][0].upper()}{item['what'][1:]} is printed {printed}; expected "
+            f"{reference} ({item['reference_location']}).", item["severity"]))
+    return results
+
+
+def check_index_ranges(paper: PaperData) -> list[Finding | PassedCheck]:
+    """Indices a passage names must lie in the range the equations define."""
+    results = []
+    for item in paper.text.get("index_ranges", []):
+        (d0, d1), (m0, m1) = item["defined"], item["mentioned"]
+        if d0 <= m0 and m1 <= d1:
+            results.append(PassedCheck(item["id"], "index_range", item["location"],
+                                       f"{item['family']}: indices {m0}..{m1} within {d0}..{d1}"))
+            continue
+        results.append(Finding(
+            item["id"], item["kind"], item["location"], f"indices {m0}..{m1}",
+            f"indices {d0}..{d1}",
+            f"{item['family']}: the passage names indices {m0}..{m1}, but only {d0}..{d1} "
+            f"exist ({item['defined_location']}).", item["severity"]))
+    return results
+
+
+def check_needed_parameters(paper: PaperData) -> list[Finding | PassedCheck]:
+    """Each parameter the reproduction needs is either stated (values shown) or a finding."""
+    results = []
+    for item in paper.needed.get("parameters", []):
+        extra = f" {item['detail']}" if "detail" in item else ""
+        if "stated_by" in item:
+            values = "; ".join(f"{ref} = {paper.printed(ref)}" for ref in item["stated_by"])
+            results.append(PassedCheck(item["id"], "stated_parameter", item["location"],
+                                       f"{item['name']} ({item['needed_by']}): {values}.{extra}"))
+            continue
+        choice = f" Our choice: {item['our_choice']}." if "our_choice" in item else ""
+        results.append(Finding(
+            item["id"], "unstated_parameter", item["location"], "not stated",
+            item["name"],
+            f"Needed by {item['needed_by']}; the paper gives no value.{extra}{choice}",
+            item["severity"]))
+    return results
+
+
+def _unit(paper: PaperData, statement: dict, value) -> str:
+    """A statement's value with the unit of the value it refers to."""
+    unit = paper.unit(statement["ref"]) if "ref" in statement else ""
+    return f"{value} {unit}".strip()
+
+
+def _squeeze(latex: str) -> str:
+    return re.sub(r"\s+", "", latex)

@@ -1,0 +1,154 @@
+"""Executable equation checks (dascs_repro.audit.equations, .expressions)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from dascs_repro.audit import AuditError
+from dascs_repro.audit import equations as eq
+from dascs_repro.audit.expressions import evaluate, expression_names
+from dascs_repro.audit.paper_data import load_paper, paper_from_mappings
+from dascs_repro.audit.records import Finding, PassedCheck
+
+PAPER_DIR = Path(__file__).resolve().parents[1] / "config" / "paper"
+#: Table 1 dimensions, the pipeline's plant.geometry block.
+GEOMETRY = {"joint_layout": "conventional", "base_radius": 0.36, "platform_radius": 0.27,
+            "home_height": 0.5, "base_offset_angle_deg": 2.5, "platform_offset_angle_deg": 10}
+
+
+@pytest.fixture(scope="module")
+def paper():
+    return load_paper(PAPER_DIR)
+
+
+def split(results) -> tuple[dict, dict]:
+    return ({r.id: r for r in results if isinstance(r, Finding)},
+            {r.id: r for r in results if isinstance(r, PassedCheck)})
+
+
+# --- expressions ------------------------------------------------------------------------
+
+def test_expression_arithmetic_and_names():
+    assert evaluate("m * r**2 / 2 - -1", {"m": 4.0, "r": 0.5}) == pytest.approx(1.5)
+    assert expression_names("(k0 + alpha*k1)*es") == {"k0", "alpha", "k1", "es"}
+
+
+@pytest.mark.parametrize("expression, message", [
+    ("__import__('os')", "Call is not plain arithmetic"),
+    ("m.real", "Attribute is not plain arithmetic"),
+    ("m +", "not valid arithmetic"),
+    ("q * 2", "uses 'q', which has no value"),
+])
+def test_expression_rejects_everything_else(expression, message):
+    with pytest.raises(AuditError, match=message):
+        evaluate(expression, {"m": 1.0})
+
+
+# --- identities -------------------------------------------------------------------------
+
+def identity_paper(printed, corrected=None):
+    item = {"id": "ID", "kind": "equation", "severity": "minor", "location": "eq. (x)",
+            "what": "the feedback term", "derivation": "r = e + a I", "quote": "q",
+            "definitions": {"r": "e + a*I", "rd": "ed + a*e"},
+            "printed": printed, "reference": "k0*r + k1*rd"}
+    if corrected is not None:
+        item["corrected"] = corrected
+    return paper_from_mappings(equations={"identities": [item]})
+
+
+def test_correct_expansion_passes():
+    found, ok = split(eq.check_identities(identity_paper("(k0 + a*k1)*e + a*k0*I + k1*ed")))
+    assert not found and "ID" in ok
+
+
+def test_expansion_with_a_dropped_factor_is_found():
+    # The paper's slip after eq. (25): [k0 + alpha] e* instead of [k0 + alpha k1] e*.
+    found, _ = split(eq.check_identities(identity_paper(
+        "(k0 + a)*e + a*k0*I + k1*ed", corrected="(k0 + a*k1)*e + a*k0*I + k1*ed")))
+    assert found["ID"].expected_value == "(k0 + a*k1)*e + a*k0*I + k1*ed"
+
+
+def test_wrong_correction_is_a_data_error():
+    with pytest.raises(AuditError, match="corrected entry"):
+        eq.check_identities(identity_paper("(k0 + a)*e", corrected="k0*e"))
+
+
+def test_matrix_identity_reports_each_wrong_entry(paper):
+    found, _ = split(eq.check_identities(paper))
+    assert {"EQ22-X-coefficient-r1c2", "EQ22-X-coefficient-r2c2"} <= set(found)
+    assert found["EQ22-X-coefficient-r2c2"].expected_value == "Delta2 - D2"
+    assert not any(i.startswith("EQ22-X-coefficient-r2c1") for i in found)
+
+
+def test_error_equation_16_follows_from_15(paper):
+    _, ok = split(eq.check_identities(paper))
+    assert {"EQ16-error-equation", "EQ17-state-space"} <= set(ok)
+
+
+# --- eq. (13)-(14) ----------------------------------------------------------------------
+
+def test_literal_eq13_breaks_eq14_for_all_but_the_last_leg(paper):
+    found, ok = split(eq.check_command_identity(paper))
+    literal = found["EQ13-literal-coupling"]
+    assert literal.severity == "major"
+    assert "fails for legs 1, 2, 3, 4, 5:" in literal.detail
+    assert "EQ14-identity-consistent-reading" in ok
+
+
+# --- eqs. (28)-(29) and (41) -----------------------------------------------------------
+
+def test_literal_layout_is_ill_conditioned_and_says_why(paper):
+    found, ok = split(eq.check_joint_layout(paper, GEOMETRY))
+    literal = found["EQ28-29-literal-layout"]
+    assert "Legs 1, 3, 5 join base and platform joints at the same azimuth" in literal.detail
+    assert "not supplied" in literal.detail
+    assert "EQ28-29-conventional-layout" in ok
+
+
+def test_literal_layout_finding_carries_the_simulated_summary(paper):
+    found, _ = split(eq.check_joint_layout(paper, GEOMETRY, simulated="DASCS: diverged."))
+    assert found["EQ28-29-literal-layout"].detail.endswith("Simulated: DASCS: diverged.")
+
+
+def test_layout_limit_above_both_passes_both(paper):
+    data = {**paper.equations}
+    data["numeric_checks"] = {"joint_layout": {**paper.equations["numeric_checks"]["joint_layout"],
+                                               "max_condition_number": 1000.0}}
+    relaxed = paper_from_mappings(text=paper.text, equations=data, table1=paper.table1)
+    found, ok = split(eq.check_joint_layout(relaxed, GEOMETRY))
+    assert not found and len(ok) == 2
+
+
+def test_eq41_matches_the_vector_form(paper):
+    found, ok = split(eq.check_inverse_kinematics(paper, GEOMETRY))
+    assert not found and "EQ41-closed-form" in ok
+
+
+def test_missing_geometry_key_is_named(paper):
+    with pytest.raises(AuditError, match="lacks home_height"):
+        eq.check_inverse_kinematics(paper, {k: v for k, v in GEOMETRY.items()
+                                            if k != "home_height"})
+
+
+# --- eqs. (18)-(24) ---------------------------------------------------------------------
+
+def reference_model_paper(zeta: str):
+    numbers = [{"id": n, "what": n, "value": v, "unit": "", "location": "l", "quote": v}
+               for n, v in (("omega", "10"), ("zeta", zeta))]
+    spec = {"id": "REF", "severity": "major", "location": "eq. (19)", "quote": "q",
+            "printed": "D", "expected": "Hurwitz", "omega": "numbers:omega",
+            "zeta": "numbers:zeta", "random_Q": 5}
+    return paper_from_mappings(text={"numbers": numbers},
+                               equations={"numeric_checks": {"reference_model": spec}})
+
+
+def test_reference_model_of_the_paper_is_hurwitz():
+    found, ok = split(eq.check_reference_model(reference_model_paper("1")))
+    assert not found and "eigenvalues of D: -10, -10" in ok["REF"].detail
+
+
+def test_reference_model_without_damping_is_found():
+    found, _ = split(eq.check_reference_model(reference_model_paper("0")))
+    assert "REF" in found
