@@ -7,7 +7,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 CORES  ?= 2
 
-.PHONY: reproduce test baselines-check baselines-update benchmark report clean
+.PHONY: reproduce test baselines-check baselines-update benchmark report tune clean
 
 $(STAMP): requirements.lock pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -36,3 +36,6 @@ benchmark: $(STAMP)
 
 clean:
 	rm -rf results/sim results/metrics results/tables results/audit results/tuning paper_figures/*/ logs .snakemake report.html
+
+tune: $(STAMP)
+	$(BIN)/dascs-repro tune --config config/config.yaml --out results/tuning/tuning.json

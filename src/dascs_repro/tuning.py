@@ -44,11 +44,13 @@ COMMON_PARAMETERS = (
     ("integral_rates", "f"), ("integral_rates", "k0"), ("integral_rates", "k1"),
     ("integral_rates", "a"), ("integral_rates", "b"), ("integral_rates", "c"),
 )
-#: Factors tried on each coordinate per pass (a zero value is tried at FLOOR_VALUES).
+#: Factors tried on each coordinate per pass.
 MULTIPLIERS = (0.1, 0.3, 1.0, 3.0, 10.0)
-#: Value a parameter that is currently zero is moved to when it is searched.
-FLOOR_VALUES = {"integral_rates": {"f": 1e4, "k0": 1e8, "k1": 1e6, "a": 1e4, "b": 1e3, "c": 1e3}}
-PASSES = 2
+#: The search stops after a pass that improves nothing, or after MAX_PASSES passes.
+MAX_PASSES = 6
+#: Fixed starting point of stage 1 (so that rerunning the procedure reproduces the
+#: config's values): f 1e5 N/s, k0 1e9, k1 1e7, a 1e4, b 1e3, c 1e3 (eq. 25 units).
+START_RATES = {"f": 1e5, "k0": 1e9, "k1": 1e7, "a": 1e4, "b": 1e3, "c": 1e3}
 ALPHA_GRID = (0.0, 1.0, 2.0, 5.0, 10.0, 20.0, 50.0)  # 1/s
 BETA_GRID = (0.0, 1.0, 3.0, 10.0, 30.0, 100.0)  # m/s
 
@@ -73,27 +75,27 @@ def _evaluate(args) -> float:
     return worst
 
 
-def coordinate_search(evaluate_many, start: dict, parameters, multipliers, passes, floor=None):
+def coordinate_search(evaluate_many, start: dict, parameters, multipliers, passes):
     """Minimize over one coordinate at a time, trying ``value * m`` for each multiplier.
 
     ``evaluate_many(list_of_points) -> list_of_J``; a point is a dict keyed by
-    ``parameters``. Returns the best point, its J and the full history (list of
-    (point, J)). A zero-valued coordinate is tried at ``floor[p] * m`` instead.
+    ``parameters``. At most ``passes`` passes; stops early after a pass that improved
+    nothing. Returns the best point, its J and the full history (list of (point, J)).
     """
     best = dict(start)
     best_j = evaluate_many([best])[0]
     history = [(dict(best), best_j)]
     for _ in range(passes):
+        j_before_pass = best_j
         for p in parameters:
-            base = best[p] if best[p] != 0 else floor[p]
-            candidates = [{**best, p: base * m} for m in multipliers]
-            if best[p] == 0:
-                candidates.append(dict(best))
+            candidates = [{**best, p: best[p] * m} for m in multipliers]
             js = evaluate_many(candidates)
             history += list(zip(candidates, js))
             k = int(np.argmin(js))
             if js[k] < best_j:
                 best, best_j = candidates[k], js[k]
+        if best_j >= j_before_pass:
+            break
     return best, best_j, history
 
 
@@ -107,16 +109,14 @@ def _with_common(config, point):
 def tune(config: dict, scenario: str = "paper", smrac: str = "SMRAC", dascs: str = "DASCS",
          workers: int = 2) -> dict:
     """Run both stages; return the chosen gains and every evaluated candidate."""
-    common = config["controllers"]["common"]
-    start = {p: float(common[p[0]][p[1]]) for p in COMMON_PARAMETERS}
-    floor = {p: FLOOR_VALUES[p[0]][p[1]] for p in COMMON_PARAMETERS}
+    start = {p: START_RATES[p[1]] for p in COMMON_PARAMETERS}
     with ProcessPoolExecutor(max_workers=workers) as pool:
         def evaluate_common(points):
             jobs = [(_with_common(config, pt), scenario, smrac) for pt in points]
             return list(pool.map(_evaluate, jobs))
 
         best, best_j, history = coordinate_search(evaluate_common, start, COMMON_PARAMETERS,
-                                                  MULTIPLIERS, PASSES, floor)
+                                                  MULTIPLIERS, MAX_PASSES)
         tuned = _with_common(config, best)
         grid = list(itertools.product(ALPHA_GRID, BETA_GRID))
         jobs = []
