@@ -6,13 +6,10 @@ sys.stderr = open(snakemake.log[0], "w")  # noqa: F821 - injected by Snakemake
 
 from dascs_repro.audit import run_audit, write_audit
 from dascs_repro.metrics import read_metrics
+from dascs_repro.probe import read_probe
 
-groups = {"paper": {}, "literal": {}}
-for key, path in snakemake.input.items():
-    group, _, controller = key.partition("__")
-    if group in groups:
-        groups[group][controller] = read_metrics(path)
-extra = {"literal_layout": groups["literal"]} if groups["literal"] else None
-result = run_audit(Path("config/paper"), groups["paper"], snakemake.params.geometry,
-                   snakemake.params.payload_time, extra)
+p = snakemake.params
+metrics = {c: read_metrics(snakemake.input[c]) for c in p.controllers}
+extra = {"literal_layout": read_probe(snakemake.input.probe)}
+result = run_audit(Path("config/paper"), metrics, p.geometry, p.payload_time, extra)
 write_audit(result, snakemake.output.json, snakemake.output.md)

@@ -37,8 +37,9 @@ def run_audit(paper_dir: Path, metrics: Mapping[str, pd.DataFrame] | None,
     payload_time : float
         Time (s) our paper scenario applies the payload; compared with the paper's 3 s.
     extra : dict, optional
-        ``{"literal_layout": {controller: metrics}}``: runs of the literal reading of
-        eqs. (28)-(29), summarized in that equation finding.
+        ``{"literal_layout": {controller: metrics or failure message}}``: runs of the
+        literal reading of eqs. (28)-(29) (:mod:`dascs_repro.probe`), summarized in that
+        equation finding; a string value is the reason the run failed.
 
     Returns
     -------
@@ -63,7 +64,11 @@ def run_audit(paper_dir: Path, metrics: Mapping[str, pd.DataFrame] | None,
     literal_runs = extra.get("literal_layout")
     simulated = None
     if literal_runs:
-        simulated = summarize_runs(literal_runs)
+        completed = {c: m for c, m in literal_runs.items() if not isinstance(m, str)}
+        failed = {c: m for c, m in literal_runs.items() if isinstance(m, str)}
+        simulated = " ".join(([summarize_runs(completed)] if completed else [])
+                             + [f"{c}: the simulation failed ({msg})." for c, msg in
+                                sorted(failed.items())])
         if metrics:
             simulated += f" Paper scenario, configured layout: {summarize_runs(metrics)}"
     results = [
