@@ -56,20 +56,27 @@ controllers:
     # Omega = P2 (r + r'/omega) weights position and velocity errors alike at the
     # reference model's bandwidth. Here P2 = 0.5, P3 = 0.05.
     lyapunov_Q: [[100.0, 0.0], [0.0, 1.0]]
-    initial_gains:                 # f(0) N, k0(0) N/m, k1(0) N s/m, a(0) N/m, b(0) N s/m, c(0) N s^2/m
+    # f(0) N, k0(0) N/m, k1(0) N s/m, a(0) N/m, b(0) N s/m, c(0) N s^2/m. k0(0), k1(0):
+    # a critically damped 10 Hz leg servo (1/100 of the 1 kHz sampling) for the nominal
+    # moving mass of one leg, m = piston + platform/6 = 2.82 kg: k0 = m (2 pi 10)^2,
+    # k1 = 2 m (2 pi 10). Not searched (README "How the gains were chosen"). The other
+    # gains start at zero and are left to adaptation.
+    initial_gains:
       f: 0.0
-      k0: 1.0e+4
-      k1: 350.0
+      k0: 11133.0
+      k1: 354.0
       a: 0.0
       b: 0.0
       c: 0.0
-    integral_rates:                # eta_1, gamma_1, lambda_1, mu_1, rho_1, sigma_1 of eq. (25)
-      f: 1.0e+5
-      k0: 1.0e+9
-      k1: 1.0e+7
-      a: 1.0e+4
-      b: 1.0e+3
-      c: 1.0e+3
+    # eta_1, gamma_1, lambda_1, mu_1, rho_1, sigma_1 of eq. (25): the output of
+    # `dascs-repro tune` (stage 1, J_SMRAC = 0.0364 mm; README "How the gains were chosen").
+    integral_rates:
+      f: 1.0e+7
+      k0: 9.0e+13
+      k1: 3.0e+9
+      a: 1.0e+6
+      b: 9.0e+7
+      c: 1.0e+6
     proportional_rates:            # eta_2, gamma_2, lambda_2, mu_2, rho_2, sigma_2 of eq. (25)
       f: 0.0
       k0: 0.0
@@ -81,8 +88,9 @@ controllers:
     type: smrac                    # Seraji's decentralized MRAC, ref. [30]
   DASCS:
     type: dascs
-    alpha: 5.0                     # eqs. (13)-(14), 1/s
-    beta: 1.0                      # eq. (8), m/s (eps is dimensionless)
+    # Stage 2 of `dascs-repro tune` (J_DASCS = 0.0197 mm on the grid alpha x beta).
+    alpha: 0.0                     # eqs. (13)-(14), 1/s
+    beta: 3.0                      # eq. (8), m/s (eps is dimensionless)
     # eq. (13) as printed uses eps_n - eps_(n-1) for every leg, which breaks eq. (14);
     # "consistent" uses eps_i - eps_(i-1) as eqs. (8) and (14) require. "literal" is
     # kept selectable.
