@@ -118,7 +118,12 @@ scenarios:
     controllers: [SMRAC, DASCS]
 
 metrics:
-  # |error| band of the settling time after the payload: mm for X, Y, Z and q_e; units
-  # of 1e-3 for eps. 0.5 mm is 1/6 of the paper's DASCS maximum leg error.
-  settling_band: 0.5
-  settling_hold: 1.0               # s the error must stay inside the band to count
+  # Settling after the payload: each row's |error| must return inside a band and stay
+  # there for settling_hold seconds. "pre_payload": the band is settling_band times the
+  # row's own max |error| over the settling_hold seconds before the payload, i.e. "back
+  # to its steady state" (the paper's words), judged by the same rule for controllers
+  # whose errors differ by orders of magnitude. "absolute": settling_band in mm (1e-3
+  # for eps).
+  settling_reference: pre_payload
+  settling_band: 1.2               # 20 % above the pre-payload envelope
+  settling_hold: 1.0               # s

@@ -2,7 +2,9 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 description: >
   Configuration of the DASCS reproduction pipeline. Every key is required unless marked
   optional; unknown keys are rejected (a typo such as `paylod` is an error, not a
-  silently ignored key). SI units unless the key's name says otherwise.
+  silently ignored key). SI units unless the key's name says otherwise. The checks a
+  schema cannot express (finite numbers, steps that fit together, reachable trajectories,
+  ...) are in dascs_repro.config; docs/bad_inputs.md lists every rejected case.
 type: object
 additionalProperties: false
 required: [plant, solver, controllers, scenarios, metrics]
@@ -10,6 +12,9 @@ required: [plant, solver, controllers, scenarios, metrics]
 $defs:
   positive: {type: number, exclusiveMinimum: 0}
   nonnegative: {type: number, minimum: 0}
+  name:
+    description: "letters, digits, _ and -: it becomes a file name and a Snakemake wildcard"
+    pattern: "^[A-Za-z0-9_-]+$"
   vector3:
     type: array
     items: {type: number}
@@ -26,27 +31,28 @@ $defs:
     additionalProperties: false
     required: [f, k0, k1, a, b, c]
     properties:
-      f: {type: number, description: auxiliary signal f}
-      k0: {type: number, description: position feedback gain k0}
-      k1: {type: number, description: velocity feedback gain k1}
-      a: {type: number, description: feedforward gain a (on u)}
-      b: {type: number, description: feedforward gain b (on u')}
-      c: {type: number, description: feedforward gain c (on u'')}
+      f: {type: number, description: "auxiliary signal f, N"}
+      k0: {type: number, description: "position feedback gain k0, N/m"}
+      k1: {type: number, description: "velocity feedback gain k1, N s/m"}
+      a: {type: number, description: "feedforward gain a (on u), N/m"}
+      b: {type: number, description: "feedforward gain b (on u'), N s/m"}
+      c: {type: number, description: "feedforward gain c (on u''), N s^2/m"}
   rate_set:
     description: Adaptation rates of eq. (25); zero or positive.
     type: object
     additionalProperties: false
     required: [f, k0, k1, a, b, c]
     properties:
-      f: {$ref: "#/$defs/nonnegative"}
-      k0: {$ref: "#/$defs/nonnegative"}
-      k1: {$ref: "#/$defs/nonnegative"}
-      a: {$ref: "#/$defs/nonnegative"}
-      b: {$ref: "#/$defs/nonnegative"}
-      c: {$ref: "#/$defs/nonnegative"}
+      f: {$ref: "#/$defs/nonnegative", description: "rate of f (eta)"}
+      k0: {$ref: "#/$defs/nonnegative", description: "rate of k0 (gamma)"}
+      k1: {$ref: "#/$defs/nonnegative", description: "rate of k1 (lambda)"}
+      a: {$ref: "#/$defs/nonnegative", description: "rate of a (mu)"}
+      b: {$ref: "#/$defs/nonnegative", description: "rate of b (rho)"}
+      c: {$ref: "#/$defs/nonnegative", description: "rate of c (sigma)"}
 
 properties:
   plant:
+    description: The manipulator (Table 1 and the choices the paper leaves open).
     type: object
     additionalProperties: false
     required: [geometry, platform, leg, gravity, actuator_force_limit]
@@ -68,6 +74,7 @@ properties:
           joint_layout: {enum: [literal, conventional],
                          description: "reading of eqs. (28)-(29); see config.yaml"}
       platform:
+        description: The moving platform.
         type: object
         additionalProperties: false
         required: [mass, inertia]
@@ -75,6 +82,9 @@ properties:
           mass: {$ref: "#/$defs/positive", description: "kg"}
           inertia: {$ref: "#/$defs/positive_vector3", description: "I_xx, I_yy, I_zz, kg m^2"}
       leg:
+        description: >
+          Each leg: a cylinder from the base joint and a piston ending at the platform
+          joint; the stroke [min_length, max_length] must fit these bodies.
         type: object
         additionalProperties: false
         required: [cylinder_mass, cylinder_length, cylinder_radius, piston_mass,
@@ -93,6 +103,7 @@ properties:
         description: "largest |force| a leg may command, N; null = unlimited"
         anyOf: [{type: "null"}, {$ref: "#/$defs/positive"}]
   solver:
+    description: Exudyn implicit generalized-alpha integration with a fixed step.
     type: object
     additionalProperties: false
     required: [step, spectral_radius, newton_relative_tolerance, newton_absolute_tolerance,
@@ -101,66 +112,78 @@ properties:
       step: {$ref: "#/$defs/positive", description: "fixed time step, s"}
       spectral_radius: {type: number, minimum: 0, maximum: 1,
                         description: "rho_inf of generalized-alpha"}
-      newton_relative_tolerance: {$ref: "#/$defs/positive"}
-      newton_absolute_tolerance: {$ref: "#/$defs/positive"}
-      modified_newton: {type: boolean}
+      newton_relative_tolerance: {$ref: "#/$defs/positive", description: "Newton, relative"}
+      newton_absolute_tolerance: {$ref: "#/$defs/positive", description: "Newton, absolute"}
+      modified_newton: {type: boolean, description: "reuse the Jacobian while Newton contracts"}
   controllers:
     description: "`common`: gains shared by every controller; every other key names a controller."
     type: object
     required: [common]
+    propertyNames: {$ref: "#/$defs/name"}
     properties:
       common:
+        description: Gains shared by every controller (DASCS adds only alpha and beta).
         type: object
         additionalProperties: false
         required: [reference_model, lyapunov_Q, initial_gains, integral_rates,
                    proportional_rates]
         properties:
           reference_model:
+            description: "eq. (18) of every leg; omega, zeta > 0 make it Hurwitz"
             type: object
             additionalProperties: false
             required: [omega, zeta]
             properties:
-              omega: {$ref: "#/$defs/positive", description: "rad/s"}
-              zeta: {$ref: "#/$defs/positive"}
+              omega: {$ref: "#/$defs/positive",
+                      description: "natural frequency, rad/s; > 0 for a Hurwitz reference model"}
+              zeta: {$ref: "#/$defs/positive",
+                     description: "damping ratio; > 0 for a Hurwitz reference model"}
           lyapunov_Q:
             description: "Q of eq. (24): 2x2 symmetric positive definite"
             type: array
             minItems: 2
             maxItems: 2
             items: {type: array, items: {type: number}, minItems: 2, maxItems: 2}
-          initial_gains: {$ref: "#/$defs/gain_set"}
-          integral_rates: {$ref: "#/$defs/rate_set"}
-          proportional_rates: {$ref: "#/$defs/rate_set"}
+          initial_gains: {$ref: "#/$defs/gain_set", description: "gains at t = 0"}
+          integral_rates: {$ref: "#/$defs/rate_set", description: "integral adaptation rates"}
+          proportional_rates: {$ref: "#/$defs/rate_set",
+                               description: "proportional adaptation rates"}
     additionalProperties:
+      description: A controller; its name is used in file names and tables.
       type: object
       additionalProperties: false
       required: [type]
       properties:
         type: {enum: [smrac, dascs], description: "controller family"}
-        alpha: {$ref: "#/$defs/nonnegative", description: "DASCS alpha, 1/s"}
-        beta: {$ref: "#/$defs/nonnegative", description: "DASCS beta, m/s"}
-        coupling_reading: {enum: [consistent, literal]}
+        alpha: {$ref: "#/$defs/nonnegative", description: "DASCS alpha, 1/s; required for dascs"}
+        beta: {$ref: "#/$defs/nonnegative", description: "DASCS beta, m/s; required for dascs"}
+        coupling_reading: {enum: [consistent, literal],
+                           description: "optional, DASCS: reading of eq. (13); see config.yaml"}
   scenarios:
+    description: One entry per simulated scenario; `paper` reproduces Section 4.2.
     type: object
     minProperties: 1
-    propertyNames: {pattern: "^[A-Za-z0-9_-]+$"}
+    propertyNames: {$ref: "#/$defs/name"}
     additionalProperties:
+      description: A scenario.
       type: object
       additionalProperties: false
       required: [trajectory, payload, duration, sample_period, initial_condition, controllers]
       properties:
         trajectory:
+          description: "desired platform pose; keys beyond type and center depend on type"
           type: object
           required: [type, center]
           properties:
-            type: {enum: [circle, helix, rotation]}
+            type: {enum: [circle, helix, rotation], description: "trajectory family"}
             center: {$ref: "#/$defs/vector3", description: "m"}
             radius: {$ref: "#/$defs/nonnegative", description: "circle/helix radius, m"}
             frequency: {$ref: "#/$defs/positive", description: "Hz"}
-            phase_deg: {type: number}
+            phase_deg: {type: number, description: "optional, circle/helix: phase at t = 0, deg"}
             vertical_amplitude: {$ref: "#/$defs/nonnegative", description: "helix, m"}
             vertical_frequency: {$ref: "#/$defs/positive", description: "helix, Hz"}
-            amplitude_deg: {$ref: "#/$defs/vector3", description: "rotation: roll, pitch, yaw amplitude, deg"}
+            amplitude_deg: {$ref: "#/$defs/vector3",
+                            description: "rotation: roll, pitch, yaw amplitude, deg"}
           additionalProperties: false
         payload:
           description: "null: no payload"
@@ -171,17 +194,21 @@ properties:
               required: [mass, time, inertia]
               properties:
                 mass: {$ref: "#/$defs/positive", description: "kg"}
-                time: {$ref: "#/$defs/nonnegative", description: "s"}
+                time: {$ref: "#/$defs/nonnegative",
+                       description: "s, a control sample time inside the run"}
                 inertia:
                   type: array
                   items: {type: number, minimum: 0}
                   minItems: 3
                   maxItems: 3
                   description: "own inertia about its centre, kg m^2"
-        duration: {$ref: "#/$defs/positive", description: "s"}
-        sample_period: {$ref: "#/$defs/positive", description: "controller sample period, s"}
-        initial_condition: {enum: [desired, rest]}
+        duration: {$ref: "#/$defs/positive", description: "s, a multiple of sample_period"}
+        sample_period: {$ref: "#/$defs/positive",
+                        description: "controller sample period, s, a multiple of solver.step"}
+        initial_condition: {enum: [desired, rest],
+                            description: "start on the desired motion, or at rest on its pose"}
         controllers:
+          description: names of `controllers` to run
           type: array
           items: {type: string}
           minItems: 1
@@ -189,9 +216,13 @@ properties:
         joint_layout: {enum: [literal, conventional],
                        description: "optional override of plant.geometry.joint_layout"}
   metrics:
+    description: Settling-time figures after the payload step.
     type: object
     additionalProperties: false
-    required: [settling_band, settling_hold]
+    required: [settling_reference, settling_band, settling_hold]
     properties:
-      settling_band: {$ref: "#/$defs/positive", description: "mm (1e-3 for eps)"}
-      settling_hold: {$ref: "#/$defs/nonnegative", description: "s"}
+      settling_reference:
+        enum: [absolute, pre_payload]
+        description: "absolute: settling_band in mm (1e-3 for eps); pre_payload: a factor of each row's max |error| in the settling_hold s before the payload"
+      settling_band: {$ref: "#/$defs/positive", description: "band half-width (see settling_reference)"}
+      settling_hold: {$ref: "#/$defs/nonnegative", description: "s inside the band; also the pre-payload window"}

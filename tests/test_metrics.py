@@ -191,3 +191,22 @@ def test_read_metrics_rejects_other_csv(tmp_path):
     path.write_text("quantity,max_abs\nX,1\n")
     with pytest.raises(ValueError, match="mean_abs"):
         m.read_metrics(path)
+
+
+def test_settling_relative_to_pre_payload_level(t):
+    """Periodic error A sin(2 pi t) plus a decaying step after the payload: with the band
+    1.2 x (pre-payload max = A), the step S exp(-(t-tp)/tau) must fall below 0.2 A before
+    the periodic error stays inside; a controller with 10x larger errors gets a 10x wider
+    band, so the same rule judges both by their own steady state."""
+    amp, step, tau = 0.05e-3, 0.4e-3, 0.1
+    periodic = amp * np.sin(2 * np.pi * t)
+    for scale in (1.0, 10.0):
+        qe = scale * (periodic + decay(t, step, tau))
+        out = m.compute_metrics(make_series(t, {"qe3": qe}), PAYLOAD, 1.2, 1.0,
+                                settling_reference="pre_payload")
+        r = row(out, "qe3")
+        # |qe| <= 1.2 A is guaranteed once S exp(-x/tau) <= 0.2 A: x >= tau ln(S / 0.2 A)
+        bound = tau * math.log(step / (0.2 * amp))
+        assert r["settled"] and 0.0 < r["settling_time"] <= bound + DT
+    with pytest.raises(ValueError, match="settling_reference"):
+        m.compute_metrics(make_series(t), PAYLOAD, 1.2, 1.0, settling_reference="relative")

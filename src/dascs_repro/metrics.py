@@ -93,7 +93,8 @@ def quantity_values(series: pd.DataFrame) -> np.ndarray:
 
 
 def compute_metrics(series: pd.DataFrame, payload_time: float | None,
-                    settling_band: float, settling_hold: float) -> pd.DataFrame:
+                    settling_band: float, settling_hold: float,
+                    settling_reference: str = "absolute") -> pd.DataFrame:
     """Max, mean and RMS of the absolute errors, whole run and around the payload step.
 
     Parameters
@@ -107,9 +108,17 @@ def compute_metrics(series: pd.DataFrame, payload_time: float | None,
         ``*_before``/``*_after`` statistics and ``settling_time`` are NaN and
         ``settled`` is False.
     settling_band : float
-        Half-width of the settling band, in the unit of each row (mm, or 1e-3 for eps).
+        Half-width of the settling band: in the unit of each row (mm, or 1e-3 for eps)
+        when ``settling_reference`` is ``"absolute"``; a factor of the row's own
+        pre-payload level when it is ``"pre_payload"``.
     settling_hold : float
-        Minimum time (s) the value must have stayed inside the band before the run ends.
+        Minimum time (s) the value must have stayed inside the band before the run ends;
+        also the length of the pre-payload window.
+    settling_reference : {"absolute", "pre_payload"}
+        ``"pre_payload"``: the band of each row is ``settling_band`` times its max |v|
+        over [payload_time - settling_hold, payload_time), i.e. "back to its steady
+        state before the payload" (scale-free, so the same rule serves controllers whose
+        errors differ by orders of magnitude).
 
     Returns
     -------
@@ -158,8 +167,15 @@ def compute_metrics(series: pd.DataFrame, payload_time: float | None,
         after = t >= payload_time
         table.update({f"{s}_before": v for s, v in zip(_STATS, _window_stats(values[~after]))})
         table.update({f"{s}_after": v for s, v in zip(_STATS, _window_stats(values[after]))})
-        settled, settling_time = _settling(t[after], values[after], payload_time,
-                                           settling_band, settling_hold)
+        band = settling_band
+        if settling_reference == "pre_payload":
+            window = (t >= payload_time - settling_hold) & ~after
+            band = settling_band * _window_stats(values[window])[0]
+        elif settling_reference != "absolute":
+            raise ValueError(f"settling_reference must be 'absolute' or 'pre_payload', "
+                             f"got {settling_reference!r}")
+        settled, settling_time = _settling(t[after], values[after], payload_time, band,
+                                           settling_hold)
     table["settled"] = settled
     table["settling_time"] = settling_time
     return pd.DataFrame(table, columns=list(METRIC_COLUMNS))

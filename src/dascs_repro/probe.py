@@ -24,7 +24,8 @@ def with_joint_layout(rc: dict, layout: str) -> dict:
     return probe
 
 
-def probe_run(rc: dict, settling_band: float, settling_hold: float) -> dict:
+def probe_run(rc: dict, settling_band: float, settling_hold: float,
+              settling_reference: str) -> dict:
     """``{"status": "completed", "metrics": [...]}`` or ``{"status": "failed", "detail": ...}``."""
     try:
         series, _ = run_closed_loop(rc)
@@ -32,7 +33,7 @@ def probe_run(rc: dict, settling_band: float, settling_hold: float) -> dict:
         return {"status": "failed", "detail": str(err)}
     payload = rc.get("payload")
     metrics = compute_metrics(series, payload["time"] if payload else None, settling_band,
-                              settling_hold)
+                              settling_hold, settling_reference)
     return {"status": "completed", "metrics": metrics.to_dict(orient="records")}
 
 

@@ -12,6 +12,7 @@ rule literal_layout_probe:
                      for c in (scenario_controllers(AUDIT_SCENARIO) if AUDIT_SCENARIO else [])},
         settling_band=config["metrics"]["settling_band"],
         settling_hold=config["metrics"]["settling_hold"],
+        settling_reference=config["metrics"]["settling_reference"],
     log:
         "logs/audit/literal_layout_probe.log",
     script:

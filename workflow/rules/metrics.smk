@@ -7,6 +7,7 @@ rule metrics:
         payload_time=lambda w: payload_time(w.scenario),
         settling_band=config["metrics"]["settling_band"],
         settling_hold=config["metrics"]["settling_hold"],
+        settling_reference=config["metrics"]["settling_reference"],
     log:
         "logs/metrics/{scenario}/{controller}.log",
     script:
