@@ -39,6 +39,28 @@ def _validate(args) -> None:
     print(f"{args.config}: valid")
 
 
+def _baselines(args) -> None:
+    from .baselines import compare_baselines, format_comparison, update_baselines
+
+    config = load_config(args.config)
+    if args.action == "update":
+        previous, written = update_baselines(config, args.metrics, args.sim, args.baselines)
+        print(format_comparison(previous, "Old baselines vs the metrics now written")
+              if previous else f"{args.baselines}: no previous baselines")
+        print("\n".join(["Wrote or removed:", *map(str, written)]))
+        print(f"Review with `git diff {args.baselines}` before committing.")
+        return
+    comparison = compare_baselines(config, args.metrics, args.sim, args.baselines,
+                                   args.tolerances)
+    report = format_comparison(comparison)
+    print(report)
+    if args.report:
+        Path(args.report).parent.mkdir(parents=True, exist_ok=True)
+        Path(args.report).write_text(report + "\n")
+    if not comparison.passed:
+        raise SystemExit(1)
+
+
 def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="dascs-repro", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
@@ -60,6 +82,17 @@ def _parser() -> argparse.ArgumentParser:
     p = sub.add_parser("validate", help="check a config file and exit")
     p.add_argument("--config", default="config/config.yaml")
     p.set_defaults(func=_validate)
+
+    p = sub.add_parser("baselines", help="compare metrics with tests/baselines (exit 1 on a "
+                       "violation), or overwrite the baselines (docs/baselines.md)")
+    p.add_argument("action", choices=["compare", "update"])
+    p.add_argument("--config", default="config/config.yaml")
+    p.add_argument("--metrics", default="results/metrics")
+    p.add_argument("--sim", default="results/sim", help="run metadata (config, versions)")
+    p.add_argument("--baselines", default="tests/baselines")
+    p.add_argument("--tolerances", help="default: {baselines}/tolerances.yaml (compare)")
+    p.add_argument("--report", help="also write the Markdown report here (compare)")
+    p.set_defaults(func=_baselines)
     return parser
 
 
