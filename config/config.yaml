@@ -42,7 +42,11 @@ solver:                            # Exudyn implicit generalized-alpha, fixed st
   spectral_radius: 0.8             # rho_inf: 1 = no numerical damping
   newton_relative_tolerance: 1.0e-8
   newton_absolute_tolerance: 1.0e-10
-  modified_newton: true            # reuse the Jacobian while Newton contracts
+  modified_newton: true            # reuse the Jacobian while Newton contracts ...
+  # ... by at least this factor per iteration, else update it. Exudyn's default 0.5 takes
+  # 7.1 iterations per step on the circle; 0.05 takes 4.4 with 10x more Jacobian updates
+  # and is 20 % faster (benchmarks/); results move by < 3e-10 m.
+  modified_newton_contractivity: 0.05
 
 controllers:
   # Gains shared by every controller, so the comparison is fair: DASCS adds only alpha

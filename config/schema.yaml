@@ -107,7 +107,7 @@ properties:
     type: object
     additionalProperties: false
     required: [step, spectral_radius, newton_relative_tolerance, newton_absolute_tolerance,
-               modified_newton]
+               modified_newton, modified_newton_contractivity]
     properties:
       step: {$ref: "#/$defs/positive", description: "fixed time step, s"}
       spectral_radius: {type: number, minimum: 0, maximum: 1,
@@ -115,6 +115,8 @@ properties:
       newton_relative_tolerance: {$ref: "#/$defs/positive", description: "Newton, relative"}
       newton_absolute_tolerance: {$ref: "#/$defs/positive", description: "Newton, absolute"}
       modified_newton: {type: boolean, description: "reuse the Jacobian while Newton contracts"}
+      modified_newton_contractivity: {type: number, exclusiveMinimum: 0, maximum: 1,
+                                      description: "contraction per Newton iteration required before the Jacobian is updated"}
   controllers:
     description: "`common`: gains shared by every controller; every other key names a controller."
     type: object

@@ -37,11 +37,14 @@ def test_closure_along_the_paper_circle(config, geometry):
     step = config["solver"]["step"]
     worst = [0.0]
     f_static = static_leg_forces(geometry, plant_cfg, geometry.home_pose)
+    q_log, q_dot_log = [], []
 
     def pre_step(mbs, t_end):
         t = t_end - step
         pose, rate, _ = desired_pose(traj, t)
         state = plant.read_state()
+        q_log.append(state.q)
+        q_dot_log.append(state.q_dot)
         worst[0] = max(worst[0], np.max(np.abs(plant.measured_leg_lengths()
                                                  - leg_lengths(geometry, state.pose))))
         q_d = leg_lengths(geometry, pose[0])
@@ -51,6 +54,13 @@ def test_closure_along_the_paper_circle(config, geometry):
     assert solve(plant, simulation_settings(config["solver"], 1.0), pre_step)
     assert worst[0] < 1e-6
     assert np.max(np.abs(plant.read_state().pose[:2])) > 0.05  # it did move on the circle
+    # The leg rates read from the platform twist are the time derivative of the lengths:
+    # central differences over 2 ms are exact to O(h^2 * third derivative), ~1e-5 m/s
+    # once the start-up transient of this crude PD loop (first ~0.1 s) has passed.
+    q, q_dot = np.array(q_log), np.array(q_dot_log)
+    central = (q[2:] - q[:-2]) / (2 * step)
+    np.testing.assert_allclose(q_dot[200:-1], central[199:], atol=2e-5)
+    assert np.max(np.abs(q_dot)) > 0.3  # m/s: the legs really move
 
 
 def _hold_home(config, payload_time=1.0, duration=3.0):

@@ -46,13 +46,17 @@ class _Trapezoid:
 
     def __init__(self, shape, dt: float):
         self.dt = dt
+        self._half_dt = 0.5 * dt
         self.value = np.zeros(shape)
-        self._last = None
+        self._last = np.zeros(shape)
+        self._started = False
 
     def add(self, sample: np.ndarray) -> np.ndarray:
-        if self._last is not None:
-            self.value += 0.5 * self.dt * (sample + self._last)
-        self._last = sample.copy()
+        """Add the sample of the current instant; return the integral up to it."""
+        if self._started:
+            self.value += self._half_dt * (sample + self._last)
+        self._started = True
+        self._last[...] = sample
         return self.value
 
 
@@ -86,6 +90,7 @@ class AdaptiveLaw:
         self.g0 = np.array([initial_gains[k] for k in GAIN_NAMES], dtype=float)[:, None]
         self.rate_i = np.array([integral_rates[k] for k in GAIN_NAMES], dtype=float)[:, None]
         self.rate_p = np.array([proportional_rates[k] for k in GAIN_NAMES], dtype=float)[:, None]
+        self._proportional = bool(np.any(self.rate_p))
         self.integral = _Trapezoid((len(GAIN_NAMES), N_LEGS), sample_period)
         self.signals = np.ones((len(GAIN_NAMES), N_LEGS))
 
@@ -94,8 +99,10 @@ class AdaptiveLaw:
         s = self.signals
         s[1], s[2], s[3], s[4], s[5] = r, r_dot, u, u_dot, u_ddot
         weighted = (self.P2 * r + self.P3 * r_dot) * s  # Omega * s, eq. (25)
-        gains = self.g0 + self.rate_p * weighted + self.rate_i * self.integral.add(weighted)
-        return np.einsum("gi,gi->i", gains, s), gains
+        gains = self.g0 + self.rate_i * self.integral.add(weighted)
+        if self._proportional:
+            gains += self.rate_p * weighted
+        return (gains * s).sum(axis=0), gains
 
 
 class SMRAC:
@@ -131,8 +138,8 @@ class DASCS:
         self.law = law
         self.alpha, self.beta, self.reading = float(alpha), float(beta), coupling_reading
         dt = law.integral.dt
-        self.int_sync_own = _Trapezoid(N_LEGS, dt)  # int (eps_i - eps_(i-1)), eq. (8)
-        self.int_sync_cmd = _Trapezoid(N_LEGS, dt)  # the term of eq. (13)
+        self.int_sync = _Trapezoid(N_LEGS, dt)  # int (eps_i - eps_(i-1)), eqs. (8), (13)
+        self.int_sync_literal = _Trapezoid(N_LEGS, dt)  # int (eps_n - eps_(n-1)), eq. (13)
         self.int_estar = _Trapezoid(N_LEGS, dt)  # int e*, eqs. (13)-(14)
 
     def step(self, q, q_dot, qd, qd_dot, qd_ddot) -> ControllerStep:
@@ -141,18 +148,21 @@ class DASCS:
         qe, qe_dot = qd - q, qd_dot - q_dot
         eps = synchronization_errors(qe, qd)
         eps_dot = synchronization_errors_rate(qe, qe_dot, qd, qd_dot)
-        diff_own = coupling_difference(eps, "consistent")
-        diff_cmd = coupling_difference(eps, self.reading)
-        diff_cmd_dot = coupling_difference(eps_dot, self.reading)
-        e_star = qe + b * self.int_sync_own.add(diff_own)  # eq. (8)
-        e_star_dot = qe_dot + b * diff_own
+        diff = coupling_difference(eps)
+        int_diff = self.int_sync.add(diff)
+        e_star = qe + b * int_diff  # eq. (8)
+        e_star_dot = qe_dot + b * diff
         int_e_star = self.int_estar.add(e_star)
-        offset = b * self.int_sync_cmd.add(diff_cmd) + a * int_e_star  # u - q_d, eq. (13)
-        u = qd + offset
-        u_dot = qd_dot + b * diff_cmd + a * e_star
-        u_ddot = qd_ddot + b * diff_cmd_dot + a * e_star_dot
-        r = qe + offset  # r = u - q, eq. (14)
-        r_dot = qe_dot + b * diff_cmd + a * e_star
+        if self.reading == "consistent":
+            diff_cmd, int_diff_cmd = diff, int_diff
+        else:
+            diff_cmd = coupling_difference(eps, self.reading)
+            int_diff_cmd = self.int_sync_literal.add(diff_cmd)
+        offset = b * int_diff_cmd + a * int_e_star  # u - q_d, eq. (13)
+        rate = b * diff_cmd + a * e_star  # its time derivative
+        u, u_dot = qd + offset, qd_dot + rate
+        u_ddot = qd_ddot + b * coupling_difference(eps_dot, self.reading) + a * e_star_dot
+        r, r_dot = qe + offset, qe_dot + rate  # r = u - q, eq. (14)
         force, gains = self.law.step(r, r_dot, u, u_dot, u_ddot)
         return ControllerStep(force, eps, r, gains)
 

@@ -33,6 +33,11 @@ from .geometry import Geometry, euler_zyx_from_rotation, leg_vectors, rotation_z
 
 __all__ = ["PlantState", "StewartPlant", "build_plant", "leg_frame"]
 
+_POSITION = exu.OutputVariableType.Position
+_ROTATION = exu.OutputVariableType.RotationMatrix
+_VELOCITY = exu.OutputVariableType.Velocity
+_ANGULAR_VELOCITY = exu.OutputVariableType.AngularVelocity
+
 
 @dataclass
 class PlantState:
@@ -130,21 +135,17 @@ class StewartPlant:
         test compares it with the actuators' own measured distance).
         """
         mbs, node = self.mbs, self.platform_node
-        out = exu.OutputVariableType
-        position = np.asarray(mbs.GetNodeOutput(node, out.Position))
-        rotation = np.asarray(mbs.GetNodeOutput(node, out.RotationMatrix)).reshape(3, 3)
-        velocity = np.asarray(mbs.GetNodeOutput(node, out.Velocity))
-        omega = np.asarray(mbs.GetNodeOutput(node, out.AngularVelocity))
-        a_world = self.geometry.platform_joints @ rotation.T
-        legs = a_world + position - self.geometry.base_joints
-        q = np.sqrt(np.einsum("ij,ij->i", legs, legs))
-        ax, ay, az = a_world[:, 0], a_world[:, 1], a_world[:, 2]
+        position = mbs.GetNodeOutput(node, _POSITION)
+        rotation = mbs.GetNodeOutput(node, _ROTATION).reshape(3, 3)
+        velocity = mbs.GetNodeOutput(node, _VELOCITY)
+        omega = mbs.GetNodeOutput(node, _ANGULAR_VELOCITY)
         wx, wy, wz = omega
-        # v + omega x a_world, written out (np.cross costs ~10 us per call here)
-        vx = velocity[0] + wy * az - wz * ay
-        vy = velocity[1] + wz * ax - wx * az
-        vz = velocity[2] + wx * ay - wy * ax
-        q_dot = (legs[:, 0] * vx + legs[:, 1] * vy + legs[:, 2] * vz) / q
+        skew = np.array([[0.0, -wz, wy], [wz, 0.0, -wx], [-wy, wx, 0.0]])
+        a_world = self.geometry.platform_joints @ rotation.T
+        legs = a_world + (position - self.geometry.base_joints)
+        q = np.sqrt(np.einsum("ij,ij->i", legs, legs))
+        a_velocity = a_world @ skew.T + velocity  # v + omega x (R a_i)
+        q_dot = np.einsum("ij,ij->i", legs, a_velocity) / q
         return PlantState(position, rotation, velocity, omega, q, q_dot)
 
     def measured_leg_lengths(self) -> np.ndarray:

@@ -9,6 +9,7 @@ failed run never leaves a file that looks like a result.
 from __future__ import annotations
 
 import json
+import math
 import os
 import platform as _platform
 import time
@@ -130,15 +131,15 @@ def run_closed_loop(rc: dict) -> tuple[pd.DataFrame, dict]:
             return True
         try:
             state = plant.read_state()
-            if not (np.all(np.isfinite(state.position)) and np.all(np.isfinite(state.q_dot))):
+            if not math.isfinite(state.position.sum() + state.q_dot.sum()):  # NaN/inf propagate
                 raise SimulationError("non-finite plant state")
             if payload and payload["mass"] > 0 and not plant.payload_added \
                     and t[k] >= payload["time"] - 0.5 * h:
                 plant.add_payload(payload["mass"], payload["inertia"])
             out = controller.step(state.q, state.q_dot, qd[k], qd_dot[k], qd_ddot[k])
-            if not np.all(np.isfinite(out.force)):
+            if not math.isfinite(out.force.sum()):
                 raise SimulationError("non-finite actuator force")
-            if force_limit is not None and np.max(np.abs(out.force)) > force_limit:
+            if force_limit is not None and np.abs(out.force).max() > force_limit:
                 leg = int(np.argmax(np.abs(out.force))) + 1
                 raise SimulationError(f"actuator force {out.force[leg - 1]:.1f} N on leg {leg} "
                                       f"exceeds plant.actuator_force_limit = {force_limit} N")

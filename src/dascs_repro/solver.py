@@ -25,6 +25,7 @@ def simulation_settings(solver_cfg: dict, duration: float) -> exu.SimulationSett
     ti.newton.relativeTolerance = float(solver_cfg["newton_relative_tolerance"])
     ti.newton.absoluteTolerance = float(solver_cfg["newton_absolute_tolerance"])
     ti.newton.useModifiedNewton = bool(solver_cfg["modified_newton"])
+    ti.newton.modifiedNewtonContractivity = float(solver_cfg["modified_newton_contractivity"])
     settings.linearSolver.solverType = exu.LinearSolverType.EigenSparse
     settings.solution.file.write = False
     settings.solution.sensors.writePeriod = duration

@@ -1,7 +1,8 @@
 """Synchronization and cross-coupling errors of paper Section 2 (eqs. 6-8, 13-14).
 
-Arrays have the six legs on the last axis; leg i's neighbours on the ring are i-1 and
-i+1 (leg 6 wraps to leg 1), as in eq. (3) and eq. (7).
+Arguments are numpy arrays (these run in the control loop: no conversion) with the six
+legs on the last axis; leg i's neighbours on the ring are i-1 and i+1 (leg 6 wraps to
+leg 1), as in eq. (3) and eq. (7).
 """
 
 from __future__ import annotations
@@ -28,15 +29,13 @@ def synchronization_errors(q_error, q_desired):
 
     Dimensionless: a leg-length error over a leg length.
     """
-    scaled = np.asarray(q_error) / np.asarray(q_desired)
+    scaled = q_error / q_desired
     return scaled - scaled[..., _NEXT]
 
 
 def synchronization_errors_rate(q_error, q_error_rate, q_desired, q_desired_rate):
     """Time derivative of eq. (7), from the error rates (no differencing)."""
-    q_desired = np.asarray(q_desired)
-    scaled_rate = (np.asarray(q_error_rate) - np.asarray(q_error) * np.asarray(q_desired_rate)
-                   / q_desired) / q_desired
+    scaled_rate = (q_error_rate - q_error * q_desired_rate / q_desired) / q_desired
     return scaled_rate - scaled_rate[..., _NEXT]
 
 
@@ -49,7 +48,6 @@ def coupling_difference(eps, reading: str = "consistent"):
     leg's difference) in every leg's command; then eq. (14) holds for leg n only. The
     cross-coupling error e* of eq. (8) always uses the consistent difference.
     """
-    eps = np.asarray(eps)
     own = eps - eps[..., _PREV]
     if reading == "consistent":
         return own
