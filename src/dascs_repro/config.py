@@ -1,25 +1,34 @@
 """Loading and validating the pipeline configuration before any simulation starts.
 
 :func:`validate_config` applies ``config/schema.yaml`` (types, ranges, unknown keys) and
-then the checks a schema cannot express: time steps that fit together, a payload inside
-the run, a Hurwitz reference model, trajectories the manipulator can reach within its
-legs' stroke, and a non-singular geometry. Every error is a :class:`ConfigError` whose
-message names the key, the value and what is allowed.
+then the checks a schema cannot express: finite numbers, a leg stroke that fits the leg
+bodies, a Lyapunov weight Q that is positive definite, time steps that fit together, a
+payload inside the run and on a control sample, trajectory keys that match their type,
+and trajectories the manipulator can reach (legs inside their stroke, platform above
+the base, leg Jacobian far from singular) and a pre-payload window for the settling band
+when it is relative to it. :func:`read_yaml` rejects duplicate keys,
+which YAML would otherwise resolve silently to the last one. Every error is a
+:class:`ConfigError` whose message names the key, the value and what is allowed;
+``docs/bad_inputs.md`` lists the cases.
 """
 
 from __future__ import annotations
 
+import difflib
+import json
+import math
 from pathlib import Path
 
 import jsonschema
 import numpy as np
 import yaml
 
-from .geometry import geometry_from_config, leg_jacobian, leg_lengths
+from .geometry import geometry_from_config, leg_jacobian, leg_vectors
 from .reference_model import lyapunov_matrix, reference_matrix
 from .trajectories import desired_pose
 
-__all__ = ["ConfigError", "SCHEMA_PATH", "load_config", "validate_config", "TRAJECTORY_KEYS"]
+__all__ = ["ConfigError", "SCHEMA_PATH", "TRAJECTORY_KEYS", "TRAJECTORY_OPTIONAL_KEYS",
+           "MAX_CONDITION_NUMBER", "read_yaml", "load_config", "validate_config"]
 
 SCHEMA_PATH = Path(__file__).resolve().parents[2] / "config" / "schema.yaml"
 #: Keys each trajectory type needs beyond ``type`` and ``center``.
@@ -28,59 +37,254 @@ TRAJECTORY_KEYS = {
     "helix": ("radius", "frequency", "vertical_amplitude", "vertical_frequency"),
     "rotation": ("frequency", "amplitude_deg"),
 }
-#: Leg-Jacobian condition number above which a pose counts as singular.
+#: Keys each trajectory type may take; any other key would be silently ignored.
+TRAJECTORY_OPTIONAL_KEYS = {"circle": ("phase_deg",), "helix": ("phase_deg",), "rotation": ()}
+#: Condition number of the leg Jacobian (rotational columns scaled by the platform
+#: radius, as :func:`dascs_repro.geometry.condition_number`) above which a pose counts as
+#: singular. The literal joint layout has 30.6 at home, the conventional one 2.46.
 MAX_CONDITION_NUMBER = 1e4
 #: Relative tolerance for "is a whole multiple of".
 MULTIPLE_TOLERANCE = 1e-9
+#: Longest value shown in a message.
+_MAX_SHOWN = 80
+_BOUNDS = (("minimum", ">="), ("exclusiveMinimum", ">"), ("maximum", "<="),
+           ("exclusiveMaximum", "<"))
+#: YAML tag of a merge key (``<<: *anchor``).
+_MERGE_TAG = "tag:yaml.org,2002:merge"
 
 
 class ConfigError(ValueError):
     """An invalid configuration; the message names the key."""
 
 
+
+class _StrictLoader(yaml.SafeLoader):
+    """SafeLoader that rejects a key repeated within one mapping."""
+
+
+def _construct_mapping(loader, node, deep=False):
+    seen = {}
+    for key_node, _ in node.value:
+        if key_node.tag == _MERGE_TAG:  # `<<: *anchor`; local keys may override merged ones
+            continue
+        key = loader.construct_object(key_node, deep=True)
+        line = key_node.start_mark.line + 1
+        if key in seen:
+            raise ConfigError(
+                f"{key_node.start_mark.name}, line {line}: config key {key!r} appears twice "
+                f"in one mapping (first on line {seen[key]}); YAML would silently keep the "
+                "last value: delete one")
+        seen[key] = line
+    return loader.construct_mapping(node, deep=deep)
+
+
+_StrictLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_mapping)
+
+
+def read_yaml(path):
+    """Read a YAML file; raise :class:`ConfigError` on a key repeated in a mapping."""
+    with open(path) as fh:
+        return yaml.load(fh, Loader=_StrictLoader)  # noqa: S506 - a SafeLoader subclass
+
+
 def load_config(path) -> dict:
     """Read a YAML config and validate it (raises :class:`ConfigError`)."""
-    with open(path) as fh:
-        config = yaml.safe_load(fh)
+    config = read_yaml(path)
     validate_config(config)
     return config
 
 
-def _key(path) -> str:
-    return ".".join(str(p) for p in path) or "<top level>"
+def validate_config(config) -> None:
+    """Raise :class:`ConfigError` naming every offending key; return None if valid.
+
+    Schema errors are reported first (all of them); the checks that need a schema-valid
+    config run only then, and report every error they find.
+    """
+    schema = _schema()
+    _check_schema(config, schema)
+    errors = list(_non_finite(config, ()))
+    if not errors:
+        errors += [*_leg_errors(config["plant"]["leg"]), *_controller_errors(config)]
+        for name, sc in config["scenarios"].items():
+            errors += _scenario_errors(config, name, sc)
+    if errors:
+        raise ConfigError("\n".join(errors))
 
 
-def _schema_message(error: jsonschema.ValidationError) -> str:
-    key = _key(error.absolute_path)
-    schema = error.schema if isinstance(error.schema, dict) else {}
-    if error.validator == "additionalProperties":
-        allowed = sorted(schema.get("properties", {}))
-        extra = sorted(set(error.instance) - set(allowed))
-        hint = f" (allowed: {', '.join(allowed)})" if allowed else ""
-        return f"config key `{key}`: unknown key(s) {', '.join(map(repr, extra))}{hint}"
-    if error.validator == "required":
-        return f"config key `{key}`: {error.message}"
-    if error.validator == "enum":
-        return f"config key `{key}` = {error.instance!r}: must be one of {error.validator_value}"
-    if error.validator in ("minimum", "exclusiveMinimum", "maximum", "exclusiveMaximum"):
-        bound = {"minimum": ">=", "exclusiveMinimum": ">", "maximum": "<=",
-                 "exclusiveMaximum": "<"}[error.validator]
-        return f"config key `{key}` = {error.instance!r}: must be {bound} {error.validator_value}"
-    if error.validator == "type":
-        return f"config key `{key}` = {error.instance!r}: must be of type {error.validator_value}"
-    if error.validator == "anyOf":
-        reasons = "; ".join(sorted({e.message for e in error.context}))
-        return f"config key `{key}` = {error.instance!r}: {reasons}"
-    return f"config key `{key}` = {error.instance!r}: {error.message}"
+# --- schema ----------------------------------------------------------------------------
 
-
-def _check_schema(config) -> None:
+def _schema() -> dict:
     with open(SCHEMA_PATH) as fh:
-        schema = yaml.safe_load(fh)
+        return yaml.safe_load(fh)
+
+
+def _check_schema(config, schema: dict) -> None:
     validator = jsonschema.Draft202012Validator(schema)
     errors = sorted(validator.iter_errors(config), key=lambda e: list(map(str, e.absolute_path)))
-    if errors:
-        raise ConfigError("\n".join(_schema_message(e) for e in errors))
+    messages = [m for e in errors for m in _schema_messages(e, schema, validator)]
+    if messages:
+        raise ConfigError("\n".join(dict.fromkeys(messages)))
+
+
+def _schema_messages(error: jsonschema.ValidationError, root: dict, validator) -> list[str]:
+    path = list(error.absolute_path)
+    key = _key(path)
+    node = _node_at(root, path)
+    if error.validator == "anyOf":
+        # Report the alternative of the value's own type (e.g. a payload mapping with a bad
+        # mass) rather than "is not valid under any of the given schemas".
+        for i, alternative in enumerate(error.validator_value):
+            alt = _resolve(alternative, root)
+            if "type" in alt and validator.is_type(error.instance, alt["type"]):
+                inner = [e for e in error.context if e.relative_schema_path[0] == i]
+                if alt["type"] in ("object", "array") and inner:
+                    return [m for e in inner for m in _schema_messages(e, root, validator)]
+    if error.validator == "additionalProperties" and error.validator_value is False:
+        allowed = sorted(_resolve(error.schema, root).get("properties", {}))
+        return [f"config key `{_key([*path, extra])}`: unknown key{_did_you_mean(extra, allowed)};"
+                f" `{key}` takes: {', '.join(allowed)}"
+                for extra in sorted(set(error.instance) - set(allowed))]
+    if error.validator == "required":
+        properties = _resolve(error.schema, root).get("properties", {})
+        missing = [(name, properties.get(name, {})) for name in error.validator_value
+                   if name not in error.instance]
+        return [f"config key `{_key([*path, name])}` is missing: required, "
+                f"{_allowed(child, root)}{_about(child, root)}" for name, child in missing]
+    if "propertyNames" in error.absolute_schema_path:
+        return [f"config key `{key}` has an entry named {error.instance!r}: names must match "
+                f"{error.validator_value} (they become file names and Snakemake wildcards)"]
+    return [f"config key `{key}` = {_shown(error.instance)}: must be {_allowed(node, root)}"
+            f"{_about(node, root)}"]
+
+
+def _key(path) -> str:
+    text = ""
+    for part in path:
+        text += f"[{part}]" if isinstance(part, int) else (f".{part}" if text else str(part))
+    return text or "<top level>"
+
+
+def _shown(value) -> str:
+    """A config value as YAML would spell it (JSON, and .nan/.inf), shortened."""
+    if isinstance(value, float) and not math.isfinite(value):
+        return ".nan" if math.isnan(value) else (".inf" if value > 0 else "-.inf")
+    text = json.dumps(value, default=str)
+    return text if len(text) <= _MAX_SHOWN else text[:_MAX_SHOWN - 3] + "..."
+
+
+def _did_you_mean(word: str, allowed) -> str:
+    close = difflib.get_close_matches(word, allowed, n=1)
+    return f" (did you mean `{close[0]}`?)" if close else ""
+
+
+def _resolve(node: dict, root: dict) -> dict:
+    """``node`` with its ``$ref`` (``#/$defs/...``) merged in; local keys win."""
+    while isinstance(node, dict) and "$ref" in node:
+        target = root
+        for part in node["$ref"].lstrip("#/").split("/"):
+            target = target[part]
+        node = {**target, **{k: v for k, v in node.items() if k != "$ref"}}
+    return node if isinstance(node, dict) else {}
+
+
+def _node_at(root: dict, path) -> dict:
+    """Schema node of the config value at ``path`` (through anyOf's mapping/list branch)."""
+    node = root
+    for part in path:
+        node = _resolve(node, root)
+        if "anyOf" in node:
+            wanted = "array" if isinstance(part, int) else "object"
+            node = next((_resolve(a, root) for a in node["anyOf"]
+                         if _resolve(a, root).get("type") == wanted), {})
+        if isinstance(part, int):
+            node = node.get("items", {})
+        elif part in node.get("properties", {}):
+            node = node["properties"][part]
+        else:
+            extra = node.get("additionalProperties")
+            node = extra if isinstance(extra, dict) else {}
+    return node
+
+
+def _allowed(node: dict, root: dict) -> str:
+    """What a schema node allows, in words: "a number > 0", "null or a number > 0", ..."""
+    node = _resolve(node, root)
+    if "anyOf" in node:
+        return " or ".join(_allowed(a, root) for a in node["anyOf"])
+    if "enum" in node:
+        return "one of " + ", ".join(map(_shown, node["enum"]))
+    kind = node.get("type")
+    if kind == "number":
+        bounds = [f"{op} {node[k]}" for k, op in _BOUNDS if k in node]
+        return "a finite number" + (" " + " and ".join(bounds) if bounds else "")
+    if kind == "array":
+        lo, hi = node.get("minItems"), node.get("maxItems")
+        count = (f"{lo}" if lo is not None and lo == hi else f"{lo} to {hi}" if lo and hi
+                 else f"at least {lo}" if lo else f"at most {hi}" if hi else "any number of")
+        items = "item" if (lo, hi) == (1, 1) or (lo == 1 and hi is None) else "items"
+        unique = ", all different" if node.get("uniqueItems") else ""
+        return f"a list of {count} {items}{unique}, each {_allowed(node.get('items', {}), root)}"
+    if kind == "object":
+        required = node.get("required", [])
+        if node.get("minProperties"):
+            n = node["minProperties"]
+            return f"a mapping with at least {n} {'entry' if n == 1 else 'entries'}"
+        return "a mapping" + (f" with keys {', '.join(required)}" if required else "")
+    return {"null": "null", "boolean": "true or false", "string": "a string"}.get(kind, "valid")
+
+
+def _about(node: dict, root: dict) -> str:
+    """The schema's description of a value, in parentheses (none for the whole config)."""
+    description = None if node is root else _resolve(node, root).get("description")
+    return f" ({' '.join(description.split())})" if description else ""
+
+
+# --- checks a schema cannot express ----------------------------------------------------
+
+def _non_finite(value, path):
+    if isinstance(value, dict):
+        for k, v in value.items():
+            yield from _non_finite(v, (*path, k))
+    elif isinstance(value, list):
+        for i, v in enumerate(value):
+            yield from _non_finite(v, (*path, i))
+    elif isinstance(value, float) and not math.isfinite(value):
+        yield f"config key `{_key(path)}` = {_shown(value)}: must be a finite number"
+
+
+def _leg_errors(leg: dict):
+    lo, hi = leg["min_length"], leg["max_length"]
+    body = max(leg["cylinder_length"], leg["piston_length"])
+    reach = leg["cylinder_length"] + leg["piston_length"]
+    if lo >= hi:
+        yield (f"config key `plant.leg.min_length` = {lo}: must be < plant.leg.max_length = "
+               f"{hi} m")
+    if lo < body:
+        yield (f"config key `plant.leg.min_length` = {lo}: must be >= max(cylinder_length, "
+               f"piston_length) = {body} m (a shorter leg would push the piston through the "
+               "base joint or the cylinder through the platform joint)")
+    if hi > reach:
+        yield (f"config key `plant.leg.max_length` = {hi}: must be <= cylinder_length + "
+               f"piston_length = {reach:g} m (a longer leg would pull the piston out of the "
+               "cylinder)")
+
+
+def _controller_errors(config):
+    controllers = config["controllers"]
+    common = controllers["common"]
+    rm = common["reference_model"]
+    try:
+        lyapunov_matrix(reference_matrix(rm["omega"], rm["zeta"]),
+                        np.asarray(common["lyapunov_Q"], dtype=float))
+    except ValueError:  # the schema makes D Hurwitz (omega, zeta > 0), so Q is at fault
+        yield (f"config key `controllers.common.lyapunov_Q` = {_shown(common['lyapunov_Q'])}: "
+               "must be a symmetric positive definite 2x2 matrix (Q of eq. 24)")
+    for name, block in controllers.items():
+        if name != "common" and block["type"] == "dascs":
+            for key in ("alpha", "beta"):
+                if key not in block:
+                    yield (f"config key `controllers.{name}.{key}` is missing: required for a "
+                           "controller of type dascs, a finite number >= 0")
 
 
 def _is_multiple(value: float, unit: float) -> bool:
@@ -88,84 +292,80 @@ def _is_multiple(value: float, unit: float) -> bool:
     return abs(ratio - round(ratio)) <= MULTIPLE_TOLERANCE * max(1.0, ratio)
 
 
-def _check_controllers(config) -> None:
-    controllers = config["controllers"]
-    common = controllers["common"]
-    rm = common["reference_model"]
-    try:
-        lyapunov_matrix(reference_matrix(rm["omega"], rm["zeta"]),
-                        np.asarray(common["lyapunov_Q"], dtype=float))
-    except ValueError as err:
-        raise ConfigError(f"config key `controllers.common`: {err}") from None
-    for name, block in controllers.items():
-        if name != "common" and block["type"] == "dascs":
-            for key in ("alpha", "beta"):
-                if key not in block:
-                    raise ConfigError(f"config key `controllers.{name}.{key}`: required for a "
-                                      "controller of type dascs (a number >= 0)")
-
-
-def _check_scenario(config, name: str, sc: dict) -> None:
+def _scenario_errors(config, name: str, sc: dict):
     where = f"scenarios.{name}"
     step = config["solver"]["step"]
     ts, duration = sc["sample_period"], sc["duration"]
     if step > ts or not _is_multiple(ts, step):
-        raise ConfigError(f"config key `{where}.sample_period` = {ts}: must be a whole multiple "
-                          f">= 1 of solver.step = {step}")
-    if duration < ts or not _is_multiple(duration, ts):
-        raise ConfigError(f"config key `{where}.duration` = {duration}: must be a whole multiple "
-                          f">= 1 of sample_period = {ts}")
+        yield (f"config key `{where}.sample_period` = {ts}: must be a whole multiple >= 1 of "
+               f"solver.step = {step} s")
+    timing_ok = duration >= ts and _is_multiple(duration, ts)
+    if not timing_ok:
+        yield (f"config key `{where}.duration` = {duration}: must be a whole multiple >= 1 of "
+               f"{where}.sample_period = {ts} s")
     known = [c for c in config["controllers"] if c != "common"]
     for c in sc["controllers"]:
         if c not in known:
-            raise ConfigError(f"config key `{where}.controllers` names {c!r}: not a controller "
-                              f"of `controllers` (known: {', '.join(known)})")
+            yield (f"config key `{where}.controllers` names {c!r}{_did_you_mean(c, known)}: "
+                   f"must name controllers of `controllers` (known: {', '.join(known)})")
     payload = sc["payload"]
-    if payload is not None and not 0 <= payload["time"] < duration:
-        raise ConfigError(f"config key `{where}.payload.time` = {payload['time']}: must be in "
-                          f"[0, duration = {duration}) s")
+    if payload is not None and timing_ok:
+        t_p, last = payload["time"], duration - ts
+        if not (t_p <= last + MULTIPLE_TOLERANCE * ts and _is_multiple(t_p, ts)):
+            yield (f"config key `{where}.payload.time` = {t_p}: must be a control sample time "
+                   f"k * sample_period in [0, {last:g}] s (duration = {duration} s, "
+                   f"sample_period = {ts} s)")
+        metrics = config["metrics"]
+        if metrics["settling_reference"] == "pre_payload" and t_p < metrics["settling_hold"]:
+            yield (f"config key `{where}.payload.time` = {t_p}: must be >= metrics.settling_hold "
+                   f"= {metrics['settling_hold']} s when metrics.settling_reference is "
+                   "pre_payload (the settling band is measured over that long before the "
+                   "payload); or set metrics.settling_reference: absolute")
     trajectory = sc["trajectory"]
-    for key in TRAJECTORY_KEYS[trajectory["type"]]:
-        if key not in trajectory:
-            raise ConfigError(f"config key `{where}.trajectory.{key}`: required for a "
-                              f"{trajectory['type']} trajectory")
-    _check_reachable(config, where, sc)
+    kind = trajectory["type"]
+    missing = [k for k in TRAJECTORY_KEYS[kind] if k not in trajectory]
+    for k in missing:
+        yield f"config key `{where}.trajectory.{k}` is missing: required for a {kind} trajectory"
+    takes = {"type", "center", *TRAJECTORY_KEYS[kind], *TRAJECTORY_OPTIONAL_KEYS[kind]}
+    for k in sorted(set(trajectory) - takes):
+        yield (f"config key `{where}.trajectory.{k}`: not used by a {kind} trajectory (it "
+               f"takes: {', '.join(sorted(takes))}); delete it or change `type`")
+    if not missing:
+        yield from _reach_errors(config, where, sc)
 
 
-def _check_reachable(config, where: str, sc: dict) -> None:
-    """Desired leg lengths positive, inside the stroke, and far from singular poses."""
+def _reach_errors(config, where: str, sc: dict):
+    """Desired poses at every control sample: legs in stroke, above the base, not singular."""
     geometry_cfg = dict(config["plant"]["geometry"])
     if "joint_layout" in sc:
         geometry_cfg["joint_layout"] = sc["joint_layout"]
     geometry = geometry_from_config(geometry_cfg)
     leg = config["plant"]["leg"]
-    t = np.arange(int(round(sc["duration"] / sc["sample_period"]))) * sc["sample_period"]
+    t = np.arange(max(1, int(round(sc["duration"] / sc["sample_period"])))) * sc["sample_period"]
     pose, _, _ = desired_pose(sc["trajectory"], t)
-    q = leg_lengths(geometry, pose)
+    s = leg_vectors(geometry, pose)
+    q = np.linalg.norm(s, axis=-1)
     lo, hi = leg["min_length"], leg["max_length"]
-    bad = np.argwhere((q < lo) | (q > hi))
-    if bad.size:
-        k, i = bad[0]
-        raise ConfigError(
-            f"config key `{where}.trajectory`: desired length of leg {i + 1} is {q[k, i]:.4f} m "
-            f"at t = {t[k]:.3f} s, outside the stroke [plant.leg.min_length, "
-            f"plant.leg.max_length] = [{lo}, {hi}] m (eq. 7 needs q_d > 0)")
-    cond = np.linalg.cond(leg_jacobian(geometry, pose))
+    below = np.argwhere(s[..., 2] <= 0)
+    if below.size:
+        k, i = below[0]
+        yield (f"config key `{where}.trajectory`: platform joint of leg {i + 1} is at "
+               f"z = {s[k, i, 2]:.4f} m at t = {t[k]:.3f} s: the platform must stay above "
+               "the base plane (z > 0)")
+    outside = np.argwhere((q < lo) | (q > hi))
+    if outside.size:
+        k, i = outside[0]
+        yield (f"config key `{where}.trajectory`: desired length of leg {i + 1} is "
+               f"{q[k, i]:.4f} m at t = {t[k]:.3f} s, outside the stroke [plant.leg.min_length, "
+               f"plant.leg.max_length] = [{lo}, {hi}] m (eq. 7 divides by q_d > 0)")
+    with np.errstate(invalid="ignore", divide="ignore"):  # a zero-length leg: NaN rows
+        J = leg_jacobian(geometry, pose)
+    J[..., 3:] /= geometry_cfg["platform_radius"]
+    finite = np.all(np.isfinite(J), axis=(-2, -1))
+    cond = np.full(len(J), np.inf)
+    cond[finite] = np.nan_to_num(np.linalg.cond(J[finite]), nan=np.inf, posinf=np.inf)
     worst = int(np.argmax(cond))
-    if not np.isfinite(cond[worst]) or cond[worst] > MAX_CONDITION_NUMBER:
-        raise ConfigError(
-            f"config key `{where}.trajectory`: leg Jacobian is singular at t = {t[worst]:.3f} s "
-            f"(condition number {cond[worst]:.3g} > {MAX_CONDITION_NUMBER:g}); check "
-            "plant.geometry")
-
-
-def validate_config(config) -> None:
-    """Raise :class:`ConfigError` naming the first offending key(s); return None if valid."""
-    _check_schema(config)
-    leg = config["plant"]["leg"]
-    if leg["min_length"] >= leg["max_length"]:
-        raise ConfigError(f"config key `plant.leg.min_length` = {leg['min_length']}: must be "
-                          f"< plant.leg.max_length = {leg['max_length']}")
-    _check_controllers(config)
-    for name, sc in config["scenarios"].items():
-        _check_scenario(config, name, sc)
+    if cond[worst] > MAX_CONDITION_NUMBER:
+        yield (f"config key `{where}.trajectory`: leg Jacobian is singular at t = "
+               f"{t[worst]:.3f} s (condition number {cond[worst]:.3g} > "
+               f"{MAX_CONDITION_NUMBER:g}); check plant.geometry")

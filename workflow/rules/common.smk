@@ -3,13 +3,23 @@
 import json
 from pathlib import Path
 
+from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
-from dascs_repro.config import validate_config
+from dascs_repro.config import ConfigError, read_yaml, validate_config
 from dascs_repro.figures import figure_stems
+from dascs_repro.probe import with_joint_layout
 from dascs_repro.simulate import run_config
 
-validate_config(config)  # names the offending key; raises before the DAG is built
+# Reject a bad config before the DAG is built, naming the key, the value and what is
+# allowed (docs/bad_inputs.md). read_yaml catches a repeated key, which YAML (and so
+# Snakemake's config) silently resolves to the last one.
+try:
+    for _configfile in workflow.configfiles:
+        read_yaml(_configfile)
+    validate_config(config)
+except ConfigError as _err:
+    raise WorkflowError(f"invalid configuration, no job was started:\n{_err}") from None
 validate(config, schema="../../config/schema.yaml")
 
 SCENARIOS = list(config["scenarios"])
