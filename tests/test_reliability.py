@@ -105,8 +105,6 @@ def test_write_failure_leaves_no_result(tmp_path):
     assert not csv.exists() and not meta.exists()
 
 
-@pytest.mark.xfail(strict=True, reason="write_run leaves its temporary files behind on "
-                                       "failure (fix proposed: use metrics.atomic_output)")
 def test_write_failure_leaves_no_temporary_file(tmp_path):
     with pytest.raises(TypeError):
         write_run(_tiny_series(), {"not_json": object()}, tmp_path / "run.csv.gz",

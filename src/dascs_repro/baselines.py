@@ -28,7 +28,8 @@ import pandas as pd
 import yaml
 
 from .config import ConfigError
-from .metrics import atomic_output, read_metrics, write_metrics
+from .atomic import atomic_output
+from .metrics import read_metrics, write_metrics
 from .simulate import run_config
 
 __all__ = [

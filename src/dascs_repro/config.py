@@ -23,7 +23,7 @@ import jsonschema
 import numpy as np
 import yaml
 
-from .geometry import geometry_from_config, leg_jacobian, leg_vectors
+from .geometry import condition_number, geometry_from_config, leg_vectors
 from .reference_model import lyapunov_matrix, reference_matrix
 from .trajectories import desired_pose
 
@@ -358,12 +358,7 @@ def _reach_errors(config, where: str, sc: dict):
         yield (f"config key `{where}.trajectory`: desired length of leg {i + 1} is "
                f"{q[k, i]:.4f} m at t = {t[k]:.3f} s, outside the stroke [plant.leg.min_length, "
                f"plant.leg.max_length] = [{lo}, {hi}] m (eq. 7 divides by q_d > 0)")
-    with np.errstate(invalid="ignore", divide="ignore"):  # a zero-length leg: NaN rows
-        J = leg_jacobian(geometry, pose)
-    J[..., 3:] /= geometry_cfg["platform_radius"]
-    finite = np.all(np.isfinite(J), axis=(-2, -1))
-    cond = np.full(len(J), np.inf)
-    cond[finite] = np.nan_to_num(np.linalg.cond(J[finite]), nan=np.inf, posinf=np.inf)
+    cond = condition_number(geometry, pose)
     worst = int(np.argmax(cond))
     if cond[worst] > MAX_CONDITION_NUMBER:
         yield (f"config key `{where}.trajectory`: leg Jacobian is singular at t = "

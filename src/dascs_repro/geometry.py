@@ -217,8 +217,8 @@ def pose_jacobian(geometry: Geometry, pose) -> np.ndarray:
     return np.concatenate([J[..., :3], J[..., 3:] @ E], axis=-1)
 
 
-def condition_number(geometry: Geometry, pose, length_scale: float | None = None) -> float:
-    """2-norm condition number of the leg Jacobian at ``pose``.
+def condition_number(geometry: Geometry, pose, length_scale: float | None = None):
+    """2-norm condition number of the leg Jacobian at ``pose`` (shape (6,) or (n, 6)).
 
     Parameters
     ----------
@@ -226,12 +226,21 @@ def condition_number(geometry: Geometry, pose, length_scale: float | None = None
         Characteristic length (m) that divides the rotational columns so that both halves
         of J carry the same unit; defaults to the platform radius. Without it the number
         depends on the choice of units.
+
+    Returns
+    -------
+    float or ndarray, shape (n,)
+        ``inf`` where J is singular or undefined (a zero-length leg).
     """
     if length_scale is None:
         length_scale = float(np.linalg.norm(geometry.platform_joints[0, :2]))
-    J = leg_jacobian(geometry, pose).copy()
+    with np.errstate(invalid="ignore", divide="ignore"):  # a zero-length leg: NaN rows
+        J = leg_jacobian(geometry, pose)
     J[..., 3:] /= length_scale
-    return float(np.linalg.cond(J))
+    finite = np.all(np.isfinite(J), axis=(-2, -1))
+    cond = np.full(finite.shape, np.inf)
+    cond[finite] = np.nan_to_num(np.linalg.cond(J[finite]), nan=np.inf, posinf=np.inf)
+    return float(cond) if cond.ndim == 0 else cond
 
 
 def forward_kinematics(geometry: Geometry, lengths, initial_pose=None) -> np.ndarray:

@@ -12,19 +12,19 @@ only reading under which the paper's "mm" for eps is numerically meaningful.
 
 from __future__ import annotations
 
-import contextlib
 import os
-import tempfile
-from collections.abc import Iterable, Iterator
+from collections.abc import Iterable
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
+from .atomic import atomic_output
+
 __all__ = [
     "LEGS", "QUANTITIES", "UNITS", "MM_PER_M", "EPS_SCALE", "METRIC_COLUMNS",
     "SeriesError", "require_columns", "required_series_columns", "quantity_values",
-    "compute_metrics", "write_metrics", "read_metrics", "atomic_output",
+    "compute_metrics", "write_metrics", "read_metrics",
 ]
 
 #: Leg numbers, in the ring order of eq. (7).
@@ -199,25 +199,6 @@ def read_metrics(path: str | os.PathLike) -> pd.DataFrame:
     metrics = pd.read_csv(path, dtype={"quantity": str, "unit": str, "settled": bool})
     require_columns(metrics, METRIC_COLUMNS, f"metrics file {path}")
     return metrics
-
-
-@contextlib.contextmanager
-def atomic_output(path: str | os.PathLike) -> Iterator[Path]:
-    """Yield a temporary path beside ``path``; on success rename it onto ``path``.
-
-    On any exception the temporary file is removed and ``path`` is left untouched, so a
-    crash never leaves a partial output. Writers must not infer the format from the
-    temporary name's suffix (``.tmp``).
-    """
-    path = Path(path)
-    fd, tmp_name = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    os.close(fd)
-    tmp = Path(tmp_name)
-    try:
-        yield tmp
-        os.replace(tmp, path)
-    finally:
-        tmp.unlink(missing_ok=True)
 
 
 def _window_stats(values: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

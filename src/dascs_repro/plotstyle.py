@@ -18,7 +18,7 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 from matplotlib.transforms import blended_transform_factory
 
-from .metrics import atomic_output
+from .atomic import atomic_output
 
 __all__ = ["COLUMN_WIDTH", "DPI", "RC_PARAMS", "CONTROLLER_COLORS", "FALLBACK_COLORS",
            "LEG_COLORS", "DESIRED_STYLE", "style_context", "new_figure", "controller_colors",

@@ -11,7 +11,8 @@ import json
 
 import pandas as pd
 
-from .metrics import atomic_output, compute_metrics
+from .atomic import atomic_output
+from .metrics import compute_metrics
 from .simulate import SimulationError, run_closed_loop
 
 __all__ = ["with_joint_layout", "probe_run", "write_probe", "read_probe"]

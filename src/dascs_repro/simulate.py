@@ -10,15 +10,14 @@ from __future__ import annotations
 
 import json
 import math
-import os
 import platform as _platform
 import time
 from importlib import metadata as _metadata
-from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
+from .atomic import atomic_output
 from .controllers import make_controller
 from .geometry import euler_zyx_from_rotation, geometry_from_config
 from .plant import build_plant
@@ -199,15 +198,10 @@ def _json_default(value):
 def write_run(series: pd.DataFrame, meta: dict, csv_path, json_path) -> None:
     """Write the time series (gzip CSV, mtime 0 so bytes are reproducible) and metadata.
 
-    Both go to temporary files in the target directory first and are renamed only when
-    both are complete.
+    Both are written to temporary files and renamed only when both are complete
+    (:func:`~dascs_repro.atomic.atomic_output`): a failure leaves neither.
     """
-    csv_path, json_path = Path(csv_path), Path(json_path)
-    csv_path.parent.mkdir(parents=True, exist_ok=True)
-    tmp_csv = csv_path.with_name(f".{csv_path.name}.tmp")
-    tmp_json = json_path.with_name(f".{json_path.name}.tmp")
-    series.to_csv(tmp_csv, index=False, float_format=CSV_FLOAT_FORMAT,
-                  compression={"method": "gzip", "mtime": 0})
-    tmp_json.write_text(json.dumps(meta, indent=2, sort_keys=True, default=_json_default) + "\n")
-    os.replace(tmp_csv, csv_path)
-    os.replace(tmp_json, json_path)
+    with atomic_output(csv_path) as tmp_csv, atomic_output(json_path) as tmp_json:
+        series.to_csv(tmp_csv, index=False, float_format=CSV_FLOAT_FORMAT,
+                      compression={"method": "gzip", "mtime": 0})
+        tmp_json.write_text(json.dumps(meta, indent=2, sort_keys=True, default=_json_default) + "\n")

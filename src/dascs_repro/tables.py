@@ -16,7 +16,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from .metrics import atomic_output, require_columns
+from .atomic import atomic_output
+from .metrics import require_columns
 
 __all__ = ["STATISTICS", "read_paper_table2", "paper_controllers", "build_table2",
            "write_table2", "table2_markdown", "table2_latex"]

@@ -16,7 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..metrics import atomic_output
+from ..atomic import atomic_output
 from .records import KINDS, VERDICTS, format_value
 
 __all__ = ["JSON_DIGITS", "audit_json", "audit_markdown", "write_audit"]
@@ -32,7 +32,7 @@ def write_audit(result: dict, json_path: str | os.PathLike,
     """Write ``result`` to ``json_path`` and ``md_path``, each atomically.
 
     Each file is written to a temporary file beside it and renamed onto it
-    (:func:`dascs_repro.metrics.atomic_output`), so a crash leaves no partial file.
+    (:func:`dascs_repro.atomic.atomic_output`), so a crash leaves no partial file.
     Returns the two paths.
     """
     paths = (Path(json_path), Path(md_path))
