@@ -283,13 +283,13 @@ def test_cli_exit_codes(setup, config, capsys):
 
 @pytest.mark.slow
 def test_gain_change_in_a_short_run_fails_the_comparison(tmp_path, config):
-    """The real plant: DASCS alpha +10 % moves only DASCS and names the changed key."""
+    """The real plant: DASCS beta +10 % moves only DASCS and names the changed key."""
     short = copy.deepcopy(config)
     scenario = next(iter(short["scenarios"].values()))
     scenario.update(duration=1.0, payload={**scenario["payload"], "time": 0.5})
     short["scenarios"] = {"short": scenario}
     dascs = next(c for c in scenario["controllers"] if short["controllers"][c]["type"] == "dascs")
-    assert short["controllers"][dascs]["alpha"] > 0, "the test perturbs a non-zero alpha"
+    assert short["controllers"][dascs]["beta"] > 0, "the test perturbs a non-zero beta"
 
     def simulate(cfg, controllers):
         for controller in controllers:
@@ -307,7 +307,7 @@ def test_gain_change_in_a_short_run_fails_the_comparison(tmp_path, config):
     b.update_baselines(short, tmp_path / "metrics", tmp_path / "sim", baselines)
 
     tuned = copy.deepcopy(short)
-    tuned["controllers"][dascs]["alpha"] *= 1.1
+    tuned["controllers"][dascs]["beta"] *= 1.1
     simulate(tuned, [dascs])
     result = b.compare_baselines(tuned, tmp_path / "metrics", tmp_path / "sim", baselines)
     assert not result.passed
@@ -315,6 +315,6 @@ def test_gain_change_in_a_short_run_fails_the_comparison(tmp_path, config):
     assert len(result.violations) > len(QUANTITIES)  # a gain moves many numbers at once
     changes = {p.run: p.config_changes for p in result.provenance}
     assert changes.pop(f"short/{dascs}") == (
-        f"controller_config.alpha: {short['controllers'][dascs]['alpha']!r} -> "
-        f"{tuned['controllers'][dascs]['alpha']!r}",)
+        f"controller_config.beta: {short['controllers'][dascs]['beta']!r} -> "
+        f"{tuned['controllers'][dascs]['beta']!r}",)
     assert all(c == () for c in changes.values())

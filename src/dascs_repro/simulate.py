@@ -8,6 +8,7 @@ failed run never leaves a file that looks like a result.
 
 from __future__ import annotations
 
+import gzip
 import json
 import math
 import platform as _platform
@@ -196,12 +197,15 @@ def _json_default(value):
 
 
 def write_run(series: pd.DataFrame, meta: dict, csv_path, json_path) -> None:
-    """Write the time series (gzip CSV, mtime 0 so bytes are reproducible) and metadata.
+    """Write the time series (gzip CSV with reproducible bytes) and the metadata.
 
     Both are written to temporary files and renamed only when both are complete
     (:func:`~dascs_repro.atomic.atomic_output`): a failure leaves neither.
     """
+    csv_text = series.to_csv(index=False, float_format=CSV_FLOAT_FORMAT)
     with atomic_output(csv_path) as tmp_csv, atomic_output(json_path) as tmp_json:
-        series.to_csv(tmp_csv, index=False, float_format=CSV_FLOAT_FORMAT,
-                      compression={"method": "gzip", "mtime": 0})
+        # gzip header without file name or time: the bytes depend on the data only
+        with open(tmp_csv, "wb") as raw, gzip.GzipFile(filename="", mode="wb", fileobj=raw,
+                                                        mtime=0) as gz:
+            gz.write(csv_text.encode("utf-8"))
         tmp_json.write_text(json.dumps(meta, indent=2, sort_keys=True, default=_json_default) + "\n")
