@@ -70,13 +70,17 @@ def test_without_metrics_every_claim_cannot_be_tested(audit):
 
 def test_written_report_is_byte_identical_across_runs(audit, tmp_path):
     again = run_audit(PAPER_DIR, None, GEOMETRY, 3.0)
-    first = write_audit(audit, tmp_path / "a" / "paper_audit.json", tmp_path / "a" / "paper_audit.md")
-    second = write_audit(again, tmp_path / "b" / "paper_audit.json", tmp_path / "b" / "paper_audit.md")
+    names = ("paper_audit.json", "paper_audit.md", "paper_audit_claims.json")
+    first = write_audit(audit, *(tmp_path / "a" / n for n in names))
+    second = write_audit(again, *(tmp_path / "b" / n for n in names))
     for one, two in zip(first, second):
         assert one.read_bytes() == two.read_bytes()
-    assert sorted(p.name for p in (tmp_path / "a").iterdir()) == ["paper_audit.json",
-                                                                  "paper_audit.md"]
-    assert json.loads(first[0].read_text(encoding="utf-8"))["findings"] == audit["findings"]
+    assert sorted(p.name for p in (tmp_path / "a").iterdir()) == sorted(names)
+    # DESIGN.md: paper_audit.json is the list of findings; claims go beside it.
+    assert json.loads(first[0].read_text(encoding="utf-8")) == audit["findings"]
+    claims = json.loads(first[2].read_text(encoding="utf-8"))
+    assert [c["id"] for c in claims["claims"]] == [c["id"] for c in audit["claims"]]
+    assert len(claims["passed_checks"]) == len(audit["passed_checks"])
 
 
 def test_json_floats_are_canonical():
@@ -86,7 +90,7 @@ def test_json_floats_are_canonical():
 
 
 def test_markdown_sections_and_counts(audit, tmp_path):
-    _, md = write_audit(audit, tmp_path / "a.json", tmp_path / "a.md")
+    _, md, _ = write_audit(audit, tmp_path / "a.json", tmp_path / "a.md", tmp_path / "c.json")
     text = md.read_text(encoding="utf-8")
     counts = Counter(f["kind"] for f in audit["findings"])
     for kind in KINDS:

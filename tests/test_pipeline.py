@@ -136,8 +136,7 @@ def test_audit(completed_copy):
         pytest.skip(AUDIT_SKIP)
     result = snakemake(completed_copy, "--cores", "1")
     assert {job.name for job in parse_jobs(result.stdout).values()} == OMITTED_JOBS
-    audit = json.loads((completed_copy / "results/audit/paper_audit.json").read_text())
-    findings = audit["findings"]
+    findings = json.loads((completed_copy / "results/audit/paper_audit.json").read_text())
     assert findings and all(FINDING_KEYS <= set(f) and f["kind"] in FINDING_KINDS
                             for f in findings)
     assert (completed_copy / "results/audit/paper_audit.md").stat().st_size > 0

@@ -28,6 +28,7 @@ rule audit:
         json="results/audit/paper_audit.json",
         md=report("results/audit/paper_audit.md", caption="../report/audit.rst",
                   category="Paper audit"),
+        claims="results/audit/paper_audit_claims.json",
     params:
         controllers=scenario_controllers(AUDIT_SCENARIO) if AUDIT_SCENARIO else [],
         geometry=config["plant"]["geometry"],

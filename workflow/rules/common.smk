@@ -54,7 +54,7 @@ def figure_files(scenario):
 
 
 def all_outputs():
-    outputs = ["results/audit/paper_audit.json", "results/audit/paper_audit.md"]
+    outputs = [f"results/audit/paper_audit{s}" for s in (".json", ".md", "_claims.json")]
     for s in SCENARIOS:
         outputs += list(metrics_of(s).values())
         outputs += [f"results/tables/table2_{s}.{ext}" for ext in ("csv", "md", "tex")]

@@ -12,4 +12,4 @@ p = snakemake.params
 metrics = {c: read_metrics(snakemake.input[c]) for c in p.controllers}
 extra = {"literal_layout": read_probe(snakemake.input.probe)}
 result = run_audit(Path("config/paper"), metrics, p.geometry, p.payload_time, extra)
-write_audit(result, snakemake.output.json, snakemake.output.md)
+write_audit(result, snakemake.output.json, snakemake.output.md, snakemake.output.claims)

@@ -27,23 +27,27 @@ JSON_DIGITS = 6
 _UNITLESS = ("ratio", "settled")
 
 
-def write_audit(result: dict, json_path: str | os.PathLike,
-                md_path: str | os.PathLike) -> tuple[Path, Path]:
-    """Write ``result`` to ``json_path`` and ``md_path``, each atomically.
+def write_audit(result: dict, json_path: str | os.PathLike, md_path: str | os.PathLike,
+                claims_path: str | os.PathLike) -> tuple[Path, Path, Path]:
+    """Write the audit: findings, report, claims; each file atomically.
 
-    Each file is written to a temporary file beside it and renamed onto it
-    (:func:`dascs_repro.atomic.atomic_output`), so a crash leaves no partial file.
-    Returns the two paths.
+    ``json_path`` holds the list of findings (the DESIGN.md contract of
+    ``results/audit/paper_audit.json``), ``claims_path`` the claims with their verdicts
+    and the passed checks, ``md_path`` all of it for people. Each file is written to a
+    temporary file beside it and renamed onto it (:func:`dascs_repro.atomic.atomic_output`),
+    so a crash leaves no partial file. Returns the three paths.
     """
-    paths = (Path(json_path), Path(md_path))
-    for path, text in zip(paths, (audit_json(result), audit_markdown(result))):
+    paths = (Path(json_path), Path(md_path), Path(claims_path))
+    texts = (audit_json(result["findings"]), audit_markdown(result),
+             audit_json({"claims": result["claims"], "passed_checks": result["passed_checks"]}))
+    for path, text in zip(paths, texts):
         path.parent.mkdir(parents=True, exist_ok=True)
         with atomic_output(path) as tmp:
             tmp.write_text(text, encoding="utf-8")
     return paths
 
 
-def audit_json(result: dict) -> str:
+def audit_json(result) -> str:
     """The audit as canonical JSON text (sorted keys, fixed float precision)."""
     return json.dumps(_canonical(result), sort_keys=True, indent=2, ensure_ascii=False) + "\n"
 
