@@ -124,7 +124,8 @@ def snakemake_command(*args) -> list[str]:
 
 
 def snakemake_env() -> dict:
-    return os.environ | {"MPLBACKEND": "Agg"}
+    # unbuffered: a run killed mid-way still has every line it printed, in order
+    return os.environ | {"MPLBACKEND": "Agg", "PYTHONUNBUFFERED": "1"}
 
 
 def snakemake(repo: Path, *args, check: bool = True) -> subprocess.CompletedProcess:
