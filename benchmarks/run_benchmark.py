@@ -122,10 +122,12 @@ def _repo_copy(config: dict | None = None) -> Path:
     return tmp
 
 
-def _snakemake_wall(workdir: Path, cores: int, targets=()) -> float:
+def _snakemake_wall(workdir: Path, cores: int, targets=("all",)) -> float:
     start = time.perf_counter()
-    subprocess.run([sys.executable, "-m", "snakemake", "--cores", str(cores), "--quiet", "all",
-                    *targets], cwd=workdir, check=True, capture_output=True)
+    run = subprocess.run([sys.executable, "-m", "snakemake", *targets, "--cores", str(cores),
+                          "--quiet", "all"], cwd=workdir, capture_output=True, text=True)
+    if run.returncode:
+        raise RuntimeError(f"snakemake failed in {workdir}:\n{run.stdout[-2000:]}{run.stderr[-2000:]}")
     return time.perf_counter() - start
 
 
