@@ -3,26 +3,20 @@
 from __future__ import annotations
 
 import math
-from pathlib import Path
 
 import numpy as np
 import pandas as pd
 import pytest
 
+from conftest import PAPER_DIR, TABLE1_GEOMETRY
 from dascs_repro.audit import AuditError
 from dascs_repro.audit.claims import check_setup, evaluate_claims, summarize_runs
 from dascs_repro.audit.paper_data import load_paper
 from dascs_repro.audit.records import Finding, PassedCheck
 from dascs_repro.metrics import METRIC_COLUMNS, QUANTITIES, UNITS
 
-PAPER_DIR = Path(__file__).resolve().parents[1] / "config" / "paper"
-GEOMETRY = {"joint_layout": "conventional", "base_radius": 0.36, "platform_radius": 0.27,
-            "home_height": 0.5, "base_offset_angle_deg": 2.5, "platform_offset_angle_deg": 10}
+GEOMETRY = TABLE1_GEOMETRY
 
-
-@pytest.fixture(scope="module")
-def paper():
-    return load_paper(PAPER_DIR)
 
 
 def metrics_table(level: float, settled: bool, settling_time: float = math.nan,

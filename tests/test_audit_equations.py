@@ -2,25 +2,18 @@
 
 from __future__ import annotations
 
-from pathlib import Path
 
 import pytest
 
+from conftest import PAPER_DIR, TABLE1_GEOMETRY
 from dascs_repro.audit import AuditError
 from dascs_repro.audit import equations as eq
 from dascs_repro.audit.expressions import evaluate, expression_names
 from dascs_repro.audit.paper_data import load_paper, paper_from_mappings
 from dascs_repro.audit.records import Finding, PassedCheck
 
-PAPER_DIR = Path(__file__).resolve().parents[1] / "config" / "paper"
-#: Table 1 dimensions, the pipeline's plant.geometry block.
-GEOMETRY = {"joint_layout": "conventional", "base_radius": 0.36, "platform_radius": 0.27,
-            "home_height": 0.5, "base_offset_angle_deg": 2.5, "platform_offset_angle_deg": 10}
+GEOMETRY = TABLE1_GEOMETRY
 
-
-@pytest.fixture(scope="module")
-def paper():
-    return load_paper(PAPER_DIR)
 
 
 def split(results) -> tuple[dict, dict]:

@@ -21,10 +21,6 @@ PAPER_DIR = REPO / "config" / "paper"
 PAPER_MD = REPO.parent / "shared" / "paper" / "paper.md"
 
 
-@pytest.fixture(scope="module")
-def paper():
-    return load_paper(PAPER_DIR)
-
 
 @pytest.fixture(scope="module")
 def paper_text():

@@ -5,20 +5,18 @@ from __future__ import annotations
 import json
 import math
 from collections import Counter
-from pathlib import Path
 
 import numpy as np
 import pandas as pd
 import pytest
 
+from conftest import PAPER_DIR, TABLE1_GEOMETRY
 from dascs_repro.audit import AuditError, run_audit, write_audit
 from dascs_repro.audit.records import KINDS
 from dascs_repro.audit.report import audit_json
 from dascs_repro.metrics import METRIC_COLUMNS, QUANTITIES, UNITS
 
-PAPER_DIR = Path(__file__).resolve().parents[1] / "config" / "paper"
-GEOMETRY = {"joint_layout": "conventional", "base_radius": 0.36, "platform_radius": 0.27,
-            "home_height": 0.5, "base_offset_angle_deg": 2.5, "platform_offset_angle_deg": 10}
+GEOMETRY = TABLE1_GEOMETRY
 #: Findings the audit must report on the real paper (the issue's list, each verified
 #: against paper.md); the audit may report more.
 EXPECTED_FINDINGS = {
