@@ -79,17 +79,19 @@ def test_statics_and_payload_weight(config, geometry):
     after = forces[series.t > 2.8].mean(axis=0)
     expected_before = static_leg_forces(geometry, config["plant"], geometry.home_pose)
     expected_after = static_leg_forces(geometry, config["plant"], geometry.home_pose, 40.0)
-    # The adaptive f has settled to within 0.5 N per leg (0.5 % of the loaded value).
-    np.testing.assert_allclose(before, expected_before, atol=0.5)
-    np.testing.assert_allclose(after, expected_after, atol=0.5)
+    # The adaptive f has settled: measured 4e-6 N off the virtual-work forces (40.6 N
+    # and 116.6 N per leg); 0.01 N leaves room for other machines, not for a model error.
+    np.testing.assert_allclose(before, expected_before, atol=0.01)
+    np.testing.assert_allclose(after, expected_after, atol=0.01)
     n = leg_vectors(geometry, geometry.home_pose)
     n_z = n[:, 2] / np.linalg.norm(n, axis=1)
     # Summed vertical component rises by the payload's weight 40 * 9.81 N.
-    assert abs((after - before) @ n_z - 40.0 * config["plant"]["gravity"]) < 1.0
+    assert abs((after - before) @ n_z - 40.0 * config["plant"]["gravity"]) < 0.05
 
 
 def test_energy_without_gravity_or_actuation(config, geometry):
-    """rho_inf = 1 (no numerical damping): energy drifts < 0.1 % over 1 s of free motion."""
+    """rho_inf = 1 (no numerical damping): energy drifts < 1e-6 relative over 1 s of free
+    motion (measured 2.7e-8: the motion is smooth, the 1 ms step resolves it)."""
     traj = config["scenarios"]["paper"]["trajectory"]
     p0, v0, _ = desired_pose(traj, 0.0)
     omega = np.array([0.3, -0.2, 0.5])
@@ -99,4 +101,4 @@ def test_energy_without_gravity_or_actuation(config, geometry):
     assert solve(plant, simulation_settings(solver, 1.0))
     e1 = plant.mechanical_energy()
     assert e0 > 0.5  # J: the legs and platform really move
-    assert abs(e1 - e0) / e0 < 1e-3
+    assert abs(e1 - e0) / e0 < 1e-6
