@@ -8,6 +8,7 @@ import sys
 from pathlib import Path
 
 from .config import ConfigError, load_config
+from .simulate import SimulationError
 
 __all__ = ["main"]
 
@@ -16,6 +17,11 @@ def _simulate(args) -> None:
     from .simulate import run_closed_loop, run_config, write_run
 
     config = load_config(args.config)
+    for key, name in (("scenarios", args.scenario), ("controllers", args.controller)):
+        known = [k for k in config[key] if k != "common"]
+        if name not in known:
+            raise ConfigError(f"{key[:-1]} {name!r} is not in `{key}` of {args.config} "
+                              f"(known: {', '.join(known)})")
     series, meta = run_closed_loop(run_config(config, args.scenario, args.controller))
     out = Path(args.out_dir) / args.scenario
     write_run(series, meta, out / f"{args.controller}.csv.gz", out / f"{args.controller}.json")
@@ -103,4 +109,7 @@ def main(argv=None) -> int:
     except ConfigError as err:
         print(f"configuration error: {err}", file=sys.stderr)
         return 2
+    except SimulationError as err:
+        print(f"simulation failed: {err}", file=sys.stderr)
+        return 1
     return 0

@@ -1,0 +1,51 @@
+"""The command line: one run from one command, clear errors, exit codes."""
+import gzip
+
+import pandas as pd
+import pytest
+import yaml
+
+from dascs_repro.cli import main
+from dascs_repro.simulate import TIME_SERIES_COLUMNS
+
+
+@pytest.fixture
+def short_config(tmp_path, config):
+    cfg = dict(config, scenarios={"short": dict(config["scenarios"]["paper"], duration=0.5,
+                                                payload=None)})
+    path = tmp_path / "config.yaml"
+    path.write_text(yaml.safe_dump(cfg))
+    return path
+
+
+def test_simulate_writes_series_and_metadata(tmp_path, short_config, capsys):
+    out = tmp_path / "sim"
+    assert main(["simulate", "--config", str(short_config), "--scenario", "short",
+                 "--controller", "DASCS", "--out-dir", str(out)]) == 0
+    with gzip.open(out / "short" / "DASCS.csv.gz", "rt") as fh:
+        series = pd.read_csv(fh)
+    assert list(series.columns) == list(TIME_SERIES_COLUMNS) and len(series) == 500
+    assert (out / "short" / "DASCS.json").is_file()
+    assert "short/DASCS: 500 samples" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--scenario", "short", "--controller", "PID"], "controller 'PID' is not in `controllers`"),
+    (["--scenario", "nope", "--controller", "DASCS"], "scenario 'nope' is not in `scenarios`"),
+])
+def test_unknown_names_are_configuration_errors(tmp_path, short_config, capsys, args, message):
+    assert main(["simulate", "--config", str(short_config), *args,
+                 "--out-dir", str(tmp_path)]) == 2
+    assert message in capsys.readouterr().err
+    assert not list(tmp_path.glob("*/*.csv.gz"))
+
+
+def test_failed_simulation_exits_1_and_names_the_cause(tmp_path, short_config, capsys):
+    cfg = yaml.safe_load(short_config.read_text())
+    cfg["plant"]["actuator_force_limit"] = 1.0
+    short_config.write_text(yaml.safe_dump(cfg))
+    assert main(["simulate", "--config", str(short_config), "--scenario", "short",
+                 "--controller", "SMRAC", "--out-dir", str(tmp_path / "sim")]) == 1
+    err = capsys.readouterr().err
+    assert "scenario 'short', controller 'SMRAC'" in err and "actuator_force_limit" in err
+    assert not (tmp_path / "sim" / "short" / "SMRAC.csv.gz").exists()
