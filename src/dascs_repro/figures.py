@@ -55,6 +55,8 @@ _TIME_LABEL = "t (s)"
 _GRID_HEIGHT, _LEGS_HEIGHT, _PATH_HEIGHT = 4.2, 2.6, 3.3
 #: Ticks per axis of the path figures, and the 3-D view's zoom (fits labels at 3.5 in).
 _PATH_TICKS, _ZOOM_3D = 5, 0.85
+#: Height (in) of the X-Y error panel under figure 13.
+_ERROR_PANEL = 1.4
 
 
 def plot_sync_errors_overlay(series: Mapping[str, pd.DataFrame],
@@ -117,12 +119,16 @@ def plot_leg_errors(df: pd.DataFrame, controller: str, kind: str,
     return fig
 
 
-def plot_xy_tracking(series: Mapping[str, pd.DataFrame]) -> Figure:
+def plot_xy_tracking(series: Mapping[str, pd.DataFrame],
+                     payload_time: float | None = None) -> Figure:
     """Figure 13: X-Y path of the platform (mm), desired vs every controller.
 
     The desired path is taken from the first series (all runs of a scenario share it).
+    Below it, the distance from the desired point in the X-Y plane over time (mm): when
+    the errors are far below the circle's radius, the paths alone cannot tell the
+    controllers apart, and this panel can.
     """
-    return _path_figure(series, three_d=False)
+    return _path_figure(series, three_d=False, payload_time=payload_time)
 
 
 def plot_xyz_tracking(series: Mapping[str, pd.DataFrame]) -> Figure:
@@ -165,7 +171,7 @@ def make_all_figures(series: Mapping[str, pd.DataFrame], out_dir: str | os.PathL
     _check(series, ["t", *_leg_columns("eps"), *_leg_columns("qe"), *_POSITIONS,
                     *(f"{c}_d" for c in _POSITIONS)])
     builders = {"fig08_sync_errors_both": partial(plot_sync_errors_overlay, series, payload_time),
-                "fig13_xy_tracking": partial(plot_xy_tracking, series),
+                "fig13_xy_tracking": partial(plot_xy_tracking, series, payload_time),
                 "fig14_xyz_tracking": partial(plot_xyz_tracking, series)}
     for stem, kind, ctrl in _PER_CONTROLLER:
         if ctrl in series:
@@ -178,15 +184,22 @@ def make_all_figures(series: Mapping[str, pd.DataFrame], out_dir: str | os.PathL
     return paths
 
 
-def _path_figure(series: Mapping[str, pd.DataFrame], three_d: bool) -> Figure:
-    """Desired (black dashed) and actual paths in mm, in the X-Y plane or in 3-D."""
+def _path_figure(series: Mapping[str, pd.DataFrame], three_d: bool,
+                 payload_time: float | None = None) -> Figure:
+    """Desired (black dashed) and actual paths in mm, in the X-Y plane or in 3-D.
+
+    The X-Y figure has a second panel: the X-Y tracking error magnitude over time.
+    """
     axes_names = _POSITIONS if three_d else _POSITIONS[:2]
     _check(series, [*axes_names, *(f"{c}_d" for c in axes_names)])
     colors = plotstyle.controller_colors(series)
     first = next(iter(series.values()))
     with plotstyle.style_context():
-        fig = plotstyle.new_figure(_PATH_HEIGHT)
-        ax = fig.add_subplot(projection="3d" if three_d else None)
+        fig = plotstyle.new_figure(_PATH_HEIGHT if three_d else _PATH_HEIGHT + _ERROR_PANEL)
+        if three_d:
+            ax = fig.add_subplot(projection="3d")
+        else:
+            ax, ax_err = fig.subplots(2, 1, height_ratios=(_PATH_HEIGHT, _ERROR_PANEL))
         ax.plot(*_mm(first, [f"{c}_d" for c in axes_names]), **plotstyle.DESIRED_STYLE,
                 label="desired", zorder=3)
         for name, df in series.items():
@@ -198,6 +211,12 @@ def _path_figure(series: Mapping[str, pd.DataFrame], three_d: bool) -> Figure:
             ax.set_box_aspect(None, zoom=_ZOOM_3D)   # keeps the Z label inside the figure
         else:
             ax.set_aspect("equal", adjustable="datalim")
+            _check(series, ["t"])
+            for name, df in series.items():
+                dx, dy = (np.subtract(*_mm(df, [f"{c}_d", c])) for c in axes_names)
+                ax_err.plot(df["t"], np.hypot(dx, dy), color=colors[name])
+            plotstyle.mark_payload(ax_err, payload_time)
+            ax_err.set(xlabel=_TIME_LABEL, ylabel="X-Y error (mm)")
         fig.legend(loc="outside upper center", ncols=len(series) + 1)
     return fig
 
