@@ -8,6 +8,7 @@ rule literal_layout_probe:
     output:
         "results/audit/literal_layout_probe.json",
     params:
+        code=CODE,
         run_configs={c: with_joint_layout(run_config(config, AUDIT_SCENARIO, c), "literal")
                      for c in (scenario_controllers(AUDIT_SCENARIO) if AUDIT_SCENARIO else [])},
         settling_band=config["metrics"]["settling_band"],
@@ -30,6 +31,7 @@ rule audit:
                   category="Paper audit"),
         claims="results/audit/paper_audit_claims.json",
     params:
+        code=CODE,
         controllers=scenario_controllers(AUDIT_SCENARIO) if AUDIT_SCENARIO else [],
         geometry=config["plant"]["geometry"],
         payload_time=payload_time(AUDIT_SCENARIO) if AUDIT_SCENARIO else None,

@@ -9,6 +9,7 @@ from snakemake.utils import validate
 from dascs_repro.config import ConfigError, read_yaml, validate_config
 from dascs_repro.figures import figure_stems
 from dascs_repro.probe import with_joint_layout
+from dascs_repro.provenance import source_fingerprint
 from dascs_repro.simulate import run_config
 
 # Reject a bad config before the DAG is built, naming the key, the value and what is
@@ -23,6 +24,8 @@ except ConfigError as _err:
 validate(config, schema="../../config/schema.yaml")
 
 SCENARIOS = list(config["scenarios"])
+# Every rule takes this as a parameter: editing the package reruns what it computed.
+CODE = source_fingerprint()
 CONTROLLERS = [c for c in config["controllers"] if c != "common"]
 
 

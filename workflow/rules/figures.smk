@@ -13,6 +13,7 @@ for _scenario in SCENARIOS:
              if f.endswith(".png") else f
              for f in figure_files(_scenario)],
         params:
+            code=CODE,
             payload_time=payload_time(_scenario),
             out_dir=f"paper_figures/{_scenario}",
             controllers=scenario_controllers(_scenario),

@@ -4,6 +4,7 @@ rule metrics:
     output:
         "results/metrics/{scenario}/{controller}.csv",
     params:
+        code=CODE,
         payload_time=lambda w: payload_time(w.scenario),
         settling_band=config["metrics"]["settling_band"],
         settling_hold=config["metrics"]["settling_hold"],

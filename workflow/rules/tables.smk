@@ -8,6 +8,7 @@ rule table2:
         md="results/tables/table2_{scenario}.md",
         tex="results/tables/table2_{scenario}.tex",
     params:
+        code=CODE,
         controllers=lambda w: scenario_controllers(w.scenario),
     log:
         "logs/tables/{scenario}.log",
