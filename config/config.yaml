@@ -40,6 +40,9 @@ plant:
 solver:                            # Exudyn implicit generalized-alpha, fixed step
   step: 0.001                      # s (the paper does not state its solver step)
   spectral_radius: 0.8             # rho_inf: 1 = no numerical damping
+  # 1e-6 would take 3.6 instead of 4.4 Newton iterations per step (~15 % faster) but
+  # moves the results by up to 3e-6 relative, more than the baseline tolerances allow
+  # for machine-to-machine noise; accuracy and tight CI win.
   newton_relative_tolerance: 1.0e-8
   newton_absolute_tolerance: 1.0e-10
   modified_newton: true            # reuse the Jacobian while Newton contracts ...
