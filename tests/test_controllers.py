@@ -147,3 +147,26 @@ def test_make_controller_types(config):
     assert isinstance(make_controller({"type": "dascs", "alpha": 1, "beta": 1}, common, TS), DASCS)
     with pytest.raises(ValueError, match="'pid' is not one of"):
         make_controller({"type": "pid"}, common, TS)
+
+
+def test_literal_eq13_breaks_eq14_except_for_the_last_leg():
+    """With eq. (13) as printed, r_i = u_i - q_i differs from e*_i + alpha int e*_i by
+    beta int (d_6 - d_i), d_i = eps_i - eps_(i-1): zero for leg 6 only."""
+    alpha, beta = 3.0, 2.0
+    literal, consistent = DASCS(_law(), alpha, beta, "literal"), DASCS(_law(), alpha, beta)
+    t = np.arange(1000) * TS
+    qd = 0.5 + 0.01 * np.sin(np.outer(t, np.arange(1, 7)))
+    q = qd - 1e-3 * np.sin(5 * np.outer(t, np.ones(6)) + np.arange(6))
+    int_gap = np.zeros(6)
+    prev = None
+    for k in range(t.size):
+        zero = np.zeros(6)
+        r_lit = literal.step(q[k], zero, qd[k], zero, zero).r
+        r_con = consistent.step(q[k], zero, qd[k], zero, zero).r
+        d = coupling_difference(synchronization_errors(qd[k] - q[k], qd[k]))
+        gap = d[-1] - d
+        if prev is not None:
+            int_gap += 0.5 * TS * (gap + prev)
+        prev = gap
+        np.testing.assert_allclose(r_lit - r_con, beta * int_gap, rtol=0, atol=1e-15)
+    assert np.all(np.abs(int_gap[:5]) > 1e-8) and int_gap[5] == 0.0
