@@ -15,7 +15,6 @@ for _scenario in SCENARIOS:
         params:
             code=CODE,
             payload_time=payload_time(_scenario),
-            out_dir=f"paper_figures/{_scenario}",
             controllers=scenario_controllers(_scenario),
         log:
             f"logs/figures/{_scenario}.log",

@@ -3,9 +3,11 @@ import sys
 
 sys.stderr = open(snakemake.log[0], "w")  # noqa: F821 - injected by Snakemake
 
+from pathlib import Path
+
 import pandas as pd
 
 from dascs_repro.figures import make_all_figures
 
 series = {c: pd.read_csv(snakemake.input[c]) for c in snakemake.params.controllers}
-make_all_figures(series, snakemake.params.out_dir, snakemake.params.payload_time)
+make_all_figures(series, Path(snakemake.output[0]).parent, snakemake.params.payload_time)
