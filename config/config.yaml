@@ -76,7 +76,8 @@ controllers:
       b: 0.0
       c: 0.0
     # eta_1, gamma_1, lambda_1, mu_1, rho_1, sigma_1 of eq. (25): the output of
-    # `dascs-repro tune` (stage 1, J_SMRAC = 0.0364 mm; README "How the gains were chosen").
+    # `dascs-repro tune` (stage 1, J_SMRAC = 0.0364 mm; README "How the gains were chosen";
+    # the record of that run: docs/tuning_record.json).
     integral_rates:
       f: 1.0e+7
       k0: 9.0e+13
