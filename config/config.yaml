@@ -7,8 +7,11 @@ plant:
     base_radius: 0.36              # r_B, m
     platform_radius: 0.27          # r_A, m
     home_height: 0.5               # initial height of frame {A} above {B}, m
-    base_offset_angle_deg: 2.5     # theta_B of eq. (29): angle between B1 and B2
-    platform_offset_angle_deg: 10  # theta_A of eq. (29): angle between A1 and A2
+    # theta_B, theta_A of eq. (29): the angular separation of the two joints of a pair
+    # (literal: B1-B2, B3-B4, B5-B6; conventional: B6-B1, B2-B3, B4-B5 on the base and
+    # A1-A2, A3-A4, A5-A6 on the platform).
+    base_offset_angle_deg: 2.5
+    platform_offset_angle_deg: 10
     # Reading of eqs. (28)-(29). "literal" (as printed: pairs at 0/120/240 deg on both
     # platforms) has leg-Jacobian condition number 30.6 at the home pose and its legs
     # 1, 3, 5 lie in radial planes (no moment about z); "conventional" (base pairs at

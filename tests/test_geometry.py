@@ -87,3 +87,21 @@ def test_literal_layout_legs_135_have_no_yaw_moment():
     g = geometry_from_config(TABLE1 | {"joint_layout": "literal"})
     J = leg_jacobian(g, g.home_pose)
     np.testing.assert_allclose(J[[0, 2, 4], 5], 0.0, atol=1e-15)  # moment about z of legs 1,3,5
+
+
+@pytest.mark.parametrize("trajectory", [
+    {"type": "circle", "radius": 0.1, "frequency": 1.0, "center": [0, 0, 0.5]},
+    {"type": "helix", "radius": 0.1, "frequency": 1.0, "center": [0, 0, 0.5],
+     "vertical_amplitude": 0.03, "vertical_frequency": 0.5},
+    {"type": "rotation", "frequency": 0.7, "amplitude_deg": [5, -4, 10], "center": [0, 0, 0.5]},
+], ids=lambda c: c["type"])
+def test_desired_leg_rates_are_derivatives_of_the_lengths(geometry, trajectory):
+    """q_d' and q_d'' (analytic, they feed u' and u'' of eq. 15) against central differences
+    of q_d and q_d' over 0.1 ms: O(dt^2) ~ 1e-7 m/s^2 on these smooth paths."""
+    from dascs_repro.trajectories import desired_leg_motion, desired_pose
+
+    t = np.arange(0, 2, 1e-4)
+    q, q_dot, q_ddot = desired_leg_motion(geometry, *desired_pose(trajectory, t))
+    np.testing.assert_allclose(q_dot[1:-1], (q[2:] - q[:-2]) / 2e-4, atol=1e-7)
+    np.testing.assert_allclose(q_ddot[1:-1], (q_dot[2:] - q_dot[:-2]) / 2e-4, atol=1e-6)
+    assert np.max(np.abs(q_ddot)) > 0.1  # m/s^2: the legs really accelerate

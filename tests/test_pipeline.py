@@ -22,7 +22,7 @@ import pytest
 from dascs_repro.metrics import QUANTITIES, read_metrics
 from dascs_repro.simulate import TIME_SERIES_COLUMNS
 from dascs_repro.tables import read_paper_table2
-from workflow_helpers import (AUDIT_SKIP, OMITTED_JOBS, ROOT, RUN_ARGS, SNAKEMAKE_TIMEOUT, Job,
+from workflow_helpers import (OMITTED_JOBS, ROOT, RUN_ARGS, SNAKEMAKE_TIMEOUT, Job,
                               all_jobs, base_config, edited_jobs, finished_job_ids, make_repo,
                               output_checksums, parse_jobs, planned_jobs, run_jobs,
                               scenario_outputs, short_config, snakemake, snakemake_command,
@@ -132,8 +132,6 @@ def test_figures(reference):
 
 def test_audit(completed_copy):
     """The rest of the default target on top of the reference run: the audit and `all`."""
-    if AUDIT_SKIP:
-        pytest.skip(AUDIT_SKIP)
     result = snakemake(completed_copy, "--cores", "1")
     assert {job.name for job in parse_jobs(result.stdout).values()} == OMITTED_JOBS
     findings = json.loads((completed_copy / "results/audit/paper_audit.json").read_text())

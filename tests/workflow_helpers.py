@@ -30,11 +30,6 @@ OUTPUT_DIRS = ("results", "paper_figures")
 #: Upper bound of one Snakemake call (s); a short-scenario run takes about 15 s.
 SNAKEMAKE_TIMEOUT = 600
 
-try:
-    from dascs_repro.audit import run_audit, write_audit  # noqa: F401 - probing only
-    AUDIT_SKIP = None
-except ImportError as err:  # another engineer is still writing the audit module
-    AUDIT_SKIP = f"dascs_repro.audit does not provide run_audit/write_audit yet ({err})"
 #: Arguments of every full run. The audit (and `all`, which needs it) is left out and
 #: tested on its own, so that a failing audit fails one test rather than every one.
 RUN_ARGS = ("--omit-from", "audit")

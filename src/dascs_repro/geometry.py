@@ -26,6 +26,7 @@ __all__ = [
     "leg_lengths_eq41",
     "leg_jacobian",
     "pose_jacobian",
+    "euler_rate_matrix",
     "condition_number",
     "forward_kinematics",
 ]
@@ -196,7 +197,7 @@ def leg_jacobian(geometry: Geometry, pose) -> np.ndarray:
     return np.concatenate([n, np.cross(a_world, n)], axis=-1)
 
 
-def _euler_rate_matrix(pose: np.ndarray) -> np.ndarray:
+def euler_rate_matrix(pose: np.ndarray) -> np.ndarray:
     """E with omega = E @ [roll_dot, pitch_dot, yaw_dot] for the Z-Y-X convention."""
     pitch, yaw = pose[..., 4], pose[..., 5]
     cy, sy, cp, sp = np.cos(yaw), np.sin(yaw), np.cos(pitch), np.sin(pitch)
@@ -213,7 +214,7 @@ def pose_jacobian(geometry: Geometry, pose) -> np.ndarray:
     """d q / d pose for the pose parameters (x, y, z, roll, pitch, yaw), shape (..., 6, 6)."""
     pose = np.asarray(pose, dtype=float)
     J = leg_jacobian(geometry, pose)
-    E = _euler_rate_matrix(pose)
+    E = euler_rate_matrix(pose)
     return np.concatenate([J[..., :3], J[..., 3:] @ E], axis=-1)
 
 

@@ -11,8 +11,9 @@ Bodies and joints (redundant coordinates, implicit generalized-alpha solver):
   of eq. (15) along the leg line; its length is the leg length q_i;
 * gravity along -z on every body.
 
-6 bodies x 6 coordinates + platform 6 = 78; constraints 6 x (4 + 5 + 3) = 72: 6 DOF with
-no redundant constraint (checked by :meth:`StewartPlant.degrees_of_freedom`).
+13 bodies x 7 coordinates (position and Euler parameters) = 91; constraints
+6 x (4 + 5 + 3) = 72 joint equations + 13 Euler-parameter normalizations = 85: 6 DOF
+with no redundant constraint (checked by :meth:`StewartPlant.degrees_of_freedom`).
 
 Payload (paper: 40 kg at t = 3 s, "suddenly applied at the centre of mass"): the
 platform body's mass and inertia parameters are raised at the event, so the payload

@@ -3,9 +3,9 @@
 from __future__ import annotations
 
 import numpy as np
-from scipy.linalg import expm, solve_continuous_lyapunov
+from scipy.linalg import solve_continuous_lyapunov
 
-__all__ = ["reference_matrix", "lyapunov_matrix", "omega_weights", "reference_response"]
+__all__ = ["reference_matrix", "lyapunov_matrix", "omega_weights"]
 
 
 def reference_matrix(omega: float, zeta: float) -> np.ndarray:
@@ -37,9 +37,3 @@ def omega_weights(omega: float, zeta: float, Q) -> tuple[float, float]:
     """(P2, P3) of the adaptation signal Omega = P2 r + P3 r_dot (eq. 25)."""
     P = lyapunov_matrix(reference_matrix(omega, zeta), np.asarray(Q, dtype=float))
     return float(P[0, 1]), float(P[1, 1])
-
-
-def reference_response(omega: float, zeta: float, x0, t) -> np.ndarray:
-    """X_m(t) = exp(D t) X_m(0) of eq. (20), shape (len(t), 2)."""
-    D = reference_matrix(omega, zeta)
-    return np.array([expm(D * tk) @ np.asarray(x0, dtype=float) for tk in np.atleast_1d(t)])

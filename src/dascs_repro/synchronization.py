@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["COUPLING_READINGS", "tracking_errors", "synchronization_errors",
+__all__ = ["COUPLING_READINGS", "synchronization_errors",
            "synchronization_errors_rate", "coupling_difference"]
 
 #: Readings of the synchronization term that drives leg i (see :func:`coupling_difference`).
@@ -17,11 +17,6 @@ COUPLING_READINGS = ("consistent", "literal")
 #: Ring neighbours of legs 1..6: i+1 and i-1 (fancy indexing is ~5x faster than np.roll).
 _NEXT = np.array([1, 2, 3, 4, 5, 0])
 _PREV = np.array([5, 0, 1, 2, 3, 4])
-
-
-def tracking_errors(q_desired, q):
-    """Tracking errors q_e = q_d - q (eq. 6)."""
-    return np.asarray(q_desired) - np.asarray(q)
 
 
 def synchronization_errors(q_error, q_desired):

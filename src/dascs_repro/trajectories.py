@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .geometry import Geometry, leg_vectors, rotation_zyx
+from .geometry import Geometry, euler_rate_matrix, leg_vectors, rotation_zyx
 
 __all__ = ["TRAJECTORY_TYPES", "desired_pose", "desired_leg_motion", "angular_velocity"]
 
@@ -68,10 +68,7 @@ def desired_pose(cfg: dict, t):
 
 def angular_velocity(pose, pose_rate):
     """omega (base frame) of Z-Y-X Euler angles: Rz Ry e_x roll' + Rz e_y pitch' + e_z yaw'."""
-    pitch, yaw = pose[:, 4], pose[:, 5]
-    dr, dp, dy = pose_rate[:, 3], pose_rate[:, 4], pose_rate[:, 5]
-    cy, sy, cp, sp = np.cos(yaw), np.sin(yaw), np.cos(pitch), np.sin(pitch)
-    return np.stack([cy * cp * dr - sy * dp, sy * cp * dr + cy * dp, -sp * dr + dy], axis=-1)
+    return np.einsum("nij,nj->ni", euler_rate_matrix(pose), pose_rate[:, 3:])
 
 
 def _angular_acceleration(pose, pose_rate, pose_acc):

@@ -32,6 +32,7 @@ from concurrent.futures import ProcessPoolExecutor
 
 import numpy as np
 
+from .config import validate_config
 from .simulate import SimulationError, run_closed_loop, run_config
 
 __all__ = ["objective", "coordinate_search", "tune", "COMMON_PARAMETERS", "MULTIPLIERS",
@@ -44,8 +45,8 @@ COMMON_PARAMETERS = (
     ("integral_rates", "f"), ("integral_rates", "k0"), ("integral_rates", "k1"),
     ("integral_rates", "a"), ("integral_rates", "b"), ("integral_rates", "c"),
 )
-#: Factors tried on each coordinate per pass.
-MULTIPLIERS = (0.1, 0.3, 1.0, 3.0, 10.0)
+#: Factors tried on each coordinate per pass, besides the incumbent (factor 1).
+MULTIPLIERS = (0.1, 0.3, 3.0, 10.0)
 #: The search stops after a pass that improves nothing, or after MAX_PASSES passes.
 MAX_PASSES = 6
 #: Fixed starting point of stage 1 (so that rerunning the procedure reproduces the
@@ -67,6 +68,7 @@ def _evaluate(args) -> float:
     for factor in ROBUSTNESS_SAMPLE_FACTORS:
         cfg = copy.deepcopy(config)
         cfg["scenarios"][scenario]["sample_period"] *= factor
+        validate_config(cfg)  # e.g. the payload time must be a sample of the longer period
         try:
             series, _ = run_closed_loop(run_config(cfg, scenario, controller))
         except SimulationError:
@@ -88,7 +90,7 @@ def coordinate_search(evaluate_many, start: dict, parameters, multipliers, passe
     for _ in range(passes):
         j_before_pass = best_j
         for p in parameters:
-            candidates = [{**best, p: best[p] * m} for m in multipliers]
+            candidates = [{**best, p: best[p] * m} for m in multipliers if m != 1.0]
             js = evaluate_many(candidates)
             history += list(zip(candidates, js))
             k = int(np.argmin(js))
