@@ -15,8 +15,10 @@ $(STAMP): requirements.lock pyproject.toml
 	$(BIN)/python -m pip install --quiet -c requirements.lock -e '.[test]'
 	touch $(STAMP)
 
+# --rerun-incomplete: after an interruption, jobs whose outputs Snakemake had not yet
+# registered as complete are simply redone (every output is written atomically).
 reproduce: $(STAMP)
-	$(BIN)/snakemake --cores $(CORES)
+	$(BIN)/snakemake --cores $(CORES) --rerun-incomplete
 
 report: reproduce
 	$(BIN)/snakemake --cores $(CORES) --report report.html

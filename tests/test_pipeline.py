@@ -253,6 +253,11 @@ def test_killed_run_resumes_without_redoing_finished_jobs(reference, tmp_path, k
         else:
             assert "paper_figures/" in refused.stdout.split("Incomplete files:")[1]
             args += ("--rerun-incomplete",)
+    # The final rerun is what `make reproduce` runs: with --rerun-incomplete, because a
+    # Ctrl-C that lands just as a job has written its outputs leaves them marked
+    # incomplete although they are whole (our writers are atomic).
+    if "--rerun-incomplete" not in args:
+        args += ("--rerun-incomplete",)
     rerun = {job.name for job in parse_jobs(snakemake(repo, *args).stdout).values()}
     assert not rerun & {job.name for job in finished}
     assert rerun | {job.name for job in finished} == reference.jobs
