@@ -22,7 +22,7 @@ import pytest
 from dascs_repro.metrics import QUANTITIES, read_metrics
 from dascs_repro.simulate import TIME_SERIES_COLUMNS
 from dascs_repro.tables import read_paper_table2
-from workflow_helpers import (OMITTED_JOBS, ROOT, RUN_ARGS, SNAKEMAKE_TIMEOUT, Job,
+from workflow_helpers import (OMITTED_JOBS, ROOT, RUN_ARGS, SNAKEMAKE_TIMEOUT, incomplete_outputs,
                               all_jobs, base_config, edited_jobs, finished_job_ids, make_repo,
                               output_checksums, parse_jobs, planned_jobs, run_jobs,
                               scenario_outputs, short_config, snakemake, snakemake_command,
@@ -240,10 +240,14 @@ def _kill(repo: Path, kill: Kill) -> str:
 def test_killed_run_resumes_without_redoing_finished_jobs(reference, tmp_path, kill):
     repo = make_repo(tmp_path / "repo", reference.config)
     killed = _kill(repo, kill)
-    jobs, finished_ids = parse_jobs(killed), finished_job_ids(killed)
-    assert finished_ids and finished_ids <= set(jobs), killed[-3000:]
-    finished: list[Job] = [jobs[i] for i in finished_ids]
-    mtimes = {f: (repo / f).stat().st_mtime_ns for job in finished for f in job.outputs}
+    assert finished_job_ids(killed), killed[-3000:]  # at least one job finished first
+    # What the killed run finished: every output on disk that Snakemake does not mark
+    # incomplete. (Read from the files, not from the log: Snakemake 9's log sometimes
+    # omits a job's block, which made a log-based check flaky.)
+    incomplete = incomplete_outputs(repo)
+    mtimes = {f: (repo / f).stat().st_mtime_ns for f in output_checksums(repo)
+              if f not in incomplete}
+    assert mtimes, killed[-3000:]
     args = ("--cores", "1", *RUN_ARGS)
     for refusal in kill.refusals:
         refused = snakemake(repo, *args, check=False)
@@ -258,8 +262,6 @@ def test_killed_run_resumes_without_redoing_finished_jobs(reference, tmp_path, k
     # incomplete although they are whole (our writers are atomic).
     if "--rerun-incomplete" not in args:
         args += ("--rerun-incomplete",)
-    rerun = {job.name for job in parse_jobs(snakemake(repo, *args).stdout).values()}
-    assert not rerun & {job.name for job in finished}
-    assert rerun | {job.name for job in finished} == reference.jobs
-    assert {f: (repo / f).stat().st_mtime_ns for f in mtimes} == mtimes
+    snakemake(repo, *args)
+    assert {f: (repo / f).stat().st_mtime_ns for f in mtimes} == mtimes  # none redone
     assert output_checksums(repo) == output_checksums(reference.repo)

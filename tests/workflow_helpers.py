@@ -8,6 +8,7 @@ the gains in that file are tuned while these tests run, so no test depends on th
 
 from __future__ import annotations
 
+import base64
 import copy
 import hashlib
 import os
@@ -194,6 +195,15 @@ def scenario_outputs(config, scenario: str) -> list[str]:
     files += [f"paper_figures/{scenario}/{stem}.{ext}"
               for stem in figure_stems(controllers) for ext in ("pdf", "png")]
     return files
+
+
+def incomplete_outputs(repo: Path) -> set[str]:
+    """Outputs Snakemake marks incomplete: the file names under .snakemake/incomplete/ are
+    the outputs' paths in urlsafe base64 (Snakemake 9 file persistence; long paths are
+    split into "@"-prefixed folders, which ours never need)."""
+    folder = repo / ".snakemake" / "incomplete"
+    names = [p.name for p in folder.iterdir() if p.is_file()] if folder.is_dir() else []
+    return {base64.urlsafe_b64decode(n).decode() for n in names if n != "migration_underway"}
 
 
 def output_checksums(repo: Path) -> dict[str, str]:
