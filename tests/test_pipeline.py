@@ -22,8 +22,9 @@ import pytest
 from dascs_repro.metrics import QUANTITIES, read_metrics
 from dascs_repro.simulate import TIME_SERIES_COLUMNS
 from dascs_repro.tables import read_paper_table2
-from workflow_helpers import (OMITTED_JOBS, ROOT, RUN_ARGS, SNAKEMAKE_TIMEOUT, incomplete_outputs,
-                              all_jobs, base_config, edited_jobs, finished_job_ids, make_repo,
+from workflow_helpers import (OMITTED_JOBS, ROOT, RUN_ARGS, SNAKEMAKE_TIMEOUT, all_jobs,
+                              base_config, edited_jobs, finished_job_ids, incomplete_outputs,
+                              make_repo,
                               output_checksums, parse_jobs, planned_jobs, run_jobs,
                               scenario_outputs, short_config, snakemake, snakemake_command,
                               snakemake_env, write_config)
