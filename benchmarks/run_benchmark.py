@@ -41,10 +41,9 @@ import yaml
 from dascs_repro.config import load_config
 from dascs_repro.controllers import make_controller
 from dascs_repro.geometry import geometry_from_config
-from dascs_repro.plant import build_plant
-from dascs_repro.simulate import run_closed_loop, run_config
+from dascs_repro.simulate import apply_payload_if_due, initial_plant, run_closed_loop, run_config
 from dascs_repro.solver import newton_statistics, simulation_settings, solve
-from dascs_repro.trajectories import angular_velocity, desired_leg_motion, desired_pose
+from dascs_repro.trajectories import desired_leg_motion, desired_pose
 
 ROOT = Path(__file__).resolve().parents[1]
 FORCE_COLUMNS = [f"force{i}" for i in range(1, 7)]
@@ -61,21 +60,15 @@ def _timed(fn, repeat):
 
 def open_loop_replay(rc: dict, forces: np.ndarray) -> dict:
     """Replay recorded forces into a fresh plant (same motion, no controller)."""
-    geometry = geometry_from_config(rc["plant"]["geometry"])
     h = rc["solver"]["step"]
     steps_per_sample = int(round(rc["sample_period"] / h))
-    pose, rate, _ = desired_pose(rc["trajectory"], 0.0)
-    if rc["initial_condition"] == "rest":
-        rate = np.zeros_like(rate)
-    plant = build_plant(geometry, rc["plant"], pose[0], rate[0, :3], angular_velocity(pose, rate)[0])
-    payload = rc.get("payload")
+    plant = initial_plant(rc, geometry_from_config(rc["plant"]["geometry"]))
 
     def pre_step(mbs, t_end):
         step = int(round(t_end / h)) - 1
         if step % steps_per_sample == 0 and step // steps_per_sample < len(forces):
             k = step // steps_per_sample
-            if payload and not plant.payload_added and k * rc["sample_period"] >= payload["time"] - 0.5 * h:
-                plant.add_payload(payload["mass"], payload["inertia"])
+            apply_payload_if_due(plant, rc.get("payload"), k * rc["sample_period"], h)
             plant.set_leg_forces(forces[k])
         return True
 

@@ -25,7 +25,8 @@ from .plant import build_plant
 from .solver import newton_statistics, simulation_settings, solve
 from .trajectories import angular_velocity, desired_leg_motion, desired_pose
 
-__all__ = ["SimulationError", "run_config", "run_closed_loop", "write_run", "TIME_SERIES_COLUMNS"]
+__all__ = ["SimulationError", "run_config", "initial_plant", "apply_payload_if_due",
+           "run_closed_loop", "write_run", "TIME_SERIES_COLUMNS"]
 
 POSE_NAMES = ("x", "y", "z", "roll", "pitch", "yaw")
 LEGS = range(1, 7)
@@ -75,6 +76,22 @@ def _package_versions() -> dict:
     return versions
 
 
+def initial_plant(rc: dict, geometry):
+    """The plant on the desired pose of t = 0, with its desired twist or at rest."""
+    pose, rate, _ = desired_pose(rc["trajectory"], 0.0)
+    if rc["initial_condition"] == "rest":
+        rate = np.zeros_like(rate)
+    return build_plant(geometry, rc["plant"], pose[0], rate[0, :3],
+                       angular_velocity(pose, rate)[0])
+
+
+def apply_payload_if_due(plant, payload: dict | None, t_sample: float, step: float) -> None:
+    """Add the payload at the first control sample at or after its time (once)."""
+    if payload and payload["mass"] > 0 and not plant.payload_added \
+            and t_sample >= payload["time"] - 0.5 * step:
+        plant.add_payload(payload["mass"], payload["inertia"])
+
+
 def run_closed_loop(rc: dict) -> tuple[pd.DataFrame, dict]:
     """Simulate one resolved run config (:func:`run_config`).
 
@@ -105,10 +122,7 @@ def run_closed_loop(rc: dict) -> tuple[pd.DataFrame, dict]:
     pose_d, rate_d, acc_d = desired_pose(rc["trajectory"], t)
     qd, qd_dot, qd_ddot = desired_leg_motion(geometry, pose_d, rate_d, acc_d)
 
-    p0, v0 = pose_d[0], rate_d[:1]
-    if rc["initial_condition"] == "rest":
-        v0 = np.zeros_like(v0)
-    plant = build_plant(geometry, rc["plant"], p0, v0[0, :3], angular_velocity(pose_d[:1], v0)[0])
+    plant = initial_plant(rc, geometry)
     controller = make_controller(rc["controller_config"], rc["common_gains"], ts)
     payload = rc.get("payload") or None
     force_limit = rc["plant"].get("actuator_force_limit")
@@ -133,9 +147,7 @@ def run_closed_loop(rc: dict) -> tuple[pd.DataFrame, dict]:
             state = plant.read_state()
             if not math.isfinite(state.position.sum() + state.q_dot.sum()):  # NaN/inf propagate
                 raise SimulationError("non-finite plant state")
-            if payload and payload["mass"] > 0 and not plant.payload_added \
-                    and t[k] >= payload["time"] - 0.5 * h:
-                plant.add_payload(payload["mass"], payload["inertia"])
+            apply_payload_if_due(plant, payload, t[k], h)
             out = controller.step(state.q, state.q_dot, qd[k], qd_dot[k], qd_ddot[k])
             if not math.isfinite(out.force.sum()):
                 raise SimulationError("non-finite actuator force")
