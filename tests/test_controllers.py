@@ -2,10 +2,10 @@
 import numpy as np
 import pytest
 
-from dascs_repro.controllers import DASCS, SMRAC, AdaptiveLaw, make_controller
+from dascs_repro.controllers import GAIN_NAMES, DASCS, SMRAC, AdaptiveLaw, make_controller
 from dascs_repro.reference_model import lyapunov_matrix, omega_weights, reference_matrix
-from dascs_repro.synchronization import (coupling_difference, synchronization_errors,
-                                         synchronization_errors_rate)
+from dascs_repro.synchronization import (coupling_difference, error_rate_term, literal_command,
+                                         synchronization_errors, synchronization_errors_rate)
 
 TS = 1e-3
 #: Six independent 1-DOF plants m x'' + c x' + d(t) = T with different, unknown-to-the-
@@ -18,10 +18,15 @@ GAINS = dict(initial_gains=dict(f=0.0, k0=2e4, k1=400.0, a=0.0, b=0.0, c=0.0),
              proportional_rates=dict(f=0.0, k0=0.0, k1=0.0, a=0.0, b=0.0, c=0.0))
 
 
-def _law():
+#: GAINS with proportional adaptation (eq. 25's eta_2 ... sigma_2) as well.
+PROPORTIONAL_GAINS = GAINS | dict(proportional_rates=dict(f=1e3, k0=1e8, k1=1e6, a=10.0, b=1e5,
+                                                          c=10.0))
+
+
+def _law(gains=GAINS):
     P2, P3 = omega_weights(10.0, 1.0, [[100.0, 0.0], [0.0, 1.0]])
-    return AdaptiveLaw(P2, P3, GAINS["initial_gains"], GAINS["integral_rates"],
-                       GAINS["proportional_rates"], TS)
+    return AdaptiveLaw(P2, P3, gains["initial_gains"], gains["integral_rates"],
+                       gains["proportional_rates"], TS)
 
 
 def _reference(t):
@@ -78,6 +83,92 @@ def test_dascs_at_zero_alpha_beta_is_smrac_exactly():
         a, b = smrac.step(*args), dascs.step(*args)
         np.testing.assert_array_equal(a.force, b.force)
         np.testing.assert_array_equal(a.gains, b.gains)
+
+
+def _plain_steps(inputs, gains, alpha=None, beta=None, reading="consistent"):
+    """Eqs. (7), (8), (13)-(15), (25) transcribed as written, one allocation per term (the
+    controllers before their speed-up); SMRAC when alpha is None. Yields force, r, gains."""
+    P2, P3 = omega_weights(10.0, 1.0, [[100.0, 0.0], [0.0, 1.0]])
+    g0, rate_i, rate_p = (np.array([gains[key][k] for k in GAIN_NAMES])[:, None]
+                          for key in ("initial_gains", "integral_rates", "proportional_rates"))
+    memory = {}
+
+    def integral(name, sample):  # trapezoid rule from zero
+        value, last = memory.get(name, (np.zeros_like(sample), None))
+        if last is not None:
+            value = value + 0.5 * TS * (sample + last)
+        memory[name] = value, sample
+        return value
+
+    for q, q_dot, qd, qd_dot, qd_ddot in inputs:
+        qe, qe_dot = qd - q, qd_dot - q_dot
+        r, r_dot, u, u_dot, u_ddot = qe, qe_dot, qd, qd_dot, qd_ddot
+        if alpha is not None:
+            eps = synchronization_errors(qe, qd)
+            eps_dot = synchronization_errors_rate(qe, qe_dot, qd, qd_dot)
+            diff = coupling_difference(eps)
+            e_star = qe + beta * integral("d", diff)
+            e_star_dot = qe_dot + beta * diff
+            command = coupling_difference(eps, reading)
+            offset = beta * integral("command", command) + alpha * integral("e*", e_star)
+            rate = beta * command + alpha * e_star
+            u, u_dot = qd + offset, qd_dot + rate
+            u_ddot = qd_ddot + beta * coupling_difference(eps_dot, reading) + alpha * e_star_dot
+            r, r_dot = qe + offset, qe_dot + rate
+        s = np.array([np.ones(6), r, r_dot, u, u_dot, u_ddot])
+        weighted = (P2 * r + P3 * r_dot) * s
+        gain = g0 + rate_i * integral("law", weighted) + rate_p * weighted
+        yield (gain * s).sum(axis=0), r, gain
+
+
+@pytest.mark.parametrize("gains", [GAINS, PROPORTIONAL_GAINS], ids=["integral", "proportional"])
+@pytest.mark.parametrize("alpha, beta, reading", [
+    (None, None, None), (0.0, 3.0, "consistent"), (0.0, 3.0, "literal"), (3.0, 2.0, "consistent"),
+    (3.0, 2.0, "literal"), (0.0, 0.0, "consistent")],
+    ids=["SMRAC", "alpha0", "alpha0-literal", "alpha3", "alpha3-literal", "alpha0-beta0"])
+def test_buffered_controllers_equal_the_plain_equations_bit_for_bit(gains, alpha, beta, reading):
+    """The preallocated, stacked arithmetic (and the alpha = 0 shortcut) changes no bit."""
+    rng = np.random.default_rng(11)
+    inputs = [(0.55 + 1e-3 * rng.standard_normal(6), 1e-2 * rng.standard_normal(6),
+               0.55 + 1e-3 * rng.standard_normal(6), 1e-2 * rng.standard_normal(6),
+               rng.standard_normal(6)) for _ in range(300)]
+    controller = SMRAC(_law(gains)) if alpha is None else DASCS(_law(gains), alpha, beta, reading)
+    for args, (force, r, gain) in zip(inputs, _plain_steps(inputs, gains, alpha, beta, reading)):
+        out = controller.step(*args)
+        np.testing.assert_array_equal(out.force, force)
+        np.testing.assert_array_equal(out.r, r)
+        np.testing.assert_array_equal(out.gains, gain)
+
+
+def test_controller_step_returns_new_arrays():
+    """Its arrays are not the controller's buffers: the next step leaves them alone."""
+    ctrl = DASCS(_law(), 3.0, 2.0)
+    args = [np.full(6, 0.55), np.zeros(6), np.full(6, 0.56), np.zeros(6), np.zeros(6)]
+    first = ctrl.step(*args)
+    kept = [first.force.copy(), first.r.copy(), first.gains.copy()]
+    ctrl.step(np.full(6, 0.5), *args[1:])
+    for value, copy in zip((first.force, first.r, first.gains), kept):
+        np.testing.assert_array_equal(value, copy)
+
+
+def test_unknown_coupling_reading_is_rejected_at_construction():
+    with pytest.raises(ValueError, match="'printed' is not one of"):
+        DASCS(_law(), 1.0, 1.0, "printed")
+
+
+def test_synchronization_functions_write_into_out():
+    rng = np.random.default_rng(5)
+    qe, qe_dot, qd_dot = 1e-3 * rng.standard_normal((3, 2, 6))
+    qd = 0.5 + 0.01 * rng.standard_normal((2, 6))
+    eps = synchronization_errors(qe, qd)
+    for function, args in [(synchronization_errors, (qe, qd)),
+                           (synchronization_errors_rate, (qe, qe_dot, qd, qd_dot)),
+                           (error_rate_term, (qe, qe_dot, qd, qd_dot)),
+                           (coupling_difference, (eps, "consistent")),
+                           (coupling_difference, (eps, "literal")), (literal_command, (eps,))]:
+        out = np.empty((2, 6))
+        assert function(*args, out=out) is out
+        np.testing.assert_array_equal(out, function(*args))
 
 
 def test_synchronization_errors_hand_example():

@@ -29,6 +29,21 @@ def test_six_dof_no_redundant_constraints(config, geometry):
     assert dof["redundantConstraints"] == 0
 
 
+def test_read_state_leg_lengths_and_rates(config, geometry):
+    """q_i = |p + R a_i - b_i| and q_i' = (p + R a_i - b_i) . (v + omega x R a_i) / q_i."""
+    pose = np.asarray(geometry.home_pose) + [0.01, -0.02, 0.0, 0.05, -0.03, 0.1]
+    plant, _ = _plant(config, geometry, pose, velocity=(0.1, -0.2, 0.05), omega=(0.3, -0.1, 0.2))
+    state = plant.read_state()
+    a_world = geometry.platform_joints @ state.rotation.T
+    legs = state.position + a_world - geometry.base_joints
+    rates = state.velocity + np.cross(state.angular_velocity, a_world)
+    np.testing.assert_allclose(state.q, np.linalg.norm(legs, axis=1), rtol=1e-15)
+    np.testing.assert_allclose(state.q_dot, np.sum(legs * rates, axis=1) / state.q,
+                               rtol=1e-13, atol=1e-15)
+    np.testing.assert_allclose(state.q, leg_lengths(geometry, pose), atol=1e-12)
+    np.testing.assert_allclose(state.angular_velocity, [0.3, -0.1, 0.2], atol=1e-15)
+
+
 def test_closure_along_the_paper_circle(config, geometry):
     """Measured actuator lengths equal IK of the simulated platform pose (< 1e-6 m)."""
     traj = config["scenarios"]["paper"]["trajectory"]

@@ -21,6 +21,16 @@ int (eps_i - eps_(i-1)) of eqs. 8 and 13) is accumulated by the trapezoidal rule
 t = 0 with zero initial value. Every derivative is analytic: q_d', q_d'' come from the
 trajectory, q' is measured, and r', u', u'' follow by differentiating eqs. (8), (13),
 (14) symbolically -- nothing is finite-differenced.
+
+Speed (a step runs every control sample, 10 000 times per paper run): a numpy call on
+six-element arrays costs ~0.3 us whatever it computes, ~0.35 us more when it broadcasts
+a (6,) array over rows. So the steps stack a quantity with its rates into one buffer
+that a single call handles, write straight into the law's signal rows, repeat per-leg
+values with ``take`` instead of broadcasting them, multiply by 0-d arrays rather than
+Python floats (~0.13 us less per product), and skip the int e* branch when alpha = 0.
+Every value is still computed by the same floating-point operations in the same order
+as the formulas above, so the results are unchanged to the last bit
+(tests/test_controllers.py checks this against a plain transcription of the equations).
 """
 
 from __future__ import annotations
@@ -30,8 +40,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .reference_model import omega_weights
-from .synchronization import (coupling_difference, synchronization_errors,
-                              synchronization_errors_rate)
+from .synchronization import (COUPLING_READINGS, coupling_difference, error_rate_term,
+                              literal_command, synchronization_errors)
 
 __all__ = ["GAIN_NAMES", "CONTROLLER_TYPES", "ControllerStep", "AdaptiveLaw", "SMRAC", "DASCS",
            "make_controller"]
@@ -42,13 +52,17 @@ N_LEGS = 6
 
 
 class _Trapezoid:
-    """Running trapezoidal integral of a vector signal sampled every ``dt``."""
+    """Running trapezoidal integral of a signal sampled every ``dt``.
 
-    def __init__(self, shape, dt: float):
+    ``value`` (zeros of the signal's shape, possibly a view into the caller's buffer)
+    holds the integral and is updated in place.
+    """
+
+    def __init__(self, value: np.ndarray, dt: float):
         self.dt = dt
-        self._half_dt = 0.5 * dt
-        self.value = np.zeros(shape)
-        self._last = np.zeros(shape)
+        self.value = value
+        self._half_dt = np.array(0.5 * dt)
+        self._last = np.zeros_like(value)
         self._started = False
 
     def add(self, sample: np.ndarray) -> np.ndarray:
@@ -62,16 +76,27 @@ class _Trapezoid:
 
 @dataclass
 class ControllerStep:
-    """What one controller step computed, for logging (arrays of shape (6,))."""
+    """What one controller step computed (new arrays, not the controller's buffers)."""
 
-    force: np.ndarray
-    eps: np.ndarray
-    r: np.ndarray
+    force: np.ndarray  # shape (6,)
+    r: np.ndarray  # shape (6,)
     gains: np.ndarray = field(repr=False)  # shape (6 gains, 6 legs)
+
+
+def _per_gain(values: dict) -> np.ndarray:
+    """Scalars keyed by :data:`GAIN_NAMES` as a (6 gains, 6 legs) array."""
+    return np.repeat([[float(values[k])] for k in GAIN_NAMES], N_LEGS, axis=1)
+
+
+#: Index for ``omega.take``: the six legs' Omega once per gain, shape (6, 6).
+_EVERY_GAIN = np.tile(np.arange(N_LEGS), (len(GAIN_NAMES), 1))
 
 
 class AdaptiveLaw:
     """Control law (15) with the adaptation laws (25), vectorized over the six legs.
+
+    The controller writes r, r', u, u', u'' into the row views :attr:`r` ...
+    :attr:`u_ddot` of :attr:`signals` (row 0 is the constant 1), then calls :meth:`step`.
 
     Parameters
     ----------
@@ -86,23 +111,29 @@ class AdaptiveLaw:
     """
 
     def __init__(self, P2, P3, initial_gains, integral_rates, proportional_rates, sample_period):
-        self.P2, self.P3 = float(P2), float(P3)
-        self.g0 = np.array([initial_gains[k] for k in GAIN_NAMES], dtype=float)[:, None]
-        self.rate_i = np.array([integral_rates[k] for k in GAIN_NAMES], dtype=float)[:, None]
-        self.rate_p = np.array([proportional_rates[k] for k in GAIN_NAMES], dtype=float)[:, None]
-        self._proportional = bool(np.any(self.rate_p))
-        self.integral = _Trapezoid((len(GAIN_NAMES), N_LEGS), sample_period)
-        self.signals = np.ones((len(GAIN_NAMES), N_LEGS))
+        self._g0 = _per_gain(initial_gains)
+        self._rate_i = _per_gain(integral_rates)
+        self._rate_p = _per_gain(proportional_rates)
+        self._proportional = bool(np.any(self._rate_p))
+        self.integral = _Trapezoid(np.zeros(self._g0.shape), sample_period)
+        self.signals = np.ones(self._g0.shape)
+        self.r, self.r_dot, self.u, self.u_dot, self.u_ddot = self.signals[1:]
+        self.errors, self.errors_and_commands = self.signals[1:3], self.signals[1:5]
+        self._P = np.repeat([[float(P2)], [float(P3)]], N_LEGS, axis=1)
+        self._P_errors = np.zeros((2, N_LEGS))
+        self._p2_r, self._p3_r_dot = self._P_errors
 
-    def step(self, r, r_dot, u, u_dot, u_ddot):
+    def step(self):
         """Force T of eq. (15) and the current gains, shape (6,) and (6, 6)."""
         s = self.signals
-        s[1], s[2], s[3], s[4], s[5] = r, r_dot, u, u_dot, u_ddot
-        weighted = (self.P2 * r + self.P3 * r_dot) * s  # Omega * s, eq. (25)
-        gains = self.g0 + self.rate_i * self.integral.add(weighted)
+        np.multiply(self._P, self.errors, out=self._P_errors)
+        omega = self._p2_r + self._p3_r_dot  # Omega = P2 r + P3 r'
+        weighted = omega.take(_EVERY_GAIN) * s  # Omega * s, eq. (25)
+        gains = self._rate_i * self.integral.add(weighted)
+        gains += self._g0
         if self._proportional:
-            gains += self.rate_p * weighted
-        return (gains * s).sum(axis=0), gains
+            gains += self._rate_p * weighted
+        return np.add.reduce(gains * s, 0), gains  # eq. (15); = .sum(axis=0), 0.1 us less
 
 
 class SMRAC:
@@ -113,9 +144,14 @@ class SMRAC:
 
     def step(self, q, q_dot, qd, qd_dot, qd_ddot) -> ControllerStep:
         """One sample: measured q, q' and reference q_d, q_d', q_d'' (all shape (6,))."""
-        qe, qe_dot = qd - q, qd_dot - q_dot
-        force, gains = self.law.step(qe, qe_dot, qd, qd_dot, qd_ddot)
-        return ControllerStep(force, synchronization_errors(qe, qd), qe, gains)
+        law = self.law
+        r = np.subtract(qd, q, out=law.r)  # q_e, eq. (6)
+        np.subtract(qd_dot, q_dot, out=law.r_dot)
+        law.u[...] = qd
+        law.u_dot[...] = qd_dot
+        law.u_ddot[...] = qd_ddot
+        force, gains = law.step()
+        return ControllerStep(force, r.copy(), gains)
 
 
 class DASCS:
@@ -135,36 +171,60 @@ class DASCS:
     """
 
     def __init__(self, law: AdaptiveLaw, alpha: float, beta: float, coupling_reading="consistent"):
+        if coupling_reading not in COUPLING_READINGS:
+            raise ValueError(f"coupling reading {coupling_reading!r} is not one of "
+                             f"{COUPLING_READINGS}")
         self.law = law
         self.alpha, self.beta, self.reading = float(alpha), float(beta), coupling_reading
+        self._alpha, self._beta = np.array(self.alpha), np.array(self.beta)
         dt = law.integral.dt
-        self.int_sync = _Trapezoid(N_LEGS, dt)  # int (eps_i - eps_(i-1)), eqs. (8), (13)
-        self.int_sync_literal = _Trapezoid(N_LEGS, dt)  # int (eps_n - eps_(n-1)), eq. (13)
-        self.int_estar = _Trapezoid(N_LEGS, dt)  # int e*, eqs. (13)-(14)
+        # Each buffer stacks a quantity with its rates, so one numpy call serves them all.
+        # q_e, q_e', q_d, q_d' (r, r', u, u' less the offset of eq. 13) and error_rate_term:
+        self._work = np.zeros((5, N_LEGS))
+        self._qe, self._qe_dot, self._qd, self._qd_dot, self._rate_term = self._work
+        self._errors, self._base = self._work[:2], self._work[:4]
+        self._scaled = self._work[::4]  # q_e and error_rate_term: eq. (7) makes eps, eps'
+        self._eps = np.zeros((2, N_LEGS))  # eps, eps'
+        self._sync = np.zeros((3, N_LEGS))  # int d, d, d' with d_i = eps_i - eps_(i-1)
+        # _sync with leg n's values for every leg: eq. (13) as printed (int of leg n's d is
+        # leg n's int d, so the consistent integral serves both readings)
+        self._literal = np.zeros((3, N_LEGS))
+        self._coupled = np.zeros((3, N_LEGS))  # int e*, e*, e*' (eq. 8)
+        self._offset = np.zeros((4, N_LEGS))  # u - q_d and its rate (eq. 13), twice
+        self._d, self._d_pair = self._sync[1], self._sync[1:]
+        self._e_star, self._e_star_pair = self._coupled[1], self._coupled[1:]
+        self._offset_pair, self._offset_copy = self._offset[:2], self._offset[2:]
+        self.int_sync = _Trapezoid(self._sync[0], dt)  # int (eps_i - eps_(i-1)), eqs. (8), (13)
+        self.int_estar = _Trapezoid(self._coupled[0], dt)  # int e*, eqs. (13)-(14)
 
     def step(self, q, q_dot, qd, qd_dot, qd_ddot) -> ControllerStep:
         """One sample: measured q, q' and reference q_d, q_d', q_d'' (all shape (6,))."""
-        a, b = self.alpha, self.beta
-        qe, qe_dot = qd - q, qd_dot - q_dot
-        eps = synchronization_errors(qe, qd)
-        eps_dot = synchronization_errors_rate(qe, qe_dot, qd, qd_dot)
-        diff = coupling_difference(eps)
-        int_diff = self.int_sync.add(diff)
-        e_star = qe + b * int_diff  # eq. (8)
-        e_star_dot = qe_dot + b * diff
-        int_e_star = self.int_estar.add(e_star)
-        if self.reading == "consistent":
-            diff_cmd, int_diff_cmd = diff, int_diff
-        else:
-            diff_cmd = coupling_difference(eps, self.reading)
-            int_diff_cmd = self.int_sync_literal.add(diff_cmd)
-        offset = b * int_diff_cmd + a * int_e_star  # u - q_d, eq. (13)
-        rate = b * diff_cmd + a * e_star  # its time derivative
-        u, u_dot = qd + offset, qd_dot + rate
-        u_ddot = qd_ddot + b * coupling_difference(eps_dot, self.reading) + a * e_star_dot
-        r, r_dot = qe + offset, qe_dot + rate  # r = u - q, eq. (14)
-        force, gains = self.law.step(r, r_dot, u, u_dot, u_ddot)
-        return ControllerStep(force, eps, r, gains)
+        law, b = self.law, self._beta
+        qe = np.subtract(qd, q, out=self._qe)
+        qe_dot = np.subtract(qd_dot, q_dot, out=self._qe_dot)
+        self._qd[...] = qd
+        self._qd_dot[...] = qd_dot
+        error_rate_term(qe, qe_dot, qd, qd_dot, out=self._rate_term)
+        eps = synchronization_errors(self._scaled, qd, out=self._eps)  # eps, eps' (eq. 7)
+        coupling_difference(eps, out=self._d_pair)
+        self.int_sync.add(self._d)
+        b_sync = b * self._sync  # b int d, b d, b d'
+        command = b_sync if self.reading == "consistent" else \
+            b * literal_command(self._sync, out=self._literal)
+        offset = self._offset_pair  # u - q_d and its rate, eq. (13)
+        u_ddot = np.add(qd_ddot, command[2], out=law.u_ddot)
+        if self.alpha:
+            np.add(self._errors, b_sync[:2], out=self._e_star_pair)  # e*, e*' (eq. 8)
+            self.int_estar.add(self._e_star)
+            a_coupled = self._alpha * self._coupled  # a int e*, a e*, a e*'
+            np.add(command[:2], a_coupled[:2], out=offset)
+            u_ddot += a_coupled[2]
+        else:  # alpha = 0 (as tuned): the alpha terms are zeros, e* is not needed
+            offset[...] = command[:2]
+        self._offset_copy[...] = offset
+        np.add(self._base, self._offset, out=law.errors_and_commands)  # r, r' (eq. 14), u, u'
+        force, gains = law.step()
+        return ControllerStep(force, law.r.copy(), gains)
 
 
 CONTROLLER_TYPES = ("smrac", "dascs")

@@ -38,6 +38,8 @@ _POSITION = exu.OutputVariableType.Position
 _ROTATION = exu.OutputVariableType.RotationMatrix
 _VELOCITY = exu.OutputVariableType.Velocity
 _ANGULAR_VELOCITY = exu.OutputVariableType.AngularVelocity
+#: Index array that repeats a 3-vector for the six legs, (6, 3) (cheaper than broadcasting).
+_EVERY_LEG = np.tile(np.arange(3), (6, 1))
 
 
 @dataclass
@@ -113,13 +115,14 @@ class StewartPlant:
         self.payload_added = False
 
     # -- input -----------------------------------------------------------------------
-    def set_leg_forces(self, forces: np.ndarray) -> None:
+    def set_leg_forces(self, forces) -> None:
         """Apply actuator forces (N, positive pushes the platform away from the base).
 
         Exudyn's spring-damper ``force`` is positive in tension, hence the sign.
         """
-        for actuator, force in zip(self.actuators, forces):
-            self.mbs.SetObjectParameter(actuator, "force", -float(force))
+        set_parameter = self.mbs.SetObjectParameter  # ~0.8 us a call: most of this method
+        for actuator, force in zip(self.actuators, np.asarray(forces, dtype=float).tolist()):
+            set_parameter(actuator, "force", -force)
 
     def add_payload(self, mass: float, inertia) -> None:
         """Add a rigid payload at the platform's centre of mass (weight and inertia)."""
@@ -133,21 +136,28 @@ class StewartPlant:
         """Platform pose and twist from the platform node; leg lengths and rates from it.
 
         q_i = |p + R a_i - b_i| is exact whenever the joint constraints hold (the closure
-        test compares it with the actuators' own measured distance).
+        test compares it with the actuators' own measured distance), and
+        q_i' = (p + R a_i - b_i) . (v + omega x R a_i) / q_i. Runs every control sample:
+        four node outputs (0.7-1.2 us each) and a few numpy calls on (6, 3) arrays that
+        repeat 3-vectors by index rather than broadcasting them (~0.4 us less a call) and
+        stack legs with their rates for one ``einsum``; same values as the plain formulas.
         """
-        mbs, node = self.mbs, self.platform_node
-        position = mbs.GetNodeOutput(node, _POSITION)
-        rotation = mbs.GetNodeOutput(node, _ROTATION).reshape(3, 3)
-        velocity = mbs.GetNodeOutput(node, _VELOCITY)
-        omega = mbs.GetNodeOutput(node, _ANGULAR_VELOCITY)
-        wx, wy, wz = omega
-        skew = np.array([[0.0, -wz, wy], [wz, 0.0, -wx], [-wy, wx, 0.0]])
+        get, node = self.mbs.GetNodeOutput, self.platform_node
+        position = get(node, _POSITION)
+        rotation = get(node, _ROTATION).reshape(3, 3)
+        velocity = get(node, _VELOCITY)
+        omega = get(node, _ANGULAR_VELOCITY)
+        wx, wy, wz = omega.tolist()
+        skew = np.array([0.0, -wz, wy, wz, 0.0, -wx, -wy, wx, 0.0]).reshape(3, 3)
         a_world = self.geometry.platform_joints @ rotation.T
-        legs = a_world + (position - self.geometry.base_joints)
-        q = np.sqrt(np.einsum("ij,ij->i", legs, legs))
-        a_velocity = a_world @ skew.T + velocity  # v + omega x (R a_i)
-        q_dot = np.einsum("ij,ij->i", legs, a_velocity) / q
-        return PlantState(position, rotation, velocity, omega, q, q_dot)
+        legs_and_rates = np.empty((2, 6, 3))  # p + R a_i - b_i and v + omega x (R a_i)
+        legs = np.add(a_world, position[_EVERY_LEG] - self.geometry.base_joints,
+                      out=legs_and_rates[0])
+        a_velocity = np.matmul(a_world, skew.T, out=legs_and_rates[1])
+        a_velocity += velocity[_EVERY_LEG]
+        dots = np.einsum("kij,ij->ki", legs_and_rates, legs)  # |leg|^2 and leg . a_velocity
+        q = np.sqrt(dots[0])
+        return PlantState(position, rotation, velocity, omega, q, dots[1] / q)
 
     def measured_leg_lengths(self) -> np.ndarray:
         """Leg lengths as the actuator connectors measure them (closure checks)."""

@@ -23,6 +23,7 @@ from .controllers import make_controller
 from .geometry import euler_zyx_from_rotation, geometry_from_config
 from .plant import build_plant
 from .solver import newton_statistics, simulation_settings, solve
+from .synchronization import synchronization_errors
 from .trajectories import angular_velocity, desired_leg_motion, desired_pose
 
 __all__ = ["SimulationError", "run_config", "initial_plant", "apply_payload_if_due",
@@ -131,12 +132,17 @@ def run_closed_loop(rc: dict) -> tuple[pd.DataFrame, dict]:
     rotation = np.full((n, 3, 3), np.nan)
     q = np.full((n, 6), np.nan)
     q_dot = np.full((n, 6), np.nan)
-    eps = np.full((n, 6), np.nan)
     force = np.full((n, 6), np.nan)
     failure = []
     k_done = [-1]
 
     def pre_step(mbs, t_end):
+        """Read the state, run the controller, apply and log its force (every sample).
+
+        This is the per-sample cost outside the solver: the checks sum ``tolist()`` in
+        Python (~0.2 us against ~0.7 us for ``ndarray.sum``), and eps is not logged but
+        recomputed from q and q_d after the run (same operations, same values).
+        """
         step = int(round(t_end / h)) - 1  # Exudyn passes the time at the end of the step
         if step % steps_per_sample:
             return True
@@ -145,13 +151,15 @@ def run_closed_loop(rc: dict) -> tuple[pd.DataFrame, dict]:
             return True
         try:
             state = plant.read_state()
-            if not math.isfinite(state.position.sum() + state.q_dot.sum()):  # NaN/inf propagate
+            # NaN/inf propagate; q' is computed from every other state variable
+            if not math.isfinite(sum(state.q_dot.tolist())):
                 raise SimulationError("non-finite plant state")
             apply_payload_if_due(plant, payload, t[k], h)
             out = controller.step(state.q, state.q_dot, qd[k], qd_dot[k], qd_ddot[k])
-            if not math.isfinite(out.force.sum()):
+            forces = out.force.tolist()
+            if not math.isfinite(sum(forces)):
                 raise SimulationError("non-finite actuator force")
-            if force_limit is not None and np.abs(out.force).max() > force_limit:
+            if force_limit is not None and max(map(abs, forces)) > force_limit:
                 leg = int(np.argmax(np.abs(out.force))) + 1
                 raise SimulationError(f"actuator force {out.force[leg - 1]:.1f} N on leg {leg} "
                                       f"exceeds plant.actuator_force_limit = {force_limit} N")
@@ -160,7 +168,7 @@ def run_closed_loop(rc: dict) -> tuple[pd.DataFrame, dict]:
             failure.append(f"{err} at t = {t[k]:.4f} s")
             return False
         position[k], rotation[k] = state.position, state.rotation
-        q[k], q_dot[k], eps[k], force[k] = state.q, state.q_dot, out.eps, out.force
+        q[k], q_dot[k], force[k] = state.q, state.q_dot, out.force
         k_done[0] = k
         return True
 
@@ -183,8 +191,9 @@ def run_closed_loop(rc: dict) -> tuple[pd.DataFrame, dict]:
         data[f"{name}_d"] = pose_d[:, j]
     for j, name in enumerate(POSE_NAMES):
         data[name] = pose[:, j]
-    for prefix, values in (("qd", qd), ("q", q), ("qdot", q_dot), ("qe", qd - q), ("eps", eps),
-                           ("force", force)):
+    qe = qd - q
+    for prefix, values in (("qd", qd), ("q", q), ("qdot", q_dot), ("qe", qe),
+                           ("eps", synchronization_errors(qe, qd)), ("force", force)):
         for i in LEGS:
             data[f"{prefix}{i}"] = values[:, i - 1]
     series = pd.DataFrame(data, columns=TIME_SERIES_COLUMNS)
