@@ -12,6 +12,7 @@ Measured, each repeated ``--repeat`` times (min and median reported):
 * controller share = 1 - open/closed, per controller;
 * one controller step alone (six legs), in microseconds, on the recorded inputs;
 * Newton iterations per step; peak resident memory of one run (separate process);
+* writing one run's time series and metadata (:func:`~dascs_repro.simulate.write_run`);
 * the whole default ``snakemake --cores 2`` from clean in a temporary copy;
 * an 8-run sweep (4 scenarios x 2 controllers) at ``--cores 1`` and ``--cores 2``:
   parallel efficiency = T1 / (2 T2).
@@ -41,7 +42,8 @@ import yaml
 from dascs_repro.config import load_config
 from dascs_repro.controllers import make_controller
 from dascs_repro.geometry import geometry_from_config
-from dascs_repro.simulate import apply_payload_if_due, initial_plant, run_closed_loop, run_config
+from dascs_repro.simulate import (apply_payload_if_due, initial_plant, run_closed_loop, run_config,
+                                  write_run)
 from dascs_repro.solver import newton_statistics, simulation_settings, solve
 from dascs_repro.trajectories import desired_leg_motion, desired_pose
 
@@ -92,6 +94,14 @@ def controller_step_us(rc: dict, series, repeat: int) -> float:
             ctrl.step(q[k], q_dot[k], qd[k], qd_dot[k], qd_ddot[k])
         best = min(best, (time.perf_counter() - start) / len(t) * 1e6)
     return best
+
+
+def write_seconds(series, meta, repeat: int) -> dict:
+    """Wall time of writing one run (gzip CSV + JSON) into a temporary directory."""
+    with tempfile.TemporaryDirectory(prefix="dascs-bench-io-") as tmp:
+        timing, _ = _timed(lambda: write_run(series, meta, Path(tmp) / "run.csv.gz",
+                                             Path(tmp) / "run.json"), repeat)
+    return timing
 
 
 def peak_memory_mb(controller: str) -> float:
@@ -154,6 +164,7 @@ def main() -> None:
             "controller_step_us": controller_step_us(rc, series, args.repeat),
             "newton_iterations_per_step": stats["newton_iterations"] / stats["steps"],
             "peak_memory_mb": peak_memory_mb(controller),
+            "write_run_s": write_seconds(series, meta, args.repeat),
             "simulated_s": rc["duration"],
         }
     if not args.skip_pipeline:
@@ -174,7 +185,8 @@ def _print_table(r: dict) -> None:
             ("controller + state exchange share", lambda c: f"{100 * c['controller_share']:.1f} %"),
             ("controller step alone (us, six legs)", lambda c: f"{c['controller_step_us']:.1f}"),
             ("Newton iterations per step", lambda c: f"{c['newton_iterations_per_step']:.2f}"),
-            ("peak memory of one run (MB)", lambda c: f"{c['peak_memory_mb']:.0f}")]
+            ("peak memory of one run (MB)", lambda c: f"{c['peak_memory_mb']:.0f}"),
+            ("writing the run's files: min (s)", lambda c: f"{c['write_run_s']['min']:.2f}")]
     for label, fmt in rows:
         print(f"{label:44s} " + " ".join(f"{fmt(c):>14s}" for c in r["controllers"].values()))
     if "pipeline_from_clean_s" in r:

@@ -43,16 +43,20 @@ plant:
 solver:                            # Exudyn implicit generalized-alpha, fixed step
   step: 0.001                      # s (the paper does not state its solver step)
   spectral_radius: 0.8             # rho_inf: 1 = no numerical damping
-  # 1e-6 would take 3.6 instead of 4.4 Newton iterations per step (~15 % faster) but
-  # moves the results by up to 3e-6 relative, more than the baseline tolerances allow
-  # for machine-to-machine noise; accuracy and tight CI win.
-  newton_relative_tolerance: 1.0e-8
+  # Newton stops when its residual falls below this fraction of the step's initial
+  # residual (Exudyn starts every step with zero Lagrange multipliers, so that residual is
+  # the ~400 N of unbalanced joint forces). 1e-7 and contractivity 0.02 take 3.8 Newton
+  # iterations per step instead of 4.4 (1e-8, 0.05) and are 12 % faster; against a
+  # converged solve (1e-11) every metric stays within 0.04 of its baseline tolerance
+  # (1e-8, 0.05: 0.06). 1e-6 would use up to 0.28 of it (tests/test_solver_accuracy.py
+  # keeps the configured solve under 0.25; benchmarks/ measures the time).
+  newton_relative_tolerance: 1.0e-7
   newton_absolute_tolerance: 1.0e-10
   modified_newton: true            # reuse the Jacobian while Newton contracts ...
   # ... by at least this factor per iteration, else update it. Exudyn's default 0.5 takes
-  # 7.1 iterations per step on the circle; 0.05 takes 4.4 with 10x more Jacobian updates
-  # and is 20 % faster (benchmarks/); results move by < 3e-10 m.
-  modified_newton_contractivity: 0.05
+  # 7.1 iterations per step on the circle; 0.02 takes 3.8, with 583 Jacobian updates in
+  # the 10 000 steps.
+  modified_newton_contractivity: 0.02
 
 controllers:
   # Gains shared by every controller, so the comparison is fair: DASCS adds only alpha
