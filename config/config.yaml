@@ -45,18 +45,19 @@ solver:                            # Exudyn implicit generalized-alpha, fixed st
   spectral_radius: 0.8             # rho_inf: 1 = no numerical damping
   # Newton stops when its residual falls below this fraction of the step's initial
   # residual (Exudyn starts every step with zero Lagrange multipliers, so that residual is
-  # the ~400 N of unbalanced joint forces). 1e-7 and contractivity 0.02 take 3.8 Newton
-  # iterations per step instead of 4.4 (1e-8, 0.05) and are 12 % faster; against a
-  # converged solve (1e-11) every metric stays within 0.04 of its baseline tolerance
-  # (1e-8, 0.05: 0.06). 1e-6 would use up to 0.28 of it (tests/test_solver_accuracy.py
-  # keeps the configured solve under 0.25; benchmarks/ measures the time).
-  newton_relative_tolerance: 1.0e-7
+  # the ~400 N of unbalanced joint forces). Against a converged solve (1e-11) every metric
+  # stays within 0.06 of its baseline tolerance (tests/test_solver_accuracy.py allows
+  # 0.25). 1e-7 with contractivity 0.02 would be as accurate (0.04) and 12 % faster
+  # (3.8 instead of 4.4 Newton iterations per step), but `make tune` would then no longer
+  # reproduce alpha, beta below: the tuning's 2 T_s check of (alpha, beta) = (0, 3) is
+  # marginal (README "How the gains were chosen") and flips with the Newton path.
+  newton_relative_tolerance: 1.0e-8
   newton_absolute_tolerance: 1.0e-10
   modified_newton: true            # reuse the Jacobian while Newton contracts ...
   # ... by at least this factor per iteration, else update it. Exudyn's default 0.5 takes
-  # 7.1 iterations per step on the circle; 0.02 takes 3.8, with 583 Jacobian updates in
-  # the 10 000 steps.
-  modified_newton_contractivity: 0.02
+  # 7.1 iterations per step on the circle; 0.05 takes 4.4 with 10x more Jacobian updates
+  # and is 20 % faster (benchmarks/); results move by < 3e-10 m.
+  modified_newton_contractivity: 0.05
 
 controllers:
   # Gains shared by every controller, so the comparison is fair: DASCS adds only alpha

@@ -1,11 +1,12 @@
-"""The configured Newton settings (chosen for speed) do not set the numbers.
+"""The configured Newton settings do not set the numbers.
 
 The paper scenario, both controllers, 10 s: the metrics of the configured solve against
 those of a converged one (Newton tolerances 1e-11 relative, 1e-13 absolute). Their gap is
 the Newton-termination error of the configured settings; it must use at most a quarter
 of every baseline tolerance (tests/baselines/tolerances.yaml), so that the rest of the
 budget is left for machine-to-machine rounding. Measured with the default config:
-0.04 of a tolerance at most; ``newton_relative_tolerance`` 1e-6 would use 0.28 and fail.
+0.06 of a tolerance at most; ``newton_relative_tolerance`` 1e-6 would use 0.23-0.28 and
+fail.
 """
 import copy
 
