@@ -10,7 +10,8 @@ Measured, each repeated ``--repeat`` times (min and median reported):
 * open loop, same motion: the forces the closed loop applied, replayed into a fresh plant
   with no controller (the solver's own cost plus a minimal force-setting callback);
 * controller share = 1 - open/closed, per controller;
-* one controller step alone (six legs), in microseconds, on the recorded inputs;
+* one controller step alone (six legs), in microseconds, on the recorded inputs; and the
+  two halves of the exchange alone: reading the state, applying six forces;
 * Newton iterations per step; peak resident memory of one run (separate process);
 * writing one run's time series and metadata (:func:`~dascs_repro.simulate.write_run`);
 * the whole default ``snakemake --cores 2`` from clean in a temporary copy;
@@ -96,6 +97,21 @@ def controller_step_us(rc: dict, series, repeat: int) -> float:
     return best
 
 
+def exchange_us(rc: dict, repeat: int, calls: int = 10000) -> dict:
+    """Microseconds per state read and per six-force write, on an assembled plant."""
+    plant = initial_plant(rc, geometry_from_config(rc["plant"]["geometry"]))
+    forces = np.full(6, 40.0)
+    best = {"read_state_us": float("inf"), "set_forces_us": float("inf")}
+    for _ in range(repeat):
+        for key, call in (("read_state_us", plant.read_state),
+                          ("set_forces_us", lambda: plant.set_leg_forces(forces))):
+            start = time.perf_counter()
+            for _ in range(calls):
+                call()
+            best[key] = min(best[key], (time.perf_counter() - start) / calls * 1e6)
+    return best
+
+
 def write_seconds(series, meta, repeat: int) -> dict:
     """Wall time of writing one run (gzip CSV + JSON) into a temporary directory."""
     with tempfile.TemporaryDirectory(prefix="dascs-bench-io-") as tmp:
@@ -162,6 +178,7 @@ def main() -> None:
             "closed_loop_s": closed, "open_loop_s": opened,
             "controller_share": 1.0 - opened["min"] / closed["min"],
             "controller_step_us": controller_step_us(rc, series, args.repeat),
+            **exchange_us(rc, args.repeat),
             "newton_iterations_per_step": stats["newton_iterations"] / stats["steps"],
             "peak_memory_mb": peak_memory_mb(controller),
             "write_run_s": write_seconds(series, meta, args.repeat),
@@ -184,6 +201,8 @@ def _print_table(r: dict) -> None:
             ("open loop, same motion: min / median (s)", lambda c: f"{c['open_loop_s']['min']:.2f} / {c['open_loop_s']['median']:.2f}"),
             ("controller + state exchange share", lambda c: f"{100 * c['controller_share']:.1f} %"),
             ("controller step alone (us, six legs)", lambda c: f"{c['controller_step_us']:.1f}"),
+            ("state read alone (us)", lambda c: f"{c['read_state_us']:.1f}"),
+            ("six forces applied alone (us)", lambda c: f"{c['set_forces_us']:.1f}"),
             ("Newton iterations per step", lambda c: f"{c['newton_iterations_per_step']:.2f}"),
             ("peak memory of one run (MB)", lambda c: f"{c['peak_memory_mb']:.0f}"),
             ("writing the run's files: min (s)", lambda c: f"{c['write_run_s']['min']:.2f}")]
