@@ -45,7 +45,7 @@ from dascs_repro.controllers import make_controller
 from dascs_repro.geometry import geometry_from_config
 from dascs_repro.simulate import (apply_payload_if_due, initial_plant, run_closed_loop, run_config,
                                   write_run)
-from dascs_repro.solver import newton_statistics, simulation_settings, solve
+from dascs_repro.solver import simulation_settings, solve
 from dascs_repro.trajectories import desired_leg_motion, desired_pose
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -61,8 +61,11 @@ def _timed(fn, repeat):
     return {"min": min(times), "median": statistics.median(times)}, result
 
 
-def open_loop_replay(rc: dict, forces: np.ndarray) -> dict:
-    """Replay recorded forces into a fresh plant (same motion, no controller)."""
+def open_loop_replay(rc: dict, forces: np.ndarray):
+    """Replay recorded forces into a fresh plant (same motion, no controller).
+
+    Returns the plant at the end of the run (its state and Newton statistics).
+    """
     h = rc["solver"]["step"]
     steps_per_sample = int(round(rc["sample_period"] / h))
     plant = initial_plant(rc, geometry_from_config(rc["plant"]["geometry"]))
@@ -76,7 +79,7 @@ def open_loop_replay(rc: dict, forces: np.ndarray) -> dict:
         return True
 
     solve(plant, simulation_settings(rc["solver"], rc["duration"]), pre_step)
-    return newton_statistics(plant)
+    return plant
 
 
 def controller_step_us(rc: dict, series, repeat: int) -> float:
