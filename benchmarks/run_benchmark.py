@@ -104,15 +104,15 @@ def exchange_us(rc: dict, repeat: int, calls: int = 10000) -> dict:
     """Microseconds per state read and per six-force write, on an assembled plant."""
     plant = initial_plant(rc, geometry_from_config(rc["plant"]["geometry"]))
     forces = np.full(6, 40.0)
-    best = {"read_state_us": float("inf"), "set_forces_us": float("inf")}
-    for _ in range(repeat):
-        for key, call in (("read_state_us", plant.read_state),
-                          ("set_forces_us", lambda: plant.set_leg_forces(forces))):
-            start = time.perf_counter()
+
+    def per_call_us(call):
+        def many():
             for _ in range(calls):
                 call()
-            best[key] = min(best[key], (time.perf_counter() - start) / calls * 1e6)
-    return best
+        return _timed(many, repeat)[0]["min"] / calls * 1e6
+
+    return {"read_state_us": per_call_us(plant.read_state),
+            "set_forces_us": per_call_us(lambda: plant.set_leg_forces(forces))}
 
 
 def write_seconds(series, meta, repeat: int) -> dict:
