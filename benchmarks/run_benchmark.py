@@ -159,6 +159,7 @@ def sweep_config(config: dict) -> dict:
     base = cfg["scenarios"]["paper"]
     cfg["scenarios"] = {f"sweep{k}": copy.deepcopy(base) | {"payload": dict(base["payload"], time=2.0 + k)}
                         for k in range(4)}
+    cfg.pop("tuning", None)  # its robustness set varies `paper`, which the sweep replaces
     return cfg
 
 

@@ -100,10 +100,19 @@ controllers:
       a: 0.0
       b: 0.0
       c: 0.0
+    # Not in the paper: sigma-modification (Ioannou & Sun, Robust Adaptive Control, 8.4.1),
+    # g' = (eq. 25)' - sigma (g - g(0)), 1/s; 0 is the paper's law.
+    leakage:
+      f: 0.0
+      k0: 0.0
+      k1: 0.0
+      a: 0.0
+      b: 0.0
+      c: 0.0
   SMRAC:
     type: smrac                    # Seraji's decentralized MRAC, ref. [30]
   DASCS:
-    type: dascs
+    type: dascs_ablation
     # Stage 2 of `dascs-repro tune` (J_DASCS = 0.0197 mm on the grid alpha x beta).
     alpha: 0.0                     # eqs. (13)-(14), 1/s
     beta: 3.0                      # eq. (8), m/s (eps is dimensionless)
@@ -131,6 +140,9 @@ scenarios:
     # "desired": every body starts on the desired pose and velocity of t = 0, so
     # X(0) = X_m(0) = 0 as eq. (20) assumes; "rest": at the desired pose, at rest.
     initial_condition: desired
+    # Not in the paper (ideal sensors): white Gaussian noise on the controller's q and q',
+    # e.g. {position_std: 1.0e-6, velocity_std: 1.0e-3, seed: 1}; null: none.
+    sensor_noise: null
     controllers: [SMRAC, DASCS]
 
 metrics:
@@ -143,3 +155,20 @@ metrics:
   settling_reference: pre_payload
   settling_band: 1.2               # 20 % above the pre-payload envelope
   settling_hold: 1.0               # s
+
+# The robust objective of `dascs-repro tune` (README "How the gains were chosen"): J is the
+# worst, over these variants of `scenario`, of the mean over the legs of RMS(q_e) in mm; a
+# run that fails, or grows by the growth check, makes J infinite.
+tuning:
+  scenario: paper
+  robustness:                      # name: {scenario key (dotted path): value}
+    nominal: {}
+    rest_start: {initial_condition: rest}          # the README's worked example starts so
+    rest_start_double_sample_period: {initial_condition: rest, sample_period: 0.002}
+    double_sample_period: {sample_period: 0.002, duration: 30.0}   # a sampling margin of 2
+    sensor_noise:                  # 1 um on the leg lengths, 1 mm/s on their rates, 30 s
+      sensor_noise: {position_std: 1.0e-6, velocity_std: 1.0e-3, seed: 1}
+      duration: 30.0
+  growth_check:                    # "bounded" made testable
+    window: 5.0                    # s
+    max_growth: 0.10               # max |q_e| of the last window <= 1.1 x the one before

@@ -38,17 +38,52 @@ $defs:
       b: {type: number, description: "feedforward gain b (on u'), N s/m"}
       c: {type: number, description: "feedforward gain c (on u''), N s^2/m"}
   rate_set:
-    description: Adaptation rates of eq. (25); zero or positive.
+    description: Proportional adaptation rates of eq. (25); "zero or positive" (after eq. 25).
     type: object
     additionalProperties: false
     required: [f, k0, k1, a, b, c]
     properties:
-      f: {$ref: "#/$defs/nonnegative", description: "rate of f (eta)"}
-      k0: {$ref: "#/$defs/nonnegative", description: "rate of k0 (gamma)"}
-      k1: {$ref: "#/$defs/nonnegative", description: "rate of k1 (lambda)"}
-      a: {$ref: "#/$defs/nonnegative", description: "rate of a (mu)"}
-      b: {$ref: "#/$defs/nonnegative", description: "rate of b (rho)"}
-      c: {$ref: "#/$defs/nonnegative", description: "rate of c (sigma)"}
+      f: {$ref: "#/$defs/nonnegative", description: "rate of f (eta_2)"}
+      k0: {$ref: "#/$defs/nonnegative", description: "rate of k0 (gamma_2)"}
+      k1: {$ref: "#/$defs/nonnegative", description: "rate of k1 (lambda_2)"}
+      a: {$ref: "#/$defs/nonnegative", description: "rate of a (mu_2)"}
+      b: {$ref: "#/$defs/nonnegative", description: "rate of b (rho_2)"}
+      c: {$ref: "#/$defs/nonnegative", description: "rate of c (sigma_2)"}
+  positive_rate_set:
+    description: Integral adaptation rates of eq. (25); "positive constant" (after eq. 25).
+    type: object
+    additionalProperties: false
+    required: [f, k0, k1, a, b, c]
+    properties:
+      f: {$ref: "#/$defs/positive", description: "rate of f (eta_1), > 0"}
+      k0: {$ref: "#/$defs/positive", description: "rate of k0 (gamma_1), > 0"}
+      k1: {$ref: "#/$defs/positive", description: "rate of k1 (lambda_1), > 0"}
+      a: {$ref: "#/$defs/positive", description: "rate of a (mu_1), > 0"}
+      b: {$ref: "#/$defs/positive", description: "rate of b (rho_1), > 0"}
+      c: {$ref: "#/$defs/positive", description: "rate of c (sigma_1), > 0"}
+  leakage_set:
+    description: sigma-modification of each gain's adaptation, 1/s; 0 = eq. (25) as printed.
+    type: object
+    additionalProperties: false
+    required: [f, k0, k1, a, b, c]
+    properties:
+      f: {$ref: "#/$defs/nonnegative", description: "leakage of f, 1/s"}
+      k0: {$ref: "#/$defs/nonnegative", description: "leakage of k0, 1/s"}
+      k1: {$ref: "#/$defs/nonnegative", description: "leakage of k1, 1/s"}
+      a: {$ref: "#/$defs/nonnegative", description: "leakage of a, 1/s"}
+      b: {$ref: "#/$defs/nonnegative", description: "leakage of b, 1/s"}
+      c: {$ref: "#/$defs/nonnegative", description: "leakage of c, 1/s"}
+  sensor_noise:
+    description: "white Gaussian noise on the controller's q and q' (the time series keeps the true q); null: none"
+    anyOf:
+      - {type: "null"}
+      - type: object
+        additionalProperties: false
+        required: [position_std, velocity_std, seed]
+        properties:
+          position_std: {$ref: "#/$defs/nonnegative", description: "standard deviation on q, m"}
+          velocity_std: {$ref: "#/$defs/nonnegative", description: "standard deviation on q', m/s"}
+          seed: {type: integer, minimum: 0, description: "seed of the noise generator"}
 
 properties:
   plant:
@@ -128,7 +163,7 @@ properties:
         type: object
         additionalProperties: false
         required: [reference_model, lyapunov_Q, initial_gains, integral_rates,
-                   proportional_rates]
+                   proportional_rates, leakage]
         properties:
           reference_model:
             description: "eq. (18) of every leg; omega, zeta > 0 make it Hurwitz"
@@ -147,18 +182,24 @@ properties:
             maxItems: 2
             items: {type: array, items: {type: number}, minItems: 2, maxItems: 2}
           initial_gains: {$ref: "#/$defs/gain_set", description: "gains at t = 0"}
-          integral_rates: {$ref: "#/$defs/rate_set", description: "integral adaptation rates"}
+          integral_rates: {$ref: "#/$defs/positive_rate_set",
+                           description: "integral adaptation rates eta_1 ... sigma_1 of eq. (25)"}
           proportional_rates: {$ref: "#/$defs/rate_set",
-                               description: "proportional adaptation rates"}
+                               description: "proportional adaptation rates eta_2 ... sigma_2 of eq. (25)"}
+          leakage: {$ref: "#/$defs/leakage_set",
+                    description: "sigma-modification toward the initial gains, 1/s (0: the paper's law)"}
     additionalProperties:
       description: A controller; its name is used in file names and tables.
       type: object
       additionalProperties: false
       required: [type]
       properties:
-        type: {enum: [smrac, dascs], description: "controller family"}
-        alpha: {$ref: "#/$defs/nonnegative", description: "DASCS alpha, 1/s; required for dascs"}
-        beta: {$ref: "#/$defs/nonnegative", description: "DASCS beta, m/s; required for dascs"}
+        type: {enum: [smrac, dascs, dascs_ablation],
+               description: "controller family; dascs_ablation is DASCS admitting alpha = 0 or beta = 0"}
+        alpha: {$ref: "#/$defs/nonnegative",
+                description: "DASCS alpha, 1/s; required for dascs (> 0) and dascs_ablation (>= 0)"}
+        beta: {$ref: "#/$defs/nonnegative",
+               description: "DASCS beta, m/s; required for dascs (> 0) and dascs_ablation (>= 0)"}
         coupling_reading: {enum: [consistent, literal],
                            description: "optional, DASCS: reading of eq. (13); see config.yaml"}
   scenarios:
@@ -217,6 +258,7 @@ properties:
           uniqueItems: true
         joint_layout: {enum: [literal, conventional],
                        description: "optional override of plant.geometry.joint_layout"}
+        sensor_noise: {$ref: "#/$defs/sensor_noise", description: "optional; null or absent: perfect sensors"}
   metrics:
     description: Settling-time figures after the payload step.
     type: object
@@ -228,3 +270,24 @@ properties:
         description: "absolute: settling_band in mm (1e-3 for eps); pre_payload: a factor of each row's max |error| in the settling_hold s before the payload"
       settling_band: {$ref: "#/$defs/positive", description: "band half-width (see settling_reference)"}
       settling_hold: {$ref: "#/$defs/nonnegative", description: "s inside the band; also the pre-payload window"}
+  tuning:
+    description: "optional: the robust objective of `dascs-repro tune` (dascs_repro.tuning)"
+    type: object
+    additionalProperties: false
+    required: [scenario, robustness, growth_check]
+    properties:
+      scenario: {type: string, description: "the scenario every robustness member varies"}
+      robustness:
+        description: "members of the robustness set: name -> {dotted scenario key: value} ({} = the scenario itself)"
+        type: object
+        minProperties: 1
+        propertyNames: {$ref: "#/$defs/name"}
+        additionalProperties: {type: object}
+      growth_check:
+        description: "a run fails when max |q_e| of its last window exceeds that of the window before by more than max_growth"
+        type: object
+        additionalProperties: false
+        required: [window, max_growth]
+        properties:
+          window: {$ref: "#/$defs/positive", description: "window length, s"}
+          max_growth: {$ref: "#/$defs/nonnegative", description: "largest allowed relative growth"}

@@ -288,7 +288,9 @@ def test_gain_change_in_a_short_run_fails_the_comparison(tmp_path, config):
     scenario = next(iter(short["scenarios"].values()))
     scenario.update(duration=1.0, payload={**scenario["payload"], "time": 0.5})
     short["scenarios"] = {"short": scenario}
-    dascs = next(c for c in scenario["controllers"] if short["controllers"][c]["type"] == "dascs")
+    short.pop("tuning", None)  # it varies `paper`, which this config replaces
+    dascs = next(c for c in scenario["controllers"]
+                 if short["controllers"][c]["type"].startswith("dascs"))
     assert short["controllers"][dascs]["beta"] > 0, "the test perturbs a non-zero beta"
 
     def simulate(cfg, controllers):

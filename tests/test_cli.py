@@ -13,6 +13,7 @@ from dascs_repro.simulate import TIME_SERIES_COLUMNS
 def short_config(tmp_path, config):
     cfg = dict(config, scenarios={"short": dict(config["scenarios"]["paper"], duration=0.5,
                                                 payload=None)})
+    cfg.pop("tuning")  # it varies `paper`, which this config replaces
     path = tmp_path / "config.yaml"
     path.write_text(yaml.safe_dump(cfg))
     return path

@@ -118,6 +118,42 @@ BAD_INPUTS = [
     Case("dascs-without-alpha", (("delete", "controllers.DASCS.alpha"),),
          "config key `controllers.DASCS.alpha` is missing: required for a controller of type "
          "dascs"),
+    Case("dascs-with-zero-alpha", (("set", "controllers.DASCS.type", "dascs"),
+                                   ("set", "controllers.DASCS.alpha", 0.0)),
+         'config key `controllers.DASCS.alpha` = 0.0: must be > 0 for a controller of type '
+         'dascs (after eq. (13): "alpha is a positive constant"); an ablation with alpha = 0 or '
+         "beta = 0 is `type: dascs_ablation`"),
+    Case("zero-integral-rate", (("set", "controllers.common.integral_rates.k1", 0),),
+         "config key `controllers.common.integral_rates.k1` = 0: must be a finite number > 0 "
+         "(rate of k1 (lambda_1), > 0)"),
+    Case("negative-proportional-rate", (("set", "controllers.common.proportional_rates.f", -1),),
+         "config key `controllers.common.proportional_rates.f` = -1: must be a finite number "
+         ">= 0 (rate of f (eta_2))"),
+    Case("negative-leakage", (("set", "controllers.common.leakage.k0", -0.1),),
+         "config key `controllers.common.leakage.k0` = -0.1: must be a finite number >= 0 "
+         "(leakage of k0, 1/s)"),
+    Case("negative-noise", (("set", f"{P}.sensor_noise", {"position_std": -1e-6,
+                                                          "velocity_std": 0.0, "seed": 1}),),
+         "config key `scenarios.paper.sensor_noise.position_std` = -1e-06: must be a finite "
+         "number >= 0 (standard deviation on q, m)"),
+    Case("noise-without-seed", (("set", f"{P}.sensor_noise", {"position_std": 1e-6,
+                                                              "velocity_std": 1e-3}),),
+         "config key `scenarios.paper.sensor_noise.seed` is missing: required"),
+    Case("tuning-unknown-scenario", (("set", "tuning.scenario", "papr"),),
+         "config key `tuning.scenario` = 'papr' (did you mean `paper`?): must name a scenario "
+         "of `scenarios`"),
+    Case("tuning-member-typo", (("set", "tuning.robustness.rest_start",
+                                 {"initial_conditon": "rest"}),),
+         "config key `tuning.robustness.rest_start.initial_conditon`: unknown key (did you mean "
+         "`initial_condition`?)"),
+    Case("tuning-member-path-missing", (("set", "tuning.robustness.rest_start",
+                                         {"payload.mass.value": 1}),),
+         "config key `tuning.robustness.rest_start.payload.mass.value`: `payload.mass` is not a "
+         "mapping of the base scenario"),
+    Case("tuning-member-bad-period", (("set", "tuning.robustness.rest_start",
+                                       {"sample_period": 0.0015}),),
+         "config key `tuning.robustness.rest_start.sample_period` = 0.0015: must be a whole "
+         "multiple >= 1 of solver.step = 0.001 s"),
     Case("non-hurwitz-damping", (("set", "controllers.common.reference_model.zeta", 0),),
          "config key `controllers.common.reference_model.zeta` = 0: must be a finite number > 0 "
          "(damping ratio; > 0 for a Hurwitz reference model)"),

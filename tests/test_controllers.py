@@ -2,10 +2,10 @@
 import numpy as np
 import pytest
 
-from dascs_repro.controllers import GAIN_NAMES, DASCS, SMRAC, AdaptiveLaw, make_controller
+from dascs_repro.controllers import GAIN_NAMES, DASCS, SMRAC, AdaptiveLaw, Trapezoid, make_controller
 from dascs_repro.reference_model import lyapunov_matrix, omega_weights, reference_matrix
-from dascs_repro.synchronization import (coupling_difference, error_rate_term, literal_command,
-                                         synchronization_errors, synchronization_errors_rate)
+from dascs_repro.synchronization import (coupling_difference, synchronization_errors,
+                                         synchronization_errors_rate)
 
 TS = 1e-3
 #: Six independent 1-DOF plants m x'' + c x' + d(t) = T with different, unknown-to-the-
@@ -36,34 +36,41 @@ def _reference(t):
             -0.02 * w**2 * np.sin(w * t + phase))
 
 
-def _simulate(controller, duration=4.0, substeps=10):
-    """RK4 substeps of the plants under a zero-order-held force; returns t, qe, r."""
+def _step_disturbance(t):
+    return STEP * (t >= 1.0)
+
+
+def _simulate(controller, duration=4.0, substeps=10, disturbance=_step_disturbance):
+    """RK4 substeps of the plants under a zero-order-held force; returns t, qe, q_e', and
+    the controller's output at every sample."""
     n = int(round(duration / TS))
     qd0, qd_dot0, _ = _reference(0.0)
     x, v = qd0.copy(), qd_dot0.copy()  # X(0) = X_m(0) = 0
-    t_log, qe_log, r_log = np.arange(n) * TS, np.empty((n, 6)), np.empty((n, 6))
+    t_log, qe_log, qe_dot_log, outs = np.arange(n) * TS, np.empty((n, 6)), np.empty((n, 6)), []
     for k in range(n):
         t = k * TS
         qd, qd_dot, qd_ddot = _reference(t)
         out = controller.step(x, v, qd, qd_dot, qd_ddot)
-        qe_log[k], r_log[k] = qd - x, out.r
+        qe_log[k], qe_dot_log[k] = qd - x, qd_dot - v
+        outs.append(out)
         h = TS / substeps
         for j in range(substeps):
             tj = t + j * h
-            acc = lambda tt, vv: (out.force - DAMPING * vv - STEP * (tt >= 1.0)) / MASS  # noqa: E731
+            acc = lambda tt, vv: (out.force - DAMPING * vv - disturbance(tt)) / MASS  # noqa: E731
             k1x, k1v = v, acc(tj, v)
             k2x, k2v = v + h / 2 * k1v, acc(tj + h / 2, v + h / 2 * k1v)
             k3x, k3v = v + h / 2 * k2v, acc(tj + h / 2, v + h / 2 * k2v)
             k4x, k4v = v + h * k3v, acc(tj + h, v + h * k3v)
             x = x + h / 6 * (k1x + 2 * k2x + 2 * k3x + k4x)
             v = v + h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v)
-    return t_log, qe_log, r_log
+    return t_log, qe_log, qe_dot_log, outs
 
 
 @pytest.mark.parametrize("make", [lambda: SMRAC(_law()), lambda: DASCS(_law(), 5.0, 1.0)],
                          ids=["SMRAC", "DASCS"])
 def test_adaptation_rejects_unknown_plant_and_step(make):
-    t, qe, r = _simulate(make())
+    t, qe, _, outs = _simulate(make())
+    r = np.array([out.r for out in outs])
     # X_m(0) = X(0) = 0, so the reference model's response is X_m = 0 and E = -X (eq. 21).
     after_step = (t >= 1.0) & (t < 1.5)
     final = t >= 3.5
@@ -86,8 +93,8 @@ def test_dascs_at_zero_alpha_beta_is_smrac_exactly():
 
 
 def _plain_steps(inputs, gains, alpha=None, beta=None, reading="consistent"):
-    """Eqs. (7), (8), (13)-(15), (25) transcribed as written, one allocation per term (the
-    controllers before their speed-up); SMRAC when alpha is None. Yields force, r, gains."""
+    """Eqs. (7), (8), (13)-(15), (25) transcribed as written, one integral per term; SMRAC
+    when alpha is None. Yields force, r, gains."""
     P2, P3 = omega_weights(10.0, 1.0, [[100.0, 0.0], [0.0, 1.0]])
     g0, rate_i, rate_p = (np.array([gains[key][k] for k in GAIN_NAMES])[:, None]
                           for key in ("initial_gains", "integral_rates", "proportional_rates"))
@@ -126,8 +133,9 @@ def _plain_steps(inputs, gains, alpha=None, beta=None, reading="consistent"):
     (None, None, None), (0.0, 3.0, "consistent"), (0.0, 3.0, "literal"), (3.0, 2.0, "consistent"),
     (3.0, 2.0, "literal"), (0.0, 0.0, "consistent")],
     ids=["SMRAC", "alpha0", "alpha0-literal", "alpha3", "alpha3-literal", "alpha0-beta0"])
-def test_buffered_controllers_equal_the_plain_equations_bit_for_bit(gains, alpha, beta, reading):
-    """The preallocated, stacked arithmetic (and the alpha = 0 shortcut) changes no bit."""
+def test_controllers_equal_the_plain_equations_bit_for_bit(gains, alpha, beta, reading):
+    """The controllers (one trapezoid shared by the consistent reading's e* and u) are the
+    equations as written, to the last bit."""
     rng = np.random.default_rng(11)
     inputs = [(0.55 + 1e-3 * rng.standard_normal(6), 1e-2 * rng.standard_normal(6),
                0.55 + 1e-3 * rng.standard_normal(6), 1e-2 * rng.standard_normal(6),
@@ -154,21 +162,6 @@ def test_controller_step_returns_new_arrays():
 def test_unknown_coupling_reading_is_rejected_at_construction():
     with pytest.raises(ValueError, match="'printed' is not one of"):
         DASCS(_law(), 1.0, 1.0, "printed")
-
-
-def test_synchronization_functions_write_into_out():
-    rng = np.random.default_rng(5)
-    qe, qe_dot, qd_dot = 1e-3 * rng.standard_normal((3, 2, 6))
-    qd = 0.5 + 0.01 * rng.standard_normal((2, 6))
-    eps = synchronization_errors(qe, qd)
-    for function, args in [(synchronization_errors, (qe, qd)),
-                           (synchronization_errors_rate, (qe, qe_dot, qd, qd_dot)),
-                           (error_rate_term, (qe, qe_dot, qd, qd_dot)),
-                           (coupling_difference, (eps, "consistent")),
-                           (coupling_difference, (eps, "literal")), (literal_command, (eps,))]:
-        out = np.empty((2, 6))
-        assert function(*args, out=out) is out
-        np.testing.assert_array_equal(out, function(*args))
 
 
 def test_synchronization_errors_hand_example():
@@ -261,3 +254,72 @@ def test_literal_eq13_breaks_eq14_except_for_the_last_leg():
         prev = gap
         np.testing.assert_allclose(r_lit - r_con, beta * int_gap, rtol=0, atol=1e-15)
     assert np.all(np.abs(int_gap[:5]) > 1e-8) and int_gap[5] == 0.0
+
+
+ZERO_LEAKAGE = dict.fromkeys(GAIN_NAMES, 0.0)
+
+
+def test_zero_leakage_is_the_papers_law_bit_for_bit():
+    """sigma = 0 for every gain reproduces eq. (25) as printed (no leakage at all)."""
+    rng = np.random.default_rng(7)
+    plain = SMRAC(_law(PROPORTIONAL_GAINS))
+    P2, P3 = omega_weights(10.0, 1.0, [[100.0, 0.0], [0.0, 1.0]])
+    leaky = SMRAC(AdaptiveLaw(P2, P3, *PROPORTIONAL_GAINS.values(), TS, ZERO_LEAKAGE))
+    for _ in range(300):
+        args = [0.55 + 1e-3 * rng.standard_normal(6), 1e-2 * rng.standard_normal(6),
+                0.55 + 1e-3 * rng.standard_normal(6), 1e-2 * rng.standard_normal(6),
+                rng.standard_normal(6)]
+        a, b = plain.step(*args), leaky.step(*args)
+        np.testing.assert_array_equal(a.force, b.force)
+        np.testing.assert_array_equal(a.gains, b.gains)
+
+
+def test_leaky_trapezoid_solves_its_differential_equation():
+    """x' = w - sigma x with constant w: x = w/sigma (1 - exp(-sigma t)); Tustin is
+    second order, so at dt = 1 ms the error is below (sigma dt)^2 w / sigma."""
+    sigma, w, dt = 2.0, 1.5, 1e-3
+    trapezoid = Trapezoid(dt, sigma)
+    values = [trapezoid.add(np.array(w)) for _ in range(3001)]
+    t = np.arange(3001) * dt
+    exact = w / sigma * (1 - np.exp(-sigma * t))
+    np.testing.assert_allclose(values, exact, rtol=0, atol=(sigma * dt) ** 2 * w / sigma)
+
+
+def _persistently_disturbed(leakage, duration=20.0):
+    """SMRAC on the 1-DOF plants under a disturbance that never stops (a 2 Hz sine), so
+    the tracking error never vanishes. Returns times, gains and the regressors Omega s."""
+    P2, P3 = omega_weights(10.0, 1.0, [[100.0, 0.0], [0.0, 1.0]])
+    controller = SMRAC(AdaptiveLaw(P2, P3, *GAINS.values(), TS, leakage))
+    t, qe, qe_dot, outs = _simulate(
+        controller, duration, disturbance=lambda t: 40.0 * np.sin(4 * np.pi * t + np.arange(6)))
+    qd, qd_dot, qd_ddot = _reference(t[:, None])
+    signals = np.stack([np.ones_like(qe), qe, qe_dot, qd, qd_dot, qd_ddot], axis=1)
+    regressors = (P2 * qe + P3 * qe_dot)[:, None, :] * signals
+    return t, np.array([out.gains for out in outs]), regressors
+
+
+def test_leakage_bounds_the_gains_under_a_persistent_disturbance():
+    """Without leakage k0 and k1 grow for as long as the error persists (their regressors
+    Omega r, Omega r' have a positive mean) until the sampled loop of the lightest plant
+    goes unstable; with sigma > 0 each gain's adaptive part x obeys
+    x' = rate (Omega s) - sigma x, so |g - g(0)| <= rate sup|Omega s| / sigma."""
+    sigma = 2.0
+    with np.errstate(all="ignore"):  # the run without leakage diverges: that is the point
+        t, free, _ = _persistently_disturbed(None)
+    t, leaky, w = _persistently_disturbed(dict(ZERO_LEAKAGE, k0=sigma, k1=sigma))
+    k0, k1, lightest = GAIN_NAMES.index("k0"), GAIN_NAMES.index("k1"), int(np.argmin(MASS))
+    g0 = np.array([GAINS["initial_gains"][g] for g in GAIN_NAMES])
+    rates = np.array([GAINS["integral_rates"][g] for g in GAIN_NAMES])
+    five, ten = t.searchsorted(5.0), t.searchsorted(10.0)
+    for g in (k0, k1):
+        growth_first, growth_second = free[five, g] - free[0, g], free[ten, g] - free[five, g]
+        assert np.all(growth_second > 0.25 * growth_first)  # still growing after 10 s
+        bound = rates[g] * np.abs(w[:, g]).max(axis=0) / sigma
+        assert np.all(np.abs(leaky[:, g] - g0[g]) <= bound * (1 + 1e-12))
+        # ... and the leaky gain has settled: its means over 10-15 s and 15-20 s (whole
+        # periods of the disturbance) agree to 2 % of its adaptive part
+        fifteen = t.searchsorted(15.0)
+        means = leaky[ten:fifteen, g].mean(axis=0), leaky[fifteen:, g].mean(axis=0)
+        assert np.all(np.abs(means[1] - means[0]) < 0.02 * (means[0] - g0[g]))
+    assert not np.isfinite(free[-1, k1, lightest])  # unbounded k1: the 2 kg plant diverges
+    assert np.all(np.isfinite(leaky))

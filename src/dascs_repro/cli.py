@@ -32,11 +32,15 @@ def _simulate(args) -> None:
 def _tune(args) -> None:
     from .tuning import tune, write_tuning
 
-    result = tune(load_config(args.config), args.scenario, workers=args.workers)
+    config = load_config(args.config)
+    if "tuning" not in config:
+        raise ConfigError(f"{args.config} has no `tuning` section: the robust objective's set "
+                          "(config/config.yaml shows one)")
+    result = tune(config, workers=args.workers)
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     write_tuning(result, args.out)
-    summary = {k: result[k] for k in ("objective", "common", "common_J_smrac", "alpha", "beta",
-                                      "dascs_J")}
+    summary = {k: result[k] for k in ("objective", "common", "common_J_smrac", "stage1_passes",
+                                      "stage1_stopped_by_rule", "alpha", "beta", "dascs_J")}
     print(json.dumps(summary, indent=2))
 
 
@@ -80,7 +84,6 @@ def _parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("tune", help="rerun the gain-selection procedure (dascs_repro.tuning)")
     p.add_argument("--config", default="config/config.yaml")
-    p.add_argument("--scenario", default="paper")
     p.add_argument("--workers", type=int, default=2)
     p.add_argument("--out", default="results/tuning/tuning.json")
     p.set_defaults(func=_tune)

@@ -23,6 +23,7 @@ import jsonschema
 import numpy as np
 import yaml
 
+from .errors import ConfigError
 from .geometry import condition_number, geometry_from_config, leg_vectors
 from .reference_model import lyapunov_matrix, reference_matrix
 from .trajectories import desired_pose
@@ -43,19 +44,24 @@ TRAJECTORY_OPTIONAL_KEYS = {"circle": ("phase_deg",), "helix": ("phase_deg",), "
 #: radius, as :func:`dascs_repro.geometry.condition_number`) above which a pose counts as
 #: singular. The literal joint layout has 30.6 at home, the conventional one 2.46.
 MAX_CONDITION_NUMBER = 1e4
+#: What DASCS's alpha and beta may be, per controller type.
+DASCS_BOUNDS = {"dascs": "> 0", "dascs_ablation": ">= 0"}
+#: The paper's words that make alpha and beta positive.
+PAPER_SIGN_CONSTRAINTS = {
+    "alpha": 'after eq. (13): "alpha is a positive constant"',
+    "beta": 'after eq. (8): "beta is a positive coupling parameter"',
+}
 #: Relative tolerance for "is a whole multiple of".
 MULTIPLE_TOLERANCE = 1e-9
 #: Longest value shown in a message.
 _MAX_SHOWN = 80
 _BOUNDS = (("minimum", ">="), ("exclusiveMinimum", ">"), ("maximum", "<="),
            ("exclusiveMaximum", "<"))
+#: Placeholder name of a scenario variant while the schema checks it (its messages then
+#: name the config key that defines the variant instead).
+_VARIANT = "__variant__"
 #: YAML tag of a merge key (``<<: *anchor``).
 _MERGE_TAG = "tag:yaml.org,2002:merge"
-
-
-class ConfigError(ValueError):
-    """An invalid configuration; the message names the key."""
-
 
 
 class _StrictLoader(yaml.SafeLoader):
@@ -107,6 +113,8 @@ def validate_config(config) -> None:
         errors += [*_leg_errors(config["plant"]["leg"]), *_controller_errors(config)]
         for name, sc in config["scenarios"].items():
             errors += _scenario_errors(config, name, sc)
+        if "tuning" in config:
+            errors += _tuning_errors(config, config["tuning"])
     if errors:
         raise ConfigError("\n".join(errors))
 
@@ -280,11 +288,17 @@ def _controller_errors(config):
         yield (f"config key `controllers.common.lyapunov_Q` = {_shown(common['lyapunov_Q'])}: "
                "must be a symmetric positive definite 2x2 matrix (Q of eq. 24)")
     for name, block in controllers.items():
-        if name != "common" and block["type"] == "dascs":
-            for key in ("alpha", "beta"):
-                if key not in block:
-                    yield (f"config key `controllers.{name}.{key}` is missing: required for a "
-                           "controller of type dascs, a finite number >= 0")
+        if name == "common" or not block["type"].startswith("dascs"):
+            continue
+        for key in ("alpha", "beta"):
+            where = f"controllers.{name}.{key}"
+            if key not in block:
+                yield (f"config key `{where}` is missing: required for a controller of type "
+                       f"{block['type']}, a finite number {DASCS_BOUNDS[block['type']]}")
+            elif block["type"] == "dascs" and block[key] <= 0:
+                yield (f"config key `{where}` = {_shown(block[key])}: must be > 0 for a "
+                       f"controller of type dascs ({PAPER_SIGN_CONSTRAINTS[key]}); an ablation "
+                       "with alpha = 0 or beta = 0 is `type: dascs_ablation`")
 
 
 def _is_multiple(value: float, unit: float) -> bool:
@@ -292,8 +306,8 @@ def _is_multiple(value: float, unit: float) -> bool:
     return abs(ratio - round(ratio)) <= MULTIPLE_TOLERANCE * max(1.0, ratio)
 
 
-def _scenario_errors(config, name: str, sc: dict):
-    where = f"scenarios.{name}"
+def _scenario_errors(config, name: str, sc: dict, where: str | None = None):
+    where = where or f"scenarios.{name}"
     step = config["solver"]["step"]
     ts, duration = sc["sample_period"], sc["duration"]
     if step > ts or not _is_multiple(ts, step):
@@ -332,6 +346,34 @@ def _scenario_errors(config, name: str, sc: dict):
                f"takes: {', '.join(sorted(takes))}); delete it or change `type`")
     if not missing:
         yield from _reach_errors(config, where, sc)
+
+
+def _tuning_errors(config, tuning: dict):
+    """Every robustness member must turn the tuning scenario into a valid scenario."""
+    base = tuning["scenario"]
+    if base not in config["scenarios"]:
+        known = list(config["scenarios"])
+        yield (f"config key `tuning.scenario` = {base!r}{_did_you_mean(base, known)}: must "
+               f"name a scenario of `scenarios` (known: {', '.join(known)})")
+        return
+    for member, overrides in tuning["robustness"].items():
+        yield from variant_errors(config, base, overrides, f"tuning.robustness.{member}")
+
+
+def variant_errors(config, base: str, overrides: dict, where: str) -> list[str]:
+    """Errors of scenario ``base`` with ``overrides`` applied
+    (:func:`~dascs_repro.variants.apply_overrides`), each naming ``where``."""
+    from .variants import apply_overrides
+
+    try:
+        scenario = apply_overrides(config["scenarios"][base], overrides, where)
+    except ConfigError as err:
+        return [str(err)]
+    try:
+        _check_schema({**config, "scenarios": {_VARIANT: scenario}}, _schema())
+    except ConfigError as err:
+        return [line.replace(f"scenarios.{_VARIANT}", where) for line in str(err).splitlines()]
+    return list(_scenario_errors(config, _VARIANT, scenario, where))
 
 
 def _reach_errors(config, where: str, sc: dict):

@@ -3,34 +3,33 @@
 Both share one adaptive law, eq. (15) with the adaptation laws of eq. (25)::
 
     T = f + k0 r + k1 r' + a u + b u' + c u''
-    g(t) = g(0) + rate_p * Omega s(t) + rate_i * int_0^t Omega s dw,  Omega = P2 r + P3 r'
+    g(t) = g(0) + rate_p * Omega s(t) + rate_i * I_g(t),   Omega = P2 r + P3 r'
+    I_g' = Omega s - sigma_g I_g,   I_g(0) = 0
 
-for each gain g in (f, k0, k1, a, b, c) with its signal s in (1, r, r', u, u', u''). They
-differ only in the error r and the command u the law acts on:
+for each gain g in (f, k0, k1, a, b, c) with its signal s in (1, r, r', u, u', u''). With
+the leakage sigma_g = 0 (the default), I_g is the integral of eq. (25); sigma_g > 0 is
+the sigma-modification of Ioannou & Kokotovic (Ioannou & Sun, *Robust Adaptive Control*,
+1996, Sec. 8.4.1), here pulling each gain back toward its initial value:
+g' = (the law of eq. 25)' - sigma_g (g - g(0)) when rate_p = 0. Without it, k0 and k1 grow
+for as long as any error persists (their regressors Omega r, Omega r' have a positive
+mean), until the sampled loop loses stability.
+
+The two controllers differ only in the error r and the command u the law acts on:
 
 * SMRAC: r = q_e (eq. 6), u = q_d -- the decentralized MRAC of Seraji;
 * DASCS: r = e* + alpha int e* (eq. 14), u of eq. (13), with the cross-coupling error e*
   of eq. (8) built from the synchronization errors of eq. (7).
 
-DASCS with alpha = beta = 0 *is* SMRAC (r = q_e, u = q_d): the test suite checks that
-their forces are identical to the last bit.
+DASCS with alpha = beta = 0 *is* SMRAC (r = q_e, u = q_d); the tests check that their
+forces are identical to the last bit.
 
 Discrete time: the controller is sampled every ``sample_period`` (zero-order hold on its
-force). Every integral (the adaptation integrals of eq. 25, int e* and
-int (eps_i - eps_(i-1)) of eqs. 8 and 13) is accumulated by the trapezoidal rule from
-t = 0 with zero initial value. Every derivative is analytic: q_d', q_d'' come from the
-trajectory, q' is measured, and r', u', u'' follow by differentiating eqs. (8), (13),
-(14) symbolically -- nothing is finite-differenced.
-
-Speed (a step runs every control sample, 10 000 times per paper run): a numpy call on
-six-element arrays costs ~0.3 us whatever it computes, ~0.35 us more when it broadcasts
-a (6,) array over rows. So the steps stack a quantity with its rates into one buffer
-that a single call handles, write straight into the law's signal rows, repeat per-leg
-values with ``take`` instead of broadcasting them, multiply by 0-d arrays rather than
-Python floats (~0.13 us less per product), and skip the int e* branch when alpha = 0.
-Every value is still computed by the same floating-point operations in the same order
-as the formulas above, so the results are unchanged to the last bit
-(tests/test_controllers.py checks this against a plain transcription of the equations).
+force). Every integral (the adaptation integrals I_g, int e* and int (eps_i - eps_(i-1))
+of eqs. 8 and 13) is accumulated by the trapezoidal rule from t = 0 with zero initial
+value; the leaky I_g by the same rule applied to its differential equation (Tustin).
+Every derivative is analytic: q_d', q_d'' come from the trajectory, q' is measured, and
+r', u', u'' follow by differentiating eqs. (8), (13), (14) -- nothing is
+finite-differenced.
 """
 
 from __future__ import annotations
@@ -40,100 +39,97 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .reference_model import omega_weights
-from .synchronization import (COUPLING_READINGS, coupling_difference, error_rate_term,
-                              literal_command, synchronization_errors)
+from .synchronization import (COUPLING_READINGS, coupling_difference, literal_command,
+                              synchronization_errors, synchronization_errors_rate)
 
-__all__ = ["GAIN_NAMES", "CONTROLLER_TYPES", "ControllerStep", "AdaptiveLaw", "SMRAC", "DASCS",
-           "make_controller"]
+__all__ = ["GAIN_NAMES", "CONTROLLER_TYPES", "ControllerStep", "Trapezoid", "AdaptiveLaw",
+           "SMRAC", "DASCS", "make_controller"]
 
 #: Adaptive gains of eq. (15) in the order of their signals (1, r, r', u, u', u'').
 GAIN_NAMES = ("f", "k0", "k1", "a", "b", "c")
+#: Controller types of the config: the paper's two schemes, and DASCS's ablation, which
+#: admits alpha = 0 or beta = 0 (outside the paper's "positive" constants).
+CONTROLLER_TYPES = ("smrac", "dascs", "dascs_ablation")
 N_LEGS = 6
 
 
-class _Trapezoid:
-    """Running trapezoidal integral of a signal sampled every ``dt``.
+class Trapezoid:
+    """Running solution of x' = w - sigma x, x(0) = 0, by the trapezoidal rule (Tustin).
 
-    ``value`` (zeros of the signal's shape, possibly a view into the caller's buffer)
-    holds the integral and is updated in place.
+    With sigma = 0 this is the trapezoidal integral of w: x_k = x_(k-1) + dt/2 (w_k + w_(k-1)).
+
+    Parameters
+    ----------
+    dt : float
+        Sample period, s.
+    leakage : float or ndarray
+        sigma, 1/s (broadcast against the samples); 0 for a plain integral.
     """
 
-    def __init__(self, value: np.ndarray, dt: float):
+    def __init__(self, dt: float, leakage=0.0):
         self.dt = dt
-        self.value = value
-        self._half_dt = np.array(0.5 * dt)
-        self._last = np.zeros_like(value)
-        self._started = False
+        self.keep = 1.0 - 0.5 * dt * np.asarray(leakage, dtype=float)
+        self.scale = 1.0 + 0.5 * dt * np.asarray(leakage, dtype=float)
+        self.value = None
+        self._last = None
 
     def add(self, sample: np.ndarray) -> np.ndarray:
-        """Add the sample of the current instant; return the integral up to it."""
-        if self._started:
-            self.value += self._half_dt * (sample + self._last)
-        self._started = True
-        self._last[...] = sample
+        """Add the sample of the current instant; return x at it (a new array)."""
+        if self.value is None:
+            self.value = np.zeros_like(sample)
+        else:
+            self.value = (self.keep * self.value + 0.5 * self.dt * (sample + self._last)) / self.scale
+        self._last = sample
         return self.value
 
 
 @dataclass
 class ControllerStep:
-    """What one controller step computed (new arrays, not the controller's buffers)."""
+    """What one controller step computed."""
 
-    force: np.ndarray  # shape (6,)
-    r: np.ndarray  # shape (6,)
-    gains: np.ndarray = field(repr=False)  # shape (6 gains, 6 legs)
+    force: np.ndarray  # shape (6,), N
+    r: np.ndarray  # shape (6,), the generalized error of the law
+    gains: np.ndarray = field(repr=False)  # shape (6 gains, 6 legs), GAIN_NAMES order
 
 
 def _per_gain(values: dict) -> np.ndarray:
-    """Scalars keyed by :data:`GAIN_NAMES` as a (6 gains, 6 legs) array."""
-    return np.repeat([[float(values[k])] for k in GAIN_NAMES], N_LEGS, axis=1)
-
-
-#: Index for ``omega.take``: the six legs' Omega once per gain, shape (6, 6).
-_EVERY_GAIN = np.tile(np.arange(N_LEGS), (len(GAIN_NAMES), 1))
+    """Scalars keyed by :data:`GAIN_NAMES` as a column, shape (6, 1) (broadcast over legs)."""
+    return np.array([[float(values[k])] for k in GAIN_NAMES])
 
 
 class AdaptiveLaw:
     """Control law (15) with the adaptation laws (25), vectorized over the six legs.
-
-    The controller writes r, r', u, u', u'' into the row views :attr:`r` ...
-    :attr:`u_ddot` of :attr:`signals` (row 0 is the constant 1), then calls :meth:`step`.
 
     Parameters
     ----------
     P2, P3 : float
         Entries of the Lyapunov matrix P of eq. (24); Omega = P2 r + P3 r'.
     initial_gains, integral_rates, proportional_rates : dict
-        Keyed by :data:`GAIN_NAMES`; scalars (shared by all legs). The integral rates are
+        Keyed by :data:`GAIN_NAMES`; scalars shared by all legs. The integral rates are
         eta_1, gamma_1, lambda_1, mu_1, rho_1, sigma_1 of eq. (25), the proportional ones
         eta_2 ... sigma_2.
     sample_period : float
         Controller sample period, s.
+    leakage : dict, optional
+        sigma_g (1/s) of each gain's sigma-modification, keyed by :data:`GAIN_NAMES`;
+        None or zeros: the law of eq. (25) as printed.
     """
 
-    def __init__(self, P2, P3, initial_gains, integral_rates, proportional_rates, sample_period):
-        self._g0 = _per_gain(initial_gains)
-        self._rate_i = _per_gain(integral_rates)
-        self._rate_p = _per_gain(proportional_rates)
-        self._proportional = bool(np.any(self._rate_p))
-        self.integral = _Trapezoid(np.zeros(self._g0.shape), sample_period)
-        self.signals = np.ones(self._g0.shape)
-        self.r, self.r_dot, self.u, self.u_dot, self.u_ddot = self.signals[1:]
-        self.errors, self.errors_and_commands = self.signals[1:3], self.signals[1:5]
-        self._P = np.repeat([[float(P2)], [float(P3)]], N_LEGS, axis=1)
-        self._P_errors = np.zeros((2, N_LEGS))
-        self._p2_r, self._p3_r_dot = self._P_errors
+    def __init__(self, P2, P3, initial_gains, integral_rates, proportional_rates,
+                 sample_period, leakage=None):
+        self.P2, self.P3 = float(P2), float(P3)
+        self.initial = _per_gain(initial_gains)
+        self.rate_i = _per_gain(integral_rates)
+        self.rate_p = _per_gain(proportional_rates)
+        sigma = _per_gain(leakage) if leakage else np.zeros((len(GAIN_NAMES), 1))
+        self.integral = Trapezoid(sample_period, sigma)
 
-    def step(self):
-        """Force T of eq. (15) and the current gains, shape (6,) and (6, 6)."""
-        s = self.signals
-        np.multiply(self._P, self.errors, out=self._P_errors)
-        omega = self._p2_r + self._p3_r_dot  # Omega = P2 r + P3 r'
-        weighted = omega.take(_EVERY_GAIN) * s  # Omega * s, eq. (25)
-        gains = self._rate_i * self.integral.add(weighted)
-        gains += self._g0
-        if self._proportional:
-            gains += self._rate_p * weighted
-        return np.add.reduce(gains * s, 0), gains  # eq. (15); = .sum(axis=0), 0.1 us less
+    def step(self, r, r_dot, u, u_dot, u_ddot) -> tuple[np.ndarray, np.ndarray]:
+        """Force T of eq. (15) and the gains, shape (6,) and (6 gains, 6 legs)."""
+        signals = np.array([np.ones(N_LEGS), r, r_dot, u, u_dot, u_ddot])
+        weighted = (self.P2 * r + self.P3 * r_dot) * signals  # Omega s, eq. (25)
+        gains = self.initial + self.rate_i * self.integral.add(weighted) + self.rate_p * weighted
+        return (gains * signals).sum(axis=0), gains
 
 
 class SMRAC:
@@ -144,14 +140,9 @@ class SMRAC:
 
     def step(self, q, q_dot, qd, qd_dot, qd_ddot) -> ControllerStep:
         """One sample: measured q, q' and reference q_d, q_d', q_d'' (all shape (6,))."""
-        law = self.law
-        r = np.subtract(qd, q, out=law.r)  # q_e, eq. (6)
-        np.subtract(qd_dot, q_dot, out=law.r_dot)
-        law.u[...] = qd
-        law.u_dot[...] = qd_dot
-        law.u_ddot[...] = qd_ddot
-        force, gains = law.step()
-        return ControllerStep(force, r.copy(), gains)
+        qe, qe_dot = qd - q, qd_dot - q_dot  # eq. (6)
+        force, gains = self.law.step(qe, qe_dot, qd, qd_dot, qd_ddot)
+        return ControllerStep(force, qe, gains)
 
 
 class DASCS:
@@ -176,58 +167,38 @@ class DASCS:
                              f"{COUPLING_READINGS}")
         self.law = law
         self.alpha, self.beta, self.reading = float(alpha), float(beta), coupling_reading
-        self._alpha, self._beta = np.array(self.alpha), np.array(self.beta)
-        dt = law.integral.dt
-        # Each buffer stacks a quantity with its rates, so one numpy call serves them all.
-        # q_e, q_e', q_d, q_d' (r, r', u, u' less the offset of eq. 13) and error_rate_term:
-        self._work = np.zeros((5, N_LEGS))
-        self._qe, self._qe_dot, self._qd, self._qd_dot, self._rate_term = self._work
-        self._errors, self._base = self._work[:2], self._work[:4]
-        self._scaled = self._work[::4]  # q_e and error_rate_term: eq. (7) makes eps, eps'
-        self._eps = np.zeros((2, N_LEGS))  # eps, eps'
-        self._sync = np.zeros((3, N_LEGS))  # int d, d, d' with d_i = eps_i - eps_(i-1)
-        # _sync with leg n's values for every leg: eq. (13) as printed (int of leg n's d is
-        # leg n's int d, so the consistent integral serves both readings)
-        self._literal = np.zeros((3, N_LEGS))
-        self._coupled = np.zeros((3, N_LEGS))  # int e*, e*, e*' (eq. 8)
-        self._offset = np.zeros((4, N_LEGS))  # u - q_d and its rate (eq. 13), twice
-        self._d, self._d_pair = self._sync[1], self._sync[1:]
-        self._e_star, self._e_star_pair = self._coupled[1], self._coupled[1:]
-        self._offset_pair, self._offset_copy = self._offset[:2], self._offset[2:]
-        self.int_sync = _Trapezoid(self._sync[0], dt)  # int (eps_i - eps_(i-1)), eqs. (8), (13)
-        self.int_estar = _Trapezoid(self._coupled[0], dt)  # int e*, eqs. (13)-(14)
+        self.int_difference = Trapezoid(law.integral.dt)  # int (eps_i - eps_(i-1)), eq. (8)
+        self.int_e_star = Trapezoid(law.integral.dt)  # int e*, eqs. (13)-(14)
 
     def step(self, q, q_dot, qd, qd_dot, qd_ddot) -> ControllerStep:
         """One sample: measured q, q' and reference q_d, q_d', q_d'' (all shape (6,))."""
-        law, b = self.law, self._beta
-        qe = np.subtract(qd, q, out=self._qe)
-        qe_dot = np.subtract(qd_dot, q_dot, out=self._qe_dot)
-        self._qd[...] = qd
-        self._qd_dot[...] = qd_dot
-        error_rate_term(qe, qe_dot, qd, qd_dot, out=self._rate_term)
-        eps = synchronization_errors(self._scaled, qd, out=self._eps)  # eps, eps' (eq. 7)
-        coupling_difference(eps, out=self._d_pair)
-        self.int_sync.add(self._d)
-        b_sync = b * self._sync  # b int d, b d, b d'
-        command = b_sync if self.reading == "consistent" else \
-            b * literal_command(self._sync, out=self._literal)
-        offset = self._offset_pair  # u - q_d and its rate, eq. (13)
-        u_ddot = np.add(qd_ddot, command[2], out=law.u_ddot)
-        if self.alpha:
-            np.add(self._errors, b_sync[:2], out=self._e_star_pair)  # e*, e*' (eq. 8)
-            self.int_estar.add(self._e_star)
-            a_coupled = self._alpha * self._coupled  # a int e*, a e*, a e*'
-            np.add(command[:2], a_coupled[:2], out=offset)
-            u_ddot += a_coupled[2]
-        else:  # alpha = 0 (as tuned): the alpha terms are zeros, e* is not needed
-            offset[...] = command[:2]
-        self._offset_copy[...] = offset
-        np.add(self._base, self._offset, out=law.errors_and_commands)  # r, r' (eq. 14), u, u'
-        force, gains = law.step()
-        return ControllerStep(force, law.r.copy(), gains)
+        alpha, beta = self.alpha, self.beta
+        qe, qe_dot = qd - q, qd_dot - q_dot  # eq. (6)
+        eps = synchronization_errors(qe, qd)  # eq. (7)
+        eps_dot = synchronization_errors_rate(qe, qe_dot, qd, qd_dot)
+        difference = coupling_difference(eps)  # eps_i - eps_(i-1), eq. (8)
+        int_difference = self.int_difference.add(difference)
+        e_star = qe + beta * int_difference  # eq. (8)
+        e_star_dot = qe_dot + beta * difference
+        int_command, command, command_dot = self._command_terms(
+            int_difference, difference, coupling_difference(eps_dot))
+        offset = beta * int_command + alpha * self.int_e_star.add(e_star)
+        offset_dot = beta * command + alpha * e_star
+        u, u_dot = qd + offset, qd_dot + offset_dot  # eq. (13)
+        u_ddot = qd_ddot + beta * command_dot + alpha * e_star_dot
+        r, r_dot = qe + offset, qe_dot + offset_dot  # r = u - q = e* + alpha int e*, eq. (14)
+        force, gains = self.law.step(r, r_dot, u, u_dot, u_ddot)
+        return ControllerStep(force, r, gains)
 
-
-CONTROLLER_TYPES = ("smrac", "dascs")
+    def _command_terms(self, int_difference, difference, difference_dot):
+        """The synchronization difference that drives u_i in eq. (13): its integral, value
+        and rate. Consistent reading: eq. (8)'s own difference; literal (eq. 13 as
+        printed): leg n's, for every leg (the integral of leg n's difference is leg n's
+        entry of the integral)."""
+        terms = (int_difference, difference, difference_dot)
+        if self.reading == "literal":
+            return tuple(literal_command(x) for x in terms)
+        return terms
 
 
 def make_controller(controller_cfg: dict, common_cfg: dict, sample_period: float):
@@ -235,11 +206,12 @@ def make_controller(controller_cfg: dict, common_cfg: dict, sample_period: float
     rm = common_cfg["reference_model"]
     P2, P3 = omega_weights(rm["omega"], rm["zeta"], common_cfg["lyapunov_Q"])
     law = AdaptiveLaw(P2, P3, common_cfg["initial_gains"], common_cfg["integral_rates"],
-                      common_cfg["proportional_rates"], sample_period)
+                      common_cfg["proportional_rates"], sample_period,
+                      common_cfg.get("leakage"))
     kind = controller_cfg["type"]
     if kind == "smrac":
         return SMRAC(law)
-    if kind == "dascs":
+    if kind in ("dascs", "dascs_ablation"):
         return DASCS(law, controller_cfg["alpha"], controller_cfg["beta"],
                      controller_cfg.get("coupling_reading", "consistent"))
     raise ValueError(f"controller type {kind!r} is not one of {CONTROLLER_TYPES}")

@@ -22,6 +22,7 @@ from .atomic import atomic_output
 from .controllers import make_controller
 from .geometry import euler_zyx_from_rotation, geometry_from_config
 from .plant import build_plant
+from .sensors import LegSensors
 from .solver import newton_statistics, simulation_settings, solve
 from .synchronization import synchronization_errors
 from .trajectories import angular_velocity, desired_leg_motion, desired_pose
@@ -70,6 +71,7 @@ def run_config(config: dict, scenario: str, controller: str) -> dict:
         "duration": sc["duration"],
         "sample_period": sc["sample_period"],
         "initial_condition": sc["initial_condition"],
+        "sensor_noise": sc.get("sensor_noise"),
     }
 
 
@@ -128,6 +130,7 @@ def run_closed_loop(rc: dict) -> tuple[pd.DataFrame, dict]:
 
     plant = initial_plant(rc, geometry)
     controller = make_controller(rc["controller_config"], rc["common_gains"], ts)
+    sensors = LegSensors(rc.get("sensor_noise"), n)
     payload = rc.get("payload") or None
     force_limit = rc["plant"].get("actuator_force_limit")
 
@@ -158,7 +161,8 @@ def run_closed_loop(rc: dict) -> tuple[pd.DataFrame, dict]:
             if not math.isfinite(sum(state.q_dot.tolist())):
                 raise SimulationError("non-finite plant state")
             apply_payload_if_due(plant, payload, t[k], h)
-            out = controller.step(state.q, state.q_dot, qd[k], qd_dot[k], qd_ddot[k])
+            q_measured, q_dot_measured = sensors.measure(k, state.q, state.q_dot)
+            out = controller.step(q_measured, q_dot_measured, qd[k], qd_dot[k], qd_ddot[k])
             forces = out.force.tolist()
             if not math.isfinite(sum(forces)):
                 raise SimulationError("non-finite actuator force")
@@ -210,6 +214,7 @@ def run_closed_loop(rc: dict) -> tuple[pd.DataFrame, dict]:
         "platform_joints": geometry.platform_joints.tolist(),
         "legs": rc["plant"]["leg"],
         "payload": payload,
+        "sensor_noise": rc.get("sensor_noise"),
     }
     return series, meta
 
