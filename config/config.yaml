@@ -39,6 +39,9 @@ plant:
   # Largest actuator force magnitude, N; a run that commands more fails with a clear
   # error. null: unlimited (the paper states no limit).
   actuator_force_limit: null
+  # First-order lag from the commanded to the applied leg force (a drive's bandwidth), s.
+  # null: ideal actuators, as the paper models them.
+  actuator_time_constant: null
 
 solver:                            # Exudyn implicit generalized-alpha, fixed step
   step: 0.001                      # s (the paper does not state its solver step)
@@ -109,6 +112,9 @@ controllers:
       a: 0.0
       b: 0.0
       c: 0.0
+    # Multiplies every rate above, integral and proportional (1: as given). Studies vary it
+    # to scale the adaptation of both controllers alike.
+    adaptation_rate_scale: 1.0
   SMRAC:
     type: smrac                    # Seraji's decentralized MRAC, ref. [30]
   DASCS:

@@ -90,7 +90,7 @@ properties:
     description: The manipulator (Table 1 and the choices the paper leaves open).
     type: object
     additionalProperties: false
-    required: [geometry, platform, leg, gravity, actuator_force_limit]
+    required: [geometry, platform, leg, gravity, actuator_force_limit, actuator_time_constant]
     properties:
       geometry:
         description: Table 1 geometry.
@@ -137,6 +137,9 @@ properties:
       actuator_force_limit:
         description: "largest |force| a leg may command, N; null = unlimited"
         anyOf: [{type: "null"}, {$ref: "#/$defs/positive"}]
+      actuator_time_constant:
+        description: "first-order lag from the commanded to the applied leg force, s; null or 0 = ideal actuators (the paper)"
+        anyOf: [{type: "null"}, {$ref: "#/$defs/nonnegative"}]
   solver:
     description: Exudyn implicit generalized-alpha integration with a fixed step.
     type: object
@@ -163,7 +166,7 @@ properties:
         type: object
         additionalProperties: false
         required: [reference_model, lyapunov_Q, initial_gains, integral_rates,
-                   proportional_rates, leakage]
+                   proportional_rates, leakage, adaptation_rate_scale]
         properties:
           reference_model:
             description: "eq. (18) of every leg; omega, zeta > 0 make it Hurwitz"
@@ -188,20 +191,25 @@ properties:
                                description: "proportional adaptation rates eta_2 ... sigma_2 of eq. (25)"}
           leakage: {$ref: "#/$defs/leakage_set",
                     description: "sigma-modification toward the initial gains, 1/s (0: the paper's law)"}
+          adaptation_rate_scale: {$ref: "#/$defs/positive",
+                                  description: "multiplies every rate of eq. (25), integral and proportional (1: as given; for studies)"}
     additionalProperties:
       description: A controller; its name is used in file names and tables.
       type: object
       additionalProperties: false
       required: [type]
       properties:
-        type: {enum: [smrac, dascs, dascs_ablation],
-               description: "controller family; dascs_ablation is DASCS admitting alpha = 0 or beta = 0"}
+        type: {enum: [smrac, dascs, dascs_ablation, pid],
+               description: "controller family; dascs_ablation is DASCS admitting alpha = 0 or beta = 0; pid is a fixed-gain baseline, not in the paper"}
         alpha: {$ref: "#/$defs/nonnegative",
                 description: "DASCS alpha, 1/s; required for dascs (> 0) and dascs_ablation (>= 0)"}
         beta: {$ref: "#/$defs/nonnegative",
                description: "DASCS beta, m/s; required for dascs (> 0) and dascs_ablation (>= 0)"}
         coupling_reading: {enum: [consistent, literal],
                            description: "optional, DASCS: reading of eq. (13); see config.yaml"}
+        kp: {$ref: "#/$defs/nonnegative", description: "PID proportional gain, N/m; required for pid"}
+        ki: {$ref: "#/$defs/nonnegative", description: "PID integral gain, N/(m s); required for pid"}
+        kd: {$ref: "#/$defs/nonnegative", description: "PID derivative gain, N s/m; required for pid"}
   scenarios:
     description: One entry per simulated scenario; `paper` reproduces Section 4.2.
     type: object
@@ -259,6 +267,9 @@ properties:
         joint_layout: {enum: [literal, conventional],
                        description: "optional override of plant.geometry.joint_layout"}
         sensor_noise: {$ref: "#/$defs/sensor_noise", description: "optional; null or absent: perfect sensors"}
+        overrides:
+          description: "optional: config values this scenario changes, {dotted path under plant, solver or controllers: value} (studies generate these)"
+          type: object
   metrics:
     description: Settling-time figures after the payload step.
     type: object

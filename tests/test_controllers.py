@@ -2,7 +2,8 @@
 import numpy as np
 import pytest
 
-from dascs_repro.controllers import GAIN_NAMES, DASCS, SMRAC, AdaptiveLaw, Trapezoid, make_controller
+from dascs_repro.controllers import (GAIN_NAMES, DASCS, PID, SMRAC, AdaptiveLaw, Trapezoid,
+                                     make_controller)
 from dascs_repro.reference_model import lyapunov_matrix, omega_weights, reference_matrix
 from dascs_repro.synchronization import (coupling_difference, synchronization_errors,
                                          synchronization_errors_rate)
@@ -229,8 +230,39 @@ def test_make_controller_types(config):
     common = config["controllers"]["common"]
     assert isinstance(make_controller({"type": "smrac"}, common, TS), SMRAC)
     assert isinstance(make_controller({"type": "dascs", "alpha": 1, "beta": 1}, common, TS), DASCS)
-    with pytest.raises(ValueError, match="'pid' is not one of"):
-        make_controller({"type": "pid"}, common, TS)
+    assert isinstance(make_controller({"type": "dascs_ablation", "alpha": 0, "beta": 1}, common,
+                                      TS), DASCS)
+    assert isinstance(make_controller({"type": "pid", "kp": 1, "ki": 1, "kd": 1}, common, TS), PID)
+    with pytest.raises(ValueError, match="'lqr' is not one of"):
+        make_controller({"type": "lqr"}, common, TS)
+
+
+def test_rate_scale_multiplies_both_adaptation_rates(config):
+    """adaptation_rate_scale = s is the law with every rate of eq. (25) times s."""
+    common = dict(config["controllers"]["common"], proportional_rates=PROPORTIONAL_GAINS[
+        "proportional_rates"])
+    scaled = make_controller({"type": "smrac"}, dict(common, adaptation_rate_scale=0.3), TS)
+    by_hand = make_controller({"type": "smrac"}, dict(common, **{
+        key: {g: 0.3 * v for g, v in common[key].items()}
+        for key in ("integral_rates", "proportional_rates")}), TS)
+    rng = np.random.default_rng(2)
+    for _ in range(50):
+        args = [0.55 + 1e-3 * rng.standard_normal(6), 1e-2 * rng.standard_normal(6),
+                np.full(6, 0.55), np.zeros(6), np.zeros(6)]
+        np.testing.assert_array_equal(scaled.step(*args).force, by_hand.step(*args).force)
+
+
+def test_pid_is_its_three_terms_and_removes_a_step_disturbance():
+    pid = PID(2e4, 2e5, 400.0, TS)
+    qe = 1e-3 * np.arange(1, 7)
+    first, second = pid.step(np.zeros(6), np.zeros(6), qe, 2 * qe, np.zeros(6)), \
+        pid.step(np.zeros(6), np.zeros(6), qe, 2 * qe, np.zeros(6))
+    np.testing.assert_allclose(first.force, 2e4 * qe + 400.0 * 2 * qe, rtol=1e-14)
+    np.testing.assert_allclose(second.force, first.force + 2e5 * TS * qe, rtol=1e-14)
+    t, qe_log, _, _ = _simulate(PID(2e4, 2e5, 400.0, TS))
+    after_step, final = (t >= 1.0) & (t < 1.5), t >= 3.5
+    # integral action: the step's steady error is removed (to 5 % of its peak) by 3.5 s
+    assert np.max(np.abs(qe_log[final])) < 0.05 * np.max(np.abs(qe_log[after_step]))
 
 
 def test_literal_eq13_breaks_eq14_except_for_the_last_leg():

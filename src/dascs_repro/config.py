@@ -111,9 +111,11 @@ def validate_config(config) -> None:
     errors = list(_non_finite(config, ()))
     if not errors:
         errors += [*_leg_errors(config["plant"]["leg"]), *_controller_errors(config)]
-        for name, sc in config["scenarios"].items():
-            errors += _scenario_errors(config, name, sc)
-        if "tuning" in config:
+        scenario_errors = {name: list(_scenario_errors(config, name, sc))
+                           for name, sc in config["scenarios"].items()}
+        errors += [e for found in scenario_errors.values() for e in found]
+        # the variants of a bad scenario would repeat its errors: judge them once it is valid
+        if "tuning" in config and not scenario_errors.get(config["tuning"]["scenario"]):
             errors += _tuning_errors(config, config["tuning"])
     if errors:
         raise ConfigError("\n".join(errors))
@@ -288,6 +290,11 @@ def _controller_errors(config):
         yield (f"config key `controllers.common.lyapunov_Q` = {_shown(common['lyapunov_Q'])}: "
                "must be a symmetric positive definite 2x2 matrix (Q of eq. 24)")
     for name, block in controllers.items():
+        if name != "common" and block["type"] == "pid":
+            for key in ("kp", "ki", "kd"):
+                if key not in block:
+                    yield (f"config key `controllers.{name}.{key}` is missing: required for a "
+                           "controller of type pid, a finite number >= 0")
         if name == "common" or not block["type"].startswith("dascs"):
             continue
         for key in ("alpha", "beta"):
@@ -308,6 +315,11 @@ def _is_multiple(value: float, unit: float) -> bool:
 
 def _scenario_errors(config, name: str, sc: dict, where: str | None = None):
     where = where or f"scenarios.{name}"
+    if sc.get("overrides"):
+        config, errors = _overridden_config(config, sc, f"{where}.overrides")
+        if errors:
+            yield from errors
+            return
     step = config["solver"]["step"]
     ts, duration = sc["sample_period"], sc["duration"]
     if step > ts or not _is_multiple(ts, step):
@@ -346,6 +358,21 @@ def _scenario_errors(config, name: str, sc: dict, where: str | None = None):
                f"takes: {', '.join(sorted(takes))}); delete it or change `type`")
     if not missing:
         yield from _reach_errors(config, where, sc)
+
+
+def _overridden_config(config, sc: dict, where: str) -> tuple[dict, list[str]]:
+    """The config a scenario with ``overrides`` runs with, and the errors of its
+    overridden values (each message prefixed with ``where``)."""
+    from .variants import config_for
+
+    try:
+        overridden = config_for(config, sc, where)
+        _check_schema({**overridden, "scenarios": {_VARIANT: {
+            k: v for k, v in sc.items() if k != "overrides"}}}, _schema())
+    except ConfigError as err:
+        return config, [f"{where}: {line}" for line in str(err).splitlines()]
+    errors = [*_leg_errors(overridden["plant"]["leg"]), *_controller_errors(overridden)]
+    return overridden, [f"{where}: {line}" for line in errors]
 
 
 def _tuning_errors(config, tuning: dict):

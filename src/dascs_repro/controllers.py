@@ -43,13 +43,14 @@ from .synchronization import (COUPLING_READINGS, coupling_difference, literal_co
                               synchronization_errors, synchronization_errors_rate)
 
 __all__ = ["GAIN_NAMES", "CONTROLLER_TYPES", "ControllerStep", "Trapezoid", "AdaptiveLaw",
-           "SMRAC", "DASCS", "make_controller"]
+           "SMRAC", "DASCS", "PID", "make_controller"]
 
 #: Adaptive gains of eq. (15) in the order of their signals (1, r, r', u, u', u'').
 GAIN_NAMES = ("f", "k0", "k1", "a", "b", "c")
-#: Controller types of the config: the paper's two schemes, and DASCS's ablation, which
-#: admits alpha = 0 or beta = 0 (outside the paper's "positive" constants).
-CONTROLLER_TYPES = ("smrac", "dascs", "dascs_ablation")
+#: Controller types of the config: the paper's two schemes, DASCS's ablation, which
+#: admits alpha = 0 or beta = 0 (outside the paper's "positive" constants), and a
+#: fixed-gain PID (not in the paper: the baseline that shows what adaptation adds).
+CONTROLLER_TYPES = ("smrac", "dascs", "dascs_ablation", "pid")
 N_LEGS = 6
 
 
@@ -201,14 +202,49 @@ class DASCS:
         return terms
 
 
+class PID:
+    """Decentralized PID on the tracking error with fixed gains (no adaptation, not in the
+    paper): T = kp q_e + ki int q_e + kd q_e' (eq. 6), the integral by the trapezoidal rule.
+
+    Parameters
+    ----------
+    kp : float
+        N/m.
+    ki : float
+        N/(m s).
+    kd : float
+        N s/m.
+    sample_period : float
+        s.
+    """
+
+    def __init__(self, kp: float, ki: float, kd: float, sample_period: float):
+        self.gains = np.array([[float(kp)], [float(ki)], [float(kd)]]) * np.ones(N_LEGS)
+        self.int_error = Trapezoid(sample_period)
+
+    def step(self, q, q_dot, qd, qd_dot, qd_ddot) -> ControllerStep:
+        """One sample: measured q, q' and reference q_d, q_d', q_d'' (all shape (6,))."""
+        qe, qe_dot = qd - q, qd_dot - q_dot  # eq. (6)
+        force = (self.gains * np.array([qe, self.int_error.add(qe), qe_dot])).sum(axis=0)
+        return ControllerStep(force, qe, self.gains.copy())
+
+
 def make_controller(controller_cfg: dict, common_cfg: dict, sample_period: float):
-    """Build a controller from its config block and the gains common to all controllers."""
+    """Build a controller from its config block and the gains common to all controllers.
+
+    The adaptive controllers' rates are those of ``common_cfg`` times its
+    ``adaptation_rate_scale`` (1 when absent).
+    """
+    kind = controller_cfg["type"]
+    if kind == "pid":
+        return PID(controller_cfg["kp"], controller_cfg["ki"], controller_cfg["kd"], sample_period)
+    scale = float(common_cfg.get("adaptation_rate_scale", 1.0))
+    rates = {key: {g: scale * float(v) for g, v in common_cfg[key].items()}
+             for key in ("integral_rates", "proportional_rates")}
     rm = common_cfg["reference_model"]
     P2, P3 = omega_weights(rm["omega"], rm["zeta"], common_cfg["lyapunov_Q"])
-    law = AdaptiveLaw(P2, P3, common_cfg["initial_gains"], common_cfg["integral_rates"],
-                      common_cfg["proportional_rates"], sample_period,
-                      common_cfg.get("leakage"))
-    kind = controller_cfg["type"]
+    law = AdaptiveLaw(P2, P3, common_cfg["initial_gains"], rates["integral_rates"],
+                      rates["proportional_rates"], sample_period, common_cfg.get("leakage"))
     if kind == "smrac":
         return SMRAC(law)
     if kind in ("dascs", "dascs_ablation"):

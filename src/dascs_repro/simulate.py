@@ -18,6 +18,7 @@ from importlib import metadata as _metadata
 import numpy as np
 import pandas as pd
 
+from .actuators import ActuatorLag
 from .atomic import atomic_output
 from .controllers import make_controller
 from .geometry import euler_zyx_from_rotation, geometry_from_config
@@ -26,6 +27,7 @@ from .sensors import LegSensors
 from .solver import newton_statistics, simulation_settings, solve
 from .synchronization import synchronization_errors
 from .trajectories import angular_velocity, desired_leg_motion, desired_pose
+from .variants import config_for
 
 __all__ = ["SimulationError", "run_config", "initial_plant", "apply_payload_if_due",
            "run_closed_loop", "write_run", "TIME_SERIES_COLUMNS"]
@@ -53,9 +55,12 @@ class SimulationError(RuntimeError):
 def run_config(config: dict, scenario: str, controller: str) -> dict:
     """Everything one run depends on, resolved from the full config (JSON-serializable).
 
-    A scenario may override ``plant.geometry.joint_layout`` with its own ``joint_layout``.
+    A scenario may override ``plant.geometry.joint_layout`` with its own ``joint_layout``,
+    and any value under plant, solver or controllers with its ``overrides``
+    (:func:`~dascs_repro.variants.config_for`).
     """
     sc = config["scenarios"][scenario]
+    config = config_for(config, sc, f"scenarios.{scenario}.overrides")
     plant = json.loads(json.dumps(config["plant"]))
     if "joint_layout" in sc:
         plant["geometry"]["joint_layout"] = sc["joint_layout"]
@@ -131,6 +136,7 @@ def run_closed_loop(rc: dict) -> tuple[pd.DataFrame, dict]:
     plant = initial_plant(rc, geometry)
     controller = make_controller(rc["controller_config"], rc["common_gains"], ts)
     sensors = LegSensors(rc.get("sensor_noise"), n)
+    actuators = ActuatorLag(rc["plant"].get("actuator_time_constant"), h)
     payload = rc.get("payload") or None
     force_limit = rc["plant"].get("actuator_force_limit")
 
@@ -143,17 +149,18 @@ def run_closed_loop(rc: dict) -> tuple[pd.DataFrame, dict]:
     k_done = [-1]
 
     def pre_step(mbs, t_end):
-        """Read the state, run the controller, apply and log its force (every sample).
+        """Read the state, run the controller, apply and log its force (every sample);
+        between samples, advance the actuator lag (if any) on the held command.
 
         This is the per-sample cost outside the solver: the checks sum ``tolist()`` in
         Python (~0.2 us against ~0.7 us for ``ndarray.sum``), and eps is not logged but
         recomputed from q and q_d after the run (same operations, same values).
         """
         step = int(round(t_end / h)) - 1  # Exudyn passes the time at the end of the step
-        if step % steps_per_sample:
-            return True
-        k = step // steps_per_sample
-        if k >= n:
+        k, offset = divmod(step, steps_per_sample)
+        if offset or k >= n:
+            if not actuators.ideal and k_done[0] >= 0:
+                plant.set_leg_forces(actuators.apply(force[k_done[0]]))
             return True
         try:
             state = plant.read_state()
@@ -170,7 +177,7 @@ def run_closed_loop(rc: dict) -> tuple[pd.DataFrame, dict]:
                 leg = int(np.argmax(np.abs(out.force))) + 1
                 raise SimulationError(f"actuator force {out.force[leg - 1]:.1f} N on leg {leg} "
                                       f"exceeds plant.actuator_force_limit = {force_limit} N")
-            plant.set_leg_forces(out.force)
+            plant.set_leg_forces(actuators.apply(out.force))
         except SimulationError as err:
             failure.append(f"{err} at t = {t[k]:.4f} s")
             return False
