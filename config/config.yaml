@@ -143,3 +143,24 @@ metrics:
   settling_reference: pre_payload
   settling_band: 1.2               # 20 % above the pre-payload envelope
   settling_hold: 1.0               # s
+  # A second settling rule, judged beside the first (columns settled_abs,
+  # settling_time_abs): an absolute band, the same for every controller and run. Why
+  # 0.023 mm: Section 4.1 builds each leg from a DC motor and a ball-screw drive, and
+  # ±23 um over a travel of 200-315 mm is the mean-travel tolerance of the loosest
+  # positioning class of ball screw (ISO 3408-3 / JIS B 1192 class 5, "C5"); the legs'
+  # stroke is 0.30 m (plant.leg). A leg error inside it is below what such a drive
+  # positions. X, Y, Z use the same band, an eps row the band two such legs allow by
+  # eq. (7) (dascs_repro.metrics.compute_metrics).
+  absolute_settling_band: 0.023    # mm
+  # A maximum within this time of the start or of the payload is a "start" or
+  # "payload" transient (column t_max_phase). The reference model of eq. (18) with
+  # omega = 10 rad/s, zeta = 1 (Section 4.2) decays as (1 + omega t) exp(-omega t):
+  # to 4 % of its initial value after 0.5 s.
+  transient_window: 0.5            # s
+  # Convergence toward zero at the end of the run (tail_envelope, tail_ratio): the
+  # envelope of each row (its max |error| per window) over the last trend_span
+  # seconds. A window is one period of the paper's circle (eq. 42, 1 Hz), so each
+  # sees the whole periodic pattern; 4 windows give a trend, and in the 10 s paper
+  # scenario they begin 3 s after the payload.
+  envelope_window: 1.0             # s
+  trend_span: 4.0                  # s, a whole multiple >= 2 of envelope_window

@@ -221,10 +221,15 @@ properties:
     description: Settling-time figures after the payload step.
     type: object
     additionalProperties: false
-    required: [settling_reference, settling_band, settling_hold]
+    required: [settling_reference, settling_band, settling_hold, absolute_settling_band,
+               transient_window, envelope_window, trend_span]
     properties:
       settling_reference:
         enum: [absolute, pre_payload]
         description: "absolute: settling_band in mm (1e-3 for eps); pre_payload: a factor of each row's max |error| in the settling_hold s before the payload"
       settling_band: {$ref: "#/$defs/positive", description: "band half-width (see settling_reference)"}
       settling_hold: {$ref: "#/$defs/nonnegative", description: "s inside the band; also the pre-payload window"}
+      absolute_settling_band: {$ref: "#/$defs/positive", description: "mm: band of the second, absolute settling rule (eps rows: the band two legs inside it allow by eq. 7)"}
+      transient_window: {$ref: "#/$defs/nonnegative", description: "s after the start and after the payload within which a maximum is a start or payload transient"}
+      envelope_window: {$ref: "#/$defs/positive", description: "s: window of the error envelope (max |error| per window) at the end of the run"}
+      trend_span: {$ref: "#/$defs/positive", description: "s: the last trend_span s of the run, over which the envelope trend is fitted; a whole multiple >= 2 of envelope_window"}

@@ -28,6 +28,9 @@ DT, PAYLOAD, DURATION = 2.0 ** -8, 2.0, 4.0
 VERSIONS = {"python": "3.11.7", "exudyn": "1.13.6", "numpy": "2.4.6"}
 #: A relative change far above every tolerance of tolerances.yaml (largest rel 2e-6).
 BIG = 1e-3
+#: The other metrics settings of the synthetic runs (values of the default config).
+TREND_SETTINGS = dict(absolute_settling_band=0.023, transient_window=0.5,
+                      envelope_window=1.0, trend_span=2.0)
 
 
 def synthetic_metrics(n: int) -> pd.DataFrame:
@@ -37,7 +40,7 @@ def synthetic_metrics(n: int) -> pd.DataFrame:
     decay = np.where(t >= PAYLOAD, 4e-3 * np.exp(-(t - PAYLOAD) / 0.2), 0.0)
     series = make_series(t, {"X": amp * np.sin(2 * np.pi * t), "qe1": amp * np.cos(2 * np.pi * t),
                              "qe2": decay, "Z": 0.5 * amp})
-    return compute_metrics(series, PAYLOAD, 0.1, 0.5)
+    return compute_metrics(series, PAYLOAD, 0.1, 0.5, **TREND_SETTINGS)
 
 
 def write_results(root: Path, config: dict, metrics: dict, versions=VERSIONS,

@@ -148,6 +148,11 @@ BAD_INPUTS = [
     Case("unknown-settling-reference", (("set", "metrics.settling_reference", "relative"),),
          'config key `metrics.settling_reference` = "relative": must be one of "absolute", '
          '"pre_payload"'),
+    Case("trend-span-not-whole-windows", (("set", "metrics.trend_span", 2.5),),
+         "config key `metrics.trend_span` = 2.5: must be a whole multiple >= 2 of "
+         "metrics.envelope_window = 1.0 s"),
+    Case("absolute-band-zero", (("set", "metrics.absolute_settling_band", 0),),
+         "config key `metrics.absolute_settling_band` = 0: must be a finite number > 0"),
     Case("leg-stroke-exceeded", (("set", f"{P}.trajectory.radius", 1.0),),
          f"config key `scenarios.paper.trajectory`: desired length of leg {ANY} outside the "
          "stroke [plant.leg.min_length, plant.leg.max_length]"),

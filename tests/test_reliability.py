@@ -148,8 +148,7 @@ def test_edge_scenario_runs_to_finite_outputs(name):
         moving = {c for c in DESIRED_POSE if np.ptp(series[c]) > 0}
         assert moving == MOVING[sc["trajectory"]["type"]]
         m = config["metrics"]
-        metrics = compute_metrics(series, payload_time, m["settling_band"], m["settling_hold"],
-                                  m["settling_reference"])
+        metrics = compute_metrics(series, payload_time, **m)
         whole_run = ["max_abs", "mean_abs", "rms"]
         after = [f"{s}_after" for s in whole_run] if payload_time is not None else []
         assert np.isfinite(metrics[whole_run + after].to_numpy(float)).all()

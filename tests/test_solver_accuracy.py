@@ -29,9 +29,7 @@ BUDGET = 0.25
 def _metrics(config, controller):
     rc = run_config(config, "paper", controller)
     series, _ = run_closed_loop(rc)
-    m = config["metrics"]
-    return compute_metrics(series, rc["payload"]["time"], m["settling_band"],
-                           m["settling_hold"], m["settling_reference"])
+    return compute_metrics(series, rc["payload"]["time"], **config["metrics"])
 
 
 @pytest.mark.parametrize("controller", ["SMRAC", "DASCS"])

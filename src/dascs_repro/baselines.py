@@ -29,7 +29,7 @@ import yaml
 
 from .config import ConfigError
 from .atomic import atomic_output
-from .metrics import read_metrics, write_metrics
+from .metrics import EXACT_COLUMNS, read_metrics, write_metrics
 from .simulate import run_config
 
 __all__ = [
@@ -43,7 +43,7 @@ MANIFEST = "manifest.json"
 #: Tolerance file name inside the baselines folder.
 TOLERANCES = "tolerances.yaml"
 #: Metrics columns compared for equality, never with a tolerance.
-EXACT_STATISTICS = ("unit", "settled")
+EXACT_STATISTICS = EXACT_COLUMNS
 OK, VIOLATION = "OK", "VIOLATION"
 #: Kind of group -> key of a tolerance entry that names groups of that kind.
 _GROUP_KEYS = {"quantity": "quantities", "statistic": "statistics"}

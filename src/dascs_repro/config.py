@@ -104,7 +104,8 @@ def validate_config(config) -> None:
     _check_schema(config, schema)
     errors = list(_non_finite(config, ()))
     if not errors:
-        errors += [*_leg_errors(config["plant"]["leg"]), *_controller_errors(config)]
+        errors += [*_leg_errors(config["plant"]["leg"]), *_controller_errors(config),
+                   *_metrics_errors(config["metrics"])]
         for name, sc in config["scenarios"].items():
             errors += _scenario_errors(config, name, sc)
     if errors:
@@ -285,6 +286,13 @@ def _controller_errors(config):
                 if key not in block:
                     yield (f"config key `controllers.{name}.{key}` is missing: required for a "
                            "controller of type dascs, a finite number >= 0")
+
+
+def _metrics_errors(metrics: dict):
+    window, span = metrics["envelope_window"], metrics["trend_span"]
+    if span < window or not _is_multiple(span, window) or round(span / window) < 2:
+        yield (f"config key `metrics.trend_span` = {span}: must be a whole multiple >= 2 of "
+               f"metrics.envelope_window = {window} s (the envelope trend needs >= 2 windows)")
 
 
 def _is_multiple(value: float, unit: float) -> bool:

@@ -25,16 +25,18 @@ def with_joint_layout(rc: dict, layout: str) -> dict:
     return probe
 
 
-def probe_run(rc: dict, settling_band: float, settling_hold: float,
-              settling_reference: str) -> dict:
-    """``{"status": "completed", "metrics": [...]}`` or ``{"status": "failed", "detail": ...}``."""
+def probe_run(rc: dict, metrics_settings: dict) -> dict:
+    """``{"status": "completed", "metrics": [...]}`` or ``{"status": "failed", "detail": ...}``.
+
+    ``metrics_settings`` is the config's ``metrics`` block (keyword arguments of
+    :func:`dascs_repro.metrics.compute_metrics`).
+    """
     try:
         series, _ = run_closed_loop(rc)
     except SimulationError as err:
         return {"status": "failed", "detail": str(err)}
     payload = rc.get("payload")
-    metrics = compute_metrics(series, payload["time"] if payload else None, settling_band,
-                              settling_hold, settling_reference)
+    metrics = compute_metrics(series, payload["time"] if payload else None, **metrics_settings)
     return {"status": "completed", "metrics": metrics.to_dict(orient="records")}
 
 

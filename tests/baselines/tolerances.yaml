@@ -37,9 +37,11 @@ quantity_groups:
   sync: [eps1, eps2, eps3, eps4, eps5, eps6]
 
 statistic_groups:
-  peak: [max_abs, max_abs_before, max_abs_after]
+  peak: [max_abs, max_abs_before, max_abs_after, tail_envelope]
   average: [mean_abs, rms, mean_abs_before, rms_before, mean_abs_after, rms_after]
-  settling: [settling_time]
+  settling: [settling_time, settling_time_abs, t_max]
+  band: [absolute_band]
+  trend: [tail_ratio]
 
 tolerances:
   - {quantities: pose, statistics: peak, rel: 2.0e-6, abs: 2.0e-6}     # 50 x 3.84e-8
@@ -53,3 +55,15 @@ tolerances:
   # sits on the band edge at a sample. One sample plus half a sample for the rounding
   # of k * sample_period.
   - {quantities: [pose, leg, sync], statistics: settling, rel: 0.0, abs: 1.5e-3}
+  # t_max (time of max |error|) lies on the same grid and shares that tolerance; it
+  # would move by more only if two separate peaks were equal to within the peak
+  # tolerance above, and then the violation says that the time of the maximum is not
+  # determined. tail_envelope is a peak (the max over the last envelope window).
+  # absolute_band comes from the config's band and the desired leg lengths (inverse
+  # kinematics of the trajectory), which no solver setting moves: rounding only.
+  - {quantities: [pose, leg, sync], statistics: band, rel: 1.0e-12, abs: 1.0e-12}
+  # tail_ratio = exp(b (c_K - c_1)), b the least-squares slope of the log envelope over
+  # K windows: a relative change of at most d in every envelope moves the exponent by at
+  # most (K - 1) sum|x_k| / sum x_k^2 d < 3 d (x_k the centred window positions). 50 x 3
+  # x the largest peak spread (3.84e-8) = 5.8e-6, rounded up.
+  - {quantities: [pose, leg, sync], statistics: trend, rel: 1.0e-5, abs: 1.0e-5}

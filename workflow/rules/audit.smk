@@ -11,9 +11,7 @@ rule literal_layout_probe:
         code=CODE,
         run_configs={c: with_joint_layout(run_config(config, AUDIT_SCENARIO, c), "literal")
                      for c in (scenario_controllers(AUDIT_SCENARIO) if AUDIT_SCENARIO else [])},
-        settling_band=config["metrics"]["settling_band"],
-        settling_hold=config["metrics"]["settling_hold"],
-        settling_reference=config["metrics"]["settling_reference"],
+        metrics=config["metrics"],
     log:
         "logs/audit/literal_layout_probe.log",
     script:

@@ -6,9 +6,7 @@ rule metrics:
     params:
         code=CODE,
         payload_time=lambda w: payload_time(w.scenario),
-        settling_band=config["metrics"]["settling_band"],
-        settling_hold=config["metrics"]["settling_hold"],
-        settling_reference=config["metrics"]["settling_reference"],
+        metrics=config["metrics"],
     log:
         "logs/metrics/{scenario}/{controller}.log",
     script:

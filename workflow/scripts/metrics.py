@@ -9,5 +9,4 @@ from dascs_repro.metrics import compute_metrics, write_metrics
 
 p = snakemake.params
 series = pd.read_csv(snakemake.input.series)
-write_metrics(compute_metrics(series, p.payload_time, p.settling_band, p.settling_hold,
-                              p.settling_reference), snakemake.output[0])
+write_metrics(compute_metrics(series, p.payload_time, **p.metrics), snakemake.output[0])
