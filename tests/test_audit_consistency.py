@@ -12,7 +12,7 @@ import pandas as pd
 import pytest
 
 from dascs_repro.audit.consistency import (check_counts, check_derived, check_duplicates,
-                                           check_text_vs_table, check_units, round_like)
+                                           check_text_vs_table, round_like)
 from dascs_repro.audit.paper_data import paper_from_mappings
 from dascs_repro.audit.records import Finding, PassedCheck
 
@@ -61,36 +61,47 @@ def test_equal_list_passes_and_rounded_value_is_noted():
 
 def test_value_that_does_not_round_to_the_table_is_a_mismatch():
     results = findings(vs_table(["0.0988", "0.0905", "0.35"]))
-    assert list(results) == ["L-leg3-mismatch"]
-    assert results["L-leg3-mismatch"].kind == "text_vs_table"
-    assert results["L-leg3-mismatch"].expected_value.startswith("0.341")
+    assert list(results) == ["L-vs-table"]
+    finding = results["L-vs-table"]
+    assert finding.kind == "text_vs_table"
+    assert "Leg 3 is 0.35 in the text, 0.341 in Table 2 row q3." in finding.detail
+    assert finding.location == "paragraph of L; Section 4.2, Table 2, column 'B_mean', rows 'q3 (mm)'"
 
 
 def test_slipped_decimal_point_is_named():
     results = findings(vs_table(["0.0988", "0.905", "0.341"]))
-    assert list(results) == ["L-leg2-decimal"]
-    assert "10^1" in results["L-leg2-decimal"].detail
+    assert list(results) == ["L-vs-table"]
+    assert "0.905 is 10^1 × the table value" in results["L-vs-table"].detail
 
 
-def test_inserted_value_is_reported_once_not_as_a_shift():
+def test_inserted_value_is_one_finding_with_the_count_not_a_shift():
     # As the paper's ATE list: an extra value 10 x leg 1's, later legs shifted by one.
-    results = findings(vs_table(["0.0988", "0.988", "0.0905", "0.341"]))
-    assert list(results) == ["L-leg2-extra"]
-    finding = results["L-leg2-extra"]
-    assert "10^1 × Table 2 row q1 (0.0988)" in finding.detail
-    assert "text value 3 = Table 2 q2" in finding.detail
+    # One defect, one finding: the extra value explains the count (4 values, 3 legs),
+    # so check_counts does not report that list again.
+    paper = tiny_paper([text_list("L", ["0.0988", "0.988", "0.0905", "0.341"])],
+                       {"text_vs_table": [{"list": "L", "column": "B_mean", "rows": ROWS}]},
+                       **COLUMN)
+    results = findings(check_text_vs_table(paper))
+    assert list(results) == ["L-vs-table"]
+    detail = results["L-vs-table"].detail
+    assert "The list has 4 values for 3 legs" in detail
+    assert "10^1 × Table 2 row q1 (0.0988)" in detail
+    assert "text value 3 = Table 2 q2" in detail
+    assert not findings(check_counts(paper))
 
 
-def test_skipped_and_foreign_values_as_in_the_ase_list():
+def test_skipped_and_foreign_values_are_one_finding_as_in_the_ase_list():
     # As the paper's SMRAC ASE list: table value 2 skipped, a foreign value inserted.
     results = findings(vs_table(["0.0988", "0.341", "0.54"]))
-    assert set(results) == {"L-leg2-missing", "L-leg3-extra"}
-    assert "appears nowhere" in results["L-leg3-extra"].detail
+    assert list(results) == ["L-vs-table"]
+    detail = results["L-vs-table"].detail
+    assert "Table 2 row q2 (0.0905) is missing from the text." in detail
+    assert "0.54, matches no Table 2 value left after the alignment: it appears nowhere" in detail
 
 
 def test_swapped_values_are_reported_out_of_order():
     results = findings(vs_table(["0.0988", "0.341", "0.0905"]))
-    assert any("out of order" in f.detail for f in results.values())
+    assert "out of order" in results["L-vs-table"].detail
 
 
 # --- counts -----------------------------------------------------------------------------
@@ -157,20 +168,6 @@ def test_repeat_with_four_significant_digits_is_flagged_two_digit_is_not():
                        A_max=["6.2", "6.1", "6.2"], B_max=["0.9329", "1.4477", "0.9329"])
     results = check_duplicates(paper)
     assert list(findings(results)) == ["DUP-table2-B_max-0.9329"]
-    assert "q1, q3" in findings(results)["DUP-table2-B_max-0.9329"].detail
+    finding = findings(results)["DUP-table2-B_max-0.9329"]
+    assert "q1, q3" in finding.detail and "suspicious, not contradictory" in finding.detail
     assert "DUP-table2-A_max" in passed(results)
-
-
-# --- units ------------------------------------------------------------------------------
-
-def test_unit_of_a_dimensionless_quantity_is_flagged():
-    units = {"units": {"printed": {"mm": "length", "%": "dimensionless"},
-                       "quantities": {"q": {"dimension": "length", "basis": "a length"},
-                                      "eps": {"dimension": "dimensionless",
-                                              "basis": "length over length"}}}}
-    lists = [text_list("lengths", ["1", "2", "3"]), text_list("sync", ["1", "2", "3"], quantity="eps")]
-    results = check_units(tiny_paper(lists, units, B_mean=["1", "2", "3"]))
-    assert list(findings(results)) == ["UNIT-sync"]
-    assert findings(results)["UNIT-sync"].expected_value == "dimensionless"
-    assert "lengths (mm)" in passed(results)["UNIT-consistent"].detail
-    assert "q (mm)" in passed(results)["UNIT-consistent"].detail

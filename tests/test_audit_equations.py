@@ -11,6 +11,7 @@ from dascs_repro.audit import equations as eq
 from dascs_repro.audit.expressions import evaluate, expression_names
 from dascs_repro.audit.paper_data import load_paper, paper_from_mappings
 from dascs_repro.audit.records import Finding, PassedCheck
+from dascs_repro.audit.statements import check_needed_parameters
 
 GEOMETRY = TABLE1_GEOMETRY
 
@@ -68,11 +69,18 @@ def test_wrong_correction_is_a_data_error():
         eq.check_identities(identity_paper("(k0 + a)*e", corrected="k0*e"))
 
 
-def test_matrix_identity_reports_each_wrong_entry(paper):
+def test_matrix_identity_is_one_finding_naming_each_wrong_entry(paper):
     found, _ = split(eq.check_identities(paper))
-    assert {"EQ22-X-coefficient-r1c2", "EQ22-X-coefficient-r2c2"} <= set(found)
-    assert found["EQ22-X-coefficient-r2c2"].expected_value == "Delta2 - D2"
-    assert not any(i.startswith("EQ22-X-coefficient-r2c1") for i in found)
+    eq22 = found["EQ22-X-coefficient"]
+    assert eq22.expected_value == "0; Delta2 - D2" and eq22.paper_value == "1; Delta1 - D1"
+    assert "entry (1,2) printed '1', expected '0'" in eq22.detail
+    assert "entry (2,1)" not in eq22.detail
+    assert not any(i.startswith("EQ22-X-coefficient-") for i in found)
+
+
+def test_sign_of_eq5_against_eqs_3_and_4(paper):
+    found, _ = split(eq.check_identities(paper))
+    assert found["EQ5-sign"].expected_value == "-(qei/qdi - qej/qdj)"
 
 
 def test_error_equation_16_follows_from_15(paper):
@@ -85,7 +93,7 @@ def test_error_equation_16_follows_from_15(paper):
 def test_literal_eq13_breaks_eq14_for_all_but_the_last_leg(paper):
     found, ok = split(eq.check_command_identity(paper))
     literal = found["EQ13-literal-coupling"]
-    assert literal.severity == "major"
+    assert literal.severity == "minor" and "The intent is clear" in literal.detail
     assert "fails for legs 1, 2, 3, 4, 5:" in literal.detail
     assert "EQ14-identity-consistent-reading" in ok
 
@@ -93,36 +101,38 @@ def test_literal_eq13_breaks_eq14_for_all_but_the_last_leg(paper):
 # --- eqs. (28)-(29) and (41) -----------------------------------------------------------
 
 def test_literal_layout_is_ill_conditioned_and_says_why(paper):
-    found, ok = split(eq.check_joint_layout(paper, GEOMETRY))
-    literal = found["EQ28-29-literal-layout"]
-    assert "Legs 1, 3, 5 join base and platform joints at the same azimuth" in literal.detail
-    assert "not supplied" in literal.detail
-    assert "EQ28-29-conventional-layout" in ok
+    evidence = eq.joint_layout_evidence(paper)
+    assert list(evidence) == ["UNSTATED-joint-layout"]
+    text = evidence["UNSTATED-joint-layout"]
+    assert "Reading 'literal': condition number 30.57 at the home pose" in text
+    assert "(badly conditioned, limit 10)" in text
+    assert "Legs 1, 3, 5 join base and platform joints at the same azimuth" in text
+    assert "Reading 'conventional': condition number 2.459" in text
+    assert "(well conditioned, limit 10)" in text and "not supplied" in text
 
 
-def test_literal_layout_finding_carries_the_simulated_summary(paper):
-    found, _ = split(eq.check_joint_layout(paper, GEOMETRY, simulated="DASCS: diverged."))
-    assert found["EQ28-29-literal-layout"].detail.endswith("Simulated: DASCS: diverged.")
+def test_literal_layout_evidence_carries_the_simulated_summary(paper):
+    text = eq.joint_layout_evidence(paper, simulated="DASCS: diverged.")["UNSTATED-joint-layout"]
+    assert text.endswith("Simulated on the literal reading: DASCS: diverged.")
 
 
-def test_layout_limit_above_both_passes_both(paper):
-    data = {**paper.equations}
-    data["numeric_checks"] = {"joint_layout": {**paper.equations["numeric_checks"]["joint_layout"],
-                                               "max_condition_number": 1000.0}}
-    relaxed = paper_from_mappings(text=paper.text, equations=data, table1=paper.table1)
-    found, ok = split(eq.check_joint_layout(relaxed, GEOMETRY))
-    assert not found and len(ok) == 2
+def test_unstated_layout_finding_carries_the_evidence(paper):
+    found, _ = split(check_needed_parameters(paper, eq.joint_layout_evidence(paper)))
+    assert "Reading 'literal': condition number" in found["UNSTATED-joint-layout"].detail
 
 
 def test_eq41_matches_the_vector_form(paper):
-    found, ok = split(eq.check_inverse_kinematics(paper, GEOMETRY))
+    found, ok = split(eq.check_inverse_kinematics(paper))
     assert not found and "EQ41-closed-form" in ok
 
 
-def test_missing_geometry_key_is_named(paper):
-    with pytest.raises(AuditError, match="lacks home_height"):
-        eq.check_inverse_kinematics(paper, {k: v for k, v in GEOMETRY.items()
-                                            if k != "home_height"})
+def test_kinematic_checks_use_table1_not_our_config(paper):
+    assert eq.table1_geometry(paper) == {k: v for k, v in GEOMETRY.items()
+                                         if k != "joint_layout"}
+    with pytest.raises(AuditError, match="numeric_checks has no geometry"):
+        eq.check_inverse_kinematics(paper_from_mappings(equations={"numeric_checks": {
+            "inverse_kinematics": paper.equations["numeric_checks"]["inverse_kinematics"]}},
+            text=paper.text, table1=paper.table1))
 
 
 # --- eqs. (18)-(24) ---------------------------------------------------------------------

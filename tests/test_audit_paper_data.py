@@ -67,9 +67,38 @@ def test_every_quote_occurs_in_the_paper(paper, paper_text):
     quotes += [(item["id"], item["reference_quote"]) for item in paper.text["restatements"]
                if "reference_quote" in item]
     quotes += [(item["id"], item["quote"]) for item in paper.equations["identities"]]
-    quotes += [(name, item["quote"]) for name, item in paper.equations["numeric_checks"].items()]
+    quotes += [(name, item["quote"]) for name, item in paper.equations["numeric_checks"].items()
+               if "quote" in item]
+    quotes += reasoning_quotes(paper.reasoning)
     missing = [item_id for item_id, quote in quotes if squeeze(quote) not in text]
     assert not missing
+
+
+def reasoning_quotes(reasoning: dict) -> list[tuple[str, str]]:
+    """(id, quote) of every place of reasoning.yaml."""
+    quotes = [(item["id"], m["quote"]) for item in reasoning.get("reused_symbols", [])
+              for m in item["meanings"]]
+    quotes += [(item["id"], place["quote"]) for item in reasoning.get("citations", [])
+               for place in item["places"]]
+    quotes += [(item["id"], item["quote"]) for section in ("undefined_symbols", "gaps")
+               for item in reasoning.get(section, [])]
+    return quotes
+
+
+def test_every_reasoning_family_has_quotes(paper):
+    # The quote test above covers reasoning.yaml only if it finds its places.
+    families = {"reused_symbols", "citations", "undefined_symbols", "gaps"}
+    assert set(paper.reasoning) == families
+    ids = {item_id for item_id, _ in reasoning_quotes(paper.reasoning)}
+    assert ids == {item["id"] for family in families for item in paper.reasoning[family]}
+
+
+def test_cited_equation_numbers_occur_in_their_quote(paper):
+    # A citation finding says "cites (9)": the quote must contain that number.
+    for item in paper.reasoning["citations"]:
+        for place in item["places"]:
+            for number in re.findall(r"\(\d+\)", place["cited"]):
+                assert number in place["quote"], (item["id"], number)
 
 
 def test_restated_forms_are_printed_in_their_quote(paper):

@@ -22,8 +22,9 @@ def split(results) -> tuple[dict, dict]:
             {r.id: r for r in results if isinstance(r, PassedCheck)})
 
 
-def settling_paper(steady_state_time: str):
-    """'takes 5 s' after a payload at 3 s, and 'after t >= steady_state_time'."""
+def settling_paper(steady_state_time: str, subjects=(None, None)):
+    """'takes 5 s' after a payload at 3 s, and 'after t >= steady_state_time'; each
+    statement about ``subjects[k]`` if given."""
     numbers = [number("payload", "3"), number("duration", "5"), number("from", steady_state_time)]
     statements = [
         {"id": "takes", "key": "settling", "ref": "numbers:duration", "reading": "after payload",
@@ -31,6 +32,9 @@ def settling_paper(steady_state_time: str):
         {"id": "from", "key": "settling", "ref": "numbers:from", "subtract": "numbers:payload",
          "reading": "absolute time"},
     ]
+    for statement, subject in zip(statements, subjects):
+        if subject is not None:
+            statement["subject"] = subject
     return paper_from_mappings(text={"numbers": numbers, "statements": statements})
 
 
@@ -39,6 +43,20 @@ def test_contradicting_settling_times_are_found():
     finding = found["CONTRADICTION-settling"]
     assert (finding.kind, finding.severity) == ("internal", "major")
     assert finding.paper_value == "5 s vs 0.5 s"
+
+
+@pytest.mark.parametrize("subjects, finding_id", [
+    (("Figure 8", "Figures 11-12"), "AMBIGUOUS-settling"),   # about different figures
+    (("Figure 8", "Figure 8"), "CONTRADICTION-settling"),     # about the same one
+    (("Figure 8", None), "CONTRADICTION-settling"),           # one says nothing
+])
+def test_different_values_about_different_things_are_ambiguous(subjects, finding_id):
+    found, _ = split(check_statements(settling_paper("3.5", subjects)))
+    assert list(found) == [finding_id]
+    if finding_id.startswith("AMBIGUOUS"):
+        detail = found[finding_id].detail
+        assert "about Figure 8" in detail and "about Figures 11-12" in detail
+        assert "ambiguous rather than contradictory" in detail
 
 
 def test_agreeing_statements_pass_after_conversion():
@@ -92,6 +110,10 @@ def test_needed_parameters_stated_and_unstated():
     assert list(found) == ["U"] and found["U"].kind == "unstated_parameter"
     assert "Our choice: config beta" in found["U"].detail
     assert "numbers:payload = 3" in ok["S"].detail
+    # A measured text for a finding enters its detail, before our choice.
+    found, _ = split(check_needed_parameters(paper_from_mappings(
+        text={"numbers": [number("payload", "3")]}, needed=needed), {"U": "Measured: 30.6."}))
+    assert found["U"].detail.endswith("no value. Measured: 30.6. Our choice: config beta.")
 
 
 def disk_paper(izz: str):

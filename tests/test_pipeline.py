@@ -35,10 +35,10 @@ pytestmark = pytest.mark.slow
 #: end-of-file marker), so that an empty or truncated figure fails.
 MAGIC = {".png": (b"\x89PNG\r\n\x1a\n", b"IEND\xaeB`\x82"), ".pdf": (b"%PDF-", b"%%EOF")}
 PAPER_ROWS = len(read_paper_table2(ROOT / "config" / "paper" / "table2.csv"))
-#: Keys and kinds of an audit finding (DESIGN.md, data contracts).
+#: Keys and kinds of an audit finding (DESIGN.md, data contracts). DESIGN's sixth kind,
+#: `reproduction`, is never a finding: those verdicts are in paper_audit_claims.json.
 FINDING_KEYS = {"id", "kind", "location", "paper_value", "expected_value", "detail", "severity"}
-FINDING_KINDS = {"text_vs_table", "derived_claim", "internal", "equation", "unstated_parameter",
-                 "reproduction"}
+FINDING_KINDS = {"text_vs_table", "derived_claim", "internal", "equation", "unstated_parameter"}
 #: Poll period while waiting for the moment to kill a run, s.
 POLL = 0.01
 
@@ -139,6 +139,9 @@ def test_audit(completed_copy):
     assert findings and all(FINDING_KEYS <= set(f) and f["kind"] in FINDING_KINDS
                             for f in findings)
     assert (completed_copy / "results/audit/paper_audit.md").stat().st_size > 0
+    claims = json.loads((completed_copy / "results/audit/paper_audit_claims.json").read_text())
+    assert all(v["conditions"]["scenario"] == "paper" and v["conditions"]["controllers"]
+               for c in claims["claims"] for v in c["verdicts"])
 
 
 # --- the DAG, and what an edit reruns ---------------------------------------------------

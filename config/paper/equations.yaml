@@ -9,6 +9,19 @@
 # matrix is compared entry by entry. `quote` is the printed LaTeX, for the reader and for
 # tests/test_audit_paper_data.py.
 identities:
+  - id: EQ5-sign
+    kind: equation
+    severity: minor
+    location: "Section 2, eq. (5), with eqs. (3)-(4) and (6)"
+    what: "first-order expansion (5) of the synchronization function f_i of eq. (3)"
+    derivation: "eq. (3) at q = q_d - q_e (eq. 6); f_i is linear in q_i, q_(i+1) and zero at q_d, so the expansion (4) is exact, and its own second line gives f_i = -(q_ei/q_di - q_e(i+1)/q_d(i+1)). Minor: (5) is used only as '= 0', and ε of eq. (7) takes the printed sign, which acts on errors q_d - q as a controller should"
+    quote: 'f_i[q_i(t), q_{i+1}(t)] = \frac{q_{ei}(t)}{q_{di}(t)} - \frac{q_{ei+1}(t)}{q_{di+1}(t)} = 0 \quad (5)'
+    definitions:
+      qi: "qdi - qei"
+      qj: "qdj - qej"
+    printed: "qei/qdi - qej/qdj"
+    reference: "qi/qdi - qj/qdj"
+    corrected: "-(qei/qdi - qej/qdj)"
   - id: EQ16-error-equation
     kind: equation
     severity: major
@@ -72,10 +85,18 @@ identities:
 # Checks computed by dascs_repro.audit.equations with the package's own kinematics and
 # synchronization code; here only what they report and where.
 numeric_checks:
+  # Table 1's geometry for the kinematic checks (the paper's numbers, not our config).
+  geometry:
+    base_radius: table1:base_radius
+    platform_radius: table1:platform_radius
+    home_height: table1:initial_height
+    base_offset_angle_deg: table1:base_offset_angle
+    platform_offset_angle_deg: table1:platform_offset_angle
   command_identity:
     id: EQ13-literal-coupling
     passed_id: EQ14-identity-consistent-reading
-    severity: major
+    severity: minor
+    note: "The intent is clear, so the slip is minor: eq. (8) gives e*_i leg i's own ε_i - ε_(i-1), eq. (14) holds only with the same term in u_i, and Section 3 says each controller measures 'its active joint and the two adjacent ones'."
     location: "Section 3, eq. (13)"
     quote: 'u_i(t) = q_{di}(t) + \beta \int_0^t [\varepsilon_n(w) - \varepsilon_{n-1}(w)]dw + \alpha \int_0^t e_i^*(w)dw'
     printed: "β ∫ [ε_n(w) - ε_(n-1)(w)] dw in the command u_i of every leg i"
@@ -83,17 +104,15 @@ numeric_checks:
     # A smooth synthetic six-leg motion (no plant): the identity is algebraic.
     alpha: 2.0
     beta: 5.0
+  # Evidence for UNSTATED-joint-layout (needed_parameters.yaml): both readings of
+  # eqs. (28)-(29) with Table 1's dimensions. Badly conditioned: 2-norm condition number
+  # of the leg Jacobian (rotational columns divided by the platform radius) above this
+  # anywhere on the circle of eq. (42). Our choice: the usual layout with Table 1's
+  # dimensions stays near 2.6 there.
   joint_layout:
-    id: EQ28-29-literal-layout
-    passed_id: EQ28-29-conventional-layout
-    severity: major
+    evidence_for: UNSTATED-joint-layout
     location: "Section 4.1, eqs. (28)-(29)"
     quote: '\Lambda_i = 60(i-1) \text{ deg}; \lambda_i = 60(i-1) \text{ deg}, \text{ for } i = 1, 3, 5'
-    printed: "Λ_i = λ_i = 60(i-1) deg for i = 1, 3, 5 and Λ_i = Λ_(i-1) + θ_B, λ_i = λ_(i-1) + θ_A for i = 2, 4, 6: base and platform joint pairs at the same angles"
-    expected: "platform pairs turned 60 deg against the base pairs, each leg joining neighbouring pairs (the usual Gough-Stewart layout)"
-    # Badly conditioned: 2-norm condition number of the leg Jacobian (rotational columns
-    # divided by the platform radius) above this anywhere on the circle of eq. (42). Our
-    # choice: the usual layout with Table 1's dimensions stays near 2.6 there.
     max_condition_number: 10.0
     circle_samples: 72
     circle: {radius: numbers:circle_radius, height: numbers:circle_height}

@@ -90,18 +90,28 @@ parameters:
     severity: major
     absent_patterns: ['payload[^.]*inertia', 'inertia of the payload', 'payload[^.]*ramp']
     our_choice: "config/config.yaml scenarios.paper.payload"
-  - id: UNSTATED-initial-pose
-    name: "initial pose and leg states (eq. (42) starts at x = 0.1 m while Table 1 gives only the initial height; eq. (20) assumes X(0) = X_m(0) = 0)"
-    needed_by: "eqs. (20) and (42)"
+  - id: UNSTATED-initial-velocity
+    name: "initial velocity of the platform and legs: at rest, or on the desired motion (2π × 0.1 m/s ≈ 0.63 m/s along the circle at t = 0)"
+    needed_by: "eqs. (20) and (42), and the start transient of every maximum in Table 2"
     location: "Section 3, sentence after eq. (20) 'which is under the assumption that the initial values of the actual and the desired trajectory are identical', and Section 4.2, eq. (42)"
     severity: major
-    absent_patterns: ['initial (pose|position) of the (moving )?platform', 'starts? (at|from) the (home|centre|center)']
+    detail: "The initial pose follows from the paper: eq. (42) at t = 0 (x = 0.1 m, y = 0, z = 0.5 m) and the identical initial values after eq. (20). Its velocity does not: X(0) = 0 of eq. (20) needs q̇(0) = q̇_d(0), the circle of eq. (42) starts moving, and a multibody model starts at rest unless velocities are set, which the paper does not say it did."
+    absent_patterns: ['initial velocit', 'at rest', 'starts? (at|from) rest', 'zero (initial )?velocit']
     our_choice: "config/config.yaml scenarios.paper.initial_condition"
+  - id: UNSTATED-joint-layout
+    name: "how Table 1's offset angles map to θ_A and θ_B of eq. (29) (the angle between the two joints of a pair, or half of it), and how the platform pairs are turned against the base pairs"
+    needed_by: "eqs. (26)-(29), hence the leg Jacobian and every result"
+    location: "Section 4.1, eqs. (28)-(29) and the sentence before them 'In Figure 5, let θ_A represent the angle between ball joints A_1 and A_2 ...'; Section 4.2, Table 1 ('Base offset angle', 'Platform offset angle')"
+    severity: major
+    detail: "θ_A is defined as the angle between A_1 and A_2; θ_B is used in eq. (29) and nowhere defined, and Table 1 names neither symbol. Read literally, eqs. (28)-(29) place the base and platform pairs at the same azimuths: a valid but badly conditioned layout, not a contradiction."
+    absent_patterns: ['θ_[AB]\s*=', '\\theta_B\s*=', '\\theta_A\s*=', 'offset angle[^.]*\\theta', 'rotated by 60']
+    our_choice: "config/config.yaml plant.geometry.joint_layout (conventional: platform pairs turned 60° against the base pairs, each pair separated by its offset angle)"
   - id: UNSTATED-actuator-model
     name: "actuator model: DC motor and ball-screw parameters, force limits (the simulation applies T_i directly?)"
     needed_by: "eqs. (9)-(15) and Section 4.1 ('Each link is a linear actuator consisting of a DC motor and a linear ball screw drive')"
     location: "Section 4.1, paragraph 1, sentence 'Each link is a linear actuator consisting of a DC motor and a linear ball screw drive ...'"
     severity: minor
+    detail: "Minor: eqs. (9)-(15) take the force T_i as the input, so an ideal force actuator is the reading the equations give."
     absent_patterns: ['screw lead', 'lead of the', 'motor constant', 'torque constant', 'gear ratio', 'force limit', 'saturat']
     our_choice: "config/config.yaml plant.actuator_force_limit (ideal force actuators)"
   - id: UNSTATED-friction
@@ -138,7 +148,7 @@ parameters:
     location: "Section 4.2, Table 1"
     severity: minor
     stated_by: [table1:base_radius, table1:platform_radius, table1:initial_height, table1:base_offset_angle, table1:platform_offset_angle]
-    detail: "Table 1's 'offset angles' are identified with θ_B and θ_A of eq. (29) by name only."
+    detail: "How the offset angles enter eq. (29) is not stated: UNSTATED-joint-layout."
   - id: STATED-platform-inertia
     name: "platform mass and inertia"
     needed_by: "the multibody model (eq. 9)"

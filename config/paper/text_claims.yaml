@@ -165,13 +165,13 @@ statements:
   - id: settling-takes-5s
     key: dascs_settling_after_payload
     ref: numbers:dascs_settling_duration
-    severity: major
+    subject: "the synchronization errors of Figure 8, which paragraph 3 describes"
     reading: "'takes 5 s' after the payload: converged 5 s after the payload time"
   - id: settling-from-3p5s
     key: dascs_settling_after_payload
     ref: numbers:dascs_steady_state_time
     subtract: numbers:payload_time
-    severity: major
+    subject: "the tracking errors of Figures 11-12, which paragraphs 4-5 describe"
     reading: "'after t ≥ 3.5 s' is an absolute time: converged 3.5 - 3 = 0.5 s after the payload"
   - id: payload-time-paragraph-2
     key: payload_time
@@ -244,6 +244,16 @@ restatements:
     quote: 'm_{ii}(q)\ddot{q}_{ii}(t) + d_i(q, \dot{q}, \ddot{q}) = T_i(t) \quad (12)'
     reference: 'm_{ii}(q)\ddot{q}_{i}(t)'
     reference_location: "Section 3, eq. (10): the coupling sum of the same equation writes joint j's acceleration as q̈_j, so joint i's is q̈_i"
+  - id: NOTATION-coupling-sum-limit
+    kind: internal
+    severity: minor
+    what: upper limit of the coupling sum over the other active joints
+    printed: '\sum_{\substack{j=1 \\ j \neq i}}^6'
+    location: "Section 3, eqs. (10) and (11)"
+    quote: 'd_i(q, \dot{q}, \ddot{q}) = \sum_{\substack{j=1 \\ j \neq i}}^6 m_{ij}(q)\ddot{q}_j(t)'
+    reference: '\sum_{\substack{j=1 \\ j \neq i}}^n'
+    reference_location: "Section 3, eq. (9) and the sentence before it: a manipulator with n active joints, q the n × 1 vector of joint displacement"
+    reference_quote: 'q is the $n \times 1$ vector of joint displacement'
   - id: EQ-convergence-constant
     kind: equation
     severity: minor

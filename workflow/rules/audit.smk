@@ -1,7 +1,8 @@
-# The audit reads the paper as data (config/paper/), the metrics of the scenario that
-# reproduces Section 4.2 (named "paper"), and a probe of that scenario on the literal
-# joint-angle reading of eqs. (28)-(29): does the printed geometry work at all?
-AUDIT_SCENARIO = "paper" if "paper" in SCENARIOS else None
+# The audit reads the paper as data (config/paper/), the metrics and run metadata of
+# the scenarios the claims are tested on (claim_scenarios() in common.smk), and a probe
+# of the paper scenario on the literal joint-angle reading of eqs. (28)-(29): does the
+# printed geometry work at all?
+PROBE_SCENARIO = "paper" if "paper" in SCENARIOS else None
 
 
 rule literal_layout_probe:
@@ -9,8 +10,8 @@ rule literal_layout_probe:
         "results/audit/literal_layout_probe.json",
     params:
         code=CODE,
-        run_configs={c: with_joint_layout(run_config(config, AUDIT_SCENARIO, c), "literal")
-                     for c in (scenario_controllers(AUDIT_SCENARIO) if AUDIT_SCENARIO else [])},
+        run_configs={c: with_joint_layout(run_config(config, PROBE_SCENARIO, c), "literal")
+                     for c in (scenario_controllers(PROBE_SCENARIO) if PROBE_SCENARIO else [])},
         metrics=config["metrics"],
     log:
         "logs/audit/literal_layout_probe.log",
@@ -20,7 +21,8 @@ rule literal_layout_probe:
 
 rule audit:
     input:
-        unpack(lambda w: metrics_of(AUDIT_SCENARIO) if AUDIT_SCENARIO else {}),
+        metrics=[f"results/metrics/{s}/{c}.csv" for s, c in claim_runs()],
+        meta=[f"results/sim/{s}/{c}.json" for s, c in claim_runs()],
         probe="results/audit/literal_layout_probe.json",
         paper=sorted(str(p) for p in Path("config/paper").glob("*") if p.is_file()),
     output:
@@ -30,9 +32,8 @@ rule audit:
         claims="results/audit/paper_audit_claims.json",
     params:
         code=CODE,
-        controllers=scenario_controllers(AUDIT_SCENARIO) if AUDIT_SCENARIO else [],
-        geometry=config["plant"]["geometry"],
-        payload_time=payload_time(AUDIT_SCENARIO) if AUDIT_SCENARIO else None,
+        runs=claim_runs(),
+        metrics=config["metrics"],
     log:
         "logs/audit/audit.log",
     script:

@@ -51,6 +51,20 @@ def metrics_of(scenario):
     return {c: f"results/metrics/{scenario}/{c}.csv" for c in scenario_controllers(scenario)}
 
 
+def claim_scenarios():
+    """Scenarios whose runs the audit tests the paper's claims on (the audit's only list).
+
+    Today the scenario that reproduces Section 4.2; to become the scenarios with
+    `compare_with_paper: true` once the schema has that key.
+    """
+    return [s for s in ("paper",) if s in SCENARIOS]
+
+
+def claim_runs():
+    """(scenario, controller) of every run the claims are tested on, in config order."""
+    return [(s, c) for s in claim_scenarios() for c in scenario_controllers(s)]
+
+
 def figure_files(scenario):
     return [f"paper_figures/{scenario}/{stem}.{ext}"
             for stem in figure_stems(scenario_controllers(scenario)) for ext in ("pdf", "png")]

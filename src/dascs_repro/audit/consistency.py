@@ -1,23 +1,22 @@
 """Numeric consistency of the paper's text and tables (paper Section 4.2).
 
 Driven by ``checks.yaml``: text lists against Table 2 columns, list lengths against the
-legs they name, percentages the text derives from the table, repeated table values, and
-printed units against the dimensions the equations give (eqs. 6-7).
+legs they name, percentages the text derives from the table, and repeated table values.
+A list that differs from its column is one finding, however many legs it gets wrong.
 """
 
 from __future__ import annotations
 
 import decimal
 import itertools
-import re
 from collections.abc import Callable, Sequence
 from decimal import Decimal
 
 from .paper_data import TABLE2_HEADERS, TABLE2_LOCATION, PaperData, to_decimal
-from .records import AuditError, Finding, PassedCheck
+from .records import Finding, PassedCheck
 
 __all__ = ["ROUNDING_MODES", "check_text_vs_table", "check_counts", "check_derived",
-           "check_duplicates", "check_units", "round_like"]
+           "check_duplicates", "round_like"]
 
 #: Rounding rules a derived number may have been printed with (checks.yaml names).
 ROUNDING_MODES = {"half_up": decimal.ROUND_HALF_UP, "half_even": decimal.ROUND_HALF_EVEN,
@@ -58,21 +57,43 @@ def check_text_vs_table(paper: PaperData) -> list[Finding | PassedCheck]:
             continue
         shifted = [f"text value {i + 1} = Table 2 {rows[j]} ({table[j]})"
                    for i, j in pairs if i != j]
-        context = f" Aligned values off their leg: {'; '.join(shifted)}." if shifted else ""
-        for text_gap, table_gap in gaps:
-            results += _gap_findings(paper, spec, text_list, table, text_gap, table_gap, context)
+        sentences = [sentence for text_gap, table_gap in gaps
+                     for sentence in _gap_sentences(paper, spec, text, table, text_gap,
+                                                    table_gap)]
+        if len(text) != text_list["expected_count"]:
+            sentences.insert(0, f"The list has {len(text)} values for "
+                                f"{text_list['expected_count']} legs ({text_list['count_basis']}).")
+        if shifted:
+            sentences.append(f"Aligned values off their leg: {'; '.join(shifted)}.")
+        off = sorted({rows[j] for _, gap in gaps for j in gap}
+                     | {rows[j] for i, j in pairs if i != j}, key=rows.index)
+        labels = [repr(paper.table2.at[row, "printed_label"]) for row in off]
+        cells = f"{where}, rows {', '.join(labels)}" if off else where
+        unit = text_list["unit"]
+        results.append(Finding(
+            f"{spec['list']}-vs-table", "text_vs_table", f"{text_list['location']}; {cells}",
+            ", ".join(_with_unit(v, unit) for v in text),
+            ", ".join(_with_unit(v, unit) for v in table) + f" (Table 2, rows {', '.join(rows)})",
+            f"The text list {spec['list']} ({text_list['what']}) does not follow {where}. "
+            + " ".join(sentences), "minor"))
     return results
 
 
 def check_counts(paper: PaperData) -> list[Finding | PassedCheck]:
-    """Each text list has as many values as the legs it names."""
+    """Each text list has as many values as the legs it names.
+
+    A list compared with Table 2 (``text_vs_table``) reports a wrong count in that
+    finding, where the alignment says which value is extra or missing, so it is counted
+    once.
+    """
+    compared = {spec["list"] for spec in paper.checks.get("text_vs_table", [])}
     results = []
     for item in paper.text.get("lists", []):
         n, expected = len(item["values"]), item["expected_count"]
         if n == expected:
             results.append(PassedCheck(f"{item['id']}-count", "count", item["location"],
                                        f"{n} values for {expected} legs ({item['count_basis']})"))
-        else:
+        elif item["id"] not in compared:
             results.append(Finding(
                 f"{item['id']}-count", "internal", item["location"],
                 f"{n} values: {', '.join(item['values'])}", f"{expected} values",
@@ -159,69 +180,18 @@ def check_duplicates(paper: PaperData) -> list[Finding | PassedCheck]:
             results.append(Finding(
                 f"DUP-table2-{column}-{printed}", "internal",
                 f"{TABLE2_LOCATION}, column '{header}', rows {', '.join(map(repr, labels))}",
-                f"{printed} in rows {' and '.join(labels)}", "distinct values",
+                f"{printed} in rows {' and '.join(labels)}",
+                "values that differ, unless the runs really agree to every printed digit",
                 f"Rows {', '.join(quantities)} of column '{header}' are all {printed}, "
-                f"{len(to_decimal(printed).as_tuple().digits)} significant digits: likely a "
-                "copied cell.", "minor"))
+                f"{len(to_decimal(printed).as_tuple().digits)} significant digits. Separate "
+                "results agree to that many digits only by chance, so a copied cell is "
+                "likely; it is suspicious, not contradictory: no other number of the paper "
+                "disagrees with it.", "minor"))
         if not repeats:
             results.append(PassedCheck(
                 f"DUP-table2-{column}", "duplicates", f"{TABLE2_LOCATION}, column '{header}'",
                 f"no value with {min_digits} or more significant digits repeats"))
     return results
-
-
-def check_units(paper: PaperData) -> list[Finding | PassedCheck]:
-    """Printed units of Table 2 rows and text lists against the quantities' dimensions."""
-    spec = paper.checks.get("units")
-    if spec is None:
-        return []
-    results = []
-    rows_by_family: dict[str, list[str]] = {}
-    for quantity in paper.table2.index:
-        rows_by_family.setdefault(re.sub(r"\d+$", "", quantity), []).append(quantity)
-    consistent = []
-    for family, quantities in rows_by_family.items():
-        units = sorted({paper.table2.at[q, "unit_printed"] for q in quantities})
-        for unit in units:
-            rows = [q for q in quantities if paper.table2.at[q, "unit_printed"] == unit]
-            labels = [paper.table2.at[q, "printed_label"] for q in rows]
-            finding = _unit_finding(spec, family, unit, f"UNIT-table2-{family}",
-                                    f"{TABLE2_LOCATION}, rows {', '.join(map(repr, labels))}",
-                                    f"Table 2 rows {', '.join(rows)}")
-            if finding:
-                results.append(finding)
-            else:
-                consistent.append(f"{family} ({unit})")
-    for item in paper.text.get("lists", []):
-        finding = _unit_finding(spec, item["quantity"], item["unit"], f"UNIT-{item['id']}",
-                                item["location"], f"The text list {item['id']}")
-        if finding:
-            results.append(finding)
-        else:
-            consistent.append(f"{item['id']} ({item['unit']})")
-    if consistent:
-        results.append(PassedCheck("UNIT-consistent", "units", "Table 2 and Section 4.2 text",
-                                   f"printed unit fits the dimension: {', '.join(consistent)}"))
-    return results
-
-
-def _unit_finding(spec: dict, family: str, unit: str, finding_id: str, location: str,
-                  what: str) -> Finding | None:
-    """A finding when ``unit`` cannot measure quantity family ``family``, else None."""
-    if family not in spec["quantities"]:
-        raise AuditError(f"checks.yaml units.quantities has no quantity {family!r}")
-    if unit not in spec["printed"]:
-        raise AuditError(f"checks.yaml units.printed has no unit {unit!r}")
-    quantity = spec["quantities"][family]
-    if spec["printed"][unit] == quantity["dimension"]:
-        return None
-    reading = f" {quantity['reading'][0].upper()}{quantity['reading'][1:]}." \
-        if "reading" in quantity else ""
-    return Finding(
-        finding_id, "internal", location, f"unit '{unit}' ({spec['printed'][unit]})",
-        quantity["dimension"],
-        f"{what}: unit '{unit}' is a {spec['printed'][unit]}, but {family} is "
-        f"{quantity['dimension']}: {quantity['basis']}.{reading}", "major")
 
 
 def _match(text: str, table: str) -> str | None:
@@ -261,55 +231,37 @@ def _gaps(pairs: list[tuple[int, int]], n: int, m: int) -> list[tuple[list[int],
             for (i0, j0), (i1, j1) in zip(bounds, bounds[1:])]
 
 
-def _gap_findings(paper, spec, text_list, table, text_gap, table_gap, context):
-    """Findings for one gap: paired mismatches, values only in the text, or only in the table."""
-    text, rows, column = text_list["values"], spec["rows"], spec["column"]
-    unit = text_list["unit"]
-    list_id, location = spec["list"], text_list["location"]
+def _gap_sentences(paper, spec, text, table, text_gap, table_gap) -> list[str]:
+    """What one gap of the alignment is: paired mismatches, values only in the text or
+    only in the table."""
+    rows = spec["rows"]
     if len(text_gap) == len(table_gap):
-        findings = []
+        sentences = []
         for i, j in zip(text_gap, table_gap):
             slip = _slip(to_decimal(text[i]), [to_decimal(table[j])])
-            suffix = "decimal" if slip is not None else "mismatch"
-            reason = (f" {text[i]} is 10^{slip[1]} × the table value: a slipped decimal "
-                      "point." if slip is not None else "")
-            findings.append(Finding(
-                f"{list_id}-leg{i + 1}-{suffix}", "text_vs_table", location,
-                _with_unit(text[i], unit),
-                f"{table[j]} ({paper.table2_location(rows[j], column)})",
-                f"The text gives leg {i + 1} of {list_id} as {text[i]}, Table 2 row {rows[j]} "
-                f"as {table[j]}.{reason}{context}", "minor"))
-        return findings
-    findings = []
+            reason = (f" ({text[i]} is 10^{slip[1]} × the table value: a slipped decimal "
+                      "point)" if slip is not None else "")
+            sentences.append(f"Leg {i + 1} is {text[i]} in the text, {table[j]} in Table 2 row "
+                             f"{rows[j]}{reason}.")
+        return sentences
     column_values = [to_decimal(v) for v in table]
+    sentences = []
     for i in text_gap:
-        at_leg = f"; Table 2 {rows[i]} is {table[i]}" if i < len(table) else ""
         slip = _slip(to_decimal(text[i]), column_values)
         if to_decimal(text[i]) in column_values:
             k = column_values.index(to_decimal(text[i]))
-            origin = f" It equals Table 2 row {rows[k]}, out of order."
+            origin = f"it equals Table 2 row {rows[k]}, out of order"
         elif slip is None:
-            origin = " It appears nowhere in the Table 2 column."
+            origin = "it appears nowhere in the Table 2 column"
         else:
             k, power = slip
-            origin = (f" It is 10^{power} × Table 2 row {rows[k]} ({table[k]}): a slipped "
-                      "decimal point.")
-        findings.append(Finding(
-            f"{list_id}-leg{i + 1}-extra", "text_vs_table", location,
-            f"{_with_unit(text[i], unit)} (value {i + 1} of {len(text)})",
-            f"no such value in {TABLE2_LOCATION}, column "
-            f"'{TABLE2_HEADERS.get(column, column)}'{at_leg}",
-            f"Value {i + 1} of the text list {list_id}, {text[i]}, matches no Table 2 value "
-            f"left after aligning the list with rows {', '.join(rows)}.{origin}{context}",
-            "minor"))
-    for j in table_gap:
-        findings.append(Finding(
-            f"{list_id}-leg{j + 1}-missing", "text_vs_table", location,
-            "absent from the text list",
-            f"{table[j]} ({paper.table2_location(rows[j], column)})",
-            f"Table 2 row {rows[j]} ({table[j]}) has no counterpart in the text list "
-            f"{list_id} ({', '.join(text)}).{context}", "minor"))
-    return findings
+            origin = (f"it is 10^{power} × Table 2 row {rows[k]} ({table[k]}), a slipped "
+                      "decimal point")
+        sentences.append(f"Value {i + 1} of {len(text)}, {text[i]}, matches no Table 2 value "
+                         f"left after the alignment: {origin}.")
+    sentences += [f"Table 2 row {rows[j]} ({table[j]}) is missing from the text."
+                  for j in table_gap]
+    return sentences
 
 
 def _slip(value: Decimal, candidates: list[Decimal]) -> tuple[int, int] | None:

@@ -5,7 +5,7 @@
 * the command identity r_i = u_i - q_i = e*_i + α ∫e*_i of eq. (14) under the printed
   and the consistent reading of eq. (13);
 * the joint layout of eqs. (28)-(29): conditioning of the leg Jacobian on the circle of
-  eq. (42);
+  eq. (42) under both readings, evidence that the layout is unstated;
 * the closed form of eq. (41) against q_i = |R a_i + d - b_i|;
 * the reference model of eqs. (18)-(19), (24): D Hurwitz, P_2, P_3 > 0.
 """
@@ -23,8 +23,8 @@ from .expressions import evaluate, expression_names
 from .paper_data import PaperData
 from .records import AuditError, Finding, PassedCheck, format_number
 
-__all__ = ["check_identities", "check_command_identity", "check_joint_layout",
-           "check_inverse_kinematics", "check_reference_model"]
+__all__ = ["check_identities", "check_command_identity", "joint_layout_evidence",
+           "check_inverse_kinematics", "check_reference_model", "table1_geometry"]
 
 #: Random sample points per identity, drawn from SAMPLE_RANGE for every symbol (positive,
 #: so that divisions by m are safe).
@@ -79,16 +79,19 @@ def check_identities(paper: PaperData) -> list[Finding | PassedCheck]:
                                        f"{item['what']} follows from {item['derivation']} "
                                        f"(agreement within {IDENTITY_RTOL:g} at "
                                        f"{IDENTITY_SAMPLES} random points)"))
-        for i, j, deviation in mismatches:
-            entry = f" entry ({i + 1},{j + 1})" if is_matrix else ""
-            expected = (corrected or reference)[i][j]
-            results.append(Finding(
-                f"{item['id']}-r{i + 1}c{j + 1}" if is_matrix else item["id"],
-                item["kind"], item["location"], printed[i][j], expected,
-                f"{item['what'][0].upper()}{item['what'][1:]}{entry}: printed "
-                f"{printed[i][j]!r}, but {item['derivation']} gives {reference[i][j]!r} "
-                f"= {expected!r} (relative difference up to {format_number(deviation)} at "
-                f"random points).", item["severity"]))
+            continue
+        expected = corrected or reference
+        entries = [(f"entry ({i + 1},{j + 1}) " if is_matrix else "", printed[i][j],
+                    expected[i][j], deviation) for i, j, deviation in mismatches]
+        text = "; ".join(f"{entry}printed {shown!r}, expected {fixed!r} (relative difference "
+                         f"up to {format_number(dev)} at random points)"
+                         for entry, shown, fixed, dev in entries)
+        results.append(Finding(
+            item["id"], item["kind"], item["location"],
+            "; ".join(shown for _, shown, _, _ in entries),
+            "; ".join(fixed for _, _, fixed, _ in entries),
+            f"{item['what'][0].upper()}{item['what'][1:]}: {text}. Derivation: "
+            f"{item['derivation']}.", item["severity"]))
     return results
 
 
@@ -139,76 +142,59 @@ def check_command_identity(paper: PaperData) -> list[Finding | PassedCheck]:
             f"{detail} Eq. (14) fails for legs {', '.join(map(str, broken))}: their command "
             "carries leg n's synchronization difference instead of their own, so u_i - q_i "
             "is not the generalized error the adaptation laws (25) assume, and leg i is "
-            "coupled to legs n-1, n, 1 instead of its two neighbours.", spec["severity"]))
+            f"coupled to legs n-1, n, 1 instead of its two neighbours.{_note(spec)}",
+            spec["severity"]))
     return results
 
 
-def check_joint_layout(paper: PaperData, geometry_config: dict,
-                       simulated: str | None = None) -> list[Finding | PassedCheck]:
-    """Conditioning of the leg Jacobian for both readings of eqs. (28)-(29).
+def joint_layout_evidence(paper: PaperData, simulated: str | None = None) -> dict[str, str]:
+    """Conditioning of both readings of eqs. (28)-(29), as evidence for the finding that
+    the joint layout is unstated (``{finding id: text}``, empty if not configured).
 
     Parameters
     ----------
-    geometry_config : dict
-        The pipeline's ``plant.geometry`` block; its ``joint_layout`` is overridden by
-        each of :data:`dascs_repro.geometry.JOINT_LAYOUTS` in turn.
     simulated : str, optional
-        What the pipeline's literal-layout runs gave, appended to the literal finding.
+        What the pipeline's runs of the literal reading gave, appended to the text.
 
     Notes
     -----
-    Condition numbers at the home pose and on the circle of eq. (42) (2-norm, rotational
-    columns over the platform radius, :func:`dascs_repro.geometry.condition_number`).
-    Row i of the leg Jacobian is [n_i, (R a_i) × n_i]; its last entry is the moment arm
-    of leg i's force about z. A leg whose base and platform joints share an azimuth lies
-    in a vertical plane through the z axis and has a zero arm.
+    The geometry is Table 1's (equations.yaml ``geometry``). Condition numbers at the
+    home pose and on the circle of eq. (42) (2-norm, rotational columns over the
+    platform radius, :func:`dascs_repro.geometry.condition_number`). Row i of the leg
+    Jacobian is [n_i, (R a_i) × n_i]; its last entry is the moment arm of leg i's force
+    about z. A leg whose base and platform joints share an azimuth lies in a vertical
+    plane through the z axis and has a zero arm.
     """
     spec = paper.equations.get("numeric_checks", {}).get("joint_layout")
     if spec is None:
-        return []
+        return {}
     radius = float(paper.decimal(spec["circle"]["radius"]))
     height = float(paper.decimal(spec["circle"]["height"]))
     phase = np.linspace(0.0, 2 * np.pi, spec["circle_samples"], endpoint=False)
     circle = np.zeros((phase.size, 6))
     circle[:, 0], circle[:, 1], circle[:, 2] = radius * np.cos(phase), radius * np.sin(phase), height
-    summaries = {}
+    limit = spec["max_condition_number"]
+    texts = []
     for layout in JOINT_LAYOUTS:
-        cfg = {**_geometry_keys(geometry_config), "joint_layout": layout}
+        cfg = {**table1_geometry(paper), "joint_layout": layout}
         geometry = geometry_from_config(cfg)
         arms = np.abs(leg_jacobian(geometry, geometry.home_pose)[:, 5])
-        summaries[layout] = {
-            "home": condition_number(geometry, geometry.home_pose),
-            "circle": max(condition_number(geometry, pose) for pose in circle),
-            "arms": arms,
-            "angles": joint_angles_deg(layout, cfg["base_offset_angle_deg"],
-                                       cfg["platform_offset_angle_deg"]),
-        }
-    limit = spec["max_condition_number"]
-    text = {layout: (f"layout '{layout}': condition number {format_number(s['home'])} at the "
-                     f"home pose, up to {format_number(s['circle'])} on the circle of eq. (42); "
-                     f"moment arm about z per leg at home, m: "
-                     f"{', '.join(_arm(a) for a in s['arms'])}")
-            for layout, s in summaries.items()}
-    results = []
-    for layout, check_id in (("literal", spec["id"]), ("conventional", spec["passed_id"])):
-        s = summaries[layout]
-        if s["circle"] <= limit:
-            results.append(PassedCheck(check_id, "equation", spec["location"],
-                                       f"{text[layout]} (limit {format_number(limit)})"))
-            continue
-        others = "; ".join(text[other] for other in summaries if other != layout)
-        simulated_text = (f" Simulated: {simulated}" if simulated
-                          else " Simulation of this layout: not supplied to the audit.")
-        results.append(Finding(
-            check_id, "equation", spec["location"], spec["printed"], spec["expected"],
-            f"{text[layout][0].upper()}{text[layout][1:]}, above the limit "
-            f"{format_number(limit)}; {others}.{_mechanism(s)}{simulated_text}",
-            spec["severity"]))
-    return results
+        worst = max(condition_number(geometry, pose) for pose in circle)
+        angles = joint_angles_deg(layout, cfg["base_offset_angle_deg"],
+                                  cfg["platform_offset_angle_deg"])
+        texts.append(
+            f"Reading '{layout}': condition number {format_number(condition_number(geometry, geometry.home_pose))} "
+            f"at the home pose, up to {format_number(worst)} on the circle of eq. (42) "
+            f"({'badly conditioned' if worst > limit else 'well conditioned'}, limit "
+            f"{format_number(limit)}); moment arm about z per leg at home, m: "
+            f"{', '.join(_arm(a) for a in arms)}.{_mechanism(arms, angles)}")
+    simulated_text = (f" Simulated on the literal reading: {simulated}" if simulated
+                      else " Simulation of the literal reading: not supplied to the audit.")
+    return {spec["evidence_for"]: " ".join(texts) + simulated_text}
 
 
-def check_inverse_kinematics(paper: PaperData, geometry_config: dict) -> list[Finding | PassedCheck]:
-    """Eq. (41) against |R a_i + d - b_i| on the circle of eq. (42) and random poses."""
+def check_inverse_kinematics(paper: PaperData) -> list[Finding | PassedCheck]:
+    """Eq. (41) against |R a_i + d - b_i| at random poses, Table 1's geometry."""
     spec = paper.equations.get("numeric_checks", {}).get("inverse_kinematics")
     if spec is None:
         return []
@@ -217,7 +203,7 @@ def check_inverse_kinematics(paper: PaperData, geometry_config: dict) -> list[Fi
     max_angle = np.deg2rad(spec["max_angle_deg"])
     worst = {}
     for layout in JOINT_LAYOUTS:
-        geometry = geometry_from_config({**_geometry_keys(geometry_config), "joint_layout": layout})
+        geometry = geometry_from_config({**table1_geometry(paper), "joint_layout": layout})
         poses = np.tile(geometry.home_pose, (n, 1))
         poses[:, :3] += rng.uniform(-POSE_SPREAD, POSE_SPREAD, (n, 3))
         poses[:, 3:] = rng.uniform(-max_angle, max_angle, (n, 3))
@@ -270,17 +256,20 @@ def check_reference_model(paper: PaperData) -> list[Finding | PassedCheck]:
                     f"{detail}: P_2 or P_3 not positive.", spec["severity"])]
 
 
+def _note(spec: dict) -> str:
+    return f" {spec['note']}" if "note" in spec else ""
+
+
 def _arm(arm: float) -> str:
     return "0" if arm < ZERO_ARM else format_number(arm, 3)
 
 
-def _mechanism(summary: dict) -> str:
+def _mechanism(arms: np.ndarray, angles) -> str:
     """Why a layout is ill conditioned: the legs with no moment arm about z."""
-    arms = summary["arms"]
     dead = [k for k, arm in enumerate(arms) if arm < ZERO_ARM]
     if not dead:
         return ""
-    base, platform = summary["angles"]
+    base, platform = angles
     live = [k for k in range(arms.size) if k not in dead]
     pairs = ", ".join(f"{format_number(base[k])}/{format_number(platform[k])}" for k in dead)
     held = (f"yaw is held only by legs {', '.join(str(k + 1) for k in live)}, with arms of at "
@@ -315,14 +304,13 @@ def _deviation(value, reference) -> float:
     return float(np.max(np.abs(value - reference) / np.maximum(1.0, np.abs(reference))))
 
 
-def _geometry_keys(geometry_config: dict) -> dict:
-    """The geometry keys the kinematics need, or an AuditError naming the missing ones."""
-    keys = ("base_radius", "platform_radius", "home_height", "base_offset_angle_deg",
-            "platform_offset_angle_deg")
-    missing = [k for k in keys if k not in geometry_config]
-    if missing:
-        raise AuditError(f"geometry_config lacks {', '.join(missing)}")
-    return {k: geometry_config[k] for k in keys}
+def table1_geometry(paper: PaperData) -> dict:
+    """The ``plant.geometry`` keys of :func:`dascs_repro.geometry.geometry_from_config`
+    with Table 1's values (equations.yaml ``numeric_checks.geometry``), m and deg."""
+    mapping = paper.equations.get("numeric_checks", {}).get("geometry")
+    if mapping is None:
+        raise AuditError("equations.yaml numeric_checks has no geometry (Table 1 references)")
+    return {key: float(paper.decimal(ref)) for key, ref in mapping.items()}
 
 
 def _synthetic_motion():

@@ -37,9 +37,11 @@ _REFERENCE = re.compile(r"^(table1|numbers|statements|table2):")
 #: The YAML files and the PaperData field each one fills.
 _YAML_FIELDS = {"table1.yaml": "table1", "text_claims.yaml": "text",
                 "equations.yaml": "equations", "checks.yaml": "checks",
-                "claims.yaml": "claims", "needed_parameters.yaml": "needed"}
+                "claims.yaml": "claims", "needed_parameters.yaml": "needed",
+                "reasoning.yaml": "reasoning"}
 _EMPTY = {"table1": {"caption": "Table 1", "location": "Table 1", "rows": []}, "text": {},
-          "equations": {}, "checks": {}, "claims": {"claims": []}, "needed": {"parameters": []}}
+          "equations": {}, "checks": {}, "claims": {"claims": []}, "needed": {"parameters": []},
+          "reasoning": {}}
 
 
 def to_decimal(printed: str) -> Decimal:
@@ -56,9 +58,9 @@ class PaperData:
 
     Attributes
     ----------
-    table1, text, equations, checks, claims, needed : dict
+    table1, text, equations, checks, claims, needed, reasoning : dict
         The mappings of table1.yaml, text_claims.yaml, equations.yaml, checks.yaml,
-        claims.yaml and needed_parameters.yaml.
+        claims.yaml, needed_parameters.yaml and reasoning.yaml.
     table2 : DataFrame
         table2.csv as strings, indexed by ``quantity``.
     """
@@ -70,6 +72,7 @@ class PaperData:
     checks: dict
     claims: dict
     needed: dict
+    reasoning: dict
 
     def text_list(self, list_id: str) -> dict:
         """The text list ``list_id`` of text_claims.yaml."""
@@ -167,14 +170,14 @@ def load_paper(paper_dir: str | Path) -> PaperData:
 def paper_from_mappings(*, table1: dict | None = None, table2: pd.DataFrame | None = None,
                         text: dict | None = None, equations: dict | None = None,
                         checks: dict | None = None, claims: dict | None = None,
-                        needed: dict | None = None) -> PaperData:
+                        needed: dict | None = None, reasoning: dict | None = None) -> PaperData:
     """Validate the file contents given as mappings (omitted ones empty) into PaperData.
 
     ``table2`` is a frame of strings with columns ``quantity, printed_label,
     unit_printed`` and value columns.
     """
     given = {"table1": table1, "text": text, "equations": equations, "checks": checks,
-             "claims": claims, "needed": needed}
+             "claims": claims, "needed": needed, "reasoning": reasoning}
     fields = {field: _EMPTY[field] if value is None else value for field, value in given.items()}
     for name, field in _YAML_FIELDS.items():
         _validate(fields[field], FILE_SCHEMAS[name], name)

@@ -1,8 +1,11 @@
-"""Records the audit produces: findings, passed checks and tested claims.
+"""Records the audit produces: the paper's findings, passed checks, and our claim verdicts.
 
-A finding is one inconsistency, in the DESIGN.md audit contract
-``{id, kind, location, paper_value, expected_value, detail, severity}``. Checks that
-pass are kept too (a :class:`PassedCheck`), so the report shows what was verified.
+A finding is one inconsistency of the paper, in the DESIGN.md audit contract
+``{id, kind, location, paper_value, expected_value, detail, severity}``; a defect seen in
+several places is one finding whose ``location`` names them all. Checks that pass are
+kept too (a :class:`PassedCheck`), so the report shows what was verified. A claim of the
+paper tested on our runs is a :class:`ClaimResult`: it is never a finding, because a
+claim that does not reproduce here is not evidence against the paper.
 """
 
 from __future__ import annotations
@@ -11,17 +14,21 @@ import math
 from dataclasses import asdict, dataclass, field
 
 __all__ = [
-    "KINDS", "SEVERITIES", "VERDICTS", "AuditError", "Finding", "PassedCheck",
-    "ClaimResult", "format_number", "format_value",
+    "KINDS", "SEVERITIES", "VERDICTS", "PAPER_VERDICTS", "AuditError", "Finding",
+    "PassedCheck", "ClaimVerdict", "ClaimResult", "format_number", "format_value",
 ]
 
-#: Finding kinds (DESIGN.md), in report order.
-KINDS = ("text_vs_table", "derived_claim", "internal", "equation", "unstated_parameter",
-         "reproduction")
-#: Finding severities: ``major`` changes what a reproduction computes or concludes.
+#: Kinds of the paper's findings, in report order. DESIGN.md also lists
+#: ``reproduction`` (paper vs this pipeline): those verdicts are claims
+#: (``paper_audit_claims.json``), not findings.
+KINDS = ("text_vs_table", "derived_claim", "internal", "equation", "unstated_parameter")
+#: Severities (rubric in config/paper/README.md): ``major`` changes a conclusion of the
+#: paper or blocks its reproduction; ``minor`` is a slip whose intent is clear.
 SEVERITIES = ("minor", "major")
-#: Verdicts of a claim tested against our runs.
-VERDICTS = ("holds", "does not hold", "cannot be tested")
+#: Verdicts of a claim in our runs; they speak of this reproduction only.
+VERDICTS = ("holds here", "does not reproduce here", "cannot be tested")
+#: Verdicts of a claim on the paper's own numbers (Table 2).
+PAPER_VERDICTS = ("consistent with Table 2", "contradicted by Table 2", "not in Table 2")
 #: Significant digits of numbers written into finding and check texts.
 TEXT_DIGITS = 4
 
@@ -32,7 +39,7 @@ class AuditError(ValueError):
 
 @dataclass(frozen=True)
 class Finding:
-    """One inconsistency of the paper, or one claim our runs do not reproduce."""
+    """One inconsistency of the paper."""
 
     id: str
     kind: str
@@ -67,29 +74,51 @@ class PassedCheck:
 
 
 @dataclass(frozen=True)
-class ClaimResult:
-    """A Section 4.2 claim with its verdict on the paper's numbers and on ours.
+class ClaimVerdict:
+    """A claim's verdict on one scenario, under one settling rule (None: no settling).
 
-    ``rows`` hold the compared numbers, one dict per quantity and metric with keys
-    ``quantity, metric, unit_paper, unit_ours, paper, paper_ok, ours, ok``; ``paper`` and
-    ``ours`` map a controller (or ``ratio``, ``bound``, ``settled``...) to a value, and
-    ``paper_ok``/``ok`` say whether the row holds (None: cannot be tested).
+    ``conditions`` says what it was measured under: the scenario, the settling rule and
+    the gains of the controllers the claim reads. ``rows`` hold the compared numbers,
+    one dict per quantity and metric with keys ``quantity, metric, unit, ours, ok``;
+    ``ours`` maps a controller (or ``ratio``, ``settled``...) to a value and ``ok`` says
+    whether the row holds (None: cannot be tested).
+    """
+
+    scenario: str
+    settling_rule: str | None
+    verdict: str
+    detail: str
+    conditions: dict
+    rows: list[dict] = field(default_factory=list)
+
+    def __post_init__(self):
+        if self.verdict not in VERDICTS:
+            raise AuditError(f"verdict {self.verdict!r} is not one of {VERDICTS}")
+
+
+@dataclass(frozen=True)
+class ClaimResult:
+    """A claim of Section 4.2 (or 5): its verdict on the paper's numbers and on our runs.
+
+    ``paper_rows`` are the compared Table 2 numbers (keys ``quantity, metric, unit,
+    paper, ok``); ``verdicts`` one :class:`ClaimVerdict` per scenario and settling rule;
+    ``rules_disagree`` the scenarios where the settling rules give different verdicts.
     """
 
     id: str
     location: str
     statement: str
     reading: str
+    threshold_reason: str
     paper_verdict: str
-    verdict: str
-    detail: str
-    rows: list[dict] = field(default_factory=list)
+    paper_rows: list[dict]
+    verdicts: list[ClaimVerdict]
+    rules_disagree: list[str] = field(default_factory=list)
 
     def __post_init__(self):
-        for name in ("verdict", "paper_verdict"):
-            value = getattr(self, name)
-            if value not in VERDICTS:
-                raise AuditError(f"claim {self.id}: {name} {value!r} is not one of {VERDICTS}")
+        if self.paper_verdict not in PAPER_VERDICTS:
+            raise AuditError(f"claim {self.id}: paper verdict {self.paper_verdict!r} is not "
+                             f"one of {PAPER_VERDICTS}")
 
     def as_dict(self) -> dict:
         return asdict(self)

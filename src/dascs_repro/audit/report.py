@@ -1,7 +1,9 @@
 """Write the audit: deterministic JSON for machines, Markdown for people.
 
-Both files render the dict :func:`dascs_repro.audit.run_audit` returns. The JSON has
-sorted keys and floats rounded to :data:`JSON_DIGITS` significant digits (non-finite
+The files render the dict :func:`dascs_repro.audit.run_audit` returns, in two parts kept
+apart: the paper's inconsistencies (``paper_audit.json``, the DESIGN.md contract) and
+our reproduction verdicts with their conditions (``paper_audit_claims.json``). The JSON
+has sorted keys and floats rounded to :data:`JSON_DIGITS` significant digits (non-finite
 ones as strings), so two runs on the same inputs are byte-identical.
 """
 
@@ -17,29 +19,33 @@ from pathlib import Path
 import numpy as np
 
 from ..atomic import atomic_output
-from .records import KINDS, VERDICTS, format_value
+from ..metrics import PHASES
+from .records import KINDS, SEVERITIES, VERDICTS, format_value
 
-__all__ = ["JSON_DIGITS", "audit_json", "audit_markdown", "write_audit"]
+__all__ = ["JSON_DIGITS", "CLAIMS_KEYS", "audit_json", "audit_markdown", "write_audit"]
 
 #: Significant digits of floats in the JSON file.
 JSON_DIGITS = 6
+#: Keys of the audit result written to the claims file.
+CLAIMS_KEYS = ("claims", "conditions", "settling_rules", "maxima", "passed_checks")
 #: Claim-row values shown without the row's unit.
-_UNITLESS = ("ratio", "settled")
+_UNITLESS = ("ratio", "settled", "converging", "tail_ratio")
 
 
 def write_audit(result: dict, json_path: str | os.PathLike, md_path: str | os.PathLike,
                 claims_path: str | os.PathLike) -> tuple[Path, Path, Path]:
     """Write the audit: findings, report, claims; each file atomically.
 
-    ``json_path`` holds the list of findings (the DESIGN.md contract of
-    ``results/audit/paper_audit.json``), ``claims_path`` the claims with their verdicts
-    and the passed checks, ``md_path`` all of it for people. Each file is written to a
-    temporary file beside it and renamed onto it (:func:`dascs_repro.atomic.atomic_output`),
-    so a crash leaves no partial file. Returns the three paths.
+    ``json_path`` holds the list of the paper's findings (the DESIGN.md contract of
+    ``results/audit/paper_audit.json``), ``claims_path`` the claim verdicts with their
+    conditions, the settling rules, where the maxima occur, and the passed checks;
+    ``md_path`` all of it for people. Each file is written to a temporary file beside
+    it and renamed onto it (:func:`dascs_repro.atomic.atomic_output`), so a crash
+    leaves no partial file. Returns the three paths.
     """
     paths = (Path(json_path), Path(md_path), Path(claims_path))
     texts = (audit_json(result["findings"]), audit_markdown(result),
-             audit_json({"claims": result["claims"], "passed_checks": result["passed_checks"]}))
+             audit_json({k: result[k] for k in CLAIMS_KEYS}))
     for path, text in zip(paths, texts):
         path.parent.mkdir(parents=True, exist_ok=True)
         with atomic_output(path) as tmp:
@@ -53,45 +59,125 @@ def audit_json(result) -> str:
 
 
 def audit_markdown(result: dict) -> str:
-    """The audit for people: summary, findings by kind, claims, passed checks."""
-    findings, claims, passed = result["findings"], result["claims"], result["passed_checks"]
-    counts = Counter(f["kind"] for f in findings)
-    verdicts = Counter(c["verdict"] for c in claims)
+    """The audit for people: part 1 the paper's inconsistencies, part 2 our verdicts."""
+    return "\n".join(_paper_part(result) + _claims_part(result)).rstrip("\n") + "\n"
+
+
+def _paper_part(result: dict) -> list[str]:
+    findings, passed = result["findings"], result["passed_checks"]
+    counts = Counter((f["kind"], f["severity"]) for f in findings)
     lines = ["# Paper audit", "",
-             "Findings are inconsistencies of the paper (or claims our runs do not reproduce);",
-             "checks that passed are listed at the end.", "", "## Summary", "",
-             "| kind | findings |", "|---|---|"]
-    lines += [f"| {kind} | {counts[kind]} |" for kind in KINDS]
-    lines += [f"| **total** | **{len(findings)}** |", "",
-              "Claims of Section 4.2 in our runs: "
-              + ", ".join(f"{verdicts[v]} {v}" for v in VERDICTS) + ".",
-              f"Passed checks: {len(passed)}.", "", "## Findings", ""]
+             "Two parts, kept apart. Part 1 lists the paper's own inconsistencies, one finding",
+             "per defect (a defect seen in several places lists them all), with the severity",
+             "rubric of config/paper/README.md: major changes a conclusion or blocks",
+             "reproduction, minor is a slip whose intent is clear. Part 2 gives the verdicts",
+             "of the paper's claims in our runs; they describe this reproduction, under the",
+             "conditions stated there, and are not findings about the paper.", "",
+             "## Part 1: the paper's inconsistencies", "",
+             "| kind | " + " | ".join(SEVERITIES) + " | total |",
+             "|---|" + "---|" * (len(SEVERITIES) + 1)]
+    for kind in KINDS:
+        row = [counts[(kind, s)] for s in SEVERITIES]
+        lines.append(f"| {kind} | " + " | ".join(map(str, row)) + f" | {sum(row)} |")
+    totals = [sum(counts[(k, s)] for k in KINDS) for s in SEVERITIES]
+    lines += ["| **total** | " + " | ".join(f"**{n}**" for n in totals)
+              + f" | **{len(findings)}** |", "", f"Passed checks: {len(passed)}.", ""]
     for kind in KINDS:
         of_kind = [f for f in findings if f["kind"] == kind]
         lines += [f"### {kind} ({len(of_kind)})", ""]
-        if not of_kind:
-            lines += ["None.", ""]
-            continue
         lines += _table(("id", "severity", "location", "paper", "expected", "detail"),
                         [(f["id"], f["severity"], f["location"], f["paper_value"],
                           f["expected_value"], f["detail"]) for f in of_kind])
-    lines += ["## Claims of Section 4.2", "",
-              "Verdicts on the paper's own numbers (Table 2, where it has them) and on our",
-              "runs. The paper's ε rows (printed \"mm\") are compared with our 1000·ε.", ""]
-    lines += _table(("id", "claim", "on the paper's numbers", "in our runs", "detail"),
-                    [(c["id"], c["statement"], c["paper_verdict"], c["verdict"], c["detail"])
-                     for c in claims])
-    for claim in claims:
-        lines += [f"### {claim['id']}: {claim['verdict']}", "", f"{claim['statement']}. "
-                  f"Location: {claim['location']}. Test: {claim['reading']}.", ""]
-        lines += _table(("quantity", "metric", "paper", "holds (paper)", "ours", "holds (ours)"),
-                        [(r["quantity"], r["metric"], _values(r["paper"], r["unit_paper"]),
-                          _ok(r["paper_ok"]), _values(r["ours"], r["unit_ours"]), _ok(r["ok"]))
-                         for r in claim["rows"]])
-    lines += ["## Passed checks", ""]
+    lines += ["### Passed checks", ""]
     lines += _table(("id", "check", "location", "detail"),
                     [(p["id"], p["check"], p["location"], p["detail"]) for p in passed])
-    return "\n".join(lines).rstrip("\n") + "\n"
+    return lines
+
+
+def _claims_part(result: dict) -> list[str]:
+    claims, conditions = result["claims"], result["conditions"]
+    lines = ["## Part 2: the paper's claims in our runs", ""]
+    if not conditions:
+        return lines + ["No runs were given: no claim was tested.", ""]
+    lines += ["Verdicts: " + ", ".join(f'"{v}"' for v in VERDICTS) + ". The paper's ε rows",
+              "(printed \"mm\") are compared with our 1000·ε.", "", "### Conditions", ""]
+    for scenario, measured in conditions.items():
+        lines += _conditions_lines(scenario, measured)
+    lines += ["Settling rules:", ""]
+    lines += [f"* **{name}**: {rule['description']}." for name, rule in
+              result["settling_rules"].items()]
+    lines += ["", "### Verdicts", ""]
+    lines += _table(("claim", "statement", "on Table 2", "scenario", "in our runs"),
+                    [(c["id"], c["statement"], c["paper_verdict"], scenario,
+                      _verdicts_text(c, scenario))
+                     for c in claims for scenario in conditions])
+    disagree = [(c["id"], s) for c in claims for s in c["rules_disagree"]]
+    lines += ["Where the settling rules give different verdicts: "
+              + ("; ".join(f"{cid} ({s})" for cid, s in disagree) if disagree else "nowhere")
+              + ".", ""]
+    for claim in claims:
+        lines += [f"#### {claim['id']}", "", f"{claim['statement']}. Location: "
+                  f"{claim['location']}. Test: {claim['reading']}. Threshold: "
+                  f"{claim['threshold_reason']}. On Table 2: {claim['paper_verdict']}.", ""]
+        if claim["paper_rows"]:
+            lines += _table(("quantity", "metric", "Table 2", "holds"),
+                            [(r["quantity"], r["metric"], _values(r["paper"], r["unit"]),
+                              _ok(r["ok"])) for r in claim["paper_rows"]])
+        for verdict in claim["verdicts"]:
+            rule = f", rule {verdict['settling_rule']}" if verdict["settling_rule"] else ""
+            lines += [f"Scenario {verdict['scenario']}{rule}: **{verdict['verdict']}**. "
+                      f"{verdict['detail']}", ""]
+            lines += _table(("quantity", "metric", "ours", "holds"),
+                            [(r["quantity"], r["metric"], _values(r["ours"], r["unit"]),
+                              _ok(r["ok"])) for r in verdict["rows"]])
+    lines += ["### Where the maxima of Table 2 occur", "",
+              "Phases: " + ", ".join(PHASES) + " (metrics.transient_window after the start "
+              "and after the payload).", ""]
+    for scenario, rows in result["maxima"].items():
+        lines += [f"Scenario {scenario}:", ""]
+        lines += _table(("quantity", "controller", "max", "at t (s)", "phase"),
+                        [(r["quantity"], r["controller"],
+                          f"{format_value(r['max_abs'])} {r['unit']}", format_value(r["t_max"]),
+                          format_value(r["phase"])) for r in rows])
+        tally = Counter(r["phase"] for r in rows)
+        lines += ["In all: " + ", ".join(f"{tally[p]} at the {p}" if p != "steady motion"
+                                         else f"{tally[p]} in steady motion" for p in PHASES)
+                  + f", of {len(rows)}.", ""]
+    return lines
+
+
+def _conditions_lines(scenario: str, measured: dict) -> list[str]:
+    payload = measured.get("payload")
+    payload_text = ("none" if payload is None else
+                    f"{payload['mass']} kg at t = {payload['time']} s")
+    lines = [f"Scenario **{scenario}**: duration {measured.get('duration')} s, sample period "
+             f"{measured.get('sample_period')} s, initial condition "
+             f"{measured.get('initial_condition')}, payload {payload_text}, joint layout "
+             f"{measured['joint_layout']}, sensor noise {measured.get('sensor_noise') or 'none'}.",
+             ""]
+    lines += _table(("controller", "controller config", "common gains"),
+                    [(c, _compact(v["controller_config"]), _compact(v["common_gains"]))
+                     for c, v in measured["controllers"].items()])
+    differ = [s for s in measured["setup"] if not s["same"]]
+    lines += ["Set-up against the paper: "
+              + (f"all {len(measured['setup'])} compared values as the paper."
+                 if not differ else "differs in " + "; ".join(
+                     f"{s['key']} (paper {s['paper']}, ours {format_value(s['ours'])})"
+                     for s in differ) + "."), ""]
+    return lines
+
+
+def _verdicts_text(claim: dict, scenario: str) -> str:
+    """The verdict(s) of one claim on one scenario, each rule named if there are rules."""
+    found = [v for v in claim["verdicts"] if v["scenario"] == scenario]
+    if not found:
+        return "–"
+    return "; ".join(v["verdict"] if v["settling_rule"] is None
+                     else f"{v['settling_rule']}: {v['verdict']}" for v in found)
+
+
+def _compact(value) -> str:
+    return json.dumps(_canonical(value), sort_keys=True, ensure_ascii=False)
 
 
 def _canonical(value):
@@ -129,7 +215,7 @@ def _values(values: dict, unit: str) -> str:
     if not values:
         return "–"
     return ", ".join(f"{k} {format_value(v)}" + ("" if k in _UNITLESS or not unit or v is None
-                                                  else f" {unit}")
+                                                  or isinstance(v, bool) else f" {unit}")
                      for k, v in values.items())
 
 

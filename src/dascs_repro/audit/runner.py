@@ -1,4 +1,4 @@
-"""The audit's entry point: every check on the paper data, and the claims on our runs."""
+"""The audit's entry point: the paper's consistency, then its claims on our runs."""
 
 from __future__ import annotations
 
@@ -7,83 +7,92 @@ from pathlib import Path
 
 import pandas as pd
 
-from . import consistency, equations, physics, statements
-from .claims import check_setup, evaluate_claims, summarize_runs
+from . import consistency, equations, physics, reasoning, statements, unit_readings
+from .claims import evaluate_claims
+from .conditions import run_conditions, settling_rules
 from .paper_data import load_paper
 from .records import KINDS, AuditError, Finding, PassedCheck
+from .runs import summarize_runs, where_maxima_occur
 
-__all__ = ["EXTRA_KEYS", "run_audit"]
+__all__ = ["EXTRA_KEYS", "PAPER_SCENARIO", "run_audit"]
 
-#: Keys ``extra`` may hold: ``literal_layout`` maps controller name to the metrics of a
-#: pipeline scenario run with the literal joint layout of eqs. (28)-(29).
+#: Keys ``extra`` may hold: ``literal_layout`` maps controller name to the metrics of the
+#: paper scenario run with the literal joint layout of eqs. (28)-(29).
 EXTRA_KEYS = ("literal_layout",)
+#: The scenario that reproduces Section 4.2 (DESIGN.md); the literal-layout probe runs it.
+PAPER_SCENARIO = "paper"
 
 
-def run_audit(paper_dir: Path, metrics: Mapping[str, pd.DataFrame] | None,
-              geometry_config: dict, payload_time: float, extra: dict | None = None) -> dict:
-    """Audit the paper against itself, its equations and our runs.
+def run_audit(paper_dir: Path, runs: Mapping[str, Mapping[str, pd.DataFrame]] | None = None,
+              run_configs: Mapping[str, Mapping[str, dict]] | None = None,
+              metrics_settings: Mapping | None = None, extra: dict | None = None) -> dict:
+    """Audit the paper against itself and its equations, and test its claims on our runs.
 
     Parameters
     ----------
     paper_dir : Path
         The paper data, ``config/paper`` (see its README.md).
-    metrics : mapping of str to DataFrame, or None
-        Metrics of the paper scenario by controller (``DASCS``, ``SMRAC``), as
-        :func:`dascs_repro.metrics.read_metrics` returns them. Empty or None: every claim
-        "cannot be tested".
-    geometry_config : dict
-        The ``plant.geometry`` block of the pipeline config (Table 1 dimensions, m and
-        deg); the equation checks build both joint layouts from it.
-    payload_time : float
-        Time (s) our paper scenario applies the payload; compared with the paper's 3 s.
+    runs : mapping of scenario to (mapping of controller to DataFrame), optional
+        Metrics of each scenario compared with the paper, as
+        :func:`dascs_repro.metrics.read_metrics` returns them. None or empty: no claim
+        verdicts.
+    run_configs : mapping of scenario to (mapping of controller to dict), optional
+        ``run_config`` of each run's metadata; required for every scenario of ``runs``,
+        because each verdict carries its gains.
+    metrics_settings : mapping, optional
+        The config's ``metrics`` block (the settling rules); required with ``runs``.
     extra : dict, optional
         ``{"literal_layout": {controller: metrics or failure message}}``: runs of the
-        literal reading of eqs. (28)-(29) (:mod:`dascs_repro.probe`), summarized in that
-        equation finding; a string value is the reason the run failed.
+        literal reading of eqs. (28)-(29) (:mod:`dascs_repro.probe`), quoted in the
+        finding that the joint layout is unstated; a string value is the reason the run
+        failed.
 
     Returns
     -------
     dict
-        ``findings`` (dicts of :class:`~dascs_repro.audit.records.Finding`, sorted by
-        kind in :data:`~dascs_repro.audit.records.KINDS` order, then id),
-        ``passed_checks`` (sorted by check family, then id) and ``claims`` (in
-        claims.yaml order).
+        ``findings``: the paper's inconsistencies (dicts of
+        :class:`~dascs_repro.audit.records.Finding`, by kind in
+        :data:`~dascs_repro.audit.records.KINDS` order, then id); ``passed_checks`` (by
+        check family, then id); ``claims`` (claims.yaml order); ``conditions``
+        (per scenario), ``settling_rules`` and ``maxima`` (per scenario, where each
+        Table 2 maximum occurs).
 
     Raises
     ------
     AuditError
-        Unusable paper data or arguments (unknown ``extra`` key, missing geometry key),
-        or two checks reporting the same id.
+        Unusable paper data or arguments (unknown ``extra`` key, runs without their run
+        configs or metrics settings), or two checks reporting the same id.
     """
     paper = load_paper(paper_dir)
+    runs = dict(runs or {})
+    run_configs = dict(run_configs or {})
     extra = dict(extra or {})
     unknown = sorted(set(extra) - set(EXTRA_KEYS))
     if unknown:
         raise AuditError(f"extra has unknown key(s) {', '.join(unknown)}; allowed: "
                          f"{', '.join(EXTRA_KEYS)}")
-    literal_runs = extra.get("literal_layout")
-    simulated = None
-    if literal_runs:
-        completed = {c: m for c, m in literal_runs.items() if not isinstance(m, str)}
-        failed = {c: m for c, m in literal_runs.items() if isinstance(m, str)}
-        simulated = " ".join(([summarize_runs(completed)] if completed else [])
-                             + [f"{c}: the simulation failed ({msg})." for c, msg in
-                                sorted(failed.items())])
-        if metrics:
-            simulated += f" Paper scenario, configured layout: {summarize_runs(metrics)}"
+    lacking = [s for s in runs if s not in run_configs]
+    if lacking:
+        raise AuditError(f"no run configs for scenario(s) {', '.join(lacking)}: every claim "
+                         "verdict carries the gains it was measured with")
+    if runs and metrics_settings is None:
+        raise AuditError("metrics settings are needed with runs: they define the settling rules")
+    evidence = equations.joint_layout_evidence(
+        paper, _literal_layout_text(extra.get("literal_layout"), runs.get(PAPER_SCENARIO)))
     results = [
         *consistency.check_text_vs_table(paper), *consistency.check_counts(paper),
         *consistency.check_derived(paper), *consistency.check_duplicates(paper),
-        *consistency.check_units(paper), *physics.check_physics(paper),
+        *unit_readings.check_units(paper), *physics.check_physics(paper),
         *statements.check_statements(paper), *statements.check_restatements(paper),
-        *statements.check_index_ranges(paper), *statements.check_needed_parameters(paper),
+        *statements.check_index_ranges(paper),
+        *statements.check_needed_parameters(paper, evidence),
+        *reasoning.check_reasoning(paper),
         *equations.check_identities(paper), *equations.check_command_identity(paper),
-        *equations.check_joint_layout(paper, geometry_config, simulated),
-        *equations.check_inverse_kinematics(paper, geometry_config),
-        *equations.check_reference_model(paper),
-        *check_setup(paper, geometry_config, payload_time),
+        *equations.check_inverse_kinematics(paper), *equations.check_reference_model(paper),
     ]
-    claims, claim_findings = evaluate_claims(paper, metrics or {})
+    rules = settling_rules(metrics_settings) if runs else {}
+    conditions = {s: run_conditions(paper, run_configs[s]) for s in runs}
+    claims, claim_findings = evaluate_claims(paper, runs, conditions, rules)
     findings = [r for r in results if isinstance(r, Finding)] + claim_findings
     passed = [r for r in results if isinstance(r, PassedCheck)]
     _require_unique(findings, "finding")
@@ -92,7 +101,23 @@ def run_audit(paper_dir: Path, metrics: Mapping[str, pd.DataFrame] | None,
     passed.sort(key=lambda p: (p.check, p.id))
     return {"findings": [f.as_dict() for f in findings],
             "passed_checks": [p.as_dict() for p in passed],
-            "claims": [c.as_dict() for c in claims]}
+            "claims": [c.as_dict() for c in claims],
+            "conditions": conditions,
+            "settling_rules": rules,
+            "maxima": {s: where_maxima_occur(metrics) for s, metrics in runs.items()}}
+
+
+def _literal_layout_text(literal_runs, paper_runs) -> str | None:
+    """What the literal-layout probe gave, beside the configured layout's runs."""
+    if not literal_runs:
+        return None
+    completed = {c: m for c, m in literal_runs.items() if not isinstance(m, str)}
+    failed = {c: m for c, m in literal_runs.items() if isinstance(m, str)}
+    text = " ".join(([summarize_runs(completed)] if completed else [])
+                    + [f"{c}: the simulation failed ({msg})." for c, msg in sorted(failed.items())])
+    if paper_runs:
+        text += f" Paper scenario, configured layout: {summarize_runs(paper_runs)}"
+    return text
 
 
 def _require_unique(records, what: str) -> None:

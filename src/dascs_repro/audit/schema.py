@@ -52,7 +52,7 @@ _TEXT_FILE = _obj({}, {
     "statements": {"type": "array", "items": _obj(
         {"id": _TEXT, "key": _TEXT, "reading": _TEXT},
         {"ref": _REF, "scale": _DECIMAL, "subtract": _REF, "value": _TEXT,
-         "location": _TEXT, "quote": _TEXT, "severity": _SEVERITY},
+         "location": _TEXT, "quote": _TEXT, "severity": _SEVERITY, "subject": _TEXT},
         description="one statement about `key`: a transcribed number (ref) or a reading (value)")},
     "restatements": {"type": "array", "items": _located(
         {"kind": {"enum": ["internal", "equation"]}, "severity": _SEVERITY, "what": _TEXT,
@@ -70,6 +70,7 @@ _NUMERIC_CHECK = {"id": _TEXT, "severity": _SEVERITY, "location": _TEXT, "quote"
                   "printed": _TEXT, "expected": _TEXT}
 _POSITIVE = {"type": "number", "exclusiveMinimum": 0}
 _COUNT = {"type": "integer", "minimum": 1}
+_CIRCLE = _obj({"radius": _REF, "height": _REF})
 
 _EQUATIONS = _obj({}, {
     "identities": {"type": "array", "items": _located(
@@ -79,11 +80,15 @@ _EQUATIONS = _obj({}, {
         {"definitions": {"type": "object", "additionalProperties": _TEXT},
          "corrected": _EXPR_OR_MATRIX})},
     "numeric_checks": _obj({}, {
+        "geometry": _obj({k: _REF for k in ("base_radius", "platform_radius", "home_height",
+                                            "base_offset_angle_deg",
+                                            "platform_offset_angle_deg")},
+                         description="Table 1's geometry, as plant.geometry keys"),
         "command_identity": _obj({**_NUMERIC_CHECK, "passed_id": _TEXT, "alpha": _POSITIVE,
-                                  "beta": _POSITIVE}),
-        "joint_layout": _obj({**_NUMERIC_CHECK, "passed_id": _TEXT,
+                                  "beta": _POSITIVE}, {"note": _TEXT}),
+        "joint_layout": _obj({"evidence_for": _TEXT, "location": _TEXT, "quote": _TEXT,
                               "max_condition_number": _POSITIVE, "circle_samples": _COUNT,
-                              "circle": _obj({"radius": _REF, "height": _REF})}),
+                              "circle": _CIRCLE}),
         "inverse_kinematics": _obj({**_NUMERIC_CHECK, "tolerance": _POSITIVE,
                                     "max_angle_deg": _POSITIVE, "random_poses": _COUNT}),
         "reference_model": _obj({**_NUMERIC_CHECK, "omega": _REF, "zeta": _REF,
@@ -109,31 +114,45 @@ _CHECKS = _obj({}, {
         "printed": {"type": "object", "additionalProperties": _TEXT},
         "quantities": {"type": "object",
                        "additionalProperties": _obj({"dimension": _TEXT, "basis": _TEXT},
-                                                     {"reading": _TEXT})},
+                                                     {"reading": _TEXT,
+                                                      "severity": _SEVERITY})},
     }),
+    "unit_readings": _obj({
+        "id": _TEXT, "location": _TEXT, "rows": _ROWS, "columns": _ROWS,
+        "legs": {"type": "array", "minItems": 1,
+                 "items": {"type": "array", "items": _TEXT, "minItems": 2, "maxItems": 2}},
+        "readings": {"type": "array", "minItems": 1,
+                     "items": _obj({"name": _TEXT, "bound": _TEXT})},
+        "circle": _CIRCLE,
+    }, description="readings of a wrongly printed unit, each a bound from eq. (7)"),
     "physics": {"type": "array", "items": _obj({
         "id": _TEXT, "what": _TEXT, "formula": _TEXT,
         "inputs": {"type": "object", "additionalProperties": _REF}, "printed": _REF})},
-    "setup": _obj({"geometry": {"type": "object", "additionalProperties": _REF},
-                   "payload_time": _REF}),
+    "setup": {"type": "object", "additionalProperties": _REF,
+              "description": "run-config key (dotted path) -> the paper's value"},
 })
 
 _CLAIM_COMMON = {"id": _TEXT, "location": _TEXT, "statement": _TEXT, "reading": _TEXT,
-                 "quantities": _ROWS}
+                 "threshold_reason": _TEXT, "quantities": _ROWS}
 _CONTROLLER_COLUMNS = {"type": "object", "additionalProperties": _TEXT}
+_RMS_METRICS = {"type": "array", "minItems": 1, "items": {"type": "string", "pattern": "^rms"}}
 _CLAIM = {"oneOf": [
     _obj({**_CLAIM_COMMON, "test": {"const": "compare"}, "lower": _TEXT, "higher": _TEXT,
           "metrics": _ROWS},
          {"paper_columns": {"type": "object", "additionalProperties": _CONTROLLER_COLUMNS}}),
+    _obj({**_CLAIM_COMMON, "test": {"const": "compare_rss"}, "lower": _TEXT, "higher": _TEXT,
+          "metrics": _RMS_METRICS}),
     _obj({**_CLAIM_COMMON, "test": {"const": "ratio"}, "numerator": _TEXT,
-          "denominator": _TEXT, "metric": _TEXT},
-         {"paper_columns": _CONTROLLER_COLUMNS, "min": _DECIMAL, "max": _DECIMAL,
-          "range_from": _obj({"list": _TEXT, "scale": _DECIMAL}),
-          "relative_tolerance": _DECIMAL}),
+          "denominator": _TEXT, "metric": _TEXT, "min": _DECIMAL}, {"paper_columns": _CONTROLLER_COLUMNS}),
+    _obj({**_CLAIM_COMMON, "test": {"const": "ratio"}, "numerator": _TEXT,
+          "denominator": _TEXT, "metric": _TEXT, "paper_bound": {"enum": ["range", "lower"]},
+          "paper_columns": _CONTROLLER_COLUMNS}),
     _obj({**_CLAIM_COMMON, "test": {"const": "settled"}, "controller": _TEXT,
           "expected": {"type": "boolean"}}),
     _obj({**_CLAIM_COMMON, "test": {"const": "settling_within"}, "controller": _TEXT,
           "bound": _REF}),
+    _obj({**_CLAIM_COMMON, "test": {"const": "converges"}, "controller": _TEXT,
+          "expected": {"type": "boolean"}, "max_tail_ratio": _DECIMAL}),
 ]}
 
 _CLAIMS = _obj({"claims": {"type": "array", "items": _CLAIM}})
@@ -143,6 +162,27 @@ _NEEDED = _obj({"parameters": {"type": "array", "items": _located(
     {"stated_by": {"type": "array", "items": _REF, "minItems": 1},
      "absent_patterns": _IDS, "detail": _TEXT, "our_choice": _TEXT})}})
 
+_PLACE = {"location": _TEXT, "quote": _TEXT}
+_REASONING = _obj({}, {
+    "reused_symbols": {"type": "array", "items": _obj(
+        {"id": _TEXT, "symbol": _TEXT, "reason": _TEXT,
+         "meanings": {"type": "array", "minItems": 2,
+                      "items": _obj({"meaning": _TEXT, **_PLACE})}},
+        {"severity": _SEVERITY}, description="a symbol and each meaning the paper gives it")},
+    "citations": {"type": "array", "items": _obj(
+        {"id": _TEXT, "what": _TEXT, "reason": _TEXT,
+         "places": {"type": "array", "minItems": 1,
+                    "items": _obj({"cited": _TEXT, "meant": _TEXT, "uses": _TEXT, **_PLACE})}},
+        {"severity": _SEVERITY}, description="equation numbers an argument cites")},
+    "undefined_symbols": {"type": "array", "items": _located(
+        {"symbol": _TEXT, "quote": _TEXT, "meant": _TEXT, "reason": _TEXT,
+         "defined": _IDS, "defined_location": _TEXT}, {"severity": _SEVERITY})},
+    "gaps": {"type": "array", "items": _located(
+        {"kind": {"enum": ["internal", "equation"]}, "severity": _SEVERITY, "quote": _TEXT,
+         "step": _TEXT, "needs": _TEXT, "reason": _TEXT},
+        description="a step whose support the paper does not give")},
+})
+
 #: Schema of each YAML file of the paper data, by file name.
 FILE_SCHEMAS = {
     "table1.yaml": _TABLE1,
@@ -151,4 +191,5 @@ FILE_SCHEMAS = {
     "checks.yaml": _CHECKS,
     "claims.yaml": _CLAIMS,
     "needed_parameters.yaml": _NEEDED,
+    "reasoning.yaml": _REASONING,
 }

@@ -20,7 +20,10 @@ def check_statements(paper: PaperData) -> list[Finding | PassedCheck]:
     """Statements sharing a ``key`` must have one value in the key's common basis.
 
     E.g. "takes 5 s" after the payload and "after t >= 3.5 s" with the payload at
-    t = 3 s state 5 s and 0.5 s for the same settling time.
+    t = 3 s state 5 s and 0.5 s for one settling time. When the differing statements
+    speak of different things (their ``subject``s differ, e.g. different figures), the
+    paper is ambiguous rather than contradictory: ``AMBIGUOUS-{key}``, else
+    ``CONTRADICTION-{key}``. Severity: ``major`` if a statement says so, else minor.
     """
     groups: dict[str, list[dict]] = {}
     for statement in paper.text.get("statements", []):
@@ -28,7 +31,8 @@ def check_statements(paper: PaperData) -> list[Finding | PassedCheck]:
     results = []
     for key, statements in groups.items():
         values = [paper.statement_value(s["id"]) for s in statements]
-        described = [f"{_unit(paper, s, v)} ({s['id']}: {s['reading']})"
+        described = [f"{_unit(paper, s, v)} ({s['id']}: {s['reading']}"
+                     + (f"; about {s['subject']})" if "subject" in s else ")")
                      for s, v in zip(statements, values)]
         locations = "; ".join(dict.fromkeys(paper.location(f"statements:{s['id']}")
                                             for s in statements))
@@ -37,11 +41,20 @@ def check_statements(paper: PaperData) -> list[Finding | PassedCheck]:
                                        f"{len(values)} statements agree: {'; '.join(described)}"))
             continue
         severity = "major" if any(s.get("severity") == "major" for s in statements) else "minor"
+        subjects = {s.get("subject") for s in statements}
+        if len(subjects) > 1 and None not in subjects:
+            finding_id, expected = f"AMBIGUOUS-{key}", f"one value of {key}, or what each is about"
+            verdict = (f"The paper gives different values of {key}, in statements about "
+                       f"different things: {'; '.join(described)}. The text does not say "
+                       "whether they measure the same thing: ambiguous rather than "
+                       "contradictory.")
+        else:
+            finding_id, expected = f"CONTRADICTION-{key}", f"one value of {key}"
+            verdict = f"The paper states different values of {key}: {'; '.join(described)}."
         results.append(Finding(
-            f"CONTRADICTION-{key}", "internal", locations,
-            " vs ".join(_unit(paper, s, v) for s, v in zip(statements, values)),
-            f"one value of {key}",
-            f"The paper states different values of {key}: {'; '.join(described)}.", severity))
+            finding_id, "internal", locations,
+            " vs ".join(_unit(paper, s, v) for s, v in zip(statements, values)), expected,
+            verdict, severity))
     return results
 
 
@@ -78,8 +91,14 @@ def check_index_ranges(paper: PaperData) -> list[Finding | PassedCheck]:
     return results
 
 
-def check_needed_parameters(paper: PaperData) -> list[Finding | PassedCheck]:
-    """Each parameter the reproduction needs is either stated (values shown) or a finding."""
+def check_needed_parameters(paper: PaperData, evidence: dict[str, str] | None = None
+                            ) -> list[Finding | PassedCheck]:
+    """Each parameter the reproduction needs is either stated (values shown) or a finding.
+
+    ``evidence`` maps a finding id to a measured text appended to its detail (e.g. the
+    conditioning of both readings of an unstated joint layout).
+    """
+    evidence = evidence or {}
     results = []
     for item in paper.needed.get("parameters", []):
         extra = f" {item['detail']}" if "detail" in item else ""
@@ -89,10 +108,11 @@ def check_needed_parameters(paper: PaperData) -> list[Finding | PassedCheck]:
                                        f"{item['name']} ({item['needed_by']}): {values}.{extra}"))
             continue
         choice = f" Our choice: {item['our_choice']}." if "our_choice" in item else ""
+        measured = f" {evidence[item['id']]}" if item["id"] in evidence else ""
         results.append(Finding(
             item["id"], "unstated_parameter", item["location"], "not stated",
             item["name"],
-            f"Needed by {item['needed_by']}; the paper gives no value.{extra}{choice}",
+            f"Needed by {item['needed_by']}; the paper gives no value.{extra}{measured}{choice}",
             item["severity"]))
     return results
 
