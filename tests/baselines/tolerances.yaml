@@ -55,15 +55,20 @@ tolerances:
   # sits on the band edge at a sample. One sample plus half a sample for the rounding
   # of k * sample_period.
   - {quantities: [pose, leg, sync], statistics: settling, rel: 0.0, abs: 1.5e-3}
-  # t_max (time of max |error|) lies on the same grid and shares that tolerance; it
-  # would move by more only if two separate peaks were equal to within the peak
-  # tolerance above, and then the violation says that the time of the maximum is not
-  # determined. tail_envelope is a peak (the max over the last envelope window).
-  # absolute_band comes from the config's band and the desired leg lengths (inverse
-  # kinematics of the trajectory), which no solver setting moves: rounding only.
+  # Columns added 2026-12-16 (issue #18), measured the same way with the Newton
+  # variant of tests/test_solver_accuracy.py (relative tolerance 1e-11), gains B, both
+  # controllers. t_max, settling_time_abs, t_max_phase, settled_abs: unchanged. t_max
+  # lies on the sample grid and shares the settling tolerance; it would move by more
+  # only if two separate peaks were equal to within the peak tolerance, and then the
+  # violation says that the time of the maximum is not determined. tail_envelope (a
+  # peak: the max over the last envelope window) moved by at most 4.5e-9 mm / 3.5e-9
+  # (rel 1.8e-7: the envelope is 10-100 x smaller than the run's maximum), inside the
+  # peak group's floor above. absolute_band comes from the config's band and the desired
+  # leg lengths (inverse kinematics of the trajectory), which no solver setting moves:
+  # unchanged, so rounding only.
   - {quantities: [pose, leg, sync], statistics: band, rel: 1.0e-12, abs: 1.0e-12}
-  # tail_ratio = exp(b (c_K - c_1)), b the least-squares slope of the log envelope over
-  # K windows: a relative change of at most d in every envelope moves the exponent by at
-  # most (K - 1) sum|x_k| / sum x_k^2 d < 3 d (x_k the centred window positions). 50 x 3
-  # x the largest peak spread (3.84e-8) = 5.8e-6, rounded up.
+  # tail_ratio = exp(b (c_K - c_1)), b the least-squares slope of the log envelope: it
+  # moved by at most rel 1.7e-7 (abs 1.1e-7). 50 x 1.7e-7 = 8.4e-6, rounded up. (A
+  # relative change d of every envelope moves it by less than 3 d: (K - 1) sum|x_k| /
+  # sum x_k^2 < 3 for K centred windows x_k.)
   - {quantities: [pose, leg, sync], statistics: trend, rel: 1.0e-5, abs: 1.0e-5}
