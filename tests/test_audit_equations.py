@@ -5,11 +5,11 @@ from __future__ import annotations
 
 import pytest
 
-from conftest import PAPER_DIR, TABLE1_GEOMETRY
+from conftest import TABLE1_GEOMETRY
 from dascs_repro.audit import AuditError
 from dascs_repro.audit import equations as eq
 from dascs_repro.audit.expressions import evaluate, expression_names
-from dascs_repro.audit.paper_data import load_paper, paper_from_mappings
+from dascs_repro.audit.paper_data import paper_from_mappings
 from dascs_repro.audit.records import Finding, PassedCheck
 from dascs_repro.audit.statements import check_needed_parameters
 
