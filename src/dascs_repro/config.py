@@ -110,7 +110,8 @@ def validate_config(config) -> None:
     _check_schema(config, schema)
     errors = list(_non_finite(config, ()))
     if not errors:
-        errors += [*_leg_errors(config["plant"]["leg"]), *_controller_errors(config)]
+        errors += [*_leg_errors(config["plant"]["leg"]), *_controller_errors(config),
+                   *_metrics_errors(config["metrics"])]
         scenario_errors = {name: list(_scenario_errors(config, name, sc))
                            for name, sc in config["scenarios"].items()}
         errors += [e for found in scenario_errors.values() for e in found]
@@ -306,6 +307,13 @@ def _controller_errors(config):
                 yield (f"config key `{where}` = {_shown(block[key])}: must be > 0 for a "
                        f"controller of type dascs ({PAPER_SIGN_CONSTRAINTS[key]}); an ablation "
                        "with alpha = 0 or beta = 0 is `type: dascs_ablation`")
+
+
+def _metrics_errors(metrics: dict):
+    window, span = metrics["envelope_window"], metrics["trend_span"]
+    if span < window or not _is_multiple(span, window) or round(span / window) < 2:
+        yield (f"config key `metrics.trend_span` = {span}: must be a whole multiple >= 2 of "
+               f"metrics.envelope_window = {window} s (the envelope trend needs >= 2 windows)")
 
 
 def _is_multiple(value: float, unit: float) -> bool:
