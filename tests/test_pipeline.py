@@ -9,6 +9,7 @@ import json
 import os
 import shutil
 import signal
+import stat
 import subprocess
 import time
 from collections.abc import Callable
@@ -129,6 +130,18 @@ def test_figures(reference):
             data = (reference.repo / f).read_bytes()
             head, tail = MAGIC[Path(f).suffix]
             assert data.startswith(head) and data.rstrip().endswith(tail), f
+
+
+def test_outputs_follow_the_umask(reference):
+    """Every output has the mode of any new file (0666 less the umask: 0644 under 022),
+    not the 0600 of a private temporary file (issue 12)."""
+    umask = os.umask(0)
+    os.umask(umask)
+    outputs = [p for top in ("results", "paper_figures") for p in (reference.repo / top).rglob("*")
+               if p.is_file()]
+    assert outputs
+    assert {str(p.relative_to(reference.repo)): oct(stat.S_IMODE(p.stat().st_mode))
+            for p in outputs if stat.S_IMODE(p.stat().st_mode) != 0o666 & ~umask} == {}
 
 
 def test_audit(completed_copy):
