@@ -3,10 +3,16 @@
 # (or `snakemake --cores 2` inside the project's virtual environment).
 from snakemake.utils import min_version
 
+from dascs_repro.config_gate import refuse_unreadable_yaml
+
 min_version("9.0")
 
+CONFIGFILE = "config/config.yaml"
+# Snakemake's own parser reports a YAML syntax error without line or column: check first.
+refuse_unreadable_yaml(CONFIGFILE)
 
-configfile: "config/config.yaml"
+
+configfile: CONFIGFILE
 
 
 report: "workflow/report/workflow.rst"

@@ -7,6 +7,8 @@ from __future__ import annotations
 import itertools
 import math
 import re
+import subprocess
+import sys
 from pathlib import Path
 from typing import NamedTuple
 
@@ -14,6 +16,8 @@ import pytest
 import yaml
 
 from dascs_repro.config import SCHEMA_PATH, ConfigError, load_config, validate_config
+from dascs_repro.config_gate import (EXIT_STATUS, HEADER, refuse_invalid_config,
+                                     refuse_unreadable_yaml)
 from workflow_helpers import (EDGE_SCENARIOS, ROOT, base_config, edge_config, make_repo,
                               short_config, snakemake)
 
@@ -28,7 +32,8 @@ class Case(NamedTuple):
     """A bad input: edits of the default config and the message it must raise.
 
     Edits: ``("set", key, value)``, ``("delete", key)``, ``("rename", key, new_name)``,
-    ``("repeat", key, value)`` (a second ``key: value`` line in the YAML text) and
+    ``("repeat", key, value)`` (a second ``key: value`` line in the YAML text),
+    ``("indent", key)`` (that key's line two spaces deeper: a YAML syntax error) and
     ``("empty",)`` (an empty file); keys are dotted paths.
     """
 
@@ -53,6 +58,9 @@ BAD_INPUTS = [
          "config key `<top level>` = null: must be a mapping with keys plant, solver"),
     Case("repeated-key", (("repeat", f"{P}.duration", 2.0),),
          "config key 'duration' appears twice in one mapping"),
+    Case("yaml-syntax-error", (("indent", f"{P}.trajectory.radius"),),
+         f"config.yaml, line {ANY}, column {ANY}: not valid YAML: mapping values are not "
+         "allowed here: usually this line is indented deeper than the key above it"),
     Case("missing-key", (("delete", "solver.step"),),
          "config key `solver.step` is missing: required, a finite number > 0 (fixed time step, s)"),
     Case("typo-key", (("rename", f"{P}.payload", "paylod"),),
@@ -87,18 +95,23 @@ BAD_INPUTS = [
          "config key `scenarios.paper.sample_period` = 0: must be a finite number > 0"),
     Case("step-above-sample-period",
          (("set", "solver.step", 0.002), ("set", f"{P}.sample_period", 0.001)),
-         "config key `scenarios.paper.sample_period` = 0.001: must be a whole multiple >= 1 of "
-         "solver.step = 0.002 s"),
+         "config keys `scenarios.paper.sample_period` = 0.001 and `solver.step` = 0.002: the "
+         "sample period must be a whole multiple >= 1 of the solver step (s)"),
     Case("sample-period-not-multiple-of-step",
          (("set", "solver.step", 0.001), ("set", f"{P}.sample_period", 0.0015)),
-         "config key `scenarios.paper.sample_period` = 0.0015: must be a whole multiple >= 1 of "
-         "solver.step = 0.001 s"),
+         "config keys `scenarios.paper.sample_period` = 0.0015 and `solver.step` = 0.001: the "
+         "sample period must be a whole multiple >= 1 of the solver step (s)"),
     Case("duration-below-step", (*STEPS_1MS, ("set", f"{P}.duration", 0.0005)),
-         "config key `scenarios.paper.duration` = 0.0005: must be a whole multiple >= 1 of "
-         "scenarios.paper.sample_period = 0.001 s"),
+         "config keys `scenarios.paper.duration` = 0.0005 and `scenarios.paper.sample_period` = "
+         "0.001: the duration must be a whole multiple >= 1 of the sample period (s)"),
     Case("duration-not-multiple", (*STEPS_1MS, ("set", f"{P}.duration", 1.0005)),
-         "config key `scenarios.paper.duration` = 1.0005: must be a whole multiple >= 1 of "
-         "scenarios.paper.sample_period = 0.001 s"),
+         "config keys `scenarios.paper.duration` = 1.0005 and `scenarios.paper.sample_period` = "
+         "0.001: the duration must be a whole multiple >= 1 of the sample period (s)"),
+    Case("sample-period-above-duration",
+         (("set", f"{P}.duration", 10.0), ("set", f"{P}.sample_period", 20.0)),
+         "config keys `scenarios.paper.duration` = 10.0 and `scenarios.paper.sample_period` = "
+         "20.0: the duration must be a whole multiple >= 1 of the sample period (s); change "
+         "one of them"),
     Case("unknown-controller-type", (("set", "controllers.DASCS.type", "pid"),),
          'config key `controllers.DASCS.type` = "pid": must be one of "smrac", "dascs"'),
     Case("unknown-trajectory-type", (("set", f"{P}.trajectory.type", "square"),),
@@ -193,8 +206,10 @@ BAD_INPUTS = [
 ]
 CASES = {case.id: case for case in BAD_INPUTS}
 #: Cases also run through `snakemake -n`: a typo, a schema range, a reachability check,
-#: and the repeated key (caught on the YAML text, which Snakemake parses on its own).
-SNAKEMAKE_CASES = ("typo-key", "zero-mass", "leg-stroke-exceeded", "repeated-key")
+#: two keys that do not fit together, and the repeated key and the syntax error (caught
+#: on the YAML text, which Snakemake parses on its own).
+SNAKEMAKE_CASES = ("typo-key", "zero-mass", "leg-stroke-exceeded", "repeated-key",
+                   "yaml-syntax-error", "sample-period-above-duration")
 
 
 def pattern(message: str) -> str:
@@ -204,7 +219,7 @@ def pattern(message: str) -> str:
 
 def config_text(config: dict, edits) -> str:
     """The YAML text of ``config`` after ``edits`` (see :class:`Case`)."""
-    repeats = []
+    text_edits = []
     for op, *args in edits:
         if op == "empty":
             return ""
@@ -219,27 +234,32 @@ def config_text(config: dict, edits) -> str:
         elif op == "rename":
             node[args[1]] = node.pop(leaf)
         else:
-            repeats.append(args)
+            text_edits.append((op, *args))
     text = yaml.safe_dump(config, sort_keys=False)
-    for key, value in repeats:
-        text = _repeat_line(text, key.split("."), value)
+    for op, key, *value in text_edits:
+        text = _edit_line(text, op, key.split("."), *value)
     return text
 
 
-def _repeat_line(text: str, path: list[str], value) -> str:
-    """Insert a second ``leaf: value`` line right after the line of the dotted ``path``."""
+def _edit_line(text: str, op: str, path: list[str], value=None) -> str:
+    """On the YAML text: after the line of the dotted ``path``, insert a second
+    ``leaf: value`` line (``repeat``), or indent that line by two more spaces (``indent``)."""
     lines = text.splitlines(keepends=True)
     at = -1
     for depth, part in enumerate(path):
         prefix = "  " * depth + f"{part}:"
         at = next(i for i in range(at + 1, len(lines)) if lines[i].startswith(prefix))
-    lines.insert(at + 1, "  " * (len(path) - 1) + f"{path[-1]}: {value}\n")
+    if op == "indent":
+        lines[at] = "  " + lines[at]
+    else:
+        lines.insert(at + 1, "  " * (len(path) - 1) + f"{path[-1]}: {value}\n")
     return "".join(lines)
 
 
 #: How docs/bad_inputs.md words each kind of edit.
 EDIT_WORDS = {"empty": "empty the file", "set": "`{0}: {1}`", "delete": "delete `{0}`",
-              "rename": "rename `{0}` to `{1}`", "repeat": "a second `{0}: {1}` line"}
+              "rename": "rename `{0}` to `{1}`", "repeat": "a second `{0}: {1}` line",
+              "indent": "indent the `{0}` line by two more spaces"}
 
 
 def edit_text(edits) -> str:
@@ -325,4 +345,71 @@ def test_snakemake_refuses_bad_config_before_any_job(tmp_path, case_id):
     assert "invalid configuration, no job was started" in result.stdout
     assert re.search(pattern(case.message), result.stdout), result.stdout
     assert "Building DAG" not in result.stdout
+    assert "Traceback" not in result.stdout and 'File "' not in result.stdout, result.stdout
     assert not any((repo / d).exists() for d in ("results", "logs", "paper_figures"))
+
+
+@pytest.mark.slow
+def test_snakemake_checks_a_configfile_given_on_the_command_line(tmp_path):
+    """A valid-YAML override with --configfile is merged, then validated like the default;
+    a key it repeats is caught on its own text."""
+    repo = make_repo(tmp_path / "repo", base_config())
+    (repo / "override.yaml").write_text("plant:\n  platform:\n    mass: 0\n    mass: 1\n")
+    result = snakemake(repo, "-n", "--configfile", "override.yaml", check=False)
+    assert result.returncode != 0
+    assert re.search(r"override\.yaml, line 4: config key 'mass' appears twice", result.stdout)
+    (repo / "override.yaml").write_text("plant:\n  platform:\n    mass: 0\n")
+    result = snakemake(repo, "-n", "--configfile", "override.yaml", check=False)
+    assert result.returncode != 0
+    assert "config key `plant.platform.mass` = 0: must be a finite number > 0" in result.stdout
+    assert "Traceback" not in result.stdout and 'File "' not in result.stdout, result.stdout
+
+
+def syntax_error_file(tmp_path: Path) -> tuple[Path, int, int]:
+    """The default config with `scenarios.paper.trajectory.radius` indented two spaces too
+    deep; returns the file and the line and column (1-based) of that line's colon."""
+    path = bad_config_file(tmp_path, CASES["yaml-syntax-error"])
+    lines = path.read_text().splitlines()
+    line = next(i for i, text in enumerate(lines) if text.startswith("        radius:"))
+    return path, line + 1, lines[line].index(":") + 1
+
+
+def test_syntax_error_names_file_line_and_column(tmp_path):
+    path, line, column = syntax_error_file(tmp_path)
+    with pytest.raises(ConfigError) as raised:
+        load_config(path)
+    assert str(raised.value).startswith(f"{path}, line {line}, column {column}: not valid YAML: ")
+
+
+def test_validate_command_reports_syntax_error_without_traceback(tmp_path):
+    path, line, column = syntax_error_file(tmp_path)
+    result = subprocess.run([sys.executable, "-m", "dascs_repro", "validate", "--config",
+                             str(path)], capture_output=True, text=True)
+    assert result.returncode == 2 and not result.stdout
+    assert result.stderr.startswith(f"configuration error: {path}, line {line}, column {column}: "
+                                    "not valid YAML: mapping values are not allowed here")
+    assert "Traceback" not in result.stderr and len(result.stderr.splitlines()) == 1
+
+
+def test_missing_config_file_is_a_configuration_error(tmp_path):
+    with pytest.raises(ConfigError, match=f"config file {re.escape(str(tmp_path))}/none.yaml "
+                                          "not found"):
+        load_config(tmp_path / "none.yaml")
+
+
+def test_gate_prints_the_message_and_exits_1(tmp_path, capsys):
+    """What the workflow shows: the header and the message on stderr, status 1, no
+    traceback (dascs_repro.config_gate)."""
+    path, line, column = syntax_error_file(tmp_path)
+    with pytest.raises(SystemExit) as raised:
+        refuse_unreadable_yaml(path)
+    assert raised.value.code == EXIT_STATUS == 1
+    assert capsys.readouterr().err.startswith(f"{HEADER}\n{path}, line {line}, column {column}:")
+    refuse_unreadable_yaml(tmp_path / "absent.yaml")          # left to Snakemake
+    config = base_config()
+    refuse_invalid_config([], config)                          # valid: returns
+    config["plant"]["platform"]["mass"] = 0
+    with pytest.raises(SystemExit):
+        refuse_invalid_config([], config)
+    assert capsys.readouterr().err == (f"{HEADER}\nconfig key `plant.platform.mass` = 0: must "
+                                       "be a finite number > 0 (kg)\n")

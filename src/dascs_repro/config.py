@@ -6,8 +6,9 @@ bodies, a Lyapunov weight Q that is positive definite, time steps that fit toget
 payload inside the run and on a control sample, trajectory keys that match their type,
 and trajectories the manipulator can reach (legs inside their stroke, platform above
 the base, leg Jacobian far from singular) and a pre-payload window for the settling band
-when it is relative to it. :func:`read_yaml` rejects duplicate keys,
-which YAML would otherwise resolve silently to the last one. Every error is a
+when it is relative to it. :func:`read_yaml` rejects a YAML syntax error (with file,
+line and column) and duplicate keys, which YAML would otherwise resolve silently to the
+last one. Every error is a
 :class:`ConfigError` whose message names the key, the value and what is allowed;
 ``docs/bad_inputs.md`` lists the cases.
 """
@@ -51,6 +52,17 @@ _BOUNDS = (("minimum", ">="), ("exclusiveMinimum", ">"), ("maximum", "<="),
            ("exclusiveMaximum", "<"))
 #: YAML tag of a merge key (``<<: *anchor``).
 _MERGE_TAG = "tag:yaml.org,2002:merge"
+#: What PyYAML's most frequent syntax problems usually mean in a hand-edited config.
+_YAML_HINTS = {
+    "mapping values are not allowed here":
+        "usually this line is indented deeper than the key above it, or a line holds two "
+        "`key:`",
+    "expected <block end>, but found '<block mapping start>'":
+        "the indentation of this line does not match the keys around it",
+    "found character '\\t' that cannot start any token":
+        "a tab character: YAML indents with spaces only",
+    "could not find expected ':'": "a line inside a mapping that is not `key: value`",
+}
 
 
 class ConfigError(ValueError):
@@ -82,9 +94,29 @@ _StrictLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _c
 
 
 def read_yaml(path):
-    """Read a YAML file; raise :class:`ConfigError` on a key repeated in a mapping."""
-    with open(path) as fh:
-        return yaml.load(fh, Loader=_StrictLoader)  # noqa: S506 - a SafeLoader subclass
+    """Read a YAML file; raise :class:`ConfigError` if it is missing, is not valid YAML
+    (the message gives file, line, column and the problem) or repeats a key in a mapping."""
+    try:
+        with open(path) as fh:
+            return yaml.load(fh, Loader=_StrictLoader)  # noqa: S506 - a SafeLoader subclass
+    except FileNotFoundError:
+        raise ConfigError(f"config file {path} not found") from None
+    except yaml.YAMLError as err:
+        raise ConfigError(_syntax_message(path, err)) from None
+
+
+def _syntax_message(path, err: yaml.YAMLError) -> str:
+    """``{path}, line L, column C: not valid YAML: {problem} ({context}): {hint}``."""
+    mark = getattr(err, "problem_mark", None)
+    if mark is None:
+        return f"{path}: not valid YAML: {' '.join(str(err).split())}"
+    problem = getattr(err, "problem", None) or "syntax error"
+    text = f"{path}, line {mark.line + 1}, column {mark.column + 1}: not valid YAML: {problem}"
+    context, where = getattr(err, "context", None), getattr(err, "context_mark", None)
+    if context and where is not None:
+        text += f" ({context} from line {where.line + 1}, column {where.column + 1})"
+    hint = _YAML_HINTS.get(problem)
+    return f"{text}: {hint}" if hint else text
 
 
 def load_config(path) -> dict:
@@ -297,12 +329,14 @@ def _scenario_errors(config, name: str, sc: dict):
     step = config["solver"]["step"]
     ts, duration = sc["sample_period"], sc["duration"]
     if step > ts or not _is_multiple(ts, step):
-        yield (f"config key `{where}.sample_period` = {ts}: must be a whole multiple >= 1 of "
-               f"solver.step = {step} s")
+        yield (f"config keys `{where}.sample_period` = {ts} and `solver.step` = {step}: the "
+               "sample period must be a whole multiple >= 1 of the solver step (s); change "
+               "one of them")
     timing_ok = duration >= ts and _is_multiple(duration, ts)
     if not timing_ok:
-        yield (f"config key `{where}.duration` = {duration}: must be a whole multiple >= 1 of "
-               f"{where}.sample_period = {ts} s")
+        yield (f"config keys `{where}.duration` = {duration} and `{where}.sample_period` = "
+               f"{ts}: the duration must be a whole multiple >= 1 of the sample period (s); "
+               "change one of them")
     known = [c for c in config["controllers"] if c != "common"]
     for c in sc["controllers"]:
         if c not in known:

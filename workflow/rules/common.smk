@@ -3,28 +3,22 @@
 import json
 from pathlib import Path
 
-from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
-from dascs_repro.config import ConfigError, read_yaml, validate_config
+from dascs_repro.config_gate import refuse_invalid_config
 from dascs_repro.figures import figure_stems
 from dascs_repro.probe import with_joint_layout
 from dascs_repro.provenance import source_fingerprint
 from dascs_repro.simulate import run_config
 
 # Reject a bad config before the DAG is built, naming the key, the value and what is
-# allowed (docs/bad_inputs.md). read_yaml catches a repeated key, which YAML (and so
-# Snakemake's config) silently resolves to the last one.
-try:
-    for _configfile in workflow.configfiles:
-        read_yaml(_configfile)
-    validate_config(config)
-except ConfigError as _err:
-    raise WorkflowError(f"invalid configuration, no job was started:\n{_err}") from None
+# allowed (docs/bad_inputs.md); a repeated key in any config file is caught too, which
+# YAML (and so Snakemake's config) silently resolves to the last one.
+refuse_invalid_config(workflow.configfiles, config)
 validate(config, schema="../../config/schema.yaml")
 
 SCENARIOS = list(config["scenarios"])
-# Every rule takes this as a parameter: editing the package reruns what it computed.
+# A parameter of every job: editing the package reruns what it computed.
 CODE = source_fingerprint()
 CONTROLLERS = [c for c in config["controllers"] if c != "common"]
 
