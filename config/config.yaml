@@ -132,6 +132,11 @@ scenarios:
     # X(0) = X_m(0) = 0 as eq. (20) assumes; "rest": at the desired pose, at rest.
     initial_condition: desired
     controllers: [SMRAC, DASCS]
+    # This scenario reproduces the paper's experiment (eq. 42 and the 40 kg payload at
+    # t = 3 s; checked when the config is read), so its Table 2 is set against the
+    # paper's. Optional, default false: Table 2 then compares the controllers with each
+    # other (ratios to the first of `controllers`).
+    compare_with_paper: true
 
 metrics:
   # Settling after the payload: each row's |error| must return inside a band and stay

@@ -162,7 +162,7 @@ properties:
         coupling_reading: {enum: [consistent, literal],
                            description: "optional, DASCS: reading of eq. (13); see config.yaml"}
   scenarios:
-    description: One entry per simulated scenario; `paper` reproduces Section 4.2.
+    description: One entry per simulated scenario; `paper` reproduces Section 4.2 (compare_with_paper).
     type: object
     minProperties: 1
     propertyNames: {$ref: "#/$defs/name"}
@@ -217,6 +217,14 @@ properties:
           uniqueItems: true
         joint_layout: {enum: [literal, conventional],
                        description: "optional override of plant.geometry.joint_layout"}
+        compare_with_paper:
+          type: boolean
+          description: >
+            optional, default false. true: the scenario reproduces the paper's experiment
+            (circle of eq. 42: radius 0.1 m, 1 Hz, centre z = 0.5 m; a 40 kg payload at
+            t = 3 s), which is checked, and its Table 2 is set against the paper's. false:
+            its Table 2 compares the controllers with each other (ratios to the first of
+            its controllers)
   metrics:
     description: Settling-time figures after the payload step.
     type: object

@@ -12,7 +12,7 @@ from dascs_repro.simulate import TIME_SERIES_COLUMNS
 @pytest.fixture
 def short_config(tmp_path, config):
     cfg = dict(config, scenarios={"short": dict(config["scenarios"]["paper"], duration=0.5,
-                                                payload=None)})
+                                                payload=None, compare_with_paper=False)})
     path = tmp_path / "config.yaml"
     path.write_text(yaml.safe_dump(cfg))
     return path

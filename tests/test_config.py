@@ -15,7 +15,8 @@ from typing import NamedTuple
 import pytest
 import yaml
 
-from dascs_repro.config import SCHEMA_PATH, ConfigError, load_config, validate_config
+from dascs_repro.config import (SCHEMA_PATH, ConfigError, compares_with_paper, load_config,
+                                validate_config)
 from dascs_repro.config_gate import (EXIT_STATUS, HEADER, refuse_invalid_config,
                                      refuse_unreadable_yaml)
 from workflow_helpers import (EDGE_SCENARIOS, ROOT, base_config, edge_config, make_repo,
@@ -199,6 +200,32 @@ BAD_INPUTS = [
     Case("stroke-shorter-than-leg", (*LEGS_04, ("set", "plant.leg.min_length", 0.3)),
          "config key `plant.leg.min_length` = 0.3: must be >= max(cylinder_length, "
          "piston_length) = 0.4 m"),
+    Case("paper-comparison-other-payload",
+         (("set", f"{P}.compare_with_paper", True), ("set", f"{P}.payload.mass", 60.0)),
+         "config key `scenarios.paper.payload.mass` = 60.0: must be 40.0 (kg, Section 4.2) in a "
+         "scenario with `scenarios.paper.compare_with_paper: true`, which reproduces the paper's "
+         "experiment; set it to false to compare the controllers with each other"),
+    Case("paper-comparison-later-payload",
+         (("set", f"{P}.compare_with_paper", True), ("set", f"{P}.payload.time", 4.0)),
+         "config key `scenarios.paper.payload.time` = 4.0: must be 3.0 (s, Section 4.2)"),
+    Case("paper-comparison-without-payload",
+         (("set", f"{P}.compare_with_paper", True), ("set", f"{P}.payload", None)),
+         "config key `scenarios.paper.payload` = null: must be the paper's payload, 40 kg at "
+         "t = 3 s (Section 4.2)"),
+    Case("paper-comparison-other-circle",
+         (("set", f"{P}.compare_with_paper", True), ("set", f"{P}.trajectory.radius", 0.05),
+          ("set", f"{P}.trajectory.phase_deg", 90.0)),
+         "config key `scenarios.paper.trajectory.radius` = 0.05: must be 0.1 (m, eq. 42) in a "
+         f"scenario with {ANY}config key `scenarios.paper.trajectory.phase_deg` = 90.0: must be "
+         "0.0 (deg, eq. 42: x(0) = 0.1 m, y(0) = 0)"),
+    Case("paper-comparison-other-trajectory",
+         (("set", f"{P}.compare_with_paper", True),
+          ("set", f"{P}.trajectory", {"type": "rotation", "frequency": 1.0,
+                                      "amplitude_deg": [5.0, 5.0, 10.0],
+                                      "center": [0.0, 0.0, 0.5]})),
+         'config key `scenarios.paper.trajectory.type` = "rotation": must be "circle" (eq. 42)'),
+    Case("string-for-compare-with-paper", (("set", f"{P}.compare_with_paper", "yes"),),
+         'config key `scenarios.paper.compare_with_paper` = "yes": must be true or false'),
     Case("bad-scenario-name", (("rename", P, "paper run"),),
          "config key `scenarios` has an entry named 'paper run': names must match"),
     Case("no-scenario", (("set", "scenarios", {}),),
@@ -213,8 +240,9 @@ SNAKEMAKE_CASES = ("typo-key", "zero-mass", "leg-stroke-exceeded", "repeated-key
 
 
 def pattern(message: str) -> str:
-    """Regular expression of a documented message ("…" matches anything)."""
-    return ".*".join(re.escape(part) for part in message.split(ANY))
+    """Regular expression of a documented message ("…" matches anything, line breaks
+    between the messages of several errors too)."""
+    return "(?s)" + ".*".join(re.escape(part) for part in message.split(ANY))
 
 
 def config_text(config: dict, edits) -> str:
@@ -291,6 +319,45 @@ def bad_config_file(tmp_path: Path, case: Case) -> Path:
 def test_default_and_test_configs_are_valid():
     validate_config(base_config())
     validate_config(short_config())
+
+
+def test_paper_comparison_allows_the_choices_the_paper_leaves_open():
+    """compare_with_paper fixes only what Section 4.2 states: sample period, duration,
+    initial condition, payload inertia and the rest may differ (and phase_deg 0 may be
+    written out); the default scenario `paper` declares it."""
+    config = base_config()
+    paper = config["scenarios"]["paper"]
+    assert paper["compare_with_paper"] is True and compares_with_paper(paper)
+    paper.update(sample_period=0.002, duration=6.0, initial_condition="rest")
+    paper["payload"]["inertia"] = [0.0, 0.0, 0.0]
+    paper["trajectory"] = {"type": "circle", "radius": 0.1, "frequency": 1, "phase_deg": 0,
+                           "center": [0, 0, 0.5]}
+    validate_config(config)
+
+
+def test_other_scenarios_do_not_compare_with_the_paper():
+    config = base_config()
+    other = dict(config["scenarios"]["paper"], payload={"mass": 60.0, "time": 4.0,
+                                                       "inertia": [0.2, 0.2, 0.3]})
+    del other["compare_with_paper"]
+    config["scenarios"]["other"] = other
+    validate_config(config)
+    assert not compares_with_paper(other)
+    assert not compares_with_paper(dict(other, compare_with_paper=False))
+
+
+def test_readme_worked_example_is_valid():
+    """The YAML of README "Adding a scenario", with `paper: {...}` the default paper."""
+    readme = (ROOT / "README.md").read_text(encoding="utf-8")
+    section = readme[readme.index("## Adding a scenario"):]
+    block = section[section.index("```yaml\n") + 8:section.index("```\n", section.index("```yaml"))]
+    added = yaml.safe_load(block.replace("paper: {...}", "paper: null"))["scenarios"]
+    config = base_config()
+    config["scenarios"].update({k: v for k, v in added.items() if k != "paper"})
+    assert len(config["scenarios"]) > 1
+    validate_config(config)
+    assert any(sc["payload"] and set(sc["payload"]) == {"mass", "time", "inertia"}
+               for sc in added.values() if sc)
 
 
 @pytest.mark.parametrize("name", EDGE_SCENARIOS)

@@ -113,12 +113,41 @@ def test_tables(reference):
         assert tuple(table["quantity"]) == QUANTITIES
         ours = [f"{c}_{s}_ours" for c in sc["controllers"] for s in ("max", "mean")]
         assert np.isfinite(table[ours].to_numpy(float)).all()
+        # Not the paper's experiment: the controllers against the first, no paper column.
+        assert not sc.get("compare_with_paper")
+        first, *others = sc["controllers"]
+        ratios = [f"{c}_{s}_ratio_to_{first}" for c in others for s in ("max", "mean")]
+        assert set(table.columns) == {"quantity", "unit", *ours, *ratios}
+        for c in others:
+            np.testing.assert_array_equal(table[f"{c}_max_ratio_to_{first}"],
+                                          table[f"{c}_max_ours"] / table[f"{first}_max_ours"])
         md_rows = [line for line in Path(f"{stem}.md").read_text().splitlines()
                    if line.startswith("|")]
         assert len(md_rows) == 2 + PAPER_ROWS  # header and rule
         tex = Path(f"{stem}.tex").read_text()
         body = tex.split(r"\midrule")[1].split(r"\bottomrule")[0]
         assert tex.startswith(r"\begin{tabular}") and body.count(r"\\") == PAPER_ROWS
+
+
+def test_paper_experiment_table_sets_ours_against_the_paper(tmp_path):
+    """A scenario with compare_with_paper (the paper's circle and 40 kg at 3 s, here cut
+    to 3.2 s) gets the paper's columns: {controller}_{max|mean}_{paper|ours|ratio}."""
+    config = short_config()
+    paper = config["scenarios"]["paper"]
+    paper.update(duration=3.2, payload=dict(paper["payload"], time=3.0), compare_with_paper=True)
+    config["scenarios"] = {"paper": paper}
+    repo = make_repo(tmp_path / "repo", config)
+    snakemake(repo, "--cores", "2", "results/tables/table2_paper.csv")
+    table = pd.read_csv(repo / "results/tables/table2_paper.csv", dtype={"quantity": str})
+    printed = read_paper_table2(ROOT / "config" / "paper" / "table2.csv")
+    expected = ["quantity", "unit"]
+    for c in paper["controllers"]:
+        expected += [f"{c}_{s}_{k}" for s in ("max", "mean") for k in ("paper", "ours", "ratio")]
+    assert table.columns.tolist() == expected
+    for c in paper["controllers"]:
+        np.testing.assert_array_equal(table[f"{c}_max_paper"], printed[f"{c}_max"].astype(float))
+        np.testing.assert_array_equal(table[f"{c}_max_ratio"],
+                                      table[f"{c}_max_ours"] / table[f"{c}_max_paper"])
 
 
 def test_figures(reference):

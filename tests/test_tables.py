@@ -131,3 +131,51 @@ def test_nan_rendered_as_dash(paper):
     md = tables.table2_markdown(tables.build_table2(
         {"DASCS": fake_metrics(np.full(15, np.nan), np.ones(15))}, paper))
     assert "| – |" in md
+
+
+@pytest.fixture
+def controllers_table(paper):
+    """A scenario that is not the paper's: the same controllers as `table`, compared with
+    the first listed (SMRAC = 1.2 mm max, 0.25 mm mean on every row)."""
+    dascs = fake_metrics(2 * paper["DASCS_max"].astype(float), 2 * paper["DASCS_mean"].astype(float),
+                         order=paper["quantity"])
+    smrac = fake_metrics(np.full(15, 1.2), np.full(15, 0.25))
+    pid = fake_metrics(np.zeros(15), np.zeros(15))
+    return tables.build_table2({"SMRAC": smrac, "DASCS": dascs, "PID": pid}, paper,
+                               compare_with_paper=False)
+
+
+def test_other_scenario_compares_controllers_not_the_paper(controllers_table, paper):
+    expected = ["quantity", "unit", "SMRAC_max_ours", "SMRAC_mean_ours"]
+    for ctrl in ("DASCS", "PID"):
+        for stat in ("max", "mean"):
+            expected += [f"{ctrl}_{stat}_ours", f"{ctrl}_{stat}_ratio_to_SMRAC"]
+    assert controllers_table.columns.tolist() == expected         # no paper column
+    assert controllers_table["quantity"].tolist() == PAPER_ORDER  # the paper's rows
+    r = controllers_table.set_index("quantity")
+    # DASCS qe1 max is 2 x 3.0340 = 6.068 mm against SMRAC's 1.2 mm.
+    assert r.loc["qe1", "DASCS_max_ratio_to_SMRAC"] == pytest.approx(6.068 / 1.2, rel=1e-15)
+    assert r.loc["X", "DASCS_mean_ratio_to_SMRAC"] == pytest.approx(2 * 0.0226 / 0.25, rel=1e-15)
+    assert (controllers_table["PID_max_ratio_to_SMRAC"] == 0.0).all()
+
+
+def test_other_scenario_ignores_the_paper_values(paper):
+    """Only the paper's row layout is used: a non-number in it does not matter."""
+    bad = paper.copy()
+    bad.loc[0, "DASCS_max"] = "0.96o2"
+    table = tables.build_table2({"DASCS": fake_metrics(np.ones(15), np.ones(15))}, bad,
+                                compare_with_paper=False)
+    assert table.columns.tolist() == ["quantity", "unit", "DASCS_max_ours", "DASCS_mean_ours"]
+
+
+def test_other_scenario_renderings(controllers_table):
+    md = tables.table2_markdown(controllers_table).splitlines()
+    header = [cell.strip() for cell in md[0].strip("|").split("|")]
+    assert header[:6] == ["Quantity", "Unit", "SMRAC max ours", "SMRAC mean ours",
+                          "DASCS max ours", "DASCS max / SMRAC"]
+    assert not any("paper" in cell for cell in header)
+    qe1 = [cell.strip() for cell in md[5].strip("|").split("|")]
+    assert qe1[:6] == ["q_e1", "mm", "1.2", "0.25", "6.068", "5.06"]   # 6.068/1.2, 3 digits
+    tex = tables.table2_latex(controllers_table)
+    assert r"\multicolumn{2}{c}{SMRAC} & \multicolumn{4}{c}{DASCS}" in tex
+    assert "max / SMRAC" in tex and "paper" not in tex

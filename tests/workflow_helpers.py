@@ -73,14 +73,15 @@ def base_config() -> dict:
 
 def short_config() -> dict:
     """The default config with two short scenarios only: `paper` cut to 1 s (payload at
-    0.5 s) and `second`: 0.5 s, `paper`'s last controller only, no payload; the settling
-    hold shortened to match."""
+    0.5 s, so not compared with the paper) and `second`: 0.5 s, `paper`'s last controller
+    only, no payload; the settling hold shortened to match."""
     config = base_config()
     config["metrics"]["settling_hold"] = SHORT_SETTLING_HOLD
     paper = copy.deepcopy(config["scenarios"]["paper"])
     paper["duration"] = 1.0
     if paper["payload"] is not None:
         paper["payload"]["time"] = 0.5
+    paper["compare_with_paper"] = False      # its payload lands at 0.5 s, not the paper's 3 s
     second = copy.deepcopy(paper) | {"duration": 0.5, "payload": None,
                                      "controllers": paper["controllers"][-1:]}
     config["scenarios"] = {"paper": paper, "second": second}

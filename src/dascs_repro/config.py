@@ -4,6 +4,7 @@
 then the checks a schema cannot express: finite numbers, a leg stroke that fits the leg
 bodies, a Lyapunov weight Q that is positive definite, time steps that fit together, a
 payload inside the run and on a control sample, trajectory keys that match their type,
+the paper's experiment in a scenario that declares ``compare_with_paper``,
 and trajectories the manipulator can reach (legs inside their stroke, platform above
 the base, leg Jacobian far from singular) and a pre-payload window for the settling band
 when it is relative to it. :func:`read_yaml` rejects a YAML syntax error (with file,
@@ -29,7 +30,8 @@ from .reference_model import lyapunov_matrix, reference_matrix
 from .trajectories import desired_pose
 
 __all__ = ["ConfigError", "SCHEMA_PATH", "TRAJECTORY_KEYS", "TRAJECTORY_OPTIONAL_KEYS",
-           "MAX_CONDITION_NUMBER", "read_yaml", "load_config", "validate_config"]
+           "MAX_CONDITION_NUMBER", "PAPER_EXPERIMENT", "read_yaml", "load_config",
+           "validate_config", "compares_with_paper"]
 
 SCHEMA_PATH = Path(__file__).resolve().parents[2] / "config" / "schema.yaml"
 #: Keys each trajectory type needs beyond ``type`` and ``center``.
@@ -44,6 +46,19 @@ TRAJECTORY_OPTIONAL_KEYS = {"circle": ("phase_deg",), "helix": ("phase_deg",), "
 #: radius, as :func:`dascs_repro.geometry.condition_number`) above which a pose counts as
 #: singular. The literal joint layout has 30.6 at home, the conventional one 2.46.
 MAX_CONDITION_NUMBER = 1e4
+#: The experiment Section 4.2 states, which a scenario with ``compare_with_paper: true``
+#: must have: key below the scenario -> (value, where the paper states it). What the
+#: paper leaves open (sample period, duration, initial condition, payload inertia, ...)
+#: may differ. An absent ``phase_deg`` is 0, as eq. (42) has it.
+PAPER_EXPERIMENT = {
+    "trajectory.type": ("circle", "eq. 42"),
+    "trajectory.radius": (0.1, "m, eq. 42"),
+    "trajectory.frequency": (1.0, "Hz, eq. 42: cos(2 pi t)"),
+    "trajectory.center": ([0.0, 0.0, 0.5], "m, eq. 42"),
+    "trajectory.phase_deg": (0.0, "deg, eq. 42: x(0) = 0.1 m, y(0) = 0"),
+    "payload.mass": (40.0, "kg, Section 4.2"),
+    "payload.time": (3.0, "s, Section 4.2"),
+}
 #: Relative tolerance for "is a whole multiple of".
 MULTIPLE_TOLERANCE = 1e-9
 #: Longest value shown in a message.
@@ -124,6 +139,16 @@ def load_config(path) -> dict:
     config = read_yaml(path)
     validate_config(config)
     return config
+
+
+def compares_with_paper(scenario: dict) -> bool:
+    """Whether a scenario declares that it reproduces the paper's experiment (Section 4.2).
+
+    Its Table 2 is then set against the paper's (``compare_with_paper: true``, validated
+    against :data:`PAPER_EXPERIMENT`); otherwise (the default) it compares the controllers
+    with each other.
+    """
+    return bool(scenario.get("compare_with_paper", False))
 
 
 def validate_config(config) -> None:
@@ -355,6 +380,8 @@ def _scenario_errors(config, name: str, sc: dict):
                    f"= {metrics['settling_hold']} s when metrics.settling_reference is "
                    "pre_payload (the settling band is measured over that long before the "
                    "payload); or set metrics.settling_reference: absolute")
+    if compares_with_paper(sc):
+        yield from _paper_experiment_errors(where, sc)
     trajectory = sc["trajectory"]
     kind = trajectory["type"]
     missing = [k for k in TRAJECTORY_KEYS[kind] if k not in trajectory]
@@ -366,6 +393,25 @@ def _scenario_errors(config, name: str, sc: dict):
                f"takes: {', '.join(sorted(takes))}); delete it or change `type`")
     if not missing:
         yield from _reach_errors(config, where, sc)
+
+
+def _paper_experiment_errors(where: str, sc: dict):
+    """Keys of a ``compare_with_paper`` scenario that differ from :data:`PAPER_EXPERIMENT`.
+
+    An absent key is skipped: a required one is reported by the other checks, and the
+    only optional one, ``phase_deg``, is then 0.
+    """
+    why = (f"in a scenario with `{where}.compare_with_paper: true`, which reproduces the "
+           f"paper's experiment; set it to false to compare the controllers with each other")
+    if sc["payload"] is None:
+        mass, time = PAPER_EXPERIMENT["payload.mass"][0], PAPER_EXPERIMENT["payload.time"][0]
+        yield (f"config key `{where}.payload` = null: must be the paper's payload, {mass:g} kg "
+               f"at t = {time:g} s (Section 4.2), {why}")
+    for key, (value, source) in PAPER_EXPERIMENT.items():
+        block, leaf = key.split(".")
+        if sc[block] is not None and leaf in sc[block] and sc[block][leaf] != value:
+            yield (f"config key `{where}.{key}` = {_shown(sc[block][leaf])}: must be "
+                   f"{_shown(value)} ({source}) {why}")
 
 
 def _reach_errors(config, where: str, sc: dict):

@@ -1,7 +1,10 @@
 """Table 2 of the paper ("Errors for SMRAC and DASCs") beside this pipeline's numbers.
 
-The paper's values are data, ``config/paper/table2.csv``, read as strings so the printed
-digits survive ("3.0340"); ours come from :func:`dascs_repro.metrics.compute_metrics`.
+A scenario that reproduces the paper's experiment (``compare_with_paper``) sets its
+numbers against the paper's; any other compares its controllers with each other, with
+the rows of the paper's table and no paper column. The paper's values are data,
+``config/paper/table2.csv``, read as strings so the printed digits survive ("3.0340");
+ours come from :func:`dascs_repro.metrics.compute_metrics`.
 Units follow DESIGN.md: mm for X, Y, Z and q_e (eq. 6), 1000·eps for the synchronization
 errors eps (eq. 7), where the paper prints "mm".
 """
@@ -48,8 +51,9 @@ def paper_controllers(paper: pd.DataFrame) -> list[str]:
     return list(dict.fromkeys(found))
 
 
-def build_table2(metrics: Mapping[str, pd.DataFrame], paper: pd.DataFrame) -> pd.DataFrame:
-    """Paper and reproduced Table 2 side by side, with ratios ours/paper.
+def build_table2(metrics: Mapping[str, pd.DataFrame], paper: pd.DataFrame,
+                 compare_with_paper: bool = True) -> pd.DataFrame:
+    """Table 2 of one scenario: beside the paper's, or the controllers against each other.
 
     Parameters
     ----------
@@ -58,58 +62,87 @@ def build_table2(metrics: Mapping[str, pd.DataFrame], paper: pd.DataFrame) -> pd
         in the column order wanted.
     paper : DataFrame
         :func:`read_paper_table2` output: ``quantity`` and ``{ctrl}_{max,mean}`` columns
-        of strings.
+        of strings. Its rows give the table's rows and their order; its values are used
+        only with ``compare_with_paper``.
+    compare_with_paper : bool
+        True for a scenario that reproduces the paper's experiment
+        (:func:`dascs_repro.config.compares_with_paper`): for each controller and
+        statistic (max, mean) ``{ctrl}_{stat}_paper`` (the printed string),
+        ``{ctrl}_{stat}_ours`` (float) and ``{ctrl}_{stat}_ratio`` (ours/paper); a
+        controller absent from the paper gets only the ``_ours`` columns. False for any
+        other scenario, whose numbers the paper's do not describe: ``{ctrl}_{stat}_ours``
+        for every controller and, for all but the first, ``{ctrl}_{stat}_ratio_to_{first}``
+        (its value over the first controller's), and no paper column.
 
     Returns
     -------
     table : DataFrame, shape (n_paper_rows, ...)
-        One row per paper row, in paper order: ``quantity``, ``unit`` (ours), then for
-        each controller and statistic (max, mean) ``{ctrl}_{stat}_paper`` (the printed
-        string), ``{ctrl}_{stat}_ours`` (float) and ``{ctrl}_{stat}_ratio`` (ours/paper);
-        a controller absent from the paper gets only the ``_ours`` columns.
+        One row per paper row, in paper order: ``quantity``, ``unit`` (ours), then the
+        value columns above, grouped by controller in ``metrics`` order.
 
     Raises
     ------
     ValueError
         No controller, a metrics table lacking a paper quantity or column, units that
-        differ between controllers, or a paper value that is not a number.
+        differ between controllers, or (with ``compare_with_paper``) a paper value that is
+        not a number.
     """
-    if not metrics:
-        raise ValueError("build_table2 needs the metrics of at least one controller")
     require_columns(paper, ["quantity"], "paper table")
     quantities = paper["quantity"].tolist()
-    in_paper = set(paper_controllers(paper))
-    table = pd.DataFrame({"quantity": quantities})
+    table = pd.DataFrame({"quantity": quantities, "unit": _units(metrics, quantities)})
+    ours = {ctrl: frame.set_index("quantity").loc[quantities] for ctrl, frame in metrics.items()}
+    in_paper = set(paper_controllers(paper)) if compare_with_paper else set()
+    reference = next(iter(metrics))
+    for ctrl, rows in ours.items():
+        for stat, column in STATISTICS.items():
+            value = rows[column].to_numpy(float)
+            key = f"{ctrl}_{stat}"
+            if ctrl in in_paper:
+                printed = _paper_column(paper, key)
+                table[f"{key}_paper"] = printed.to_numpy()
+                table[f"{key}_ours"] = value
+                table[f"{key}_ratio"] = _ratio(value, printed.astype(float).to_numpy())
+            else:
+                table[f"{key}_ours"] = value
+                if not compare_with_paper and ctrl != reference:
+                    first = ours[reference][column].to_numpy(float)
+                    table[f"{key}_ratio_to_{reference}"] = _ratio(value, first)
+    return table
+
+
+def _units(metrics: Mapping[str, pd.DataFrame], quantities: list[str]) -> list[str]:
+    """The common unit of each quantity, after checking every metrics table has them."""
+    if not metrics:
+        raise ValueError("build_table2 needs the metrics of at least one controller")
     units = None
     for ctrl, frame in metrics.items():
         require_columns(frame, ["quantity", "unit", *STATISTICS.values()], f"{ctrl} metrics")
-        ours = frame.set_index("quantity")
-        missing = [q for q in quantities if q not in ours.index]
+        missing = [q for q in quantities if q not in set(frame["quantity"])]
         if missing:
             raise ValueError(f"{ctrl} metrics lack quantity/quantities {', '.join(missing)}")
-        ours = ours.loc[quantities]
+        these = frame.set_index("quantity").loc[quantities, "unit"].tolist()
         if units is None:
-            units = ours["unit"].tolist()
-            table["unit"] = units
-        elif ours["unit"].tolist() != units:
-            raise ValueError(f"{ctrl} metrics units {ours['unit'].tolist()} differ from {units}")
-        for stat, column in STATISTICS.items():
-            value = ours[column].to_numpy(float)
-            key = f"{ctrl}_{stat}"
-            if ctrl in in_paper:
-                require_columns(paper, [key], "paper table")
-                printed = paper[key].astype(str).str.strip()
-                try:
-                    reference = printed.astype(float).to_numpy()
-                except ValueError as err:
-                    raise ValueError(f"paper column {key} holds a non-number: {err}") from None
-                table[f"{key}_paper"] = printed.to_numpy()
-                table[f"{key}_ours"] = value
-                with np.errstate(divide="ignore", invalid="ignore"):
-                    table[f"{key}_ratio"] = value / reference
-            else:
-                table[f"{key}_ours"] = value
-    return table
+            units = these
+        elif these != units:
+            raise ValueError(f"{ctrl} metrics units {these} differ from {units}")
+    return units
+
+
+def _paper_column(paper: pd.DataFrame, key: str) -> pd.Series:
+    """The printed strings of one paper column, checked to be numbers."""
+    require_columns(paper, [key], "paper table")
+    printed = paper[key].astype(str).str.strip()
+    try:
+        printed.astype(float)
+    except ValueError as err:
+        raise ValueError(f"paper column {key} holds a non-number: {err}") from None
+    return printed
+
+
+def _ratio(numerator: np.ndarray, denominator: np.ndarray) -> np.ndarray:
+    """Elementwise quotient; 0/0 is NaN and x/0 infinite, without a warning."""
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return numerator / denominator
 
 
 def write_table2(table: pd.DataFrame, stem: str | os.PathLike) -> list[Path]:
@@ -129,9 +162,13 @@ def write_table2(table: pd.DataFrame, stem: str | os.PathLike) -> list[Path]:
 
 
 def table2_markdown(table: pd.DataFrame) -> str:
-    """GitHub Markdown rendering of :func:`build_table2` output."""
+    """GitHub Markdown rendering of :func:`build_table2` output.
+
+    Headers read ``DASCS max paper``, ``DASCS max ours``, ``DASCS max ratio`` (ours/paper)
+    or ``DASCS max / SMRAC`` (DASCS's value over SMRAC's).
+    """
     columns = _value_columns(table)
-    header = ["Quantity", "Unit", *(" ".join(c.rsplit("_", 2)) for c in columns)]
+    header = ["Quantity", "Unit", *(" ".join(_column_parts(c)) for c in columns)]
     lines = ["| " + " | ".join(header) + " |",
              "|" + "|".join([":---", ":---"] + ["---:"] * len(columns)) + "|"]
     for _, r in table.iterrows():
@@ -148,14 +185,14 @@ def table2_latex(table: pd.DataFrame) -> str:
     ``$q_{e1}$ (mm)`` and ``$\\varepsilon_1$ ($10^{-3}$)``.
     """
     columns = _value_columns(table)
-    groups = list(dict.fromkeys(c.rsplit("_", 2)[0] for c in columns))
-    spans = [[c for c in columns if c.rsplit("_", 2)[0] == g] for g in groups]
+    groups = list(dict.fromkeys(_column_parts(c)[0] for c in columns))
+    spans = [[c for c in columns if _column_parts(c)[0] == g] for g in groups]
     top, rules, start = ["Quantity"], [], 2
     for group, span in zip(groups, spans):
         top.append(rf"\multicolumn{{{len(span)}}}{{c}}{{{_latex_escape(group)}}}")
         rules.append(rf"\cmidrule(lr){{{start}-{start + len(span) - 1}}}")
         start += len(span)
-    sub = ["", *(_latex_escape(" ".join(c.split("_")[-2:])) for c in columns)]
+    sub = ["", *(_latex_escape(" ".join(_column_parts(c)[1:])) for c in columns)]
     lines = [rf"\begin{{tabular}}{{l{'r' * len(columns)}}}", r"\toprule",
              " & ".join(top) + r" \\", " ".join(rules), " & ".join(sub) + r" \\", r"\midrule"]
     for _, r in table.iterrows():
@@ -166,10 +203,22 @@ def table2_latex(table: pd.DataFrame) -> str:
     return "\n".join(lines) + "\n"
 
 
+#: A value column: ``{ctrl}_{stat}_{paper|ours|ratio}`` or ``{ctrl}_{stat}_ratio_to_{ref}``.
+_VALUE_COLUMN = re.compile(rf"(?P<ctrl>.+?)_(?P<stat>{'|'.join(STATISTICS)})_"
+                           r"(?P<kind>paper|ours|ratio(?:_to_(?P<ref>.+))?)$")
+
+
 def _value_columns(table: pd.DataFrame) -> list[str]:
-    """Columns ``{ctrl}_{stat}_{paper|ours|ratio}`` in table order."""
-    pattern = re.compile(rf".+_({'|'.join(STATISTICS)})_(paper|ours|ratio)$")
-    return [c for c in table.columns if pattern.match(c)]
+    """The value columns of a :func:`build_table2` table, in table order."""
+    return [c for c in table.columns if _VALUE_COLUMN.match(c)]
+
+
+def _column_parts(column: str) -> tuple[str, str, str]:
+    """(controller, statistic, what): ``DASCS_max_ours`` -> (DASCS, max, ours),
+    ``DASCS_max_ratio_to_SMRAC`` -> (DASCS, max, / SMRAC)."""
+    found = _VALUE_COLUMN.match(column)
+    what = f"/ {found['ref']}" if found["ref"] else found["kind"]
+    return found["ctrl"], found["stat"], what
 
 
 def _cell(value, column: str) -> str:
@@ -179,7 +228,8 @@ def _cell(value, column: str) -> str:
     value = float(value)
     if not np.isfinite(value):
         return _MISSING if np.isnan(value) else str(value)
-    digits = _RATIO_DIGITS if column.endswith("_ratio") else _OURS_DIGITS
+    digits = _RATIO_DIGITS if _VALUE_COLUMN.match(column)["kind"].startswith("ratio") \
+        else _OURS_DIGITS
     return f"{value:.{digits}g}"
 
 

@@ -5,6 +5,7 @@ from pathlib import Path
 
 from snakemake.utils import validate
 
+from dascs_repro.config import compares_with_paper
 from dascs_repro.config_gate import refuse_invalid_config
 from dascs_repro.figures import figure_stems
 from dascs_repro.probe import with_joint_layout

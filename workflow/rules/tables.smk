@@ -10,6 +10,8 @@ rule table2:
     params:
         code=CODE,
         controllers=lambda w: scenario_controllers(w.scenario),
+        # Only a scenario that reproduces the paper's experiment is set against the paper.
+        compare_with_paper=lambda w: compares_with_paper(config["scenarios"][w.scenario]),
     log:
         "logs/tables/{scenario}.log",
     script:

@@ -1,4 +1,4 @@
-"""Adapter: our Table 2 beside the paper's (see dascs_repro.tables)."""
+"""Adapter: our Table 2, beside the paper's or the controllers compared (dascs_repro.tables)."""
 import sys
 from pathlib import Path
 
@@ -8,5 +8,6 @@ from dascs_repro.metrics import read_metrics
 from dascs_repro.tables import build_table2, read_paper_table2, write_table2
 
 metrics = {c: read_metrics(snakemake.input[c]) for c in snakemake.params.controllers}
-table = build_table2(metrics, read_paper_table2(snakemake.input.paper))
+table = build_table2(metrics, read_paper_table2(snakemake.input.paper),
+                     snakemake.params.compare_with_paper)
 write_table2(table, Path(snakemake.output.csv).with_suffix(""))
