@@ -15,8 +15,8 @@ from typing import NamedTuple
 import pytest
 import yaml
 
-from dascs_repro.config import (SCHEMA_PATH, ConfigError, compares_with_paper, load_config,
-                                validate_config)
+from dascs_repro.config import (PAPER_EXPERIMENT, SCHEMA_PATH, ConfigError,
+                                compares_with_paper, load_config, validate_config)
 from dascs_repro.config_gate import (EXIT_STATUS, HEADER, refuse_invalid_config,
                                      refuse_unreadable_yaml)
 from workflow_helpers import (EDGE_SCENARIOS, ROOT, base_config, edge_config, make_repo,
@@ -333,6 +333,18 @@ def test_paper_comparison_allows_the_choices_the_paper_leaves_open():
     paper["trajectory"] = {"type": "circle", "radius": 0.1, "frequency": 1, "phase_deg": 0,
                            "center": [0, 0, 0.5]}
     validate_config(config)
+
+
+def test_paper_experiment_matches_the_transcribed_paper():
+    """PAPER_EXPERIMENT against the numbers of config/paper/text_claims.yaml, which
+    tests/test_audit_paper_data.py checks against the paper's text."""
+    numbers = {n["id"]: float(n["value"]) for n in
+               yaml.safe_load((ROOT / "config/paper/text_claims.yaml").read_text())["numbers"]}
+    values = {key: value for key, (value, _) in PAPER_EXPERIMENT.items()}
+    assert values["trajectory.radius"] == numbers["circle_radius"]
+    assert values["trajectory.center"][2] == numbers["circle_height"]
+    assert values["payload.mass"] == numbers["payload_mass"]
+    assert values["payload.time"] == numbers["payload_time"]
 
 
 def test_other_scenarios_do_not_compare_with_the_paper():
