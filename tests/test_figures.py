@@ -102,7 +102,8 @@ def test_overlay_draws_every_controller(series):
     np.testing.assert_array_equal(data_lines(panels[1])[1].get_ydata(),
                                   three["SMRAC"]["eps2"] * 1000)
     assert "10^{-3}" in fig.get_supylabel() and fig.get_supxlabel() == "t (s)"
-    assert len(fig.legends[0].get_texts()) == 3
+    legend = [text.get_text() for text in fig.legends[0].get_texts()]
+    assert legend == ["DASCS", "SMRAC", "PID", "payload, t = 3 s"]
 
 
 @pytest.mark.parametrize("kind, column, unit", [("eps", "eps3", "10^{-3}"), ("qe", "qe3", "mm")])
@@ -129,8 +130,11 @@ def test_paths_in_mm(series):
     np.testing.assert_array_equal(smrac.get_xdata(), series["SMRAC"]["x"] * 1000)
     assert ax.get_xlabel() == "X (mm)" and ax.get_ylabel() == "Y (mm)"
     ax3 = figures.plot_xyz_tracking(series).axes[0]
-    assert ax3.name == "3d" and ax3.get_zlabel() == "Z (mm)"
+    assert ax3.name == "3d" and ax3.get_zlabel() == "Z − 500 (mm)"   # z_d = 0.5 m
     assert len(ax3.get_lines()) == 3
+    # Z drawn as the deviation from z0 = 500 mm, in mm (x, y as in the X-Y figure).
+    _, z_smrac = ax3.get_lines()[2].get_data_3d()[1:]
+    np.testing.assert_allclose(z_smrac, series["SMRAC"]["z"] * 1000 - 500, rtol=0, atol=1e-9)
 
 
 def test_controller_colors_deterministic():
@@ -151,3 +155,110 @@ def test_bad_inputs(series, tmp_path):
     assert not list(tmp_path.iterdir())                      # validated before any write
     with pytest.raises(ValueError, match="kind"):
         figures.plot_leg_errors(series["DASCS"], "DASCS", "force", PAYLOAD)
+
+
+def all_figures(series, monkeypatch, payload=PAYLOAD) -> dict:
+    """Every figure make_all_figures builds, by stem, without writing (save recorded)."""
+    built = {}
+
+    def record(fig, stem):
+        built[stem.name] = fig
+        return []
+
+    monkeypatch.setattr(plotstyle, "save", record)
+    figures.make_all_figures(series, "unused", payload)
+    return built
+
+
+def test_pairs_share_one_y_range(series, monkeypatch):
+    """Figures 9/10 and 11/12 have the same y-limits, holding both controllers' data
+    (SMRAC's errors are 3x DASCS's here, so fitted limits would differ)."""
+    built = all_figures(series, monkeypatch)
+    for kind, column, (a, b) in (("eps", "eps", ("fig09_sync_errors_DASCS", "fig10_sync_errors_SMRAC")),
+                                 ("qe", "qe", ("fig11_tracking_errors_DASCS",
+                                               "fig12_tracking_errors_SMRAC"))):
+        lim = built[a].axes[0].get_ylim()
+        assert built[b].axes[0].get_ylim() == lim
+        values = np.concatenate([series[c][[f"{column}{i}" for i in range(1, 7)]].to_numpy().ravel()
+                                 for c in ("DASCS", "SMRAC")]) * 1000
+        span = values.max() - values.min()
+        assert lim == pytest.approx((values.min() - 0.05 * span, values.max() + 0.05 * span),
+                                    rel=1e-12)                    # 5 % margin, round-off only
+        assert lim == pytest.approx(figures.shared_ylim([series["DASCS"], series["SMRAC"]], kind),
+                                    rel=1e-12)
+    alone = figures.plot_leg_errors(series["DASCS"], "DASCS", "qe", PAYLOAD).axes[0].get_ylim()
+    assert alone != built["fig11_tracking_errors_DASCS"].axes[0].get_ylim()
+
+
+def test_legs_differ_in_colour_and_line_style(series):
+    lines = data_lines(figures.plot_leg_errors(series["DASCS"], "DASCS", "qe", PAYLOAD).axes[0])
+    styles = [(mcolors.to_hex(ln.get_color()), str(ln.get_linestyle())) for ln in lines]
+    assert len(set(styles)) == 6
+    for i, j in ((1, 6), (2, 5)):            # the pairs whose colours were alike
+        (ci, si), (cj, sj) = styles[i - 1], styles[j - 1]
+        assert ci != cj and si != sj
+
+
+def test_payload_named_in_legend_never_written_on_the_data(series, monkeypatch):
+    """Every figure names the payload mark in its legend; no text is drawn inside any
+    axes (these synthetic paths are too far apart for figure 13's note, tested below)."""
+    built = all_figures(series, monkeypatch)
+    assert sorted(built) == ALL_STEMS
+    for stem, fig in built.items():
+        legend = [text.get_text() for text in fig.legends[0].get_texts()]
+        assert "payload, t = 3 s" in legend, stem
+        assert not [t.get_text() for ax in fig.axes for t in ax.texts], stem
+
+
+@pytest.mark.parametrize("gain, noted", [(0.1, True), (3.0, False)])
+def test_xy_figure_notes_coinciding_paths(gain, noted):
+    """Max X-Y error 0.1·1.2·sqrt(2) = 0.17 mm is under 1 % of the 200 mm circle: the
+    figure says the paths coincide and by how much; 3x the errors (5.1 mm) it does not."""
+    df = run(gain)
+    texts = [t.get_text() for t in figures.plot_xy_tracking({"DASCS": df}).axes[0].texts]
+    worst = np.hypot(df["x_d"] - df["x"], df["y_d"] - df["y"]).max() * 1000
+    if noted:
+        assert texts == [f"at this scale the paths coincide:\nall lie within {worst:.2g} mm\n"
+                         "of the desired one (panel below)"]
+    else:
+        assert worst > 2.0 and texts == []
+
+
+def test_payload_point_on_both_paths(series):
+    """A diamond on the desired path at t = 3 s: (x, y) = (100, 0) mm on the circle of
+    eq. (42), at Z - z0 = 0 in 3-D."""
+    ax = figures.plot_xy_tracking(series, PAYLOAD).axes[0]
+    point = [ln for ln in ax.get_lines() if ln.get_marker() == "D"]
+    assert len(point) == 1
+    np.testing.assert_allclose(np.ravel(point[0].get_data()), [100.0, 0.0], atol=1e-9)
+    ax3 = figures.plot_xyz_tracking(series, PAYLOAD).axes[0]
+    point3 = [ln for ln in ax3.get_lines() if ln.get_marker() == "D"]
+    np.testing.assert_allclose(np.ravel(point3[0].get_data_3d()), [100.0, 0.0, 0.0], atol=1e-9)
+    assert not [ln for ln in figures.plot_xy_tracking(series).axes[0].get_lines()
+                if ln.get_marker() == "D"]
+
+
+def test_xy_error_panel_is_the_distance_in_the_plane(series):
+    ax_err = figures.plot_xy_tracking(series, PAYLOAD).axes[1]
+    assert ax_err.get_ylabel() == "X-Y error (mm)"
+    assert "distance to the desired point" in ax_err.get_title()
+    assert r"\sqrt{\Delta X^2 + \Delta Y^2}" in ax_err.get_title()
+    smrac = data_lines(ax_err)[1]
+    df = series["SMRAC"]
+    np.testing.assert_allclose(smrac.get_ydata(), np.hypot(df["x_d"] - df["x"], df["y_d"] - df["y"])
+                               * 1000, rtol=1e-12)             # the same sum, reordered
+
+
+def test_3d_states_its_vertical_exaggeration_and_has_no_offset(series):
+    fig = figures.plot_xyz_tracking(series, PAYLOAD)
+    ax = fig.axes[0]
+    fig.canvas.draw()
+    spans = [np.ptp(lim) for lim in (ax.get_xlim3d(), ax.get_ylim3d(), ax.get_zlim3d())]
+    factor = (max(spans[0], spans[1]) / 4) / (spans[2] / 3)       # box aspect 4:4:3
+    note = " ".join(t.get_text() for t in fig.texts)
+    assert "Z: deviation from z0 = 500 mm" in note
+    shown = float(note.split("vertical scale ")[1].split("×")[0])
+    assert shown == pytest.approx(factor, rel=0.05)               # two significant digits
+    assert shown > 10                                            # mm errors on a 200 mm circle
+    for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
+        assert axis.get_major_formatter().get_offset() == ""

@@ -9,12 +9,17 @@ file stem                          content
 =================================  ===========================================
 ``fig08_sync_errors_both``         eps_1..eps_6, one panel per leg, all controllers
 ``fig09_sync_errors_DASCS``        eps_1..eps_6 of DASCS
-``fig10_sync_errors_SMRAC``        eps_1..eps_6 of SMRAC
+``fig10_sync_errors_SMRAC``        eps_1..eps_6 of SMRAC (same y-range as 9)
 ``fig11_tracking_errors_DASCS``    q_e1..q_e6 of DASCS
-``fig12_tracking_errors_SMRAC``    q_e1..q_e6 of SMRAC
-``fig13_xy_tracking``              X-Y path: desired (black dashed), all controllers
-``fig14_xyz_tracking``             the same in 3-D (X, Y, Z)
+``fig12_tracking_errors_SMRAC``    q_e1..q_e6 of SMRAC (same y-range as 11)
+``fig13_xy_tracking``              X-Y path: desired (black dashed), all controllers;
+                                   below it the X-Y error over time
+``fig14_xyz_tracking``             X, Y and Z - z0 (deviation from the path's mean
+                                   height z0) in 3-D, with its vertical exaggeration
 =================================  ===========================================
+
+The payload instant is a dotted vertical line on the time plots and a diamond on the
+desired path of figures 13 and 14, both named in the legend.
 """
 
 from __future__ import annotations
@@ -27,19 +32,21 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
+from matplotlib.legend_handler import HandlerTuple
 
 from . import plotstyle
 from .metrics import EPS_SCALE, LEGS, MM_PER_M, require_columns
 
-__all__ = ["FIGURE_STEMS", "figure_stems", "plot_sync_errors_overlay", "plot_leg_errors",
-           "plot_xy_tracking", "plot_xyz_tracking", "make_all_figures"]
+__all__ = ["FIGURE_STEMS", "figure_stems", "shared_ylim", "plot_sync_errors_overlay",
+           "plot_leg_errors", "plot_xy_tracking", "plot_xyz_tracking", "make_all_figures"]
 
 #: Per-leg error kinds: column prefix, scale to the plotted unit, axis label.
 _KINDS = {
     "eps": ("eps", EPS_SCALE, r"$\varepsilon$ ($\times 10^{-3}$)"),
     "qe": ("qe", MM_PER_M, r"$q_e$ (mm)"),
 }
-#: Figures that show one controller: (stem, kind, controller).
+#: Figures that show one controller: (stem, kind, controller). Those of one kind share
+#: their y-range, so that a pair (9 and 10, 11 and 12) compares at a glance.
 _PER_CONTROLLER = (
     ("fig09_sync_errors_DASCS", "eps", "DASCS"),
     ("fig10_sync_errors_SMRAC", "eps", "SMRAC"),
@@ -52,11 +59,25 @@ FIGURE_STEMS = ("fig08_sync_errors_both", *(s for s, _, _ in _PER_CONTROLLER),
 _POSITIONS = ("x", "y", "z")
 _TIME_LABEL = "t (s)"
 #: Figure heights (in) at column width.
-_GRID_HEIGHT, _LEGS_HEIGHT, _PATH_HEIGHT = 4.2, 2.6, 3.3
+_GRID_HEIGHT, _LEGS_HEIGHT, _PATH_HEIGHT = 4.2, 2.8, 3.3
 #: Ticks per axis of the path figures, and the 3-D view's zoom (fits labels at 3.5 in).
 _PATH_TICKS, _ZOOM_3D = 5, 0.85
 #: Height (in) of the X-Y error panel under figure 13.
-_ERROR_PANEL = 1.4
+_ERROR_PANEL = 1.5
+#: Box aspect (x, y, z) of the 3-D axes, matplotlib's default 4:4:3 made explicit: the
+#: vertical exaggeration printed on figure 14 is computed from it.
+_BOX_3D = (4.0, 4.0, 3.0)
+#: Rounding (mm) of the reference height z0 subtracted from Z in figure 14.
+_Z0_ROUNDING_MM = 0.1
+#: Fraction of the data range added above and below a shared y-range (matplotlib's
+#: default ``axes.ymargin``).
+_Y_MARGIN = 0.05
+#: Legend columns of figures 9-12 (six legs and the payload); the path figures put every
+#: entry in one row.
+_LEG_LEGEND_COLUMNS = 4
+#: Figure 13 says that the paths coincide when they all stay within this fraction of the
+#: path's extent from the desired one (1 %: 1 mm on the 200 mm circle, under a line width).
+_COINCIDE_FRACTION = 0.01
 
 
 def plot_sync_errors_overlay(series: Mapping[str, pd.DataFrame],
@@ -69,7 +90,8 @@ def plot_sync_errors_overlay(series: Mapping[str, pd.DataFrame],
         Controller name -> time series (needs ``t``, ``eps1..eps6``); drawn in order,
         DASCS red, SMRAC blue (:func:`~dascs_repro.plotstyle.controller_colors`).
     payload_time : float or None
-        Payload instant (s), marked in every panel; None: no marker.
+        Payload instant (s), marked in every panel and named in the legend; None: no
+        marker.
     """
     _check(series, ["t", *_leg_columns("eps")])
     colors = plotstyle.controller_colors(series)
@@ -79,17 +101,18 @@ def plot_sync_errors_overlay(series: Mapping[str, pd.DataFrame],
         for leg, ax in zip(LEGS, axes.flat):
             for name, df in series.items():
                 ax.plot(df["t"], df[f"eps{leg}"] * EPS_SCALE, color=colors[name], label=name)
-            plotstyle.mark_payload(ax, payload_time, label="payload" if leg == 1 else None)
+            plotstyle.mark_payload(ax, payload_time, legend=leg == 1)
             ax.set_title(f"leg {leg}")
         fig.supxlabel(_TIME_LABEL, fontsize="medium")
         fig.supylabel(_KINDS["eps"][2], fontsize="medium")
         handles, labels = axes.flat[0].get_legend_handles_labels()
-        fig.legend(handles, labels, loc="outside upper center", ncols=len(series))
+        fig.legend(handles, labels, loc="outside upper center", ncols=len(labels))
     return fig
 
 
 def plot_leg_errors(df: pd.DataFrame, controller: str, kind: str,
-                    payload_time: float | None) -> Figure:
+                    payload_time: float | None,
+                    ylim: tuple[float, float] | None = None) -> Figure:
     """Figures 9-12: the six legs' errors of one controller.
 
     Parameters
@@ -102,7 +125,13 @@ def plot_leg_errors(df: pd.DataFrame, controller: str, kind: str,
         ``"eps"``: synchronization errors (eq. 7) as 1000·eps (figures 9, 10);
         ``"qe"``: tracking errors q_d - q (eq. 6) in mm (figures 11, 12).
     payload_time : float or None
-        Payload instant (s), marked; None: no marker.
+        Payload instant (s), marked and named in the legend; None: no marker.
+    ylim : (float, float) or None
+        y-range in the plotted unit (:func:`shared_ylim`); None: fitted to ``df``.
+
+    Notes
+    -----
+    Legs are told apart by colour and line style (:data:`~dascs_repro.plotstyle.LEG_STYLES`).
     """
     if kind not in _KINDS:
         raise ValueError(f"kind must be one of {sorted(_KINDS)}, got {kind!r}")
@@ -111,29 +140,93 @@ def plot_leg_errors(df: pd.DataFrame, controller: str, kind: str,
     with plotstyle.style_context():
         fig = plotstyle.new_figure(_LEGS_HEIGHT)
         ax = fig.subplots()
-        for leg, color in zip(LEGS, plotstyle.LEG_COLORS):
-            ax.plot(df["t"], df[f"{prefix}{leg}"] * scale, color=color, label=f"leg {leg}")
+        for leg, style in zip(LEGS, plotstyle.LEG_STYLES):
+            ax.plot(df["t"], df[f"{prefix}{leg}"] * scale, **style, label=f"leg {leg}")
         plotstyle.mark_payload(ax, payload_time)
         ax.set(xlabel=_TIME_LABEL, ylabel=ylabel, title=controller)
-        fig.legend(loc="outside upper center", ncols=len(LEGS) // 2, handlelength=1.5)
+        if ylim is not None:
+            ax.set_ylim(ylim)
+        fig.legend(loc="outside upper center", ncols=_LEG_LEGEND_COLUMNS, handlelength=2.2)
     return fig
+
+
+def shared_ylim(frames, kind: str) -> tuple[float, float]:
+    """One y-range (plotted unit) holding the six legs' ``kind`` errors of every frame.
+
+    The range of the data plus :data:`_Y_MARGIN` of it on each side, as matplotlib's own
+    autoscaling would give for all frames in one axes.
+    """
+    prefix, scale, _ = _KINDS[kind]
+    values = np.concatenate([df[_leg_columns(prefix)].to_numpy(float).ravel() * scale
+                             for df in frames])
+    lo, hi = float(values.min()), float(values.max())
+    pad = _Y_MARGIN * (hi - lo)
+    return lo - pad, hi + pad
 
 
 def plot_xy_tracking(series: Mapping[str, pd.DataFrame],
                      payload_time: float | None = None) -> Figure:
     """Figure 13: X-Y path of the platform (mm), desired vs every controller.
 
-    The desired path is taken from the first series (all runs of a scenario share it).
-    Below it, the distance from the desired point in the X-Y plane over time (mm): when
-    the errors are far below the circle's radius, the paths alone cannot tell the
+    The desired path is taken from the first series (all runs of a scenario share it);
+    the payload instant is a diamond on it. Below the path, the X-Y error over time: the
+    distance from the desired point in the X-Y plane, sqrt(dx^2 + dy^2) (mm). When the
+    errors are far below the circle's radius, the paths alone cannot tell the
     controllers apart, and this panel can.
     """
-    return _path_figure(series, three_d=False, payload_time=payload_time)
+    columns = ["t", "x", "y", "x_d", "y_d"]
+    _check(series, columns)
+    colors = plotstyle.controller_colors(series)
+    first = next(iter(series.values()))
+    with plotstyle.style_context():
+        fig = plotstyle.new_figure(_PATH_HEIGHT + _ERROR_PANEL)
+        ax, ax_err = fig.subplots(2, 1, height_ratios=(_PATH_HEIGHT, _ERROR_PANEL))
+        _draw_paths(ax, series, colors, {"x": _to_mm, "y": _to_mm})
+        ax.set(xlabel="X (mm)", ylabel="Y (mm)")
+        ax.set_aspect("equal", adjustable="datalim")
+        point = _payload_point(ax, first, payload_time, {"x": _to_mm, "y": _to_mm})
+        errors = {name: _xy_error_mm(df) for name, df in series.items()}
+        for name, df in series.items():
+            ax_err.plot(df["t"], errors[name], color=colors[name])
+        _note_coinciding_paths(ax, first, max(float(e.max()) for e in errors.values()))
+        line = plotstyle.mark_payload(ax_err, payload_time, legend=False)
+        ax_err.set(xlabel=_TIME_LABEL, ylabel="X-Y error (mm)")
+        ax_err.set_title(r"X-Y error: distance to the desired point, "
+                         r"$\sqrt{\Delta X^2 + \Delta Y^2}$", fontsize="medium")
+        if point is not None:   # the line of the lower panel joins the diamond's entry
+            point.append(line)
+        _path_legend(fig, ax, point, payload_time)
+    return fig
 
 
-def plot_xyz_tracking(series: Mapping[str, pd.DataFrame]) -> Figure:
-    """Figure 14: the X-Y-Z path of the platform (mm), desired vs every controller."""
-    return _path_figure(series, three_d=True)
+def plot_xyz_tracking(series: Mapping[str, pd.DataFrame],
+                      payload_time: float | None = None) -> Figure:
+    """Figure 14: the path in 3-D: X, Y (mm) and Z - z0 (mm), desired vs every controller.
+
+    z0 is the desired path's mean height (the circle's 500 mm), rounded to 0.1 mm: the
+    deviations of Z are a few tenths of a millimetre on a 500 mm height, so Z is drawn
+    as a deviation, and the figure states how much the vertical scale exaggerates it
+    against X and Y. The payload instant is a diamond on the desired path.
+    """
+    _check(series, [*_POSITIONS, *(f"{c}_d" for c in _POSITIONS), "t"])
+    colors = plotstyle.controller_colors(series)
+    first = next(iter(series.values()))
+    z0 = _rounded(first["z_d"].to_numpy(float).mean() * MM_PER_M, _Z0_ROUNDING_MM)
+    scales = {"x": _to_mm, "y": _to_mm, "z": lambda values: _to_mm(values) - z0}
+    with plotstyle.style_context():
+        fig = plotstyle.new_figure(_PATH_HEIGHT)
+        ax = fig.add_subplot(projection="3d")
+        _draw_paths(ax, series, colors, scales)
+        point = _payload_point(ax, first, payload_time, scales)
+        ax.set(xlabel="X (mm)", ylabel="Y (mm)", zlabel=f"Z − {z0:g} (mm)")
+        ax.set_box_aspect(_BOX_3D, zoom=_ZOOM_3D)   # zoom keeps the Z label inside
+        for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
+            axis.get_major_formatter().set_useOffset(False)   # no "+4.999e2" over a label
+        fig.text(0.5, 0.01, f"Z: deviation from z0 = {z0:g} mm, vertical scale "
+                 f"{_exaggeration(ax):s}× the horizontal", ha="center", va="bottom",
+                 fontsize="small")
+        _path_legend(fig, ax, point, payload_time)
+    return fig
 
 
 def figure_stems(controllers) -> list[str]:
@@ -153,7 +246,7 @@ def make_all_figures(series: Mapping[str, pd.DataFrame], out_dir: str | os.PathL
     out_dir : path
         Output folder, created if needed.
     payload_time : float or None
-        Payload instant (s) marked on the time plots; None: no marker.
+        Payload instant (s) marked on the time plots and paths; None: no marker.
 
     Returns
     -------
@@ -163,8 +256,9 @@ def make_all_figures(series: Mapping[str, pd.DataFrame], out_dir: str | os.PathL
     Notes
     -----
     Figures 9-12 name a controller; when ``series`` lacks it they are skipped (not
-    written) and the others are still made. Figures 8, 13 and 14 overlay every
-    controller in ``series``, in its order.
+    written) and the others are still made. Figures of one kind (9-10, 11-12) share one
+    y-range (:func:`shared_ylim`). Figures 8, 13 and 14 overlay every controller in
+    ``series``, in its order.
     """
     if not series:
         raise ValueError("make_all_figures needs the time series of at least one controller")
@@ -172,10 +266,11 @@ def make_all_figures(series: Mapping[str, pd.DataFrame], out_dir: str | os.PathL
                     *(f"{c}_d" for c in _POSITIONS)])
     builders = {"fig08_sync_errors_both": partial(plot_sync_errors_overlay, series, payload_time),
                 "fig13_xy_tracking": partial(plot_xy_tracking, series, payload_time),
-                "fig14_xyz_tracking": partial(plot_xyz_tracking, series)}
-    for stem, kind, ctrl in _PER_CONTROLLER:
-        if ctrl in series:
-            builders[stem] = partial(plot_leg_errors, series[ctrl], ctrl, kind, payload_time)
+                "fig14_xyz_tracking": partial(plot_xyz_tracking, series, payload_time)}
+    shown = [(stem, kind, ctrl) for stem, kind, ctrl in _PER_CONTROLLER if ctrl in series]
+    for stem, kind, ctrl in shown:
+        ylim = shared_ylim([series[c] for _, k, c in shown if k == kind], kind)
+        builders[stem] = partial(plot_leg_errors, series[ctrl], ctrl, kind, payload_time, ylim)
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     paths = []
@@ -184,45 +279,75 @@ def make_all_figures(series: Mapping[str, pd.DataFrame], out_dir: str | os.PathL
     return paths
 
 
-def _path_figure(series: Mapping[str, pd.DataFrame], three_d: bool,
-                 payload_time: float | None = None) -> Figure:
-    """Desired (black dashed) and actual paths in mm, in the X-Y plane or in 3-D.
+def _draw_paths(ax, series: Mapping[str, pd.DataFrame], colors: dict, scales: dict) -> None:
+    """Desired path (black dashed, from the first series) and each controller's path.
 
-    The X-Y figure has a second panel: the X-Y tracking error magnitude over time.
+    ``scales``: position column -> function from metres to the plotted value.
     """
-    axes_names = _POSITIONS if three_d else _POSITIONS[:2]
-    _check(series, [*axes_names, *(f"{c}_d" for c in axes_names)])
-    colors = plotstyle.controller_colors(series)
     first = next(iter(series.values()))
-    with plotstyle.style_context():
-        fig = plotstyle.new_figure(_PATH_HEIGHT if three_d else _PATH_HEIGHT + _ERROR_PANEL)
-        if three_d:
-            ax = fig.add_subplot(projection="3d")
-        else:
-            ax, ax_err = fig.subplots(2, 1, height_ratios=(_PATH_HEIGHT, _ERROR_PANEL))
-        ax.plot(*_mm(first, [f"{c}_d" for c in axes_names]), **plotstyle.DESIRED_STYLE,
-                label="desired", zorder=3)
-        for name, df in series.items():
-            ax.plot(*_mm(df, axes_names), color=colors[name], label=name)
-        labels = {f"{c}label": f"{c.upper()} (mm)" for c in axes_names}
-        ax.set(**labels)
-        ax.locator_params(nbins=_PATH_TICKS)
-        if three_d:
-            ax.set_box_aspect(None, zoom=_ZOOM_3D)   # keeps the Z label inside the figure
-        else:
-            ax.set_aspect("equal", adjustable="datalim")
-            _check(series, ["t"])
-            for name, df in series.items():
-                dx, dy = (np.subtract(*_mm(df, [f"{c}_d", c])) for c in axes_names)
-                ax_err.plot(df["t"], np.hypot(dx, dy), color=colors[name])
-            plotstyle.mark_payload(ax_err, payload_time)
-            ax_err.set(xlabel=_TIME_LABEL, ylabel="X-Y error (mm)")
-        fig.legend(loc="outside upper center", ncols=len(series) + 1)
-    return fig
+    ax.plot(*(scale(first[f"{c}_d"]) for c, scale in scales.items()), **plotstyle.DESIRED_STYLE,
+            label="desired", zorder=3)
+    for name, df in series.items():
+        ax.plot(*(scale(df[c]) for c, scale in scales.items()), color=colors[name], label=name)
+    ax.locator_params(nbins=_PATH_TICKS)
 
 
-def _mm(df: pd.DataFrame, columns) -> list[np.ndarray]:
-    return [df[c].to_numpy(float) * MM_PER_M for c in columns]
+def _xy_error_mm(df: pd.DataFrame) -> np.ndarray:
+    """Distance from the desired point in the X-Y plane, sqrt(dx^2 + dy^2), mm."""
+    dx, dy = (df[f"{c}_d"].to_numpy(float) - df[c].to_numpy(float) for c in ("x", "y"))
+    return np.hypot(dx, dy) * MM_PER_M
+
+
+def _note_coinciding_paths(ax, df: pd.DataFrame, worst_mm: float) -> None:
+    """Say so in the middle of the X-Y plot when the paths cannot be told apart there:
+    their largest distance from the desired path is under :data:`_COINCIDE_FRACTION` of
+    the path's extent."""
+    extent = max(np.ptp(_to_mm(df[f"{c}_d"])) for c in ("x", "y"))
+    if worst_mm < _COINCIDE_FRACTION * extent:
+        ax.text(0.5, 0.5, f"at this scale the paths coincide:\nall lie within {worst_mm:.2g} mm"
+                "\nof the desired one (panel below)", transform=ax.transAxes, ha="center",
+                va="center", fontsize="small", color="0.3")
+
+
+def _payload_point(ax, df: pd.DataFrame, payload_time: float | None,
+                   scales: dict) -> list | None:
+    """Diamond on the desired path at the first sample at or after the payload instant.
+
+    Returns ``[line]`` (the legend entry's artists), or None without a payload.
+    """
+    if payload_time is None:
+        return None
+    k = min(int(np.searchsorted(df["t"].to_numpy(float), payload_time)), len(df) - 1)
+    at = [scale(df[f"{c}_d"].to_numpy(float)[k:k + 1]) for c, scale in scales.items()]
+    return ax.plot(*at, **plotstyle.PAYLOAD_POINT_STYLE)
+
+
+def _path_legend(fig: Figure, ax, point: list | None, payload_time: float | None) -> None:
+    """Figure legend: desired, the controllers, and the payload marks as one entry."""
+    handles, labels = ax.get_legend_handles_labels()
+    if point is not None:
+        handles.append(tuple(point))
+        labels.append(plotstyle.payload_label(payload_time))
+    fig.legend(handles, labels, loc="outside upper center", ncols=len(labels),
+               columnspacing=1.2, handlelength=1.8,
+               handler_map={tuple: HandlerTuple(ndivide=None)})
+
+
+def _exaggeration(ax) -> str:
+    """How many times the vertical scale (mm per unit of box) exceeds the horizontal one,
+    from the axes' limits and box aspect, to two significant digits."""
+    spans = [np.ptp(lim) for lim in (ax.get_xlim3d(), ax.get_ylim3d(), ax.get_zlim3d())]
+    horizontal = max(spans[0] / _BOX_3D[0], spans[1] / _BOX_3D[1])
+    factor = horizontal / (spans[2] / _BOX_3D[2])
+    return f"{float(f'{factor:.2g}'):g}"
+
+
+def _rounded(value: float, step: float) -> float:
+    return round(round(value / step) * step, 10)
+
+
+def _to_mm(values) -> np.ndarray:
+    return np.asarray(values, float) * MM_PER_M
 
 
 def _leg_columns(prefix: str) -> list[str]:

@@ -16,13 +16,13 @@ import matplotlib as mpl
 from matplotlib.axes import Axes
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
-from matplotlib.transforms import blended_transform_factory
+from matplotlib.lines import Line2D
 
 from .atomic import atomic_output
 
 __all__ = ["COLUMN_WIDTH", "DPI", "RC_PARAMS", "CONTROLLER_COLORS", "FALLBACK_COLORS",
-           "LEG_COLORS", "DESIRED_STYLE", "style_context", "new_figure", "controller_colors",
-           "mark_payload", "save"]
+           "LEG_STYLES", "DESIRED_STYLE", "PAYLOAD_POINT_STYLE", "style_context", "new_figure",
+           "controller_colors", "payload_label", "mark_payload", "save"]
 
 #: Single-column width of a two-column journal page (in).
 COLUMN_WIDTH = 3.5
@@ -33,11 +33,24 @@ CONTROLLER_COLORS = {"DASCS": "#d62728", "SMRAC": "#1f77b4"}
 #: Further controllers, in order of appearance (no red or blue).
 FALLBACK_COLORS = ("#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f",
                    "#bcbd22", "#17becf")
-#: Legs 1..6 within one controller's figure (Okabe-Ito, colour-blind safe).
-LEG_COLORS = ("#0072b2", "#d55e00", "#009e73", "#cc79a7", "#e69f00", "#56b4e9")
+#: Legs 1..6 within one controller's figure: Okabe-Ito colours (colour-blind safe), legs
+#: 1-3 solid and 4-6 dashed, so that the pairs whose colours are alike, 1 (blue) and 6
+#: (black) and 2 (vermillion) and 5 (orange), also differ in line style.
+LEG_STYLES = (
+    {"color": "#0072b2", "linestyle": "-"},
+    {"color": "#d55e00", "linestyle": "-"},
+    {"color": "#009e73", "linestyle": "-"},
+    {"color": "#cc79a7", "linestyle": (0, (4, 1.5))},
+    {"color": "#e69f00", "linestyle": (0, (4, 1.5))},
+    {"color": "#000000", "linestyle": (0, (4, 1.5))},
+)
 #: The desired trajectory: black dashed.
 DESIRED_STYLE = {"color": "black", "linestyle": "--", "linewidth": 0.9}
-_PAYLOAD_STYLE = {"color": "0.35", "linestyle": "--", "linewidth": 0.8}
+#: The payload instant on a path: a grey diamond with a black edge, drawn over the paths.
+PAYLOAD_POINT_STYLE = {"marker": "D", "markersize": 4.5, "markerfacecolor": "0.6",
+                       "markeredgecolor": "black", "markeredgewidth": 0.7, "linestyle": "none",
+                       "zorder": 5}
+_PAYLOAD_STYLE = {"color": "0.35", "linestyle": ":", "linewidth": 1.0}
 
 #: Sizes legible at column width (8 pt text, 7 pt ticks and legends); DejaVu fonts ship
 #: with matplotlib, so the output does not depend on the fonts of the machine.
@@ -98,18 +111,22 @@ def controller_colors(names: Iterable[str]) -> dict[str, str]:
     return colors
 
 
-def mark_payload(ax: Axes, payload_time: float | None, label: str | None = "payload") -> None:
-    """Vertical dashed line at the payload time, with ``label`` at the top (None: no text).
+def payload_label(payload_time: float) -> str:
+    """Legend text of the payload marks: ``payload, t = 3 s``."""
+    return f"payload, t = {payload_time:g} s"
 
-    Does nothing when ``payload_time`` is None (a run without payload).
+
+def mark_payload(ax: Axes, payload_time: float | None, legend: bool = True) -> Line2D | None:
+    """Vertical dotted line at the payload time, named in the legend (no text on the axes,
+    which would run into the data); returns the line.
+
+    ``legend=False`` leaves it out of the legend (further panels of one figure). Does
+    nothing and returns None when ``payload_time`` is None (a run without payload).
     """
     if payload_time is None:
-        return
-    ax.axvline(payload_time, **_PAYLOAD_STYLE, zorder=1)
-    if label:
-        ax.text(payload_time, 0.98, f" {label}", transform=blended_transform_factory(
-            ax.transData, ax.transAxes), ha="left", va="top", fontsize="small",
-            color=_PAYLOAD_STYLE["color"])
+        return None
+    return ax.axvline(payload_time, **_PAYLOAD_STYLE, zorder=1,
+                      label=payload_label(payload_time) if legend else "_nolegend_")
 
 
 def save(fig: Figure, stem: str | os.PathLike) -> list[Path]:

@@ -8,12 +8,14 @@ for _scenario in SCENARIOS:
         input:
             **series_of(_scenario),
         output:
-            [report(f, caption="../report/figure.rst", category="Figures 8-14",
+            # Each figure its own caption: workflow/report/fig08.rst ... fig14.rst.
+            [report(f, caption=f"../report/{Path(f).name[:5]}.rst", category="Figures 8-14",
                     subcategory=_scenario)
              if f.endswith(".png") else f
              for f in figure_files(_scenario)],
         params:
             code=CODE,
+            scenario=_scenario,
             payload_time=payload_time(_scenario),
             controllers=scenario_controllers(_scenario),
         log:
