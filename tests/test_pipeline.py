@@ -45,16 +45,19 @@ POLL = 0.01
 
 
 class Run(NamedTuple):
-    """A finished Snakemake run: its repository copy, config and the jobs it executed."""
+    """A finished Snakemake run: its repository copy, config, the jobs it executed and
+    its console (stdout and stderr)."""
 
     repo: Path
     config: dict
     jobs: set[str]
+    console: str
 
 
 def full_run(repo: Path, config: dict) -> Run:
     result = snakemake(repo, "--cores", "2", *RUN_ARGS)
-    return Run(repo, config, {job.name for job in parse_jobs(result.stdout).values()})
+    return Run(repo, config, {job.name for job in parse_jobs(result.stdout).values()},
+               result.stdout)
 
 
 @pytest.fixture(scope="module")
@@ -80,6 +83,19 @@ def scenarios(run: Run):
 
 def test_reference_run_executes_every_job(reference):
     assert reference.jobs == run_jobs(reference.config)
+
+
+def test_expected_probe_failure_stays_in_its_log(reference):
+    """The literal-layout probe's runs fail (as the audit expects): Exudyn's banner is in
+    the job's log, and the console has one line about it (issue 12)."""
+    controllers = reference.config["scenarios"]["paper"]["controllers"]
+    assert "SOLVER FAILED" not in reference.console
+    lines = [ln for ln in reference.console.splitlines() if "literal-layout probe" in ln]
+    assert lines == [f"literal-layout probe: {', '.join(controllers)} failed, as the audit "
+                     "expects (EQ28-29-literal-layout); the solver's messages are in "
+                     "logs/audit/literal_layout_probe.log"]
+    log = (reference.repo / "logs/audit/literal_layout_probe.log").read_text()
+    assert log.count("DYNAMIC SOLVER FAILED") == len(controllers)
 
 
 def test_time_series_and_metadata(reference):

@@ -15,7 +15,10 @@ from .atomic import atomic_output
 from .metrics import compute_metrics
 from .simulate import SimulationError, run_closed_loop
 
-__all__ = ["with_joint_layout", "probe_run", "write_probe", "read_probe"]
+__all__ = ["with_joint_layout", "probe_run", "probe_summary", "write_probe", "read_probe"]
+
+#: The audit finding the probe of eqs. (28)-(29) feeds (config/paper/equations.yaml).
+LITERAL_LAYOUT_FINDING = "EQ28-29-literal-layout"
 
 
 def with_joint_layout(rc: dict, layout: str) -> dict:
@@ -36,6 +39,21 @@ def probe_run(rc: dict, settling_band: float, settling_hold: float,
     metrics = compute_metrics(series, payload["time"] if payload else None, settling_band,
                               settling_hold, settling_reference)
     return {"status": "completed", "metrics": metrics.to_dict(orient="records")}
+
+
+def probe_summary(outcomes: dict, log) -> str:
+    """One console line on the literal-layout probe: which runs failed (as the audit
+    expects of the printed joint layout) or completed, and where the solver's messages
+    went, e.g. ``literal-layout probe: SMRAC, DASCS failed, as the audit expects
+    (EQ28-29-literal-layout); the solver's messages are in logs/...``."""
+    failed = [c for c, o in outcomes.items() if o["status"] == "failed"]
+    completed = [c for c, o in outcomes.items() if o["status"] == "completed"]
+    parts = [] if outcomes else ["no run (the config has no scenario `paper`)"]
+    if failed:
+        parts.append(f"{', '.join(failed)} failed, as the audit expects ({LITERAL_LAYOUT_FINDING})")
+    if completed:
+        parts.append(f"{', '.join(completed)} completed (the audit reports its metrics)")
+    return f"literal-layout probe: {'; '.join(parts)}; the solver's messages are in {log}"
 
 
 def write_probe(outcomes: dict, path) -> None:
