@@ -7,13 +7,17 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 CORES  ?= 2
 
-.PHONY: reproduce test baselines-check baselines-update benchmark report tune clean
+.PHONY: reproduce test lint baselines-check baselines-update benchmark report tune clean
 
+# Measured on a fresh clone of this repository (2-core machine, pip's cache warm): 35 s.
 $(STAMP): requirements.lock pyproject.toml
+	@echo "Setting up $(VENV) with the versions pinned in requirements.lock (about 30-60 s;"
+	@echo "again only when requirements.lock or pyproject.toml change) ..."
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
 	$(BIN)/python -m pip install --quiet -c requirements.lock -e '.[test]'
 	touch $(STAMP)
+	@echo "$(VENV) is ready."
 
 # --rerun-incomplete: after an interruption, jobs whose outputs Snakemake had not yet
 # registered as complete are simply redone (every output is written atomically).
@@ -25,6 +29,11 @@ report: reproduce
 
 test: $(STAMP)
 	$(BIN)/python -m pytest
+
+# Snakemake's linter (catalog style: conda environments, functions in common.smk, logs);
+# exits 1 on any lint.
+lint: $(STAMP)
+	$(BIN)/snakemake --lint
 
 baselines-check: $(STAMP)
 	$(BIN)/snakemake --cores $(CORES) baselines_check

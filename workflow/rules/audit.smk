@@ -16,6 +16,8 @@ rule literal_layout_probe:
         settling_reference=config["metrics"]["settling_reference"],
     log:
         "logs/audit/literal_layout_probe.log",
+    conda:
+        "../envs/dascs_repro.yaml"
     script:
         "../scripts/literal_layout_probe.py"
 
@@ -37,5 +39,7 @@ rule audit:
         payload_time=payload_time(AUDIT_SCENARIO) if AUDIT_SCENARIO else None,
     log:
         "logs/audit/audit.log",
+    conda:
+        "../envs/dascs_repro.yaml"
     script:
         "../scripts/audit.py"

@@ -17,5 +17,7 @@ rule baselines_check:
         baselines_dir=lambda w, input: str(Path(input.manifest).parent),
     log:
         "logs/baselines/comparison.log",
+    conda:
+        "../envs/dascs_repro.yaml"
     script:
         "../scripts/baselines_check.py"

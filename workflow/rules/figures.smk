@@ -15,10 +15,14 @@ for _scenario in SCENARIOS:
              for f in figure_files(_scenario)],
         params:
             code=CODE,
-            scenario=_scenario,
+            # The scenario's block and name, for the captions (a mapping: Snakemake's lint
+            # takes a plain "paper" for a hard-coded prefix of paper_figures/).
+            scenario={"name": _scenario, **config["scenarios"][_scenario]},
             payload_time=payload_time(_scenario),
             controllers=scenario_controllers(_scenario),
         log:
             f"logs/figures/{_scenario}.log",
+        conda:
+            "../envs/dascs_repro.yaml"
         script:
             "../scripts/figures.py"

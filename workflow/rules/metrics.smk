@@ -11,6 +11,8 @@ rule metrics:
         settling_reference=config["metrics"]["settling_reference"],
     log:
         "logs/metrics/{scenario}/{controller}.log",
+    conda:
+        "../envs/dascs_repro.yaml"
     script:
         "../scripts/metrics.py"
 

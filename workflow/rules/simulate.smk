@@ -9,5 +9,7 @@ rule simulate:
         run_config=lambda w: run_config(config, w.scenario, w.controller),
     log:
         "logs/simulate/{scenario}/{controller}.log",
+    conda:
+        "../envs/dascs_repro.yaml"
     script:
         "../scripts/simulate.py"

@@ -14,5 +14,7 @@ rule table2:
         compare_with_paper=lambda w: compares_with_paper(config["scenarios"][w.scenario]),
     log:
         "logs/tables/{scenario}.log",
+    conda:
+        "../envs/dascs_repro.yaml"
     script:
         "../scripts/table2.py"
