@@ -9,10 +9,10 @@ CORES  ?= 2
 
 .PHONY: reproduce test lint baselines-check baselines-update benchmark report tune clean
 
-# Measured on a fresh clone of this repository (2-core machine, pip's cache warm): 35 s.
+# Measured on fresh clones (2 shared cores, pip's cache warm): 33 s idle, 62 s busy.
 $(STAMP): requirements.lock pyproject.toml
-	@echo "Setting up $(VENV) with the versions pinned in requirements.lock (about 30-60 s;"
-	@echo "again only when requirements.lock or pyproject.toml change) ..."
+	@echo "Setting up $(VENV) with the versions pinned in requirements.lock: about 30 s to a"
+	@echo "minute, once (again only when requirements.lock or pyproject.toml change) ..."
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
 	$(BIN)/python -m pip install --quiet -c requirements.lock -e '.[test]'
