@@ -18,9 +18,9 @@ Measured, each repeated ``--repeat`` times (min and median reported):
 * an 8-run sweep (4 scenarios x 2 controllers) at ``--cores 1`` and ``--cores 2``:
   parallel efficiency = T1 / (2 T2).
 
-Targets (never asserted in tests): closed loop <= 1.5 s per 10 s run; controller and
-state exchange <= 15 % of it; controller step <= 20 us; default pipeline <= 30 s;
-parallel efficiency >= 85 %.
+Targets (:data:`TARGETS`, never asserted in tests; the table prints each with met / not
+met): closed loop <= 1.5 s per 10 s run; controller and state exchange <= 15 % of it;
+controller step <= 20 us; default pipeline <= 30 s; parallel efficiency >= 85 %.
 """
 
 from __future__ import annotations
@@ -196,27 +196,72 @@ def main() -> None:
         results["sweep8"] = {"cores1_s": t1, "cores2_s": t2, "parallel_efficiency": t1 / (2 * t2)}
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     Path(args.out).write_text(json.dumps(results, indent=2) + "\n")
-    _print_table(results)
+    print(format_table(results))
 
 
-def _print_table(r: dict) -> None:
-    print(f"{'quantity':44s} " + " ".join(f"{c:>14s}" for c in r["controllers"]))
-    rows = [("closed loop, 10 s run: min / median (s)", lambda c: f"{c['closed_loop_s']['min']:.2f} / {c['closed_loop_s']['median']:.2f}"),
-            ("open loop, same motion: min / median (s)", lambda c: f"{c['open_loop_s']['min']:.2f} / {c['open_loop_s']['median']:.2f}"),
-            ("controller + state exchange share", lambda c: f"{100 * c['controller_share']:.1f} %"),
-            ("controller step alone (us, six legs)", lambda c: f"{c['controller_step_us']:.1f}"),
-            ("state read alone (us)", lambda c: f"{c['read_state_us']:.1f}"),
-            ("six forces applied alone (us)", lambda c: f"{c['set_forces_us']:.1f}"),
-            ("Newton iterations per step", lambda c: f"{c['newton_iterations_per_step']:.2f}"),
-            ("peak memory of one run (MB)", lambda c: f"{c['peak_memory_mb']:.0f}"),
-            ("writing the run's files: min (s)", lambda c: f"{c['write_run_s']['min']:.2f}")]
-    for label, fmt in rows:
-        print(f"{label:44s} " + " ".join(f"{fmt(c):>14s}" for c in r["controllers"].values()))
+#: The targets (issue #7), as in README's performance table: row key -> (comparison,
+#: bound, how the bound is printed). Never asserted in tests; the table says met / not met.
+TARGETS = {
+    "closed_loop": ("<=", 1.5, "<= 1.5 s"),
+    "share": ("<=", 0.15, "<= 15 %"),
+    "controller_step": ("<=", 20.0, "<= 20 us"),
+    "pipeline": ("<=", 30.0, "<= 30 s"),
+    "efficiency": (">=", 0.85, ">= 85 %"),
+}
+#: Per-controller rows: label, the value in a controller's results, how it is printed,
+#: and the target it is held to (None: no target).
+_CONTROLLER_ROWS = (
+    ("closed loop, 10 s run: min / median (s)", lambda c: c["closed_loop_s"]["min"],
+     lambda c: f"{c['closed_loop_s']['min']:.2f} / {c['closed_loop_s']['median']:.2f}",
+     "closed_loop"),
+    ("open loop, same motion: min / median (s)", None,
+     lambda c: f"{c['open_loop_s']['min']:.2f} / {c['open_loop_s']['median']:.2f}", None),
+    ("controller + state exchange share", lambda c: c["controller_share"],
+     lambda c: f"{100 * c['controller_share']:.1f} %", "share"),
+    ("controller step alone (us, six legs)", lambda c: c["controller_step_us"],
+     lambda c: f"{c['controller_step_us']:.1f}", "controller_step"),
+    ("state read alone (us)", None, lambda c: f"{c['read_state_us']:.1f}", None),
+    ("six forces applied alone (us)", None, lambda c: f"{c['set_forces_us']:.1f}", None),
+    ("Newton iterations per step", None, lambda c: f"{c['newton_iterations_per_step']:.2f}", None),
+    ("peak memory of one run (MB)", None, lambda c: f"{c['peak_memory_mb']:.0f}", None),
+    ("writing the run's files: min (s)", None, lambda c: f"{c['write_run_s']['min']:.2f}", None),
+)
+
+
+def verdict(target: str, values: dict) -> str:
+    """``"<= 1.5 s: met"``, or ``"<= 1.5 s: not met (DASCS)"`` naming who misses it.
+
+    ``values``: name (a controller, or ``""`` for a whole-pipeline figure) -> value.
+    """
+    op, bound, shown = TARGETS[target]
+    missed = [name for name, v in values.items() if not (v <= bound if op == "<=" else v >= bound)]
+    if not missed:
+        return f"{shown}: met"
+    named = [n for n in missed if n]
+    return f"{shown}: not met" + (f" ({', '.join(named)})" if named else "")
+
+
+def format_table(r: dict) -> str:
+    """The benchmark's table: one column per controller, then the target and whether the
+    run met it."""
+    names = list(r["controllers"])
+    lines = [f"{'quantity':44s} " + " ".join(f"{c:>14s}" for c in names) + "   target"]
+    for label, value, shown, target in _CONTROLLER_ROWS:
+        row = f"{label:44s} " + " ".join(f"{shown(c):>14s}" for c in r["controllers"].values())
+        if target:
+            row += "   " + verdict(target, {n: value(c) for n, c in r["controllers"].items()})
+        lines.append(row.rstrip())
     if "pipeline_from_clean_s" in r:
-        print(f"{'default snakemake --cores 2 from clean (s)':44s} {r['pipeline_from_clean_s']:14.1f}")
-        s = r["sweep8"]
-        print(f"{'8-run sweep: cores 1 / cores 2 (s)':44s} {s['cores1_s']:9.1f} / {s['cores2_s']:.1f}")
-        print(f"{'parallel efficiency on 2 cores':44s} {100 * s['parallel_efficiency']:13.1f} %")
+        sweep, pad = r["sweep8"], " " * 15 * (len(names) - 1)
+        times = f"{sweep['cores1_s']:.1f} / {sweep['cores2_s']:.1f}"
+        efficiency = f"{100 * sweep['parallel_efficiency']:.1f} %"
+        lines += [f"{'default snakemake --cores 2 from clean (s)':44s} "
+                  f"{r['pipeline_from_clean_s']:14.1f}{pad}   "
+                  + verdict("pipeline", {"": r["pipeline_from_clean_s"]}),
+                  f"{'8-run sweep: cores 1 / cores 2 (s)':44s} {times:>14s}",
+                  f"{'parallel efficiency on 2 cores':44s} {efficiency:>14s}{pad}   "
+                  + verdict("efficiency", {"": sweep["parallel_efficiency"]})]
+    return "\n".join(lines)
 
 
 if __name__ == "__main__":
