@@ -1,4 +1,4 @@
-# The same as .ci/run (README "make test", then the baseline check of docs/baselines.md)
+# The same as .ci/run (README "make test", "make lint", then the baseline check of docs/baselines.md)
 # on a clean Ubuntu runner with Python 3.11 and the versions pinned in requirements.lock.
 name: CI
 
