@@ -157,6 +157,7 @@ def sweep_config(config: dict) -> dict:
     """Four variants of the paper scenario (payload time) x two controllers = 8 runs."""
     cfg = copy.deepcopy(config)
     base = cfg["scenarios"]["paper"]
+    # Payloads at other times than the paper's 3 s: not compared with the paper.
     cfg["scenarios"] = {f"sweep{k}": copy.deepcopy(base) | {"payload": dict(base["payload"], time=2.0 + k),
                                                            "compare_with_paper": False}
                         for k in range(4)}

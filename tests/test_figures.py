@@ -174,12 +174,13 @@ def test_pairs_share_one_y_range(series, monkeypatch):
     """Figures 9/10 and 11/12 have the same y-limits, holding both controllers' data
     (SMRAC's errors are 3x DASCS's here, so fitted limits would differ)."""
     built = all_figures(series, monkeypatch)
-    for kind, column, (a, b) in (("eps", "eps", ("fig09_sync_errors_DASCS", "fig10_sync_errors_SMRAC")),
-                                 ("qe", "qe", ("fig11_tracking_errors_DASCS",
-                                               "fig12_tracking_errors_SMRAC"))):
+    pairs = {"eps": ("fig09_sync_errors_DASCS", "fig10_sync_errors_SMRAC"),
+             "qe": ("fig11_tracking_errors_DASCS", "fig12_tracking_errors_SMRAC")}
+    for kind, (a, b) in pairs.items():
         lim = built[a].axes[0].get_ylim()
         assert built[b].axes[0].get_ylim() == lim
-        values = np.concatenate([series[c][[f"{column}{i}" for i in range(1, 7)]].to_numpy().ravel()
+        columns = [f"{kind}{i}" for i in range(1, 7)]
+        values = np.concatenate([series[c][columns].to_numpy().ravel()
                                  for c in ("DASCS", "SMRAC")]) * 1000
         span = values.max() - values.min()
         assert lim == pytest.approx((values.min() - 0.05 * span, values.max() + 0.05 * span),

@@ -137,8 +137,8 @@ def test_nan_rendered_as_dash(paper):
 def controllers_table(paper):
     """A scenario that is not the paper's: the same controllers as `table`, compared with
     the first listed (SMRAC = 1.2 mm max, 0.25 mm mean on every row)."""
-    dascs = fake_metrics(2 * paper["DASCS_max"].astype(float), 2 * paper["DASCS_mean"].astype(float),
-                         order=paper["quantity"])
+    dascs = fake_metrics(2 * paper["DASCS_max"].astype(float),
+                         2 * paper["DASCS_mean"].astype(float), order=paper["quantity"])
     smrac = fake_metrics(np.full(15, 1.2), np.full(15, 0.25))
     pid = fake_metrics(np.zeros(15), np.zeros(15))
     return tables.build_table2({"SMRAC": smrac, "DASCS": dascs, "PID": pid}, paper,

@@ -40,7 +40,8 @@ def test_lint_fails_on_a_rule_without_environment(tmp_path):
     """The check above can fail: a rule with a script and no conda environment is a lint."""
     repo = make_repo(tmp_path / "repo", base_config())
     rules = repo / "workflow" / "rules" / "metrics.smk"
-    rules.write_text(rules.read_text().replace('    conda:\n        "../envs/dascs_repro.yaml"\n', ""))
+    conda = '    conda:\n        "../envs/dascs_repro.yaml"\n'
+    rules.write_text(rules.read_text().replace(conda, ""))
     result = snakemake(repo, "--lint", check=False)
     assert result.returncode == 1
     assert re.search(r"Lints for rule metrics .*\n.*Specify a conda environment", result.stdout)
@@ -52,7 +53,8 @@ def test_environment_pins_the_lock():
     assert env_files(), "no conda environment under workflow/envs/"
     lock = [line.strip() for line in LOCK.read_text().splitlines()
             if line.strip() and not line.startswith("#")]
-    requires = re.search(r'requires-python = ">=(\d+\.\d+),<', (ROOT / "pyproject.toml").read_text())
+    pyproject = (ROOT / "pyproject.toml").read_text()
+    requires = re.search(r'requires-python = ">=(\d+\.\d+),<', pyproject)
     for env in env_files():
         lines = pip_lines(env)
         assert lines[-1] == PACKAGE_LINE
