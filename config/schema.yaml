@@ -211,7 +211,7 @@ properties:
         ki: {$ref: "#/$defs/nonnegative", description: "PID integral gain, N/(m s); required for pid"}
         kd: {$ref: "#/$defs/nonnegative", description: "PID derivative gain, N s/m; required for pid"}
   scenarios:
-    description: One entry per simulated scenario; `paper` reproduces Section 4.2.
+    description: One entry per simulated scenario; `paper` reproduces Section 4.2 (compare_with_paper).
     type: object
     minProperties: 1
     propertyNames: {$ref: "#/$defs/name"}
@@ -270,6 +270,14 @@ properties:
         overrides:
           description: "optional: config values this scenario changes, {dotted path under plant, solver or controllers: value} (studies generate these)"
           type: object
+        compare_with_paper:
+          type: boolean
+          description: >
+            optional, default false. true: the scenario reproduces the paper's experiment
+            (circle of eq. 42: radius 0.1 m, 1 Hz, centre z = 0.5 m; a 40 kg payload at
+            t = 3 s), which is checked, and its Table 2 is set against the paper's. false:
+            its Table 2 compares the controllers with each other (ratios to the first of
+            its controllers)
   metrics:
     description: Settling-time figures after the payload step.
     type: object

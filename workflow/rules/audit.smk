@@ -15,6 +15,8 @@ rule literal_layout_probe:
         metrics=config["metrics"],
     log:
         "logs/audit/literal_layout_probe.log",
+    conda:
+        "../envs/dascs_repro.yaml"
     script:
         "../scripts/literal_layout_probe.py"
 
@@ -36,5 +38,7 @@ rule audit:
         metrics=config["metrics"],
     log:
         "logs/audit/audit.log",
+    conda:
+        "../envs/dascs_repro.yaml"
     script:
         "../scripts/audit.py"
