@@ -25,6 +25,7 @@ include: "workflow/rules/tables.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/audit.smk"
 include: "workflow/rules/baselines.smk"
+include: "workflow/rules/studies.smk"
 
 
 rule all:

@@ -159,9 +159,11 @@ def sweep_config(config: dict) -> dict:
     base = cfg["scenarios"]["paper"]
     # Payloads at other times than the paper's 3 s: not compared with the paper.
     cfg["scenarios"] = {f"sweep{k}": copy.deepcopy(base) | {"payload": dict(base["payload"], time=2.0 + k),
-                                                           "compare_with_paper": False}
+                                                           "compare_with_paper": False,
+                                                           "controllers": ["SMRAC", "DASCS"]}
                         for k in range(4)}
-    cfg.pop("tuning", None)  # its robustness set varies `paper`, which the sweep replaces
+    for section in ("tuning", "studies"):  # they vary `paper`, which the sweep replaces
+        cfg.pop(section, None)
     return cfg
 
 

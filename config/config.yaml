@@ -126,6 +126,14 @@ controllers:
     # "consistent" uses eps_i - eps_(i-1) as eqs. (8) and (14) require. "literal" is
     # kept selectable.
     coupling_reading: consistent
+  # Not in the paper: a decentralized PID on q_e with fixed gains, the baseline that shows
+  # what adaptation itself adds. Gains: stage 3 of `dascs-repro tune`, the same robust
+  # objective as the adaptive controllers' (README "How the gains were chosen").
+  PID:
+    type: pid
+    kp: 11133.0                    # N/m
+    ki: 111330.0                   # N/(m s)
+    kd: 354.0                      # N s/m
 
 scenarios:
   paper:                           # Section 4.2: circle, 40 kg payload at t = 3 s
@@ -149,7 +157,8 @@ scenarios:
     # Not in the paper (ideal sensors): white Gaussian noise on the controller's q and q',
     # e.g. {position_std: 1.0e-6, velocity_std: 1.0e-3, seed: 1}; null: none.
     sensor_noise: null
-    controllers: [SMRAC, DASCS]
+    # PID is context, not part of the paper (its tables and figures label it so).
+    controllers: [SMRAC, DASCS, PID]
     # This scenario reproduces the paper's experiment (eq. 42 and the 40 kg payload at
     # t = 3 s; checked when the config is read), so its Table 2 is set against the
     # paper's. Optional, default false: Table 2 then compares the controllers with each
@@ -201,6 +210,73 @@ tuning:
     sensor_noise:                  # 1 um on the leg lengths, 1 mm/s on their rates, 30 s
       sensor_noise: {position_std: 1.0e-6, velocity_std: 1.0e-3, seed: 1}
       duration: 30.0
+  # A margin on the adaptation rates: a candidate counts only if its controller also
+  # survives the whole set with every rate of eq. (25) times this factor. Without it the
+  # search ends where the start at rest just survives (the previous tuning ended at the
+  # edge of 2 T_s) and any added loop gain crosses that edge: a heavier plant, or DASCS's
+  # alpha, beta (a first search without it found no stable alpha > 0, beta > 0 at all).
+  rate_margin: 3.0
   growth_check:                    # "bounded" made testable
     window: 5.0                    # s
     max_growth: 0.10               # max |q_e| of the last window <= 1.1 x the one before
+
+# Studies: where the paper's claims hold (`snakemake --cores 2 studies`; not part of `all`;
+# README "Where the paper's claims hold"). A key is a dotted path into the config (under
+# plant, solver, controllers) or into the base scenario. Each point is a generated
+# scenario `{study}-{index:03d}`; a failed point is recorded, not an error.
+studies:
+  adaptation_rate:
+    description: "every adaptation rate of eq. (25), for both controllers alike"
+    base: paper
+    values:
+      controllers.common.adaptation_rate_scale: [0.001, 0.003, 0.01, 0.03, 0.1, 0.3, 1.0, 3.0, 10.0]
+  alpha_beta:
+    description: "DASCS's alpha and beta, zero included (an ablation outside the paper's alpha, beta > 0)"
+    base: paper
+    fixed: {controllers.DASCS.type: dascs_ablation}
+    grid:
+      - {controllers.DASCS.alpha: [0.0, 1.0, 2.0, 5.0, 10.0, 20.0, 50.0]}
+      - {controllers.DASCS.beta: [0.0, 0.3, 1.0, 3.0, 10.0, 30.0, 100.0]}
+  sample_period:
+    description: "the controller's sample period (the solver step follows it below 1 ms)"
+    base: paper
+    values:
+      sample_period: [0.00025, 0.0005, 0.001, 0.002, 0.004, 0.005]
+      solver.step: [0.00025, 0.0005, 0.001, 0.001, 0.001, 0.001]
+  sensor_noise:
+    description: "white noise on the measured leg lengths (and 1 mm/s per um on their rates), three seeds"
+    base: paper
+    fixed: {sensor_noise: {position_std: 0.0, velocity_std: 0.0, seed: 1}}
+    grid:
+      - sensor_noise.position_std: [0.0, 1.0e-6, 2.0e-6, 5.0e-6, 1.0e-5]
+        sensor_noise.velocity_std: [0.0, 1.0e-3, 2.0e-3, 5.0e-3, 1.0e-2]
+      - {sensor_noise.seed: [1, 2, 3]}
+  payload:
+    description: "the payload's mass and the time it lands"
+    base: paper
+    grid:
+      - {payload.mass: [0.0, 10.0, 20.0, 40.0, 60.0, 80.0]}
+      - {payload.time: [1.0, 2.0, 3.0, 5.0]}
+  initial_condition:
+    description: "a start on the desired motion against a start at rest"
+    base: paper
+    values:
+      initial_condition: [desired, rest]
+  masses:
+    description: "the platform's and the legs' masses (and the platform's inertia) -50 % ... +50 %, gains fixed"
+    base: paper
+    values:
+      plant.platform.mass: [2.46, 3.69, 4.92, 6.15, 7.38]
+      plant.platform.inertia: [[0.045, 0.045, 0.09], [0.0675, 0.0675, 0.135], [0.09, 0.09, 0.18],
+                               [0.1125, 0.1125, 0.225], [0.135, 0.135, 0.27]]
+      plant.leg.cylinder_mass: [5.145, 7.7175, 10.29, 12.8625, 15.435]
+      plant.leg.piston_mass: [1.0, 1.5, 2.0, 2.5, 3.0]
+  actuator_lag:
+    description: "a first-order lag on the commanded leg force (the paper's actuators are ideal)"
+    base: paper
+    values:
+      plant.actuator_time_constant: [0.0, 0.001, 0.002, 0.005, 0.01, 0.02]
+
+# How the studies run: this many runs a job, so that starting Python and importing
+# Exudyn, numpy and pandas (1-2 s) is paid once per batch rather than once per run.
+study_batch_size: 10

@@ -73,6 +73,11 @@ $defs:
       a: {$ref: "#/$defs/nonnegative", description: "leakage of a, 1/s"}
       b: {$ref: "#/$defs/nonnegative", description: "leakage of b, 1/s"}
       c: {$ref: "#/$defs/nonnegative", description: "leakage of c, 1/s"}
+  study_axis:
+    description: "one axis of a study: {dotted key: [values]}; the keys of an axis move together (lists of one length)"
+    type: object
+    minProperties: 1
+    additionalProperties: {type: array, minItems: 1}
   sensor_noise:
     description: "white Gaussian noise on the controller's q and q' (the time series keeps the true q); null: none"
     anyOf:
@@ -244,7 +249,7 @@ properties:
               additionalProperties: false
               required: [mass, time, inertia]
               properties:
-                mass: {$ref: "#/$defs/positive", description: "kg"}
+                mass: {$ref: "#/$defs/nonnegative", description: "kg (0: a payload event that adds nothing)"}
                 time: {$ref: "#/$defs/nonnegative",
                        description: "s, a control sample time inside the run"}
                 inertia:
@@ -267,6 +272,9 @@ properties:
         joint_layout: {enum: [literal, conventional],
                        description: "optional override of plant.geometry.joint_layout"}
         sensor_noise: {$ref: "#/$defs/sensor_noise", description: "optional; null or absent: perfect sensors"}
+        record_failure:
+          type: boolean
+          description: "optional, default false: a failed run is recorded (a time series without samples, the cause in its metadata) instead of failing its job; study points set it"
         overrides:
           description: "optional: config values this scenario changes, {dotted path under plant, solver or controllers: value} (studies generate these)"
           type: object
@@ -298,9 +306,11 @@ properties:
     description: "optional: the robust objective of `dascs-repro tune` (dascs_repro.tuning)"
     type: object
     additionalProperties: false
-    required: [scenario, robustness, growth_check]
+    required: [scenario, robustness, growth_check, rate_margin]
     properties:
       scenario: {type: string, description: "the scenario every robustness member varies"}
+      rate_margin: {type: number, minimum: 1,
+                    description: "a candidate counts only if it also survives the set with every adaptation rate times this"}
       robustness:
         description: "members of the robustness set: name -> {dotted scenario key: value} ({} = the scenario itself)"
         type: object
@@ -315,3 +325,50 @@ properties:
         properties:
           window: {$ref: "#/$defs/positive", description: "window length, s"}
           max_growth: {$ref: "#/$defs/nonnegative", description: "largest allowed relative growth"}
+  studies:
+    description: "optional: studies of where the paper's claims hold (`snakemake studies`, not part of `all`); a key is a dotted path into the config (under plant, solver, controllers) or into the base scenario"
+    type: object
+    propertyNames: {$ref: "#/$defs/name"}
+    additionalProperties:
+      description: "a study: exactly one of values, grid, random"
+      type: object
+      additionalProperties: false
+      required: [description, base]
+      properties:
+        description: {type: string, description: "what the study asks, for its summary"}
+        base: {type: string, description: "the scenario every point varies"}
+        controllers:
+          description: "controllers to run (default: the base scenario's)"
+          type: array
+          items: {type: string}
+          minItems: 1
+          uniqueItems: true
+        fixed: {type: object, description: "{dotted key: value} applied to every point before the varied keys"}
+        values: {$ref: "#/$defs/study_axis", description: "one axis: a list of values (several keys zipped)"}
+        grid:
+          description: "two axes: every combination of their values"
+          type: array
+          items: {$ref: "#/$defs/study_axis"}
+          minItems: 2
+          maxItems: 2
+        random:
+          description: "seeded uniform samples of each key in [low, high] (log-uniform for the keys in log)"
+          type: object
+          additionalProperties: false
+          required: [samples, seed, ranges]
+          properties:
+            samples: {type: integer, minimum: 1, description: "number of points"}
+            seed: {type: integer, minimum: 0, description: "seed of the sampler"}
+            ranges:
+              description: "{dotted key: [low, high]}"
+              type: object
+              minProperties: 1
+              additionalProperties: {type: array, items: {type: number}, minItems: 2, maxItems: 2}
+            log:
+              description: "keys sampled log-uniformly (low > 0)"
+              type: array
+              items: {type: string}
+  study_batch_size:
+    description: "optional, default 10: runs of a study simulated by one job (its metrics too)"
+    type: integer
+    minimum: 1

@@ -226,6 +226,11 @@ def test_config_and_version_changes_are_reported(setup, config):
     result = compare(root, changed)
     assert result.passed
     for p in result.provenance:
+        assert p.version_changes == ("numpy: 2.4.6 -> 9.9.9",)
+        if config["controllers"][p.run.split("/")[1]]["type"] == "pid":
+            # a fixed-gain PID uses none of the common (adaptive) gains
+            assert p.baseline_hash == p.now_hash and p.config_changes == ()
+            continue
         assert p.baseline_hash != p.now_hash and not p.stale
         assert p.config_changes == (f"common_gains.initial_gains.k0: "
                                     f"{config['controllers']['common']['initial_gains']['k0']!r}"
@@ -291,7 +296,8 @@ def test_gain_change_in_a_short_run_fails_the_comparison(tmp_path, config):
     scenario = next(iter(short["scenarios"].values()))
     scenario.update(duration=1.0, payload={**scenario["payload"], "time": 0.5})
     short["scenarios"] = {"short": scenario}
-    short.pop("tuning", None)  # it varies `paper`, which this config replaces
+    for section in ("tuning", "studies"):  # they vary `paper`, which this config replaces
+        short.pop(section, None)
     dascs = next(c for c in scenario["controllers"]
                  if short["controllers"][c]["type"].startswith("dascs"))
     assert short["controllers"][dascs]["beta"] > 0, "the test perturbs a non-zero beta"

@@ -13,7 +13,8 @@ from dascs_repro.simulate import TIME_SERIES_COLUMNS
 def short_config(tmp_path, config):
     cfg = dict(config, scenarios={"short": dict(config["scenarios"]["paper"], duration=0.5,
                                                 payload=None, compare_with_paper=False)})
-    cfg.pop("tuning")  # it varies `paper`, which this config replaces
+    for section in ("tuning", "studies"):  # they vary `paper`, which this config replaces
+        cfg.pop(section)
     path = tmp_path / "config.yaml"
     path.write_text(yaml.safe_dump(cfg))
     return path
@@ -31,7 +32,7 @@ def test_simulate_writes_series_and_metadata(tmp_path, short_config, capsys):
 
 
 @pytest.mark.parametrize("args, message", [
-    (["--scenario", "short", "--controller", "PID"], "controller 'PID' is not in `controllers`"),
+    (["--scenario", "short", "--controller", "LQR"], "controller 'LQR' is not in `controllers`"),
     (["--scenario", "nope", "--controller", "DASCS"], "scenario 'nope' is not in `scenarios`"),
 ])
 def test_unknown_names_are_configuration_errors(tmp_path, short_config, capsys, args, message):

@@ -83,7 +83,7 @@ BAD_INPUTS = [
     Case("zero-mass", (("set", "plant.platform.mass", 0),),
          "config key `plant.platform.mass` = 0: must be a finite number > 0 (kg)"),
     Case("negative-payload-mass", (("set", f"{P}.payload.mass", -40),),
-         "config key `scenarios.paper.payload.mass` = -40: must be a finite number > 0 (kg)"),
+         "config key `scenarios.paper.payload.mass` = -40: must be a finite number >= 0 (kg"),
     Case("zero-radius", (("set", "plant.geometry.base_radius", 0),),
          "config key `plant.geometry.base_radius` = 0: must be a finite number > 0 (r_B, m)"),
     Case("negative-leg-radius", (("set", "plant.leg.piston_radius", -0.015),),

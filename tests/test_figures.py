@@ -97,7 +97,7 @@ def test_overlay_draws_every_controller(series):
         assert len(ax.get_lines()) == len(lines) + 1               # + payload marker
     colors = [mcolors.to_hex(ln.get_color()) for ln in data_lines(panels[0])]
     assert colors[:2] == [plotstyle.CONTROLLER_COLORS["DASCS"], plotstyle.CONTROLLER_COLORS["SMRAC"]]
-    assert colors[2] == plotstyle.FALLBACK_COLORS[0]
+    assert colors[2] == plotstyle.CONTROLLER_COLORS["PID"]
     # eps plotted as 1000·eps (the unit of the axis label).
     np.testing.assert_array_equal(data_lines(panels[1])[1].get_ydata(),
                                   three["SMRAC"]["eps2"] * 1000)
@@ -138,11 +138,11 @@ def test_paths_in_mm(series):
 
 
 def test_controller_colors_deterministic():
-    names_ = ["PID", "SMRAC", "LQR", "DASCS"]
+    names_ = ["PID", "SMRAC", "LQR", "MPC", "DASCS"]
     first, second = plotstyle.controller_colors(names_), plotstyle.controller_colors(names_)
     assert first == second
-    assert first == {"PID": plotstyle.FALLBACK_COLORS[0], "SMRAC": "#1f77b4",
-                     "LQR": plotstyle.FALLBACK_COLORS[1], "DASCS": "#d62728"}
+    assert first == {"PID": "#6e6e6e", "SMRAC": "#1f77b4", "LQR": plotstyle.FALLBACK_COLORS[0],
+                     "MPC": plotstyle.FALLBACK_COLORS[1], "DASCS": "#d62728"}
     assert not {"#d62728", "#1f77b4"} & set(plotstyle.FALLBACK_COLORS)
 
 

@@ -74,8 +74,10 @@ def base_config() -> dict:
 def short_config() -> dict:
     """The default config with two short scenarios only: `paper` cut to 1 s (payload at
     0.5 s, so not compared with the paper) and `second`: 0.5 s, `paper`'s last controller
-    only, no payload; the settling hold shortened to match."""
+    only, no payload; the settling hold shortened to match. No studies: theirs vary the
+    10 s `paper` (a payload at 5 s does not fit in 1 s)."""
     config = base_config()
+    config.pop("studies", None)
     config["metrics"]["settling_hold"] = SHORT_SETTLING_HOLD
     paper = copy.deepcopy(config["scenarios"]["paper"])
     paper["duration"] = 1.0

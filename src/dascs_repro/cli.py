@@ -36,11 +36,13 @@ def _tune(args) -> None:
     if "tuning" not in config:
         raise ConfigError(f"{args.config} has no `tuning` section: the robust objective's set "
                           "(config/config.yaml shows one)")
-    result = tune(config, workers=args.workers)
+    result = tune(config, workers=args.workers,
+                  checkpoint=Path(args.out).with_suffix(".stage1.json"))
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     write_tuning(result, args.out)
-    summary = {k: result[k] for k in ("objective", "common", "common_J_smrac", "stage1_passes",
-                                      "stage1_stopped_by_rule", "alpha", "beta", "dascs_J")}
+    summary = {k: result.get(k) for k in ("objective", "common", "common_J_smrac",
+                                          "stage1_passes", "stage1_stopped_by_rule", "alpha",
+                                          "beta", "dascs_J", "pid", "pid_J")}
     print(json.dumps(summary, indent=2))
 
 

@@ -17,6 +17,7 @@ last one. Every error is a
 from __future__ import annotations
 
 import difflib
+import functools
 import json
 import math
 from pathlib import Path
@@ -175,19 +176,29 @@ def validate_config(config) -> None:
         # the variants of a bad scenario would repeat its errors: judge them once it is valid
         if "tuning" in config and not scenario_errors.get(config["tuning"]["scenario"]):
             errors += _tuning_errors(config, config["tuning"])
+        for name, spec in config.get("studies", {}).items():
+            if not scenario_errors.get(spec["base"]):
+                errors += _study_errors(config, name, spec)
     if errors:
         raise ConfigError("\n".join(errors))
 
 
 # --- schema ----------------------------------------------------------------------------
 
+@functools.cache
 def _schema() -> dict:
+    """config/schema.yaml, read once (callers do not modify it)."""
     with open(SCHEMA_PATH) as fh:
         return yaml.safe_load(fh)
 
 
+@functools.cache
+def _validator() -> jsonschema.Draft202012Validator:
+    return jsonschema.Draft202012Validator(_schema())
+
+
 def _check_schema(config, schema: dict) -> None:
-    validator = jsonschema.Draft202012Validator(schema)
+    validator = _validator() if schema is _schema() else jsonschema.Draft202012Validator(schema)
     errors = sorted(validator.iter_errors(config), key=lambda e: list(map(str, e.absolute_path)))
     messages = [m for e in errors for m in _schema_messages(e, schema, validator)]
     if messages:
@@ -436,12 +447,20 @@ def _overridden_config(config, sc: dict, where: str) -> tuple[dict, list[str]]:
 
     try:
         overridden = config_for(config, sc, where)
-        _check_schema({**overridden, "scenarios": {_VARIANT: {
-            k: v for k, v in sc.items() if k != "overrides"}}}, _schema())
+        _check_schema(_probe(overridden, {k: v for k, v in sc.items() if k != "overrides"}),
+                      _schema())
     except ConfigError as err:
         return config, [f"{where}: {line}" for line in str(err).splitlines()]
     errors = [*_leg_errors(overridden["plant"]["leg"]), *_controller_errors(overridden)]
     return overridden, [f"{where}: {line}" for line in errors]
+
+
+def _probe(config, scenario: dict) -> dict:
+    """A config of the sections a scenario's runs read and this one scenario (named
+    :data:`_VARIANT`): what the schema must accept of a variant, without the config's
+    other scenarios, studies and tuning (validated once, not once per variant)."""
+    return {**{k: config[k] for k in ("plant", "solver", "controllers", "metrics")},
+            "scenarios": {_VARIANT: scenario}}
 
 
 def _tuning_errors(config, tuning: dict):
@@ -456,6 +475,50 @@ def _tuning_errors(config, tuning: dict):
         yield from variant_errors(config, base, overrides, f"tuning.robustness.{member}")
 
 
+def _study_errors(config, name: str, spec: dict):
+    """A study's base, controllers and way of varying, then every point as a scenario."""
+    from .studies import point_values
+
+    where = f"studies.{name}"
+    known = list(config["scenarios"])
+    if spec["base"] not in known:
+        yield (f"config key `{where}.base` = {spec['base']!r}{_did_you_mean(spec['base'], known)}"
+               f": must name a scenario of `scenarios` (known: {', '.join(known)})")
+        return
+    controllers = [c for c in config["controllers"] if c != "common"]
+    for c in spec.get("controllers", []):
+        if c not in controllers:
+            yield (f"config key `{where}.controllers` names {c!r}{_did_you_mean(c, controllers)}: "
+                   f"must name controllers of `controllers` (known: {', '.join(controllers)})")
+    ways = [w for w in ("values", "grid", "random") if w in spec]
+    if len(ways) != 1:
+        yield (f"config key `{where}`: must have exactly one of values, grid, random "
+               f"(has {', '.join(ways) or 'none'})")
+        return
+    axes = [spec["values"]] if "values" in spec else spec.get("grid", [])
+    for k, axis in enumerate(axes):
+        lengths = {key: len(v) for key, v in axis.items()}
+        if len(set(lengths.values())) > 1:
+            label = f"{where}.values" if "values" in spec else f"{where}.grid[{k}]"
+            yield (f"config key `{label}`: the keys of an axis move together, so their lists "
+                   f"must have one length (they have {lengths})")
+            return
+    if "random" in spec:
+        random = spec["random"]
+        for key, (low, high) in random["ranges"].items():
+            if not low < high or (key in random.get("log", []) and low <= 0):
+                yield (f"config key `{where}.random.ranges.{key}` = {[low, high]}: must be "
+                       f"[low, high] with low < high{' and low > 0 (log)' if key in random.get('log', []) else ''}")
+        for key in random.get("log", []):
+            if key not in random["ranges"]:
+                yield f"config key `{where}.random.log` names {key!r}, which is not in its ranges"
+    fixed = spec.get("fixed", {})
+    errors = []
+    for point in point_values(spec):
+        errors += variant_errors(config, spec["base"], {**fixed, **point}, where)
+    yield from dict.fromkeys(errors)  # one message for a defect every point shares
+
+
 def variant_errors(config, base: str, overrides: dict, where: str) -> list[str]:
     """Errors of scenario ``base`` with ``overrides`` applied
     (:func:`~dascs_repro.variants.variant_scenario`), each naming ``where``."""
@@ -466,7 +529,7 @@ def variant_errors(config, base: str, overrides: dict, where: str) -> list[str]:
     except ConfigError as err:
         return [str(err)]
     try:
-        _check_schema({**config, "scenarios": {_VARIANT: scenario}}, _schema())
+        _check_schema(_probe(config, scenario), _schema())
     except ConfigError as err:
         return [line.replace(f"scenarios.{_VARIANT}", where) for line in str(err).splitlines()]
     return list(_scenario_errors(config, _VARIANT, scenario, where))
@@ -496,28 +559,40 @@ def _reach_errors(config, where: str, sc: dict):
     geometry_cfg = dict(config["plant"]["geometry"])
     if "joint_layout" in sc:
         geometry_cfg["joint_layout"] = sc["joint_layout"]
-    geometry = geometry_from_config(geometry_cfg)
     leg = config["plant"]["leg"]
+    inputs = {key: sc[key] for key in ("trajectory", "duration", "sample_period")}
+    found = _reach_problems(json.dumps([geometry_cfg, leg["min_length"], leg["max_length"], inputs],
+                                       sort_keys=True))
+    yield from (f"config key `{where}.trajectory`: {problem}" for problem in found)
+
+
+@functools.lru_cache(maxsize=256)
+def _reach_problems(inputs_json: str) -> tuple[str, ...]:
+    """The reachability problems of a trajectory (cached: the points of a study share it)."""
+    geometry_cfg, lo, hi, sc = json.loads(inputs_json)
+    return tuple(_reach_texts(geometry_from_config(geometry_cfg), lo, hi, sc))
+
+
+def _reach_texts(geometry, lo: float, hi: float, sc: dict):
     t = np.arange(max(1, int(round(sc["duration"] / sc["sample_period"])))) * sc["sample_period"]
     pose, _, _ = desired_pose(sc["trajectory"], t)
     s = leg_vectors(geometry, pose)
     q = np.linalg.norm(s, axis=-1)
-    lo, hi = leg["min_length"], leg["max_length"]
     below = np.argwhere(s[..., 2] <= 0)
     if below.size:
         k, i = below[0]
-        yield (f"config key `{where}.trajectory`: platform joint of leg {i + 1} is at "
+        yield (f"platform joint of leg {i + 1} is at "
                f"z = {s[k, i, 2]:.4f} m at t = {t[k]:.3f} s: the platform must stay above "
                "the base plane (z > 0)")
     outside = np.argwhere((q < lo) | (q > hi))
     if outside.size:
         k, i = outside[0]
-        yield (f"config key `{where}.trajectory`: desired length of leg {i + 1} is "
+        yield (f"desired length of leg {i + 1} is "
                f"{q[k, i]:.4f} m at t = {t[k]:.3f} s, outside the stroke [plant.leg.min_length, "
                f"plant.leg.max_length] = [{lo}, {hi}] m (eq. 7 divides by q_d > 0)")
     cond = condition_number(geometry, pose)
     worst = int(np.argmax(cond))
     if cond[worst] > MAX_CONDITION_NUMBER:
-        yield (f"config key `{where}.trajectory`: leg Jacobian is singular at t = "
+        yield (f"leg Jacobian is singular at t = "
                f"{t[worst]:.3f} s (condition number {cond[worst]:.3g} > "
                f"{MAX_CONDITION_NUMBER:g}); check plant.geometry")

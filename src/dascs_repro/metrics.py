@@ -30,8 +30,8 @@ from .atomic import atomic_output
 __all__ = [
     "LEGS", "QUANTITIES", "UNITS", "MM_PER_M", "EPS_SCALE", "METRIC_COLUMNS",
     "EXACT_COLUMNS", "PHASES", "SETTLING_REFERENCES", "SeriesError", "require_columns",
-    "required_series_columns", "quantity_values", "compute_metrics", "write_metrics",
-    "read_metrics",
+    "required_series_columns", "quantity_values", "compute_metrics", "failed_run_metrics",
+    "write_metrics", "read_metrics",
 ]
 
 #: Leg numbers, in the ring order of eq. (7).
@@ -253,6 +253,16 @@ def compute_metrics(series: pd.DataFrame, payload_time: float | None,
         tail_start = math.nan
     table["tail_envelope"], table["tail_ratio"] = _tail_trend(
         t, values, tail_start, envelope_window, int(round(n_windows)))
+    return pd.DataFrame(table, columns=list(METRIC_COLUMNS))
+
+
+def failed_run_metrics() -> pd.DataFrame:
+    """The metrics table of a recorded failed run: every row present, no number (NaN),
+    nothing settled, no phase."""
+    table = {c: np.full(len(QUANTITIES), np.nan) for c in METRIC_COLUMNS}
+    never = np.zeros(len(QUANTITIES), bool)
+    table.update(quantity=list(QUANTITIES), unit=[UNITS[q] for q in QUANTITIES],
+                 settled=never, settled_abs=never, t_max_phase=[_NO_PHASE] * len(QUANTITIES))
     return pd.DataFrame(table, columns=list(METRIC_COLUMNS))
 
 

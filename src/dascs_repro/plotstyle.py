@@ -28,8 +28,9 @@ __all__ = ["COLUMN_WIDTH", "DPI", "RC_PARAMS", "CONTROLLER_COLORS", "FALLBACK_CO
 COLUMN_WIDTH = 3.5
 #: Raster resolution of the PNG files (dots per inch).
 DPI = 200
-#: Paper Section 4.2: DASCS in red, SMRAC in blue.
-CONTROLLER_COLORS = {"DASCS": "#d62728", "SMRAC": "#1f77b4"}
+#: Paper Section 4.2: DASCS in red, SMRAC in blue; the fixed-gain PID (context, not in
+#: the paper) in grey.
+CONTROLLER_COLORS = {"DASCS": "#d62728", "SMRAC": "#1f77b4", "PID": "#6e6e6e"}
 #: Further controllers, in order of appearance (no red or blue).
 FALLBACK_COLORS = ("#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f",
                    "#bcbd22", "#17becf")

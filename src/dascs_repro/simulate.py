@@ -30,7 +30,7 @@ from .trajectories import angular_velocity, desired_leg_motion, desired_pose
 from .variants import config_for
 
 __all__ = ["SimulationError", "run_config", "initial_plant", "apply_payload_if_due",
-           "run_closed_loop", "write_run", "TIME_SERIES_COLUMNS"]
+           "run_closed_loop", "write_run", "failed_run", "TIME_SERIES_COLUMNS"]
 
 POSE_NAMES = ("x", "y", "z", "roll", "pitch", "yaw")
 LEGS = range(1, 7)
@@ -70,13 +70,16 @@ def run_config(config: dict, scenario: str, controller: str) -> dict:
         "plant": plant,
         "solver": config["solver"],
         "controller_config": config["controllers"][controller],
-        "common_gains": config["controllers"]["common"],
+        # a fixed-gain controller uses none of the common (adaptive) gains
+        "common_gains": (None if config["controllers"][controller]["type"] == "pid"
+                         else config["controllers"]["common"]),
         "trajectory": sc["trajectory"],
         "payload": sc.get("payload"),
         "duration": sc["duration"],
         "sample_period": sc["sample_period"],
         "initial_condition": sc["initial_condition"],
         "sensor_noise": sc.get("sensor_noise"),
+        "record_failure": sc.get("record_failure", False),
     }
 
 
@@ -213,6 +216,7 @@ def run_closed_loop(rc: dict) -> tuple[pd.DataFrame, dict]:
     series = pd.DataFrame(data, columns=TIME_SERIES_COLUMNS)
 
     meta = {
+        "status": "ok",
         "run_config": rc,
         "versions": _package_versions(),
         "wall_time_s": wall,
@@ -226,10 +230,30 @@ def run_closed_loop(rc: dict) -> tuple[pd.DataFrame, dict]:
     return series, meta
 
 
+def failed_run(rc: dict, error: SimulationError) -> tuple[pd.DataFrame, dict]:
+    """The record of a failed run (a run config with ``record_failure``): a time series
+    with the columns and no sample, and metadata whose ``status`` is ``failed`` with the
+    cause, so that the failure is a result and cannot be mistaken for a run."""
+    meta = {"status": "failed", "failure": str(error), "run_config": rc,
+            "versions": _package_versions()}
+    return pd.DataFrame(columns=TIME_SERIES_COLUMNS), meta
+
+
 def _json_default(value):
     if isinstance(value, np.generic):
         return value.item()
     raise TypeError(f"not JSON serializable: {type(value).__name__}")
+
+
+def _csv_text(series: pd.DataFrame) -> str:
+    """The series as CSV text, every value in :data:`CSV_FLOAT_FORMAT` (NaN as an empty
+    field): the text ``DataFrame.to_csv(index=False, float_format=...)`` writes, in a
+    third of its time (0.15 s instead of 0.45 s for a 10 s run; benchmarks/)."""
+    fmt = CSV_FLOAT_FORMAT.replace("%", "{:") + "}"
+    lines = [",".join(series.columns)]
+    for row in series.to_numpy(dtype=float).tolist():
+        lines.append(",".join(fmt.format(v) if v == v else "" for v in row))
+    return "\n".join(lines) + "\n"
 
 
 def write_run(series: pd.DataFrame, meta: dict, csv_path, json_path) -> None:
@@ -238,7 +262,7 @@ def write_run(series: pd.DataFrame, meta: dict, csv_path, json_path) -> None:
     Both are written to temporary files and renamed only when both are complete
     (:func:`~dascs_repro.atomic.atomic_output`): a failure leaves neither.
     """
-    csv_text = series.to_csv(index=False, float_format=CSV_FLOAT_FORMAT)
+    csv_text = _csv_text(series)
     with atomic_output(csv_path) as tmp_csv, atomic_output(json_path) as tmp_json:
         # gzip header without file name or time: the bytes depend on the data only
         with open(tmp_csv, "wb") as raw, gzip.GzipFile(filename="", mode="wb", fileobj=raw,

@@ -23,6 +23,15 @@ Stage 2 chooses DASCS's alpha > 0 and beta > 0 on the grid :data:`ALPHA_GRID` x
 among those whose eight grid neighbours are all stable (finite J), so the chosen point
 is inside the stable region, not on its edge.
 
+Stage 3 chooses the fixed-gain PID's kp, ki, kd (the baseline, not in the paper) by a
+coordinate search with the same J, from :data:`PID_START`.
+
+Every stage demands a margin on the adaptation rates (config ``tuning.rate_margin``): a
+candidate counts only if its controller also survives the whole robustness set with
+every rate of eq. (25) (PID: every gain) times the margin; otherwise its J is infinite. Without it, stage 1
+drives the rates to the edge where the start at rest or twice the sample period just
+survives, and any further loop gain (a heavier plant, DASCS's alpha and beta) crosses it.
+
 The initial gains k0(0), k1(0) are not searched: they are a conventional servo design
 (config comment); a search over them finds the stiffest loop the sampling tolerates,
 where neither adaptation nor synchronization matters any more.
@@ -40,13 +49,14 @@ import math
 import sys
 import time
 from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
 
 import numpy as np
 
 from .controllers import GAIN_NAMES
 from .robustness import evaluate
 
-__all__ = ["COORDINATES", "MULTIPLIERS", "MIN_PASS_GAIN", "MAX_PASSES", "START",
+__all__ = ["COORDINATES", "MULTIPLIERS", "MIN_PASS_GAIN", "MAX_PASSES", "START", "PID_START",
            "ALPHA_GRID", "BETA_GRID", "coordinate_candidates", "coordinate_search",
            "interior_best", "tune", "write_tuning"]
 
@@ -65,14 +75,18 @@ MIN_PASS_GAIN = 0.02
 #: ... or, as a budget the record reports, after this many passes.
 MAX_PASSES = 10
 #: Fixed start of stage 1, so that rerunning the procedure reproduces the config: the
-#: integral rates of the previous tuning (nominal objective only) times 0.03, which is
-#: where a start at rest stops diverging; no proportional rate, no leakage.
+#: integral rates of the previous tuning (nominal objective only) times 0.01, so that the
+#: start keeps the rate margin (times 0.1 a start at rest diverges); no proportional
+#: rate, no leakage.
 START = {
     **{("integral_rates", g): v for g, v in
-       {"f": 3e5, "k0": 2.7e12, "k1": 9e7, "a": 3e4, "b": 2.7e6, "c": 3e4}.items()},
+       {"f": 1e5, "k0": 9e11, "k1": 3e7, "a": 1e4, "b": 9e5, "c": 1e4}.items()},
     **{("proportional_rates", g): 0.0 for g in GAIN_NAMES},
     **{("leakage", g): 0.0 for g in GAIN_NAMES},
 }
+#: Start of stage 3 (PID): the adaptive controllers' initial servo gains k0(0), k1(0)
+#: and an integral at the reference model's 10 rad/s (ki = 10 kp).
+PID_START = {"kp": 11133.0, "ki": 111330.0, "kd": 354.0}
 ALPHA_GRID = (0.5, 1.0, 2.0, 5.0, 10.0, 20.0, 50.0)  # 1/s
 BETA_GRID = (0.3, 1.0, 3.0, 10.0, 30.0, 100.0)  # m/s
 
@@ -149,9 +163,27 @@ def _finite(value: float) -> float | None:
     return value if math.isfinite(value) else None
 
 
+def _with_margin(config: dict, controller: str, factor: float) -> dict:
+    """The adaptive rates (a fixed-gain PID: its gains) times ``factor``."""
+    cfg = copy.deepcopy(config)
+    block = cfg["controllers"][controller]
+    if block["type"] == "pid":
+        block.update({k: block[k] * factor for k in ("kp", "ki", "kd")})
+    else:
+        cfg["controllers"]["common"]["adaptation_rate_scale"] *= factor
+    return cfg
+
+
 def _j_of(args) -> float:
+    """J of one candidate, infinite without the rate margin. The margin is checked only
+    for a candidate whose J is finite and below ``stop_above`` (one that can win)."""
     config, controller, stop_above = args
-    return evaluate(config, controller, stop_above)[0]
+    j = evaluate(config, controller, stop_above)[0]
+    if math.isfinite(j) and j < stop_above:
+        margin = config["tuning"]["rate_margin"]
+        if not math.isfinite(evaluate(_with_margin(config, controller, margin), controller)[0]):
+            return math.inf
+    return j
 
 
 def _details(config: dict, controller: str) -> list[dict]:
@@ -173,53 +205,115 @@ class _Progress:
         self.stream.flush()
 
 
-def tune(config: dict, smrac: str = "SMRAC", dascs: str = "DASCS", workers: int = 2) -> dict:
-    """Run both stages; return the chosen gains, every evaluated candidate and the
-    robustness set's results for the chosen gains."""
-    progress, wall = _Progress(), time.perf_counter()
-    with ProcessPoolExecutor(max_workers=workers) as pool:
-        def evaluate_common(points, incumbent_j):
-            jobs = [(_with_common(config, p), smrac, incumbent_j) for p in points]
-            return list(pool.map(_j_of, jobs))
+def _inputs_key(config: dict) -> str:
+    """What stage 1's result depends on: the config and the procedure's constants."""
+    return json.dumps({"config": config, "start": {f"{g}.{n}": v for (g, n), v in START.items()},
+                       "multipliers": MULTIPLIERS, "min_gain": MIN_PASS_GAIN,
+                       "max_passes": MAX_PASSES}, sort_keys=True, default=str)
 
-        stage1_start = time.perf_counter()
-        best, best_j, history, passes, converged = coordinate_search(
-            evaluate_common, START, COORDINATES,
-            report=lambda n, k, total, j: progress(f"stage 1 pass {n}, coordinate", k, total, j))
-        stage1_time = time.perf_counter() - stage1_start
-        tuned = _with_common(config, best)
-        grid = [(a, b) for a in ALPHA_GRID for b in BETA_GRID]
-        jobs = [(_with_alpha_beta(tuned, dascs, a, b), dascs, math.inf) for a, b in grid]
-        grid_j = []
-        for k, j in enumerate(pool.map(_j_of, jobs)):
-            grid_j.append(j)
-            progress("stage 2 grid", k + 1, len(grid), min(grid_j))
-    grid_j = np.reshape(grid_j, (len(ALPHA_GRID), len(BETA_GRID)))
-    chosen = interior_best(grid_j)
-    if chosen is None:
-        raise RuntimeError("stage 2: no grid point with all eight neighbours stable; widen "
-                           "ALPHA_GRID x BETA_GRID or revisit stage 1")
-    alpha, beta = ALPHA_GRID[chosen[0]], BETA_GRID[chosen[1]]
-    final = _with_alpha_beta(tuned, dascs, alpha, beta)
-    return {
-        "objective": ("worst over tuning.robustness of the mean over legs of RMS(q_e) [mm]; "
-                      "a failed or growing run is J = inf"),
-        "robustness": config["tuning"],
-        "start": {f"{g}.{n}": v for (g, n), v in START.items()},
+
+def _stage1(config, pool, smrac, progress, checkpoint) -> dict:
+    """Stage 1, or its result from ``checkpoint`` when that was written for the same
+    inputs (a long search is not lost to a later failure)."""
+    key = _inputs_key(config)
+    if checkpoint is not None and Path(checkpoint).is_file():
+        saved = json.loads(Path(checkpoint).read_text())
+        if saved.get("inputs") == key:
+            progress.stream.write(f"stage 1: reusing {checkpoint}\n")
+            return saved["stage1"]
+
+    def evaluate_common(points, incumbent_j):
+        jobs = [(_with_common(config, p), smrac, incumbent_j) for p in points]
+        return list(pool.map(_j_of, jobs))
+
+    start = time.perf_counter()
+    best, best_j, history, passes, converged = coordinate_search(
+        evaluate_common, START, COORDINATES,
+        report=lambda n, k, total, j: progress(f"stage 1 pass {n}, coordinate", k, total, j))
+    result = {
         "common": {f"{g}.{n}": v for (g, n), v in best.items()},
-        "common_J_smrac": best_j,
-        "stage1_passes": passes,
-        "stage1_stopped_by_rule": converged,
-        "stage1_wall_time_s": stage1_time,
+        "common_J_smrac": best_j, "stage1_passes": passes, "stage1_stopped_by_rule": converged,
+        "stage1_wall_time_s": time.perf_counter() - start,
         # a J at or above the incumbent's is a lower bound (robustness.evaluate stopped early)
         "stage1_history": [({f"{g}.{n}": v for (g, n), v in p.items()}, _finite(j))
                            for p, j in history],
-        "alpha": alpha, "beta": beta, "dascs_J": float(grid_j[chosen]),
-        "stage2_grid": {"alpha": list(ALPHA_GRID), "beta": list(BETA_GRID),
-                        "J": [[_finite(v) for v in row] for row in grid_j.tolist()]},
-        "members": {smrac: _details(final, smrac), dascs: _details(final, dascs)},
-        "wall_time_s": time.perf_counter() - wall,
     }
+    if checkpoint is not None:
+        Path(checkpoint).parent.mkdir(parents=True, exist_ok=True)
+        Path(checkpoint).write_text(json.dumps({"inputs": key, "stage1": result}, indent=2))
+    return result
+
+
+def _stage2(tuned, pool, dascs, progress) -> dict:
+    grid = [(a, b) for a in ALPHA_GRID for b in BETA_GRID]
+    jobs = [(_with_alpha_beta(tuned, dascs, a, b), dascs, math.inf) for a, b in grid]
+    grid_j = []
+    for k, j in enumerate(pool.map(_j_of, jobs)):
+        grid_j.append(j)
+        progress("stage 2 grid", k + 1, len(grid), min(grid_j))
+    grid_j = np.reshape(grid_j, (len(ALPHA_GRID), len(BETA_GRID)))
+    chosen = interior_best(grid_j)
+    return {"alpha": None if chosen is None else ALPHA_GRID[chosen[0]],
+            "beta": None if chosen is None else BETA_GRID[chosen[1]],
+            "dascs_J": None if chosen is None else float(grid_j[chosen]),
+            "stage2_grid": {"alpha": list(ALPHA_GRID), "beta": list(BETA_GRID),
+                            "J": [[_finite(v) for v in row] for row in grid_j.tolist()]}}
+
+
+def _stage3(config, pool, pid, progress) -> dict:
+    """The fixed-gain PID by the same objective: a coordinate search on kp, ki, kd."""
+    def evaluate_pid(points, incumbent_j):
+        jobs = [(_with_pid(config, pid, p), pid, incumbent_j) for p in points]
+        return list(pool.map(_j_of, jobs))
+
+    start = time.perf_counter()
+    best, best_j, history, passes, converged = coordinate_search(
+        evaluate_pid, PID_START, tuple(PID_START), candidates=_pid_candidates,
+        report=lambda n, k, total, j: progress(f"stage 3 (PID) pass {n}, gain", k, total, j))
+    return {"pid": best, "pid_J": best_j, "stage3_passes": passes,
+            "stage3_stopped_by_rule": converged, "stage3_wall_time_s": time.perf_counter() - start,
+            "stage3_history": [(p, _finite(j)) for p, j in history]}
+
+
+def _pid_candidates(point: dict, gain: str) -> list[dict]:
+    return [{**point, gain: point[gain] * m} for m in MULTIPLIERS]
+
+
+def _with_pid(config: dict, pid: str, gains: dict) -> dict:
+    cfg = copy.deepcopy(config)
+    cfg["controllers"][pid].update({k: float(v) for k, v in gains.items()})
+    return cfg
+
+
+def tune(config: dict, smrac: str = "SMRAC", dascs: str = "DASCS", pid: str | None = "PID",
+         workers: int = 2, checkpoint=None) -> dict:
+    """Run the three stages; return the chosen gains, every evaluated candidate and the
+    robustness set's results for the chosen gains.
+
+    ``checkpoint``: a file that keeps stage 1's result (reused by a rerun with the same
+    inputs). A stage 2 without an interior stable point leaves ``alpha``, ``beta`` None
+    and says so in the record: that is a result, not a crash.
+    """
+    progress, wall = _Progress(), time.perf_counter()
+    with ProcessPoolExecutor(max_workers=workers) as pool:
+        result = _stage1(config, pool, smrac, progress, checkpoint)
+        tuned = _with_common(config, {tuple(k.split(".")): v for k, v in result["common"].items()})
+        result |= _stage2(tuned, pool, dascs, progress)
+        if pid is not None:
+            result |= _stage3(config, pool, pid, progress)
+    final = tuned if result["alpha"] is None else _with_alpha_beta(tuned, dascs, result["alpha"],
+                                                                     result["beta"])
+    members = {smrac: _details(final, smrac)}
+    if result["alpha"] is not None:
+        members[dascs] = _details(final, dascs)
+    if pid is not None:
+        members[pid] = _details(_with_pid(final, pid, result["pid"]), pid)
+    return {"objective": ("worst over tuning.robustness of the mean over legs of RMS(q_e) "
+                          "[mm]; a failed or growing run, or one that fails with its rates "
+                          "(PID: gains) times tuning.rate_margin, is J = inf"),
+            "robustness": config["tuning"],
+            "start": {f"{g}.{n}": v for (g, n), v in START.items()}, "pid_start": PID_START,
+            **result, "members": members, "wall_time_s": time.perf_counter() - wall}
 
 
 def write_tuning(result: dict, path) -> None:

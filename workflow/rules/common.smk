@@ -11,6 +11,8 @@ from dascs_repro.figures import figure_stems
 from dascs_repro.probe import with_joint_layout
 from dascs_repro.provenance import source_fingerprint
 from dascs_repro.simulate import run_config
+from dascs_repro.studies import plan_studies
+from dascs_repro.study_figures import figure_layout, figure_stems as study_figure_stems
 
 # Reject a bad config before the DAG is built, naming the key, the value and what is
 # allowed (docs/bad_inputs.md); a repeated key in any config file is caught too, which
@@ -22,10 +24,15 @@ SCENARIOS = list(config["scenarios"])
 # A parameter of every job: editing the package reruns what it computed.
 CODE = source_fingerprint()
 CONTROLLERS = [c for c in config["controllers"] if c != "common"]
+# Studies expand into generated scenarios before the DAG is built (dascs_repro.studies);
+# their runs are made in batches by the rules of studies.smk, not by simulate/metrics.
+STUDY_PLANS = plan_studies(config)
+STUDY_BATCH_SIZE = config.get("study_batch_size", 10)
 
 
 wildcard_constraints:
     scenario="|".join(SCENARIOS),
+    study="|".join(STUDY_PLANS) or "no-study",
     controller="|".join(CONTROLLERS),
 
 
@@ -69,3 +76,16 @@ def all_outputs():
         outputs += [f"results/tables/table2_{s}.{ext}" for ext in ("csv", "md", "tex")]
         outputs += figure_files(s)
     return outputs
+
+
+def run_files(scenario, controller):
+    """Time series, metadata and metrics of one run."""
+    return [f"results/sim/{scenario}/{controller}.csv.gz",
+            f"results/sim/{scenario}/{controller}.json",
+            f"results/metrics/{scenario}/{controller}.csv"]
+
+
+def study_figure_files(study):
+    layout = figure_layout(STUDY_PLANS[study], config["studies"][study])
+    return [f"results/studies/{study}/{stem}.{ext}"
+            for stem in study_figure_stems(layout) for ext in ("pdf", "png")]

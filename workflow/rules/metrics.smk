@@ -1,11 +1,11 @@
 rule metrics:
     input:
         series="results/sim/{scenario}/{controller}.csv.gz",
+        meta="results/sim/{scenario}/{controller}.json",
     output:
         "results/metrics/{scenario}/{controller}.csv",
     params:
         code=CODE,
-        payload_time=lambda w: payload_time(w.scenario),
         metrics=config["metrics"],
     log:
         "logs/metrics/{scenario}/{controller}.log",

@@ -1,0 +1,147 @@
+"""Studies (config ``studies``): a base scenario varied over a set of points.
+
+A study names a base scenario and the keys it varies, as dotted paths (a path under
+plant, solver or controllers is a config value, any other a scenario key; see
+:mod:`dascs_repro.variants`). It varies them in one of three ways:
+
+* ``values``: one axis, ``{key: [v1, v2, ...], ...}``; several keys of an axis move
+  together (their lists have one length);
+* ``grid``: two such axes, every combination of their values;
+* ``random``: ``{samples, seed, ranges: {key: [low, high]}, log: [keys]}``, seeded
+  uniform (or log-uniform) samples.
+
+``fixed`` values apply to every point first (e.g. turn on sensor noise, then vary its
+size). Each point becomes a generated scenario, named ``{study}-{index:03d}``, that runs
+through the same simulate and metrics rules as any scenario; it records a failed run
+instead of failing its job (``record_failure``), because a failed point is a result.
+A run whose resolved config does not depend on the point (SMRAC in an alpha x beta
+grid of DASCS) is made once, at the first point, and shared by the others.
+"""
+
+from __future__ import annotations
+
+import itertools
+import json
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .simulate import run_config
+from .variants import CONFIG_SECTIONS, variant_scenario
+
+__all__ = ["StudyPlan", "point_values", "plan_study", "plan_studies", "value_at"]
+
+
+@dataclass
+class StudyPlan:
+    """The runs of one study.
+
+    Attributes
+    ----------
+    name : str
+    keys : list of str
+        Varied keys, in the order of the spec.
+    values : list of dict
+        Per point: varied key -> value.
+    controllers : list of str
+    runs : dict
+        (point index, controller) -> the generated scenario that holds that run.
+    scenarios : dict
+        Generated scenario name -> scenario (its ``controllers``: the runs it holds).
+    run_configs : dict
+        (scenario, controller) -> resolved run config of every run to make.
+    base_values : dict
+        Varied key -> its value in the base (the paper's operating point of a study of
+        the paper scenario); None where the base has no value there.
+    """
+
+    name: str
+    keys: list[str]
+    values: list[dict]
+    controllers: list[str]
+    runs: dict = field(default_factory=dict)
+    scenarios: dict = field(default_factory=dict)
+    run_configs: dict = field(default_factory=dict)
+    base_values: dict = field(default_factory=dict)
+
+    def point_name(self, index: int) -> str:
+        return f"{self.name}-{index:03d}"
+
+    def batches(self, size: int) -> list[list[tuple[str, str]]]:
+        """The runs to make, (scenario, controller) in point order, in groups of ``size``."""
+        runs = list(self.run_configs)
+        return [runs[k:k + size] for k in range(0, len(runs), size)]
+
+
+def point_values(spec: dict) -> list[dict]:
+    """Varied key -> value at every point of a study spec, in point order."""
+    if "values" in spec:
+        axes = [spec["values"]]
+    elif "grid" in spec:
+        axes = spec["grid"]
+    else:
+        return _random_points(spec["random"])
+    columns = [[dict(zip(axis, combo)) for combo in zip(*axis.values())] for axis in axes]
+    return [{k: v for part in combo for k, v in part.items()}
+            for combo in itertools.product(*columns)]
+
+
+def _random_points(spec: dict) -> list[dict]:
+    rng = np.random.default_rng(int(spec["seed"]))
+    draws = rng.random((int(spec["samples"]), len(spec["ranges"])))
+    points = []
+    for row in draws:
+        point = {}
+        for u, (key, (low, high)) in zip(row, spec["ranges"].items()):
+            if key in spec.get("log", []):
+                point[key] = float(np.exp(np.log(low) + u * (np.log(high) - np.log(low))))
+            else:
+                point[key] = float(low + u * (high - low))
+        points.append(point)
+    return points
+
+
+def value_at(config: dict, scenario: dict, key: str):
+    """The value at a dotted ``key`` of a scenario, or of the config for a config key
+    (None where the path does not exist)."""
+    node = config if key.split(".")[0] in CONFIG_SECTIONS else scenario
+    for part in key.split("."):
+        if not isinstance(node, dict) or part not in node:
+            return None
+        node = node[part]
+    return node
+
+
+def plan_study(config: dict, name: str) -> StudyPlan:
+    """The generated scenarios and runs of study ``name`` (assumes a valid config)."""
+    spec = config["studies"][name]
+    base = config["scenarios"][spec["base"]]
+    values = point_values(spec)
+    keys = list(dict.fromkeys(k for point in values for k in point))
+    controllers = list(spec.get("controllers", base["controllers"]))
+    plan = StudyPlan(name, keys, values, controllers,
+                     base_values={k: value_at(config, base, k) for k in keys})
+    fixed = spec.get("fixed", {})
+    seen = {}
+    for index, point in enumerate(values):
+        scenario_name = plan.point_name(index)
+        scenario = variant_scenario(base, {**fixed, **point}, f"studies.{name}")
+        scenario["record_failure"] = True
+        probe = {**config, "scenarios": {scenario_name: scenario}}
+        own = []
+        for controller in controllers:
+            rc = run_config(probe, scenario_name, controller)
+            key = (controller, json.dumps({**rc, "scenario": None}, sort_keys=True, default=str))
+            if key not in seen:
+                seen[key] = scenario_name
+                own.append(controller)
+                plan.run_configs[(scenario_name, controller)] = rc
+            plan.runs[(index, controller)] = seen[key]
+        if own:
+            plan.scenarios[scenario_name] = {**scenario, "controllers": own}
+    return plan
+
+
+def plan_studies(config: dict) -> dict[str, StudyPlan]:
+    """Every study of the config, by name (none when it has no ``studies``)."""
+    return {name: plan_study(config, name) for name in config.get("studies", {})}

@@ -1,0 +1,219 @@
+"""Figures of a study (results/studies/{study}/): each metric against the varied value,
+or, for a two-key grid, a heat map of the SMRAC/DASCS ratio.
+
+Failed points are drawn as crosses (at the bottom of a metric panel, over a heat-map
+cell); the base scenario's value of the varied key -- the paper's operating point for a
+study of ``paper`` -- is marked on each figure.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+from matplotlib.colors import LogNorm
+
+from . import plotstyle
+from .study_summary import RATIO, param_column
+from .studies import StudyPlan
+
+__all__ = ["METRICS", "figure_layout", "figure_stems", "make_study_figures"]
+
+#: Metric column -> axis label.
+METRICS = {"ate_mm": "ATE: mean |q_e| (mm)", "mte_mm": "MTE: max |q_e| (mm)",
+           "ase": r"ASE: mean $|\varepsilon|$ ($\times 10^{-3}$)",
+           "mse": r"MSE: max $|\varepsilon|$ ($\times 10^{-3}$)"}
+#: A range this wide (max/min of the positive values) gets a log axis.
+LOG_RANGE = 20.0
+_FAILED_STYLE = {"marker": "x", "linestyle": "none", "markersize": 5, "markeredgewidth": 1.2}
+_BASE_STYLE = {"color": "0.3", "linestyle": "--", "linewidth": 0.8}
+
+
+def figure_layout(plan: StudyPlan, spec: dict) -> str:
+    """``values`` (one axis, or a grid whose second axis only repeats seeds), ``grid`` or
+    ``random``."""
+    if "grid" in spec and not _is_seed_axis(spec["grid"][1]):
+        return "grid"
+    return "random" if "random" in spec else "values"
+
+
+def figure_stems(layout: str) -> list[str]:
+    """File stems a study of ``layout`` writes (each as .pdf and .png)."""
+    return ["ratio_map"] if layout == "grid" else ["metrics"]
+
+
+def make_study_figures(plan: StudyPlan, spec: dict, points: pd.DataFrame,
+                       out_dir: str | os.PathLike) -> list[Path]:
+    """Write the study's figures to ``out_dir``; returns the files (PDF before PNG)."""
+    layout = figure_layout(plan, spec)
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    if layout == "grid":
+        fig = _ratio_maps(plan, spec, points)
+    else:
+        fig = _metric_panels(plan, spec, points, layout)
+    return plotstyle.save(fig, out_dir / figure_stems(layout)[0])
+
+
+def _is_seed_axis(axis: dict) -> bool:
+    return all(key.endswith(".seed") for key in axis)
+
+
+def _x_key(plan: StudyPlan, spec: dict) -> str:
+    """The key drawn on the x axis: the first scalar key of the (first) axis."""
+    axis = spec["values"] if "values" in spec else spec["grid"][0] if "grid" in spec \
+        else spec["random"]["ranges"]
+    scalar = [k for k in axis if not isinstance(plan.values[0].get(k), (list, dict))]
+    return (scalar or list(axis))[0]
+
+
+def _positions(values: list) -> tuple[np.ndarray, list[str] | None]:
+    """Numeric x of each value, or category positions and their labels for strings."""
+    if all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in values):
+        return np.asarray(values, dtype=float), None
+    labels = list(dict.fromkeys(map(str, values)))
+    return np.array([labels.index(str(v)) for v in values], dtype=float), labels
+
+
+def _scale_axis(ax, values: np.ndarray, axis: str) -> None:
+    """Log (symlog if 0 is a value) where the positive values span LOG_RANGE or more."""
+    finite = values[np.isfinite(values)]
+    positive = finite[finite > 0]
+    if len(positive) < 2 or positive.max() / positive.min() < LOG_RANGE:
+        return
+    setter = ax.set_xscale if axis == "x" else ax.set_yscale
+    if np.any(finite <= 0):
+        setter("symlog", linthresh=float(positive.min()))
+    else:
+        setter("log")
+
+
+def _metric_panels(plan: StudyPlan, spec: dict, points: pd.DataFrame, layout: str):
+    key = _x_key(plan, spec)
+    column = param_column(key)
+    colors = plotstyle.controller_colors(plan.controllers)
+    with plotstyle.style_context():
+        fig = plotstyle.new_figure(4.4, width=2 * plotstyle.COLUMN_WIDTH)
+        axes = fig.subplots(2, 2, sharex=True)
+        x_all, labels = _positions(points[column].tolist())
+        for ax, (metric, label) in zip(axes.flat, METRICS.items()):
+            for controller in plan.controllers:
+                rows = points[points["controller"] == controller]
+                x, _ = _positions(rows[column].tolist()) if labels is None else (
+                    np.array([labels.index(str(v)) for v in rows[column]], float), None)
+                y = rows[metric].to_numpy(float)
+                ok = rows["status"].to_numpy() == "ok"
+                style = "o" if layout == "random" else "o-"
+                if layout == "random":
+                    ax.plot(x[ok], y[ok], "o", color=colors[controller], markersize=3,
+                            label=controller)
+                else:
+                    order = np.argsort(x[ok], kind="stable")
+                    means = pd.Series(y[ok][order]).groupby(x[ok][order]).mean()
+                    ax.plot(means.index, means.to_numpy(), style, color=colors[controller],
+                            markersize=3, label=controller)
+                    if len(means) < ok.sum():  # replicates (seeds): every run as a dot
+                        ax.plot(x[ok], y[ok], ".", color=colors[controller], alpha=0.5)
+                if (~ok).any():
+                    ax.plot(x[~ok], np.zeros((~ok).sum()), color=colors[controller],
+                            transform=ax.get_xaxis_transform(), clip_on=False,
+                            label=f"{controller} failed", **_FAILED_STYLE)
+            ax.set_ylabel(label)
+            _scale_axis(ax, points[metric].to_numpy(float), "y")
+            _mark_base(ax, plan.base_values.get(key), labels)
+        for ax in axes[1]:
+            ax.set_xlabel(f"{key}" + (" (random samples)" if layout == "random" else ""))
+            if labels is not None:
+                ax.set_xticks(range(len(labels)), labels)
+        if labels is None:
+            _scale_axis(axes[0, 0], x_all, "x")
+        fig.suptitle(f"Study {plan.name}: {spec['description']}", fontsize="medium")
+        handles, names = _unique_legend(axes)
+        fig.legend(handles, names, loc="outside lower center", ncols=min(len(names), 6))
+    return fig
+
+
+def _mark_base(ax, base, labels) -> None:
+    if base is None:
+        return
+    if labels is not None:
+        if str(base) not in labels:
+            return
+        base = labels.index(str(base))
+    if isinstance(base, (int, float)) and math.isfinite(base):
+        ax.axvline(base, label="base (the paper's operating point)", **_BASE_STYLE)
+
+
+def _unique_legend(axes):
+    handles, names = [], []
+    for ax in axes.flat:
+        for h, n in zip(*ax.get_legend_handles_labels()):
+            if n not in names:
+                handles.append(h)
+                names.append(n)
+    return handles, names
+
+
+def _ratio_maps(plan: StudyPlan, spec: dict, points: pd.DataFrame):
+    """Heat maps over the grid: SMRAC/DASCS ratio of ATE and of ASE (or, without both
+    controllers, the first controller's ATE and ASE); failed cells crossed."""
+    axis_keys = [next(iter(axis)) for axis in spec["grid"]]
+    rows_values = list(dict.fromkeys(spec["grid"][0][axis_keys[0]]))
+    col_values = list(dict.fromkeys(spec["grid"][1][axis_keys[1]]))
+    by_point = {c: points[points["controller"] == c].set_index("point") for c in plan.controllers}
+    ratio = set(RATIO) <= set(plan.controllers)
+    with plotstyle.style_context():
+        fig = plotstyle.new_figure(3.2, width=2 * plotstyle.COLUMN_WIDTH)
+        axes = fig.subplots(1, 2)
+        for ax, metric in zip(axes, ("ate_mm", "ase")):
+            grid = np.full((len(rows_values), len(col_values)), np.nan)
+            failed = np.zeros(grid.shape, bool)
+            for index, values in enumerate(plan.values):
+                i = rows_values.index(values[axis_keys[0]])
+                j = col_values.index(values[axis_keys[1]])
+                name = plan.point_name(index)
+                if ratio:
+                    a, b = (by_point[c].loc[name] for c in RATIO)
+                    grid[i, j] = a[metric] / b[metric]
+                    failed[i, j] = "failed" in (a["status"], b["status"])
+                else:
+                    r = by_point[plan.controllers[0]].loc[name]
+                    grid[i, j], failed[i, j] = r[metric], r["status"] == "failed"
+            finite = grid[np.isfinite(grid) & (grid > 0)]
+            if ratio and finite.size:
+                bound = max(finite.max(), 1 / finite.min())
+                norm = LogNorm(1 / bound, bound)
+                cmap = "RdBu"
+            else:
+                norm = LogNorm(finite.min(), finite.max()) if finite.size else None
+                cmap = "viridis"
+            image = ax.imshow(np.where(failed, np.nan, grid), origin="lower", cmap=cmap,
+                              norm=norm, aspect="auto")
+            for i in range(grid.shape[0]):
+                for j in range(grid.shape[1]):
+                    if failed[i, j]:
+                        ax.plot(j, i, color="black", **_FAILED_STYLE)
+                    elif np.isfinite(grid[i, j]):
+                        ax.text(j, i, f"{grid[i, j]:.2g}", ha="center", va="center",
+                                fontsize=5.5)
+            base = [plan.base_values.get(k) for k in axis_keys]
+            if base[0] in rows_values and base[1] in col_values:
+                ax.plot(col_values.index(base[1]), rows_values.index(base[0]), marker="*",
+                        markersize=11, markerfacecolor="none", markeredgecolor="black",
+                        linestyle="none", label="base (the paper's operating point)")
+            ax.set_xticks(range(len(col_values)), [f"{v:g}" for v in col_values])
+            ax.set_yticks(range(len(rows_values)), [f"{v:g}" for v in rows_values])
+            ax.set(xlabel=axis_keys[1], ylabel=axis_keys[0])
+            ax.grid(False)
+            what = "ATE" if metric == "ate_mm" else "ASE"
+            ax.set_title(f"{RATIO[0]}/{RATIO[1]} {what} ratio (> 1: DASCS better)" if ratio
+                         else f"{plan.controllers[0]} {what}")
+            fig.colorbar(image, ax=ax, shrink=0.9)
+        fig.suptitle(f"Study {plan.name}: {spec['description']} (x: failed)", fontsize="medium")
+        handles, names = _unique_legend(np.asarray(axes))
+        if handles:
+            fig.legend(handles, names, loc="outside lower center")
+    return fig
