@@ -26,6 +26,7 @@ include: "workflow/rules/figures.smk"
 include: "workflow/rules/audit.smk"
 include: "workflow/rules/baselines.smk"
 include: "workflow/rules/studies.smk"
+include: "workflow/rules/calibration.smk"
 
 
 rule all:

@@ -16,11 +16,15 @@ Measured, each repeated ``--repeat`` times (min and median reported):
 * writing one run's time series and metadata (:func:`~dascs_repro.simulate.write_run`);
 * the whole default ``snakemake --cores 2`` from clean in a temporary copy;
 * an 8-run sweep (4 scenarios x 2 controllers) at ``--cores 1`` and ``--cores 2``:
-  parallel efficiency = T1 / (2 T2).
+  parallel efficiency = T1 / (2 T2);
+* a study of :data:`STUDY_RUNS` runs (``snakemake --cores 2 studies`` from clean, in
+  batches of ``study_batch_size``): its wall time over the floor N x (open-loop time of
+  one run) / 2 cores.
 
 Targets (:data:`TARGETS`, never asserted in tests; the table prints each with met / not
 met): closed loop <= 1.5 s per 10 s run; controller and state exchange <= 15 % of it;
-controller step <= 20 us; default pipeline <= 30 s; parallel efficiency >= 85 %.
+controller step <= 20 us; default pipeline <= 30 s; parallel efficiency >= 85 %; a study
+within 1.3 x its floor.
 """
 
 from __future__ import annotations
@@ -167,6 +171,21 @@ def sweep_config(config: dict) -> dict:
     return cfg
 
 
+#: Runs of the throughput study: 20 payload masses x SMRAC, DASCS (the paper scenario).
+STUDY_RUNS = 40
+
+
+def study_config(config: dict) -> dict:
+    """The paper scenario varied over 20 payload masses, for SMRAC and DASCS: 40 runs of
+    the same cost, and nothing else to run."""
+    cfg = copy.deepcopy(config)
+    cfg["studies"] = {"throughput": {
+        "description": "benchmark: 20 payload masses", "base": "paper",
+        "controllers": ["SMRAC", "DASCS"],
+        "values": {"payload.mass": [30.0 + k for k in range(STUDY_RUNS // 2)]}}}
+    return cfg
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeat", type=int, default=3)
@@ -198,6 +217,12 @@ def main() -> None:
         t1 = _snakemake_wall(_repo_copy(sweep), 1, ["metrics_all"])
         t2 = _snakemake_wall(_repo_copy(sweep), 2, ["metrics_all"])
         results["sweep8"] = {"cores1_s": t1, "cores2_s": t2, "parallel_efficiency": t1 / (2 * t2)}
+        wall = _snakemake_wall(_repo_copy(study_config(config)), 2, ["studies"])
+        floor = STUDY_RUNS * statistics.mean(
+            c["open_loop_s"]["min"] for name, c in results["controllers"].items()
+            if name in ("SMRAC", "DASCS")) / 2
+        results["study"] = {"runs": STUDY_RUNS, "wall_s": wall, "floor_s": floor,
+                            "ratio": wall / floor}
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     Path(args.out).write_text(json.dumps(results, indent=2) + "\n")
     print(format_table(results))
@@ -211,6 +236,7 @@ TARGETS = {
     "controller_step": ("<=", 20.0, "<= 20 us"),
     "pipeline": ("<=", 30.0, "<= 30 s"),
     "efficiency": (">=", 0.85, ">= 85 %"),
+    "study": ("<=", 1.3, "<= 1.3 x floor"),
 }
 #: Per-controller rows: label, the value in a controller's results, how it is printed,
 #: and the target it is held to (None: no target).
@@ -265,6 +291,12 @@ def format_table(r: dict) -> str:
                   f"{'8-run sweep: cores 1 / cores 2 (s)':44s} {times:>14s}",
                   f"{'parallel efficiency on 2 cores':44s} {efficiency:>14s}{pad}   "
                   + verdict("efficiency", {"": sweep["parallel_efficiency"]})]
+    if "study" in r:
+        study = r["study"]
+        label = f"study of {study['runs']} runs: wall / floor (s)"
+        lines += [f"{label:44s} {study['wall_s']:.1f} / {study['floor_s']:.1f}",
+                  f"{'study: wall over floor':44s} {study['ratio']:14.2f}{pad}   "
+                  + verdict("study", {"": study["ratio"]})]
     return "\n".join(lines)
 
 

@@ -46,6 +46,20 @@ def _tune(args) -> None:
     print(json.dumps(summary, indent=2))
 
 
+def _calibrate(args) -> None:
+    import yaml
+
+    from .calibration import RESULT, calibrate, write_calibration
+    from .tables import read_paper_table2
+
+    config = load_config(args.config)
+    result = calibrate(config, read_paper_table2(args.paper), workers=args.workers)
+    write_calibration(result, args.out)
+    print(f"best residual R = {result['best_residual']:.4f}; scenario `{RESULT}` (copy into "
+          f"config/config.yaml under scenarios, as the paper scenario with these values):")
+    print(yaml.safe_dump({"values": result["scenario_values"]}, sort_keys=True))
+
+
 def _validate(args) -> None:
     load_config(args.config)
     print(f"{args.config}: valid")
@@ -89,6 +103,14 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--workers", type=int, default=2)
     p.add_argument("--out", default="results/tuning/tuning.json")
     p.set_defaults(func=_tune)
+
+    p = sub.add_parser("calibrate", help="search the unstated choices that reproduce the "
+                       "paper's Table 2 (dascs_repro.calibration)")
+    p.add_argument("--config", default="config/config.yaml")
+    p.add_argument("--paper", default="config/paper/table2.csv")
+    p.add_argument("--workers", type=int, default=2)
+    p.add_argument("--out", default="results/calibration/calibration.json")
+    p.set_defaults(func=_calibrate)
 
     p = sub.add_parser("validate", help="check a config file and exit")
     p.add_argument("--config", default="config/config.yaml")

@@ -1,0 +1,63 @@
+"""The calibration's residual against the paper's Table 2, its samples and its variants."""
+import math
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from dascs_repro.calibration import (CHOICES, PARAMETERS, _coarse_points, residual,
+                                     variant_values)
+from dascs_repro.config import variant_errors
+from dascs_repro.metrics import QUANTITIES
+from dascs_repro.tables import read_paper_table2
+from conftest import PAPER_DIR
+
+
+@pytest.fixture(scope="module")
+def paper_table():
+    return read_paper_table2(PAPER_DIR / "table2.csv")
+
+
+def _metrics_times(paper_table, factor):
+    """Metrics tables whose Table 2 values are the paper's times ``factor``."""
+    table = paper_table.set_index("quantity")
+    return {c: pd.DataFrame({"quantity": list(QUANTITIES),
+                             "max_abs": table.loc[list(QUANTITIES), f"{c}_max"].astype(float) * factor,
+                             "mean_abs": table.loc[list(QUANTITIES), f"{c}_mean"].astype(float) * factor})
+            for c in ("SMRAC", "DASCS")}
+
+
+def test_residual_is_the_rms_log_ratio_over_the_sixty_values(paper_table):
+    r, ratio = residual(_metrics_times(paper_table, 1.0), paper_table)
+    assert r == pytest.approx(0.0, abs=1e-12) and ratio.shape == (15, 4)
+    r, _ = residual(_metrics_times(paper_table, math.e), paper_table)
+    assert r == pytest.approx(1.0)
+    metrics = _metrics_times(paper_table, 1.0)  # one value of 60 off by e^2: sqrt(4/60)
+    metrics["DASCS"].loc[metrics["DASCS"]["quantity"] == "eps3", "mean_abs"] *= math.e**2
+    assert residual(metrics, paper_table)[0] == pytest.approx(math.sqrt(4 / 60))
+
+
+def test_a_missing_value_gives_the_failed_residual(paper_table):
+    metrics = _metrics_times(paper_table, 1.0)
+    metrics["SMRAC"].loc[metrics["SMRAC"]["quantity"] == "X", "max_abs"] = np.nan
+    assert residual(metrics, paper_table)[0] == 10.0
+
+
+def test_coarse_samples_are_seeded_inside_their_ranges():
+    points = _coarse_points(50, 7)
+    assert points == _coarse_points(50, 7) and points != _coarse_points(50, 8)
+    for p in PARAMETERS:
+        values = [pt[p.name] for pt in points]
+        assert p.low <= min(values) and max(values) <= p.high
+    for key, choices in CHOICES.items():
+        assert {pt[key] for pt in points} <= set(choices)
+
+
+def test_every_sample_is_a_valid_variant_of_the_paper_scenario(config):
+    """What the search runs is a scenario the config validation accepts, with both
+    controllers sharing the common values and DASCS keeping alpha, beta > 0."""
+    for point in _coarse_points(8, 3):
+        values = variant_values(config, point)
+        assert variant_errors(config, "paper", values, "calibration") == []
+        assert values["controllers.DASCS.type"] == "dascs"
+        assert not any(k.startswith("controllers.SMRAC") for k in values)

@@ -1,0 +1,18 @@
+# The calibration of the unstated choices against the paper's Table 2
+# (dascs_repro.calibration; `snakemake --cores 2 calibration`, not part of `all`). Its
+# result is copied by hand into config/config.yaml as the scenario `paper_calibrated`
+# (README "Can the paper's numbers be reproduced?"), as the tuning's is into the gains.
+rule calibration:
+    input:
+        paper="config/paper/table2.csv",
+    output:
+        "results/calibration/calibration.json",
+    params:
+        code=CODE,
+    threads: workflow.cores
+    log:
+        "logs/calibration/calibration.log",
+    conda:
+        "../envs/dascs_repro.yaml"
+    script:
+        "../scripts/calibration.py"
