@@ -7,7 +7,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 CORES  ?= 2
 
-.PHONY: reproduce test lint baselines-check baselines-update benchmark report tune clean
+.PHONY: reproduce test lint baselines-check baselines-update benchmark report tune calibrate studies clean
 
 # Measured on fresh clones (2 shared cores, pip's cache warm): 33 s idle, 62 s busy.
 $(STAMP): requirements.lock pyproject.toml
@@ -23,6 +23,11 @@ $(STAMP): requirements.lock pyproject.toml
 # registered as complete are simply redone (every output is written atomically).
 reproduce: $(STAMP)
 	$(BIN)/snakemake --cores $(CORES) --rerun-incomplete
+
+# The studies of config `studies` (README "Where the paper's claims hold"); not part of
+# `reproduce`. The report then includes them.
+studies: $(STAMP)
+	$(BIN)/snakemake --cores $(CORES) --rerun-incomplete studies
 
 report: reproduce
 	$(BIN)/snakemake --cores $(CORES) --report report.html
@@ -46,7 +51,12 @@ benchmark: $(STAMP)
 	$(BIN)/python benchmarks/run_benchmark.py
 
 clean:
-	rm -rf results/sim results/metrics results/tables results/audit results/tuning paper_figures/*/ logs .snakemake report.html
+	rm -rf results/sim results/metrics results/tables results/audit results/tuning results/studies results/calibration paper_figures/*/ logs .snakemake report.html
 
 tune: $(STAMP)
 	$(BIN)/dascs-repro tune --config config/config.yaml --out results/tuning/tuning.json
+
+# The search of the unstated choices against Table 2 (README "Can the paper's numbers be
+# reproduced?"); progress on the terminal. `snakemake calibration` runs the same.
+calibrate: $(STAMP)
+	$(BIN)/dascs-repro calibrate --config config/config.yaml --out results/calibration/calibration.json

@@ -93,7 +93,8 @@ def test_overlay_draws_every_controller(series):
     assert [ax.get_title() for ax in panels] == [f"leg {i}" for i in range(1, 7)]
     for ax in panels:
         lines = data_lines(ax)
-        assert [ln.get_label() for ln in lines] == ["DASCS", "SMRAC", "PID"]
+        assert [ln.get_label() for ln in lines] == ["DASCS", "SMRAC",
+                                                    "PID (baseline, not in the paper)"]
         assert len(ax.get_lines()) == len(lines) + 1               # + payload marker
     colors = [mcolors.to_hex(ln.get_color()) for ln in data_lines(panels[0])]
     assert colors[:2] == [plotstyle.CONTROLLER_COLORS["DASCS"], plotstyle.CONTROLLER_COLORS["SMRAC"]]
@@ -103,7 +104,7 @@ def test_overlay_draws_every_controller(series):
                                   three["SMRAC"]["eps2"] * 1000)
     assert "10^{-3}" in fig.get_supylabel() and fig.get_supxlabel() == "t (s)"
     legend = [text.get_text() for text in fig.legends[0].get_texts()]
-    assert legend == ["DASCS", "SMRAC", "PID", "payload, t = 3 s"]
+    assert legend == ["DASCS", "SMRAC", "PID (baseline, not in the paper)", "payload, t = 3 s"]
 
 
 @pytest.mark.parametrize("kind, column, unit", [("eps", "eps3", "10^{-3}"), ("qe", "qe3", "mm")])

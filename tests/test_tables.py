@@ -99,8 +99,12 @@ def test_write_three_files(table, tmp_path):
     assert csv.loc[3, "DASCS_max_paper"] == "3.0340"
     assert csv["SMRAC_max_ratio"].tolist() == table["SMRAC_max_ratio"].tolist()  # exact
 
-    md = [ln for ln in paths[1].read_text(encoding="utf-8").splitlines() if ln]
+    lines = [ln for ln in paths[1].read_text(encoding="utf-8").splitlines() if ln]
+    md, notes = lines[:17], lines[17:]
     assert len(md) == 2 + 15                                 # header, rule, rows
+    # the controller without paper columns is said to be no part of the paper
+    assert notes == ["PID: not part of the paper (a baseline for context), so it has no "
+                     "paper column."]
     n_cols = len(table.columns)
     assert all(ln.startswith("|") and ln.endswith("|") and ln.count("|") == n_cols + 1
                for ln in md)
@@ -111,7 +115,7 @@ def test_write_three_files(table, tmp_path):
     tex = paths[2].read_text(encoding="utf-8")
     lines = tex.splitlines()
     assert lines[0] == r"\begin{tabular}{l" + "r" * (n_cols - 2) + "}"
-    assert lines[-1] == r"\end{tabular}"
+    assert lines[-2] == r"\end{tabular}" and "PID: not part of the paper" in lines[-1]
     assert r"\toprule" in lines and r"\midrule" in lines and r"\bottomrule" in lines
     body = lines[lines.index(r"\midrule") + 1: lines.index(r"\bottomrule")]
     assert len(body) == 15

@@ -100,7 +100,8 @@ def plot_sync_errors_overlay(series: Mapping[str, pd.DataFrame],
         axes = fig.subplots(3, 2, sharex=True)
         for leg, ax in zip(LEGS, axes.flat):
             for name, df in series.items():
-                ax.plot(df["t"], df[f"eps{leg}"] * EPS_SCALE, color=colors[name], label=name)
+                ax.plot(df["t"], df[f"eps{leg}"] * EPS_SCALE, color=colors[name],
+                        label=plotstyle.legend_label(name))
             plotstyle.mark_payload(ax, payload_time, legend=leg == 1)
             ax.set_title(f"leg {leg}")
         fig.supxlabel(_TIME_LABEL, fontsize="medium")
@@ -288,7 +289,8 @@ def _draw_paths(ax, series: Mapping[str, pd.DataFrame], colors: dict, scales: di
     ax.plot(*(scale(first[f"{c}_d"]) for c, scale in scales.items()), **plotstyle.DESIRED_STYLE,
             label="desired", zorder=3)
     for name, df in series.items():
-        ax.plot(*(scale(df[c]) for c, scale in scales.items()), color=colors[name], label=name)
+        ax.plot(*(scale(df[c]) for c, scale in scales.items()), color=colors[name],
+                label=plotstyle.legend_label(name))
     ax.locator_params(nbins=_PATH_TICKS)
 
 

@@ -31,6 +31,8 @@ DPI = 200
 #: Paper Section 4.2: DASCS in red, SMRAC in blue; the fixed-gain PID (context, not in
 #: the paper) in grey.
 CONTROLLER_COLORS = {"DASCS": "#d62728", "SMRAC": "#1f77b4", "PID": "#6e6e6e"}
+#: Legend labels of controllers that are context, not part of the paper.
+CONTEXT_LABELS = {"PID": "PID (baseline, not in the paper)"}
 #: Further controllers, in order of appearance (no red or blue).
 FALLBACK_COLORS = ("#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f",
                    "#bcbd22", "#17becf")
@@ -95,6 +97,11 @@ def new_figure(height: float, width: float = COLUMN_WIDTH) -> Figure:
     fig = Figure(figsize=(width, height), layout="constrained")
     FigureCanvasAgg(fig)
     return fig
+
+
+def legend_label(controller: str) -> str:
+    """A controller's name in a legend: context controllers say they are not the paper's."""
+    return CONTEXT_LABELS.get(controller, controller)
 
 
 def controller_colors(names: Iterable[str]) -> dict[str, str]:

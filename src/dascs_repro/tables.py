@@ -175,7 +175,7 @@ def table2_markdown(table: pd.DataFrame) -> str:
         cells = [_plain_label(r["quantity"]), str(r["unit"]),
                  *(_cell(r[c], c) for c in columns)]
         lines.append("| " + " | ".join(cell.replace("|", r"\|") for cell in cells) + " |")
-    return "\n".join(lines) + "\n"
+    return "\n".join(lines) + "\n" + "".join(f"\n{note}\n" for note in _notes(table))
 
 
 def table2_latex(table: pd.DataFrame) -> str:
@@ -200,12 +200,22 @@ def table2_latex(table: pd.DataFrame) -> str:
                  *(_latex_escape(_cell(r[c], c)) for c in columns)]
         lines.append(" & ".join(cells) + r" \\")
     lines += [r"\bottomrule", r"\end{tabular}"]
+    lines += [rf"\par{{\footnotesize {_latex_escape(note)}}}" for note in _notes(table)]
     return "\n".join(lines) + "\n"
 
 
 #: A value column: ``{ctrl}_{stat}_{paper|ours|ratio}`` or ``{ctrl}_{stat}_ratio_to_{ref}``.
 _VALUE_COLUMN = re.compile(rf"(?P<ctrl>.+?)_(?P<stat>{'|'.join(STATISTICS)})_"
                            r"(?P<kind>paper|ours|ratio(?:_to_(?P<ref>.+))?)$")
+
+
+def _notes(table: pd.DataFrame) -> list[str]:
+    """A note for each controller of a table set against the paper that is not in it."""
+    columns = _value_columns(table)
+    controllers = dict.fromkeys(_column_parts(c)[0] for c in columns)
+    with_paper = {_column_parts(c)[0] for c in columns if c.endswith("_paper")}
+    return [f"{c}: not part of the paper (a baseline for context), so it has no paper column."
+            for c in controllers if with_paper and c not in with_paper]
 
 
 def _value_columns(table: pd.DataFrame) -> list[str]:
