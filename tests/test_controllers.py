@@ -82,13 +82,20 @@ def test_adaptation_rejects_unknown_plant_and_step(make):
 
 
 def test_dascs_at_zero_alpha_beta_is_smrac_exactly():
-    rng = np.random.default_rng(3)
-    smrac, dascs = SMRAC(_law()), DASCS(_law(), 0.0, 0.0)
-    for _ in range(200):
-        args = [0.55 + 1e-3 * rng.standard_normal(6), 1e-2 * rng.standard_normal(6),
-                0.55 + 1e-3 * rng.standard_normal(6), 1e-2 * rng.standard_normal(6),
-                rng.standard_normal(6)]
-        a, b = smrac.step(*args), dascs.step(*args)
+    _assert_same_steps(SMRAC(_law()), DASCS(_law(), 0.0, 0.0), 200, seed=3)
+
+
+def _random_inputs(rng, n):
+    """n samples of (q, q', q_d, q_d', q_d'') near a 0.55 m leg."""
+    return [(0.55 + 1e-3 * rng.standard_normal(6), 1e-2 * rng.standard_normal(6),
+             0.55 + 1e-3 * rng.standard_normal(6), 1e-2 * rng.standard_normal(6),
+             rng.standard_normal(6)) for _ in range(n)]
+
+
+def _assert_same_steps(first, second, n, seed):
+    """Both controllers give bit-identical forces and gains on n random samples."""
+    for args in _random_inputs(np.random.default_rng(seed), n):
+        a, b = first.step(*args), second.step(*args)
         np.testing.assert_array_equal(a.force, b.force)
         np.testing.assert_array_equal(a.gains, b.gains)
 
@@ -137,10 +144,7 @@ def _plain_steps(inputs, gains, alpha=None, beta=None, reading="consistent"):
 def test_controllers_equal_the_plain_equations_bit_for_bit(gains, alpha, beta, reading):
     """The controllers (one trapezoid shared by the consistent reading's e* and u) are the
     equations as written, to the last bit."""
-    rng = np.random.default_rng(11)
-    inputs = [(0.55 + 1e-3 * rng.standard_normal(6), 1e-2 * rng.standard_normal(6),
-               0.55 + 1e-3 * rng.standard_normal(6), 1e-2 * rng.standard_normal(6),
-               rng.standard_normal(6)) for _ in range(300)]
+    inputs = _random_inputs(np.random.default_rng(11), 300)
     controller = SMRAC(_law(gains)) if alpha is None else DASCS(_law(gains), alpha, beta, reading)
     for args, (force, r, gain) in zip(inputs, _plain_steps(inputs, gains, alpha, beta, reading)):
         out = controller.step(*args)
@@ -293,17 +297,9 @@ ZERO_LEAKAGE = dict.fromkeys(GAIN_NAMES, 0.0)
 
 def test_zero_leakage_is_the_papers_law_bit_for_bit():
     """sigma = 0 for every gain reproduces eq. (25) as printed (no leakage at all)."""
-    rng = np.random.default_rng(7)
-    plain = SMRAC(_law(PROPORTIONAL_GAINS))
     P2, P3 = omega_weights(10.0, 1.0, [[100.0, 0.0], [0.0, 1.0]])
     leaky = SMRAC(AdaptiveLaw(P2, P3, *PROPORTIONAL_GAINS.values(), TS, ZERO_LEAKAGE))
-    for _ in range(300):
-        args = [0.55 + 1e-3 * rng.standard_normal(6), 1e-2 * rng.standard_normal(6),
-                0.55 + 1e-3 * rng.standard_normal(6), 1e-2 * rng.standard_normal(6),
-                rng.standard_normal(6)]
-        a, b = plain.step(*args), leaky.step(*args)
-        np.testing.assert_array_equal(a.force, b.force)
-        np.testing.assert_array_equal(a.gains, b.gains)
+    _assert_same_steps(SMRAC(_law(PROPORTIONAL_GAINS)), leaky, 300, seed=7)
 
 
 def test_leaky_trapezoid_solves_its_differential_equation():
