@@ -1,5 +1,6 @@
 """Studies (config `studies`): points as generated scenarios, shared runs, validation,
 and a small study through Snakemake with a failed point."""
+import math
 import re
 
 import pandas as pd
@@ -7,7 +8,8 @@ import pytest
 
 from dascs_repro.config import ConfigError, validate_config
 from dascs_repro.studies import plan_study, point_values, value_at
-from dascs_repro.study_summary import POINT_COLUMNS
+from dascs_repro.study_figures import figure_layout, figure_stems, make_study_figures
+from dascs_repro.study_summary import POINT_COLUMNS, param_column, summary_markdown
 from workflow_helpers import make_repo, short_config, snakemake
 
 
@@ -112,3 +114,44 @@ def test_a_study_runs_records_its_failed_point_and_summarizes(tmp_path):
     assert (study_dir / "metrics.png").is_file() and (study_dir / "summary.md").is_file()
     assert "## Failed runs" in (study_dir / "summary.md").read_text()
     assert "Error in rule" not in result.stdout
+
+
+def _synthetic_points(plan, failed_point=1):
+    """Points of ``plan`` with made-up numbers; DASCS fails at ``failed_point``."""
+    rows = []
+    for i, values in enumerate(plan.values):
+        for k, controller in enumerate(plan.controllers):
+            failed = i == failed_point and controller == "DASCS"
+            value = math.nan if failed else 0.1 * (k + 1) * (1 + 0.1 * i)
+            rows.append({"point": plan.point_name(i),
+                         **{param_column(key): values.get(key) for key in plan.keys},
+                         "controller": controller, "status": "failed" if failed else "ok",
+                         "failure": "diverged" if failed else "", "series": "",
+                         "ate_mm": value, "mte_mm": 10 * value, "ase": value / 5,
+                         "mse": 2 * value, "settled": not failed, "settled_abs": False})
+    return pd.DataFrame(rows)
+
+
+@pytest.mark.parametrize("name, layout", [("adaptation_rate", "values"), ("alpha_beta", "grid"),
+                                          ("sensor_noise", "values"),
+                                          ("initial_condition", "values")])
+def test_study_figures_are_written_once_and_byte_identical_on_reruns(config, tmp_path, name,
+                                                                      layout):
+    plan, spec = plan_study(config, name), config["studies"][name]
+    assert figure_layout(plan, spec) == layout  # a grid over seeds is drawn as values
+    points = _synthetic_points(plan)
+    first = make_study_figures(plan, spec, points, tmp_path / "a")
+    again = make_study_figures(plan, spec, points, tmp_path / "b")
+    assert [p.name for p in first] == [f"{s}.{e}" for s in figure_stems(layout)
+                                       for e in ("pdf", "png")]
+    assert [p.read_bytes() for p in first] == [p.read_bytes() for p in again]
+
+
+def test_summary_names_the_failed_points_and_the_ratio(config):
+    plan = plan_study(config, "adaptation_rate")
+    points = _synthetic_points(plan)
+    text = summary_markdown(plan, "d", points, pd.DataFrame(
+        columns=["claim", "settling_rule", "holds", "fails", "untested", "share_holds"]))
+    assert "## Failed runs" in text and "| adaptation_rate-001 | DASCS |" in text
+    # SMRAC's made-up ATE is half of DASCS's here: DASCS wins nowhere
+    assert "DASCS has the lower mean tracking error (ATE) at 0 of 8 points" in text

@@ -15,6 +15,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 from matplotlib.colors import LogNorm
+from matplotlib.patches import Rectangle
+from matplotlib.ticker import FuncFormatter, NullFormatter
 
 from . import plotstyle
 from .study_summary import RATIO, param_column
@@ -28,6 +30,11 @@ METRICS = {"ate_mm": "ATE: mean |q_e| (mm)", "mte_mm": "MTE: max |q_e| (mm)",
            "mse": r"MSE: max $|\varepsilon|$ ($\times 10^{-3}$)"}
 #: A range this wide (max/min of the positive values) gets a log axis.
 LOG_RANGE = 20.0
+#: Keys shown in other units than the config's SI: key -> (factor, unit).
+DISPLAY_UNITS = {"sensor_noise.position_std": (1e6, "µm"), "sensor_noise.velocity_std": (1e3, "mm/s"),
+                 "sample_period": (1e3, "ms"), "solver.step": (1e3, "ms"),
+                 "plant.actuator_time_constant": (1e3, "ms"), "payload.mass": (1.0, "kg"),
+                 "payload.time": (1.0, "s"), "plant.platform.mass": (1.0, "kg")}
 _FAILED_STYLE = {"marker": "x", "linestyle": "none", "markersize": 5, "markeredgewidth": 1.2}
 _BASE_STYLE = {"color": "0.3", "linestyle": "--", "linewidth": 0.8}
 
@@ -70,10 +77,11 @@ def _x_key(plan: StudyPlan, spec: dict) -> str:
     return (scalar or list(axis))[0]
 
 
-def _positions(values: list) -> tuple[np.ndarray, list[str] | None]:
-    """Numeric x of each value, or category positions and their labels for strings."""
+def _positions(values: list, factor: float = 1.0) -> tuple[np.ndarray, list[str] | None]:
+    """Numeric x of each value (times ``factor``), or category positions and their
+    labels for strings."""
     if all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in values):
-        return np.asarray(values, dtype=float), None
+        return np.asarray(values, dtype=float) * factor, None
     labels = list(dict.fromkeys(map(str, values)))
     return np.array([labels.index(str(v)) for v in values], dtype=float), labels
 
@@ -91,30 +99,45 @@ def _scale_axis(ax, values: np.ndarray, axis: str) -> None:
         setter("log")
 
 
+def _base_value(plan: StudyPlan, key: str):
+    """The base's value of a varied key; a base without one (null: no noise, no lag) is
+    at 0 where 0 is one of the study's values."""
+    base = plan.base_values.get(key)
+    if base is None and any(v.get(key) == 0 for v in plan.values):
+        return 0.0
+    return base
+
+
+def _base_label(spec: dict) -> str:
+    return ("the paper scenario's value" if spec["base"] == "paper"
+            else f"the base scenario's ({spec['base']})")
+
+
 def _metric_panels(plan: StudyPlan, spec: dict, points: pd.DataFrame, layout: str):
     key = _x_key(plan, spec)
     column = param_column(key)
+    factor, unit = DISPLAY_UNITS.get(key, (1.0, ""))
     colors = plotstyle.controller_colors(plan.controllers)
     with plotstyle.style_context():
         fig = plotstyle.new_figure(4.4, width=2 * plotstyle.COLUMN_WIDTH)
         axes = fig.subplots(2, 2, sharex=True)
-        x_all, labels = _positions(points[column].tolist())
+        x_all, labels = _positions(points[column].tolist(), factor)
         for ax, (metric, label) in zip(axes.flat, METRICS.items()):
             for controller in plan.controllers:
                 rows = points[points["controller"] == controller]
-                x, _ = _positions(rows[column].tolist()) if labels is None else (
+                x, _ = _positions(rows[column].tolist(), factor) if labels is None else (
                     np.array([labels.index(str(v)) for v in rows[column]], float), None)
                 y = rows[metric].to_numpy(float)
                 ok = rows["status"].to_numpy() == "ok"
-                style = "o" if layout == "random" else "o-"
+                name = plotstyle.legend_label(controller)
                 if layout == "random":
                     ax.plot(x[ok], y[ok], "o", color=colors[controller], markersize=3,
-                            label=controller)
+                            label=name)
                 else:
                     order = np.argsort(x[ok], kind="stable")
                     means = pd.Series(y[ok][order]).groupby(x[ok][order]).mean()
-                    ax.plot(means.index, means.to_numpy(), style, color=colors[controller],
-                            markersize=3, label=controller)
+                    ax.plot(means.index, means.to_numpy(), "o-", color=colors[controller],
+                            markersize=3, label=name)
                     if len(means) < ok.sum():  # replicates (seeds): every run as a dot
                         ax.plot(x[ok], y[ok], ".", color=colors[controller], alpha=0.5)
                 if (~ok).any():
@@ -123,11 +146,14 @@ def _metric_panels(plan: StudyPlan, spec: dict, points: pd.DataFrame, layout: st
                             label=f"{controller} failed", **_FAILED_STYLE)
             ax.set_ylabel(label)
             _scale_axis(ax, points[metric].to_numpy(float), "y")
-            _mark_base(ax, plan.base_values.get(key), labels)
+            base = _base_value(plan, key)
+            shown = base if labels is not None or base is None else base * factor
+            _mark_base(ax, shown, labels, _base_label(spec))
         for ax in axes[1]:
-            ax.set_xlabel(f"{key}" + (" (random samples)" if layout == "random" else ""))
+            ax.set_xlabel(_axis_label(key) + (" (random samples)" if layout == "random" else ""))
             if labels is not None:
                 ax.set_xticks(range(len(labels)), labels)
+                ax.set_xlim(-0.5, len(labels) - 0.5)
         if labels is None:
             _scale_axis(axes[0, 0], x_all, "x")
         fig.suptitle(f"Study {plan.name}: {spec['description']}", fontsize="medium")
@@ -136,7 +162,7 @@ def _metric_panels(plan: StudyPlan, spec: dict, points: pd.DataFrame, layout: st
     return fig
 
 
-def _mark_base(ax, base, labels) -> None:
+def _mark_base(ax, base, labels, label: str) -> None:
     if base is None:
         return
     if labels is not None:
@@ -144,7 +170,16 @@ def _mark_base(ax, base, labels) -> None:
             return
         base = labels.index(str(base))
     if isinstance(base, (int, float)) and math.isfinite(base):
-        ax.axvline(base, label="base (the paper's operating point)", **_BASE_STYLE)
+        ax.axvline(base, label=label, **_BASE_STYLE)
+
+
+def _axis_label(key: str) -> str:
+    unit = DISPLAY_UNITS.get(key, (1.0, ""))[1]
+    return f"{key} ({unit})" if unit else key
+
+
+def _tick(key: str, value) -> str:
+    return f"{value * DISPLAY_UNITS.get(key, (1.0, ''))[0]:g}"
 
 
 def _unique_legend(axes):
@@ -197,21 +232,25 @@ def _ratio_maps(plan: StudyPlan, spec: dict, points: pd.DataFrame):
                     if failed[i, j]:
                         ax.plot(j, i, color="black", **_FAILED_STYLE)
                     elif np.isfinite(grid[i, j]):
+                        dark = sum(image.to_rgba(grid[i, j])[:3]) < 1.5
                         ax.text(j, i, f"{grid[i, j]:.2g}", ha="center", va="center",
-                                fontsize=5.5)
-            base = [plan.base_values.get(k) for k in axis_keys]
+                                fontsize=5.5, color="white" if dark else "black")
+            base = [_base_value(plan, k) for k in axis_keys]
             if base[0] in rows_values and base[1] in col_values:
-                ax.plot(col_values.index(base[1]), rows_values.index(base[0]), marker="*",
-                        markersize=11, markerfacecolor="none", markeredgecolor="black",
-                        linestyle="none", label="base (the paper's operating point)")
-            ax.set_xticks(range(len(col_values)), [f"{v:g}" for v in col_values])
-            ax.set_yticks(range(len(rows_values)), [f"{v:g}" for v in rows_values])
-            ax.set(xlabel=axis_keys[1], ylabel=axis_keys[0])
+                ax.add_patch(Rectangle((col_values.index(base[1]) - 0.5,
+                                        rows_values.index(base[0]) - 0.5), 1, 1, fill=False,
+                                       edgecolor="black", linewidth=1.6,
+                                       label=f"{_base_label(spec)} (framed)"))
+            ax.set_xticks(range(len(col_values)), [_tick(axis_keys[1], v) for v in col_values])
+            ax.set_yticks(range(len(rows_values)), [_tick(axis_keys[0], v) for v in rows_values])
+            ax.set(xlabel=_axis_label(axis_keys[1]), ylabel=_axis_label(axis_keys[0]))
             ax.grid(False)
             what = "ATE" if metric == "ate_mm" else "ASE"
             ax.set_title(f"{RATIO[0]}/{RATIO[1]} {what} ratio (> 1: DASCS better)" if ratio
                          else f"{plan.controllers[0]} {what}")
-            fig.colorbar(image, ax=ax, shrink=0.9)
+            bar = fig.colorbar(image, ax=ax, shrink=0.9)
+            bar.ax.yaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
+            bar.ax.yaxis.set_minor_formatter(NullFormatter())
         fig.suptitle(f"Study {plan.name}: {spec['description']} (x: failed)", fontsize="medium")
         handles, names = _unique_legend(np.asarray(axes))
         if handles:
