@@ -4,8 +4,9 @@ import math
 import numpy as np
 import pytest
 
-from dascs_repro.tuning import (COORDINATES, MULTIPLIERS, START, coordinate_candidates,
-                                coordinate_search, interior_best)
+from dascs_repro.controllers import GAIN_NAMES
+from dascs_repro.tuning import (ALL_INTEGRAL_RATES, COORDINATES, MULTIPLIERS, START,
+                                coordinate_candidates, coordinate_search, interior_best)
 
 
 def _evaluate_bowl(target, calls):
@@ -64,10 +65,13 @@ def test_candidates_keep_the_papers_sign_constraints():
     leakage may be zero, and from zero they are tried at positive seeds."""
     for coordinate in COORDINATES:
         for trial in coordinate_candidates(START, coordinate):
-            value = trial[coordinate]
-            assert value > 0 if coordinate[0] == "integral_rates" else value >= 0
-            assert {k: v for k, v in trial.items() if k != coordinate} == \
-                {k: v for k, v in START.items() if k != coordinate}
+            moved = {k for k in trial if trial[k] != START[k]}
+            assert all(trial[k] > 0 if k[0] == "integral_rates" else trial[k] >= 0 for k in moved)
+            if coordinate == ALL_INTEGRAL_RATES:  # the six integral rates by one factor
+                assert moved == {("integral_rates", g) for g in GAIN_NAMES}
+                assert len({trial[k] / START[k] for k in moved}) == 1
+            else:
+                assert moved == {coordinate}
     p_k0 = ("proportional_rates", "k0")
     from_zero = [t[p_k0] for t in coordinate_candidates(START, p_k0)]
     assert from_zero and all(v > 0 for v in from_zero)
@@ -87,3 +91,16 @@ def test_interior_best_skips_points_next_to_an_unstable_one():
     assert interior_best(grid) == (1, 2)
     assert interior_best(np.full((3, 3), inf)) is None
     assert interior_best(np.ones((2, 5))) is None  # no interior point at all
+
+
+def test_a_search_resumed_after_a_pass_ends_as_the_uninterrupted_one():
+    target = {"a": 30.0, "b": 0.01, "c": 1.0}
+    whole = coordinate_search(_evaluate_bowl(target, []), {"a": 1.0, "b": 1.0, "c": 1.0},
+                              ("a", "b", "c"), candidates=_multiplied)
+    saved = []
+    coordinate_search(_evaluate_bowl(target, []), {"a": 1.0, "b": 1.0, "c": 1.0},
+                      ("a", "b", "c"), candidates=_multiplied, max_passes=1,
+                      after_pass=lambda *state: saved.append(state))
+    resumed = coordinate_search(_evaluate_bowl(target, []), None, ("a", "b", "c"),
+                                candidates=_multiplied, resume=saved[0])
+    assert resumed == whole

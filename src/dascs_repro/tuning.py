@@ -60,9 +60,13 @@ __all__ = ["COORDINATES", "MULTIPLIERS", "MIN_PASS_GAIN", "MAX_PASSES", "START",
            "ALPHA_GRID", "BETA_GRID", "coordinate_candidates", "coordinate_search",
            "interior_best", "tune", "write_tuning"]
 
+#: The stage-1 direction that scales every integral rate together (first in a pass: the
+#: common level of adaptation, before each rate is balanced against the others).
+ALL_INTEGRAL_RATES = ("integral_rates", "all")
 #: Stage-1 coordinates: (group of ``controllers.common``, gain).
-COORDINATES = tuple((group, gain) for group in ("integral_rates", "proportional_rates", "leakage")
-                    for gain in GAIN_NAMES)
+COORDINATES = (ALL_INTEGRAL_RATES,) + tuple(
+    (group, gain) for group in ("integral_rates", "proportional_rates", "leakage")
+    for gain in GAIN_NAMES)
 #: Factors tried on a non-zero coordinate per pass, besides the incumbent (factor 1).
 MULTIPLIERS = (0.1, 0.3, 3.0, 10.0)
 #: From zero, a proportional rate is tried at the gain's integral rate times these
@@ -94,6 +98,9 @@ BETA_GRID = (0.3, 1.0, 3.0, 10.0, 30.0, 100.0)  # m/s
 def coordinate_candidates(point: dict, coordinate) -> list[dict]:
     """The points a pass tries on one coordinate of ``point`` (incumbent excluded)."""
     group, gain = coordinate
+    if coordinate == ALL_INTEGRAL_RATES:
+        return [{**point, **{(group, g): point[(group, g)] * m for g in GAIN_NAMES}}
+                for m in MULTIPLIERS]
     value = point[coordinate]
     if value > 0:
         values = [value * m for m in MULTIPLIERS]
@@ -108,18 +115,24 @@ def coordinate_candidates(point: dict, coordinate) -> list[dict]:
 
 def coordinate_search(evaluate_many, start: dict, coordinates, candidates=coordinate_candidates,
                       min_gain: float = MIN_PASS_GAIN, max_passes: int = MAX_PASSES,
-                      report=lambda *args: None):
+                      report=lambda *args: None, after_pass=lambda *args: None, resume=None):
     """Minimize one coordinate at a time until a pass gains less than ``min_gain``.
 
     ``evaluate_many(points, incumbent_j) -> list of J`` (a J at or above ``incumbent_j``
     may be a lower bound); ``candidates(point, coordinate)`` lists the trial points.
+    ``after_pass(best, best_j, history, n_pass)`` runs after each pass that does not end
+    the search; ``resume`` = such a tuple continues the search after that pass (the
+    same result as a search that was never interrupted).
     Returns the best point, its J, the history (list of (point, J)) and the number of
     passes, and whether the stop rule (not the budget) ended the search.
     """
-    best = dict(start)
-    best_j = evaluate_many([best], math.inf)[0]
-    history = [(dict(best), best_j)]
-    for n_pass in range(1, max_passes + 1):
+    if resume is None:
+        best = dict(start)
+        best_j = evaluate_many([best], math.inf)[0]
+        history, done = [(dict(best), best_j)], 0
+    else:
+        best, best_j, history, done = resume
+    for n_pass in range(done + 1, max_passes + 1):
         j_before = best_j
         for k, coordinate in enumerate(coordinates):
             trials = candidates(best, coordinate)
@@ -128,9 +141,10 @@ def coordinate_search(evaluate_many, start: dict, coordinates, candidates=coordi
             i = int(np.argmin(js))
             if js[i] < best_j:
                 best, best_j = trials[i], js[i]
-            report(n_pass, k + 1, len(coordinates), best_j)
+            report(n_pass, k + 1, len(coordinates), best_j, best)
         if not best_j < (1.0 - min_gain) * j_before:
             return best, best_j, history, n_pass, True
+        after_pass(best, best_j, history, n_pass)
     return best, best_j, history, max_passes, False
 
 
@@ -195,53 +209,88 @@ class _Progress:
     """One line per finished unit of work: done/total, best so far, time left."""
 
     def __init__(self, stream=sys.stderr):
-        self.stream, self.start = stream, time.perf_counter()
+        self.stream = stream
+        self.start = self.section_start = time.perf_counter()
 
-    def __call__(self, stage: str, done: int, total: int, best: float) -> None:
-        elapsed = time.perf_counter() - self.start
-        self.stream.write(f"[{elapsed / 60:5.1f} min] {stage}: {done}/{total}, best J "
-                          f"{best:.4g} mm, ~{elapsed / max(done, 1) * (total - done) / 60:.1f} "
-                          "min left in this stage\n")
+    def __call__(self, stage: str, done: int, total: int, best: float, point=None) -> None:
+        now = time.perf_counter()
+        left = (now - self.section_start) / done * (total - done)
+        self.stream.write(f"[{(now - self.start) / 60:5.1f} min] {stage}: {done}/{total}, best "
+                          f"J {best:.4g} mm, ~{left / 60:.1f} min left in this pass"
+                          + (f"; at {point}" if point else "") + "\n")
         self.stream.flush()
+        if done == total:  # the next report starts a new pass (or stage)
+            self.section_start = now
 
 
 def _inputs_key(config: dict) -> str:
     """What stage 1's result depends on: the config and the procedure's constants."""
-    return json.dumps({"config": config, "start": {f"{g}.{n}": v for (g, n), v in START.items()},
+    return json.dumps({"config": config, "start": _named(START), "coordinates": COORDINATES,
                        "multipliers": MULTIPLIERS, "min_gain": MIN_PASS_GAIN,
                        "max_passes": MAX_PASSES}, sort_keys=True, default=str)
 
 
 def _stage1(config, pool, smrac, progress, checkpoint) -> dict:
     """Stage 1, or its result from ``checkpoint`` when that was written for the same
-    inputs (a long search is not lost to a later failure)."""
+    inputs; a search interrupted after a pass resumes there (a long search is not lost to
+    a later failure)."""
     key = _inputs_key(config)
+    saved = {}
     if checkpoint is not None and Path(checkpoint).is_file():
         saved = json.loads(Path(checkpoint).read_text())
-        if saved.get("inputs") == key:
-            progress.stream.write(f"stage 1: reusing {checkpoint}\n")
-            return saved["stage1"]
+        if saved.get("inputs") != key:
+            saved = {}
+    if "stage1" in saved:
+        progress.stream.write(f"stage 1: reusing {checkpoint}\n")
+        return saved["stage1"]
 
     def evaluate_common(points, incumbent_j):
         jobs = [(_with_common(config, p), smrac, incumbent_j) for p in points]
         return list(pool.map(_j_of, jobs))
 
+    def keep(best, best_j, history, n_pass):
+        if checkpoint is not None:
+            _write_json(checkpoint, {"inputs": key, "after_pass": {
+                "best": _named(best), "best_j": best_j, "passes": n_pass,
+                "history": [(_named(p), _finite(j)) for p, j in history]}})
+
+    resume = None
+    if "after_pass" in saved:
+        partial = saved["after_pass"]
+        resume = (_keyed(partial["best"]), partial["best_j"],
+                  [(_keyed(p), math.inf if j is None else j) for p, j in partial["history"]],
+                  partial["passes"])
+        progress.stream.write(f"stage 1: resuming after pass {partial['passes']} from "
+                              f"{checkpoint}\n")
     start = time.perf_counter()
     best, best_j, history, passes, converged = coordinate_search(
-        evaluate_common, START, COORDINATES,
-        report=lambda n, k, total, j: progress(f"stage 1 pass {n}, coordinate", k, total, j))
+        evaluate_common, START, COORDINATES, after_pass=keep, resume=resume,
+        report=lambda n, k, total, j, point: progress(f"stage 1 pass {n}, coordinate", k,
+                                                      total, j, _named(point)))
     result = {
-        "common": {f"{g}.{n}": v for (g, n), v in best.items()},
+        "common": _named(best),
         "common_J_smrac": best_j, "stage1_passes": passes, "stage1_stopped_by_rule": converged,
         "stage1_wall_time_s": time.perf_counter() - start,
         # a J at or above the incumbent's is a lower bound (robustness.evaluate stopped early)
-        "stage1_history": [({f"{g}.{n}": v for (g, n), v in p.items()}, _finite(j))
-                           for p, j in history],
+        "stage1_history": [(_named(p), _finite(j)) for p, j in history],
     }
     if checkpoint is not None:
-        Path(checkpoint).parent.mkdir(parents=True, exist_ok=True)
-        Path(checkpoint).write_text(json.dumps({"inputs": key, "stage1": result}, indent=2))
+        _write_json(checkpoint, {"inputs": key, "stage1": result})
     return result
+
+
+def _named(point: dict) -> dict:
+    """A stage-1 point with "group.gain" keys (JSON)."""
+    return {f"{g}.{n}": v for (g, n), v in point.items()}
+
+
+def _keyed(named: dict) -> dict:
+    return {tuple(k.split(".")): v for k, v in named.items()}
+
+
+def _write_json(path, data) -> None:
+    Path(path).parent.mkdir(parents=True, exist_ok=True)
+    Path(path).write_text(json.dumps(data, indent=2) + "\n")
 
 
 def _stage2(tuned, pool, dascs, progress) -> dict:
@@ -269,7 +318,8 @@ def _stage3(config, pool, pid, progress) -> dict:
     start = time.perf_counter()
     best, best_j, history, passes, converged = coordinate_search(
         evaluate_pid, PID_START, tuple(PID_START), candidates=_pid_candidates,
-        report=lambda n, k, total, j: progress(f"stage 3 (PID) pass {n}, gain", k, total, j))
+        report=lambda n, k, total, j, point: progress(f"stage 3 (PID) pass {n}, gain", k,
+                                                      total, j, point))
     return {"pid": best, "pid_J": best_j, "stage3_passes": passes,
             "stage3_stopped_by_rule": converged, "stage3_wall_time_s": time.perf_counter() - start,
             "stage3_history": [(p, _finite(j)) for p, j in history]}
@@ -297,7 +347,7 @@ def tune(config: dict, smrac: str = "SMRAC", dascs: str = "DASCS", pid: str | No
     progress, wall = _Progress(), time.perf_counter()
     with ProcessPoolExecutor(max_workers=workers) as pool:
         result = _stage1(config, pool, smrac, progress, checkpoint)
-        tuned = _with_common(config, {tuple(k.split(".")): v for k, v in result["common"].items()})
+        tuned = _with_common(config, _keyed(result["common"]))
         result |= _stage2(tuned, pool, dascs, progress)
         if pid is not None:
             result |= _stage3(config, pool, pid, progress)
@@ -312,7 +362,7 @@ def tune(config: dict, smrac: str = "SMRAC", dascs: str = "DASCS", pid: str | No
                           "[mm]; a failed or growing run, or one that fails with its rates "
                           "(PID: gains) times tuning.rate_margin, is J = inf"),
             "robustness": config["tuning"],
-            "start": {f"{g}.{n}": v for (g, n), v in START.items()}, "pid_start": PID_START,
+            "start": _named(START), "pid_start": PID_START,
             **result, "members": members, "wall_time_s": time.perf_counter() - wall}
 
 
