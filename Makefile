@@ -5,9 +5,12 @@ PYTHON ?= python3.11
 VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
+# The venv plus the optional extra `slurm` (snakemake-executor-plugin-slurm): only the
+# cluster test and a cluster user need it (README "Running on a cluster").
+SLURM_STAMP := $(VENV)/.installed-slurm
 CORES  ?= 2
 
-.PHONY: reproduce test lint baselines-check baselines-update benchmark report tune clean
+.PHONY: reproduce test lint baselines-check baselines-update benchmark report tune clean cluster-test
 
 # Measured on fresh clones (2 shared cores, pip's cache warm): 33 s idle, 62 s busy.
 $(STAMP): requirements.lock pyproject.toml
@@ -19,6 +22,11 @@ $(STAMP): requirements.lock pyproject.toml
 	touch $(STAMP)
 	@echo "$(VENV) is ready."
 
+$(SLURM_STAMP): $(STAMP)
+	@echo "Adding the slurm extra (snakemake-executor-plugin-slurm, pinned) to $(VENV) ..."
+	$(BIN)/python -m pip install --quiet -c requirements.lock -e '.[test,slurm]'
+	touch $(SLURM_STAMP)
+
 # --rerun-incomplete: after an interruption, jobs whose outputs Snakemake had not yet
 # registered as complete are simply redone (every output is written atomically).
 reproduce: $(STAMP)
@@ -29,6 +37,12 @@ report: reproduce
 
 test: $(STAMP)
 	$(BIN)/python -m pytest
+
+# A real one-node SLURM from Debian's packages (needs root), a small study through
+# `--executor slurm` compared byte for byte with the local run, and a failing job; about
+# 2 min (tests/cluster/run.sh installs the slurm extra itself and prints its wall time).
+cluster-test: $(STAMP)
+	bash tests/cluster/run.sh
 
 # Snakemake's linter (catalog style: conda environments, functions in common.smk, logs);
 # exits 1 on any lint.

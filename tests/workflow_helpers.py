@@ -60,10 +60,12 @@ SHORT_SETTLING_HOLD = 0.25
 
 
 class Job(NamedTuple):
-    """One job of a Snakemake listing: ``rule[wildcards]`` and its output files."""
+    """One job of a Snakemake listing: ``rule[wildcards]``, its output files and the
+    resources it asks for (name -> value as listed, a string)."""
 
     name: str
     outputs: tuple[str, ...]
+    resources: dict[str, str] = {}
 
 
 def base_config() -> dict:
@@ -152,7 +154,9 @@ def parse_jobs(text: str) -> dict[int, Job]:
         fields = dict(_FIELD.findall(body))
         name = f"{rule}[{fields['wildcards']}]" if "wildcards" in fields else rule
         outputs = tuple(fields["output"].split(", ")) if "output" in fields else ()
-        jobs[int(fields["jobid"])] = Job(name, outputs)
+        resources = dict(item.split("=", 1) for item in fields["resources"].split(", ")) \
+            if "resources" in fields else {}
+        jobs[int(fields["jobid"])] = Job(name, outputs, resources)
     return jobs
 
 

@@ -3,6 +3,8 @@
 # of the paper scenario on the literal joint-angle reading of eqs. (28)-(29): does the
 # printed geometry work at all?
 PROBE_SCENARIO = "paper" if "paper" in SCENARIOS else None
+PROBE_RUN_CONFIGS = {c: with_joint_layout(run_config(config, PROBE_SCENARIO, c), "literal")
+                     for c in (scenario_controllers(PROBE_SCENARIO) if PROBE_SCENARIO else [])}
 
 
 rule literal_layout_probe:
@@ -10,9 +12,10 @@ rule literal_layout_probe:
         "results/audit/literal_layout_probe.json",
     params:
         code=CODE,
-        run_configs={c: with_joint_layout(run_config(config, PROBE_SCENARIO, c), "literal")
-                     for c in (scenario_controllers(PROBE_SCENARIO) if PROBE_SCENARIO else [])},
+        run_configs=PROBE_RUN_CONFIGS,
         metrics=config["metrics"],
+    resources:
+        **simulation_job(PROBE_RUN_CONFIGS.values()),
     log:
         "logs/audit/literal_layout_probe.log",
     conda:
@@ -36,6 +39,8 @@ rule audit:
         code=CODE,
         runs=claim_runs(),
         metrics=config["metrics"],
+    resources:
+        **LIGHT_JOB,
     log:
         "logs/audit/audit.log",
     conda:

@@ -15,6 +15,8 @@ rule baselines_check:
         metrics_dir=lambda w, input: str(Path(input.metrics[0]).parents[1]),
         sim_dir=lambda w, input: str(Path(input.meta[0]).parents[1]),
         baselines_dir=lambda w, input: str(Path(input.manifest).parent),
+    resources:
+        **LIGHT_JOB,
     log:
         "logs/baselines/comparison.log",
     conda:

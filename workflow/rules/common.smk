@@ -5,6 +5,8 @@ from pathlib import Path
 
 from snakemake.utils import validate
 
+from dascs_repro.cluster_resources import (CPUS_PER_TASK, LIGHT_MEM_MB, MIN_RUNTIME_MIN,
+                                           SIMULATION_MEM_MB, simulation_runtime)
 from dascs_repro.config import compares_with_paper
 from dascs_repro.config_gate import refuse_invalid_config
 from dascs_repro.figures import figure_stems
@@ -28,12 +30,21 @@ CONTROLLERS = [c for c in config["controllers"] if c != "common"]
 # their runs are made in batches by the rules of studies.smk, not by simulate/metrics.
 STUDY_PLANS = plan_studies(config)
 STUDY_BATCH_SIZE = config.get("study_batch_size", 10)
+# What a job asks a cluster for (dascs_repro.cluster_resources: measured, with margin);
+# a job that simulates asks for a wall time from its solver steps (simulation_job).
+LIGHT_JOB = {"runtime": MIN_RUNTIME_MIN, "mem_mb": LIGHT_MEM_MB, "cpus_per_task": CPUS_PER_TASK}
 
 
 wildcard_constraints:
     scenario="|".join(SCENARIOS),
     study="|".join(STUDY_PLANS) or "no-study",
     controller="|".join(CONTROLLERS),
+
+
+def simulation_job(run_configs):
+    """Resources of a job that makes these runs, one after the other."""
+    return {"runtime": simulation_runtime(run_configs), "mem_mb": SIMULATION_MEM_MB,
+            "cpus_per_task": CPUS_PER_TASK}
 
 
 def scenario_controllers(scenario):

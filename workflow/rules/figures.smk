@@ -20,6 +20,8 @@ for _scenario in SCENARIOS:
             scenario={"name": _scenario, **config["scenarios"][_scenario]},
             payload_time=payload_time(_scenario),
             controllers=scenario_controllers(_scenario),
+        resources:
+            **LIGHT_JOB,
         log:
             f"logs/figures/{_scenario}.log",
         conda:

@@ -7,6 +7,8 @@ rule metrics:
     params:
         code=CODE,
         metrics=config["metrics"],
+    resources:
+        **LIGHT_JOB,
     log:
         "logs/metrics/{scenario}/{controller}.log",
     conda:

@@ -14,6 +14,8 @@ for _study, _plan in STUDY_PLANS.items():
                 code=CODE,
                 run_configs=[_plan.run_configs[run] for run in _runs],
                 metrics=config["metrics"],
+            resources:
+                **simulation_job(_plan.run_configs[run] for run in _runs),
             log:
                 f"logs/studies/{_study}/batch{_k}.log",
             conda:
@@ -41,6 +43,8 @@ for _study, _plan in STUDY_PLANS.items():
             study=_study,
             spec=config["studies"][_study],
             metrics=config["metrics"],
+        resources:
+            **LIGHT_JOB,
         log:
             f"logs/studies/{_study}/summary.log",
         conda:

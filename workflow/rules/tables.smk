@@ -12,6 +12,8 @@ rule table2:
         controllers=lambda w: scenario_controllers(w.scenario),
         # Only a scenario that reproduces the paper's experiment is set against the paper.
         compare_with_paper=lambda w: compares_with_paper(config["scenarios"][w.scenario]),
+    resources:
+        **LIGHT_JOB,
     log:
         "logs/tables/{scenario}.log",
     conda:

@@ -1,0 +1,183 @@
+"""The workflow on a real SLURM (issue #15), through `--executor slurm` and the project's
+profile profiles/slurm, as README "Running on a cluster" tells a user to run it.
+
+Run by tests/cluster/run.sh (`make cluster-test`), which starts a one-node SLURM and sets
+DASCS_SLURM_DIR (its files) and DASCS_SLURM_PARTITION. Each test works in copies of the
+workflow (tests/workflow_helpers.make_repo) plus the profiles, with short runs:
+
+* a study of 9 runs (3 payload masses x 3 controllers of a 1 s scenario) in 3 batch
+  jobs, plus its summary: every job goes through SLURM (its SLURM job id in Snakemake's
+  output, and SLURM's own queue and job-completion record know it, as COMPLETED), and
+  the results are byte-identical to the same study run locally (`--cores 2`);
+* a run that fails at its first sample: the Snakemake run fails, names the job's log,
+  SLURM records the job as FAILED, and no output is left behind.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import shutil
+import subprocess
+import time
+from pathlib import Path
+
+import yaml
+
+from workflow_helpers import (ROOT, make_repo, output_checksums, parse_jobs, short_config,
+                              snakemake_command, snakemake_env)
+
+SLURM_DIR = Path(os.environ["DASCS_SLURM_DIR"])
+PARTITION = os.environ["DASCS_SLURM_PARTITION"]
+#: What a user puts in their own profile for this cluster (README "Running on a
+#: cluster"): the partition; `squeue` as the status command, because this cluster keeps
+#: no accounting database (`sacct` is there but answers nothing, SLURM_NOTES.md); the
+#: first status check after 1 s instead of 40 s, because these jobs take seconds.
+SITE_PROFILE = {
+    "default-resources": [f"slurm_partition={PARTITION}"],
+    "slurm-status-command": "squeue",
+    "slurm-init-seconds-before-status-checks": 1,
+}
+#: Bound of one Snakemake call (s): SIGTERM, then SIGKILL 10 s later (a hung Snakemake
+#: ignored SIGTERM where SLURM_NOTES.md was measured).
+SNAKEMAKE_LIMIT_S = 240
+#: Bound of one SLURM client call (s).
+CLIENT_LIMIT_S = 20
+#: The study: one axis of the 1 s `paper` scenario of short_config, every controller at
+#: every point (the payload moves them all), three runs a batch job.
+STUDY = {"description": "payload mass (cluster test)", "base": "paper",
+         "values": {"payload.mass": [20.0, 40.0, 60.0]}}
+STUDY_RUNS = 9
+BATCH_SIZE = 3
+#: Snakemake's line for a job the SLURM executor submitted (plugin 2.8.0).
+SUBMITTED = re.compile(r"Job (\d+) has been submitted with SLURM jobid (\d+) \(log: (\S+)\)\.")
+
+
+def cluster_repo(dest: Path, config: dict) -> Path:
+    """A workflow copy with the project's profiles, as a user's checkout has them."""
+    repo = make_repo(dest, config)
+    shutil.copytree(ROOT / "profiles", repo / "profiles")
+    return repo
+
+
+def site_profile(dest: Path) -> Path:
+    dest.mkdir(parents=True, exist_ok=True)
+    (dest / "config.yaml").write_text(yaml.safe_dump(SITE_PROFILE, sort_keys=False))
+    return dest
+
+
+def bounded_snakemake(repo: Path, *args: str) -> tuple[subprocess.CompletedProcess, float]:
+    """Snakemake in ``repo`` under `timeout -k`; its output (stdout and stderr) is kept
+    in ``repo/snakemake.out``. Returns the result and the wall time (s)."""
+    command = ["timeout", "-k", "10", str(SNAKEMAKE_LIMIT_S), *snakemake_command(*args)]
+    start = time.perf_counter()
+    result = subprocess.run(command, cwd=repo, env=snakemake_env(), stdout=subprocess.PIPE,
+                            stderr=subprocess.STDOUT, text=True, timeout=SNAKEMAKE_LIMIT_S + 30)
+    wall = time.perf_counter() - start
+    (repo / "snakemake.out").write_text(result.stdout)
+    assert result.returncode not in (124, 137), \
+        f"snakemake {' '.join(args)} hit its {SNAKEMAKE_LIMIT_S} s bound:\n{result.stdout[-4000:]}"
+    return result, wall
+
+
+def through_slurm(repo: Path, profile: Path, *targets: str):
+    """The README's command, with the user's profile for this cluster."""
+    return bounded_snakemake(repo, "--workflow-profile", "profiles/slurm",
+                             "--profile", str(profile), *targets)
+
+
+def slurm_states(job_ids) -> dict[str, tuple[str, str]]:
+    """SLURM job id -> (state, comment) as SLURM's queue reports it (it keeps finished
+    jobs for MinJobAge = 300 s; the executor writes `rule_<name>...` as the comment)."""
+    out = subprocess.run(["timeout", "-k", "5", str(CLIENT_LIMIT_S), "squeue", "-h",
+                          "--states=all", "-j", ",".join(job_ids), "-o", "%i|%T|%k"],
+                         capture_output=True, text=True, check=True).stdout
+    return {i: (state, comment) for i, state, comment in
+            (line.split("|", 2) for line in out.splitlines())}
+
+
+def completion_records() -> dict[str, str]:
+    """SLURM job id -> JobState in SLURM's job-completion log (jobcomp/filetxt)."""
+    text = (SLURM_DIR / "log" / "jobcomp.log").read_text()
+    return dict(re.findall(r"JobId=(\d+) .*?JobState=(\S+)", text))
+
+
+def submitted(output: str) -> dict[int, tuple[str, str]]:
+    """Snakemake job id -> (SLURM job id, SLURM log) of every job sent to SLURM."""
+    return {int(job): (slurm_id, log) for job, slurm_id, log in SUBMITTED.findall(output)}
+
+
+def study_config() -> dict:
+    config = short_config()
+    config["studies"] = {"probe": STUDY}
+    config["study_batch_size"] = BATCH_SIZE
+    return config
+
+
+def test_a_study_through_slurm_is_byte_identical_to_the_local_run(tmp_path):
+    config = study_config()
+    local = cluster_repo(tmp_path / "local", config)
+    print(f"\n[cluster test] the study ({STUDY_RUNS} runs) locally, --cores 2 ...", flush=True)
+    result, local_s = bounded_snakemake(local, "--cores", "2", "studies")
+    assert result.returncode == 0, result.stdout[-4000:]
+
+    repo = cluster_repo(tmp_path / "slurm", config)
+    print("[cluster test] the same study through SLURM ...", flush=True)
+    result, slurm_s = through_slurm(repo, site_profile(tmp_path / "site-profile"), "studies")
+    assert result.returncode == 0, result.stdout[-4000:]
+
+    # Every job but the target rule `studies` (a local rule, it runs nothing) was
+    # submitted, and SLURM ran each as the job of that rule.
+    jobs = parse_jobs(result.stdout)
+    work = {i: job.name for i, job in jobs.items() if job.name != "studies"}
+    expected = {f"study_probe_batch{k}" for k in range(STUDY_RUNS // BATCH_SIZE)}
+    assert set(work.values()) == expected | {"study_probe_summary"}
+    sent = submitted(result.stdout)
+    assert set(sent) == set(work), f"jobs not sent to SLURM: {set(work) - set(sent)}"
+    slurm_ids = [sent[i][0] for i in sorted(work)]
+    states = slurm_states(slurm_ids)
+    records = completion_records()
+    for i in sorted(work):
+        slurm_id = sent[i][0]
+        assert states[slurm_id][0] == "COMPLETED", (work[i], slurm_id, states.get(slurm_id))
+        assert states[slurm_id][1] == f"rule_{work[i]}", (work[i], states[slurm_id])
+        assert records.get(slurm_id) == "COMPLETED", (work[i], slurm_id, records.get(slurm_id))
+    print(f"[cluster test] SLURM job ids: "
+          + ", ".join(f"{sent[i][0]} ({work[i]})" for i in sorted(work)), flush=True)
+
+    # The same files with the same bytes (run metadata with wall times left out).
+    points = local / "results" / "studies" / "probe" / "points.csv"
+    assert "status" in points.read_text() and ",failed," not in points.read_text()
+    local_sums, slurm_sums = output_checksums(local), output_checksums(repo)
+    assert "results/studies/probe/points.csv" in local_sums
+    assert len([f for f in local_sums if f.startswith("results/metrics/")]) == STUDY_RUNS
+    differing = sorted(f for f in local_sums.keys() | slurm_sums.keys()
+                       if local_sums.get(f) != slurm_sums.get(f))
+    assert not differing, f"SLURM and local results differ: {differing}"
+    print(f"[cluster test] {len(local_sums)} files byte-identical; the study took "
+          f"{local_s:.1f} s locally (--cores 2) and {slurm_s:.1f} s through SLURM", flush=True)
+
+
+def test_a_failed_job_fails_the_run_and_names_its_log(tmp_path):
+    """An actuator force limit of 1 N breaks at the first sample (SimulationError)."""
+    config = short_config()
+    config["plant"]["actuator_force_limit"] = 1.0
+    repo = cluster_repo(tmp_path / "failing", config)
+    target = "results/sim/second/PID.csv.gz"
+    print("\n[cluster test] a run that fails, through SLURM ...", flush=True)
+    result, _ = through_slurm(repo, site_profile(tmp_path / "site-profile"), target)
+
+    assert result.returncode == 1, result.stdout[-4000:]
+    log = "logs/simulate/second/PID.log"
+    assert re.search(rf"Error in rule simulate:(\n\s+.*)*\n\s+log: {re.escape(log)}",
+                     result.stdout), result.stdout[-4000:]
+    assert "exceeds plant.actuator_force_limit" in (repo / log).read_text()
+    (slurm_id, slurm_log), = submitted(result.stdout).values()
+    assert f"SLURM-job '{slurm_id}' failed" in result.stdout
+    assert slurm_states([slurm_id])[slurm_id][0] == "FAILED"
+    assert completion_records().get(slurm_id) == "FAILED"
+    assert slurm_log in result.stdout and Path(slurm_log).is_file()   # kept for a failure
+    for output in (target, "results/sim/second/PID.json"):
+        assert not (repo / output).exists(), f"a failed job left {output}"
+    print(f"[cluster test] SLURM job {slurm_id} FAILED, as it must; Snakemake named "
+          f"{log} and {slurm_log}", flush=True)
