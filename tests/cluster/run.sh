@@ -14,7 +14,7 @@ source tests/cluster/slurm_node.sh
 PARTITION=ci
 #: Bound of the pytest run (s); the test's own Snakemake calls are bounded tighter.
 RUN_TIMEOUT_S=600
-PYTHON=${PYTHON_BIN:-.venv/bin/python}
+PYTHON=.venv/bin/python
 
 if [[ $(id -u) != 0 ]]; then
     echo "the cluster test installs packages and starts daemons: run it as root" >&2
@@ -28,8 +28,28 @@ stop_cluster() {
     stopped=1
     slurm_stop "$SCRATCH/slurm"
 }
-trap stop_cluster EXIT
-trap 'exit 130' INT TERM
+tests_pid=
+# Stopped from outside: end the tests first (their Snakemake's process group goes with
+# them, see test_slurm.py; `timeout -k` below bounds that), then the EXIT trap stops SLURM.
+on_signal() {
+    if [[ -n $tests_pid ]]; then
+        kill -TERM "$tests_pid" 2>/dev/null || true
+        wait "$tests_pid" 2>/dev/null || true
+    fi
+    exit 130
+}
+# Any exit, also a failed set-up: stop SLURM; keep its files and the runs if it failed.
+on_exit() {
+    local code=$?
+    stop_cluster
+    if ((code == 0)); then
+        rm -rf "$SCRATCH"
+    else
+        echo "cluster test FAILED (exit $code); SLURM's logs and the runs are kept in $SCRATCH" >&2
+    fi
+}
+trap on_exit EXIT
+trap on_signal INT TERM
 
 start=$SECONDS
 make --no-print-directory .venv/.installed-slurm
@@ -40,9 +60,13 @@ setup_s=$((SECONDS - start))
 
 start=$SECONDS
 status=0
+# In the background, so that a signal to this script is handled at once (see on_signal).
 DASCS_SLURM_DIR=$SCRATCH/slurm DASCS_SLURM_PARTITION=$PARTITION MPLBACKEND=Agg \
-    timeout -k 10 "$RUN_TIMEOUT_S" "$PYTHON" -m pytest tests/cluster -v -s -p no:cacheprovider \
-    --basetemp "$SCRATCH/pytest" || status=$?
+    timeout -k 30 "$RUN_TIMEOUT_S" "$PYTHON" -m pytest tests/cluster -v -s -p no:cacheprovider \
+    --basetemp "$SCRATCH/pytest" &
+tests_pid=$!
+wait "$tests_pid" || status=$?
+tests_pid=
 run_s=$((SECONDS - start))
 
 start=$SECONDS
@@ -50,9 +74,4 @@ stop_cluster
 stop_s=$((SECONDS - start))
 echo "cluster test wall time: set-up ${setup_s} s (plugin, packages, slurm.conf, daemons, node" \
      "idle), run ${run_s} s (the tests), stop ${stop_s} s; total $((setup_s + run_s + stop_s)) s"
-if ((status == 0)); then
-    rm -rf "$SCRATCH"
-else
-    echo "cluster test FAILED (exit $status); SLURM's logs and the runs are kept in $SCRATCH" >&2
-fi
 exit "$status"

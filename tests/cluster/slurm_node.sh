@@ -118,7 +118,12 @@ _slurm_node_idle() { [[ $(slurm_client sinfo -h -N -o %T) == idle ]]; }
 # slurm_start DIR: munged (as the munge user), slurmctld, slurmd, each daemonizing and
 # writing its PID file under DIR; returns once the node is idle.
 slurm_start() {
-    local dir=$1
+    local dir=$1 running
+    # Another SLURM's daemons hold the ports: say so and stop, leave them alone.
+    if running=$(pgrep -a -x 'slurmctld|slurmd'); then
+        slurm_log "SLURM daemons are already running, not started by this test: $running"
+        return 1
+    fi
     slurm_log "starting munged, slurmctld, slurmd (files under $dir) ..."
     timeout -k 5 "$SLURM_WAIT_S" su -s /bin/sh munge -c \
         "/usr/sbin/munged --socket=$dir/munge/munge.socket.2 --pid-file=$dir/munge/munged.pid \

@@ -10,18 +10,24 @@ workflow (tests/workflow_helpers.make_repo) plus the profiles, with short runs:
   output, and SLURM's own queue and job-completion record know it, as COMPLETED), and
   the results are byte-identical to the same study run locally (`--cores 2`);
 * a run that fails at its first sample: the Snakemake run fails, names the job's log,
-  SLURM records the job as FAILED, and no output is left behind.
+  SLURM records the job as FAILED, and no output is left behind. It runs in the
+  background: most of a SLURM run here is the executor's polling, and that overlaps
+  the study's runs (its job has ended before they start).
 """
 
 from __future__ import annotations
 
+import contextlib
 import os
 import re
 import shutil
+import signal
 import subprocess
 import time
+from dataclasses import dataclass
 from pathlib import Path
 
+import pytest
 import yaml
 
 from workflow_helpers import (ROOT, make_repo, output_checksums, parse_jobs, short_config,
@@ -38,9 +44,10 @@ SITE_PROFILE = {
     "slurm-status-command": "squeue",
     "slurm-init-seconds-before-status-checks": 1,
 }
-#: Bound of one Snakemake call (s): SIGTERM, then SIGKILL 10 s later (a hung Snakemake
-#: ignored SIGTERM where SLURM_NOTES.md was measured).
+#: Bound of one Snakemake call (s): SIGTERM, then SIGKILL KILL_AFTER_S later (a hung
+#: Snakemake ignored SIGTERM where SLURM_NOTES.md was measured).
 SNAKEMAKE_LIMIT_S = 240
+KILL_AFTER_S = 10
 #: Bound of one SLURM client call (s).
 CLIENT_LIMIT_S = 20
 #: The study: one axis of the 1 s `paper` scenario of short_config, every controller at
@@ -49,6 +56,10 @@ STUDY = {"description": "payload mass (cluster test)", "base": "paper",
          "values": {"payload.mass": [20.0, 40.0, 60.0]}}
 STUDY_RUNS = 9
 BATCH_SIZE = 3
+#: SLURM job states of a job that has not ended.
+ACTIVE_STATES = {"PENDING", "CONFIGURING", "RUNNING", "COMPLETING"}
+#: A run of the scenario `second` (PID only), which failing_config makes fail.
+FAILING_TARGET = "results/sim/second/PID.csv.gz"
 #: Snakemake's line for a job the SLURM executor submitted (plugin 2.8.0).
 SUBMITTED = re.compile(r"Job (\d+) has been submitted with SLURM jobid (\d+) \(log: (\S+)\)\.")
 
@@ -66,24 +77,59 @@ def site_profile(dest: Path) -> Path:
     return dest
 
 
-def bounded_snakemake(repo: Path, *args: str) -> tuple[subprocess.CompletedProcess, float]:
-    """Snakemake in ``repo`` under `timeout -k`; its output (stdout and stderr) is kept
-    in ``repo/snakemake.out``. Returns the result and the wall time (s)."""
-    command = ["timeout", "-k", "10", str(SNAKEMAKE_LIMIT_S), *snakemake_command(*args)]
-    start = time.perf_counter()
-    result = subprocess.run(command, cwd=repo, env=snakemake_env(), stdout=subprocess.PIPE,
-                            stderr=subprocess.STDOUT, text=True, timeout=SNAKEMAKE_LIMIT_S + 30)
-    wall = time.perf_counter() - start
-    (repo / "snakemake.out").write_text(result.stdout)
-    assert result.returncode not in (124, 137), \
-        f"snakemake {' '.join(args)} hit its {SNAKEMAKE_LIMIT_S} s bound:\n{result.stdout[-4000:]}"
-    return result, wall
+def _raise_interrupt(signum, frame):
+    raise KeyboardInterrupt(f"signal {signum}")
 
 
-def through_slurm(repo: Path, profile: Path, *targets: str):
+# run.sh ends this pytest with SIGTERM when it is itself stopped: unwind, so that every
+# running Snakemake's process group is ended too (Run.finish).
+signal.signal(signal.SIGTERM, _raise_interrupt)
+
+
+class Run:
+    """One Snakemake call in ``repo``, started at once in its own process group, its
+    output (stdout and stderr) in ``repo/snakemake.out``. It is bounded by
+    SNAKEMAKE_LIMIT_S from its start: past that, or on any interruption while waiting
+    for it, its whole group gets SIGTERM, and SIGKILL KILL_AFTER_S later."""
+
+    def __init__(self, repo: Path, *args: str):
+        self.repo, self.args = repo, args
+        self.out = repo / "snakemake.out"
+        self.start = time.perf_counter()
+        with self.out.open("w") as out:
+            self.proc = subprocess.Popen(snakemake_command(*args), cwd=repo, env=snakemake_env(),
+                                         stdout=out, stderr=subprocess.STDOUT,
+                                         start_new_session=True)
+
+    def finish(self) -> tuple[subprocess.CompletedProcess, float]:
+        """Wait for it; the result (returncode, stdout) and its wall time (s)."""
+        left = SNAKEMAKE_LIMIT_S - (time.perf_counter() - self.start)
+        try:
+            self.proc.wait(timeout=max(left, 0.0))
+        except subprocess.TimeoutExpired:
+            self.end()
+            raise AssertionError(f"snakemake {' '.join(self.args)} hit its {SNAKEMAKE_LIMIT_S} s "
+                                 f"bound:\n{self.out.read_text()[-4000:]}") from None
+        except BaseException:
+            self.end()
+            raise
+        wall = time.perf_counter() - self.start
+        return subprocess.CompletedProcess(self.args, self.proc.returncode,
+                                           self.out.read_text()), wall
+
+    def end(self) -> None:
+        with contextlib.suppress(ProcessLookupError):
+            os.killpg(self.proc.pid, signal.SIGTERM)
+        with contextlib.suppress(subprocess.TimeoutExpired):
+            self.proc.wait(timeout=KILL_AFTER_S)
+        with contextlib.suppress(ProcessLookupError):
+            os.killpg(self.proc.pid, signal.SIGKILL)
+        self.proc.wait()
+
+
+def through_slurm(repo: Path, profile: Path, *targets: str) -> Run:
     """The README's command, with the user's profile for this cluster."""
-    return bounded_snakemake(repo, "--workflow-profile", "profiles/slurm",
-                             "--profile", str(profile), *targets)
+    return Run(repo, "--workflow-profile", "profiles/slurm", "--profile", str(profile), *targets)
 
 
 def slurm_states(job_ids) -> dict[str, tuple[str, str]]:
@@ -107,6 +153,21 @@ def submitted(output: str) -> dict[int, tuple[str, str]]:
     return {int(job): (slurm_id, log) for job, slurm_id, log in SUBMITTED.findall(output)}
 
 
+def wait_until_ended(run: Run) -> None:
+    """Until the SLURM job that ``run`` submitted has ended (bounded by the run's own
+    bound); its Snakemake may still be polling."""
+    while True:
+        sent = submitted(run.out.read_text())
+        if sent and all(slurm_states([i])[i][0] not in ACTIVE_STATES for i, _ in sent.values()):
+            return
+        if run.proc.poll() is not None:
+            return
+        if time.perf_counter() - run.start > SNAKEMAKE_LIMIT_S:
+            run.end()
+            raise AssertionError(f"the SLURM job of {run.args} did not end in {SNAKEMAKE_LIMIT_S} s")
+        time.sleep(0.5)
+
+
 def study_config() -> dict:
     config = short_config()
     config["studies"] = {"probe": STUDY}
@@ -114,16 +175,53 @@ def study_config() -> dict:
     return config
 
 
-def test_a_study_through_slurm_is_byte_identical_to_the_local_run(tmp_path):
-    config = study_config()
-    local = cluster_repo(tmp_path / "local", config)
-    print(f"\n[cluster test] the study ({STUDY_RUNS} runs) locally, --cores 2 ...", flush=True)
-    result, local_s = bounded_snakemake(local, "--cores", "2", "studies")
-    assert result.returncode == 0, result.stdout[-4000:]
+def failing_config() -> dict:
+    """An actuator force limit of 1 N: every run breaks it at its first sample."""
+    config = short_config()
+    config["plant"]["actuator_force_limit"] = 1.0
+    return config
 
-    repo = cluster_repo(tmp_path / "slurm", config)
-    print("[cluster test] the same study through SLURM ...", flush=True)
-    result, slurm_s = through_slurm(repo, site_profile(tmp_path / "site-profile"), "studies")
+
+@dataclass
+class Results:
+    local: Path
+    local_s: float
+    slurm: Path
+    slurm_result: subprocess.CompletedProcess
+    slurm_s: float
+    failing: Path
+    failing_result: subprocess.CompletedProcess
+
+
+@pytest.fixture(scope="module")
+def results(tmp_path_factory) -> Results:
+    """The failing run through SLURM, in the background; once its job has ended (its
+    Snakemake goes on polling for a while), the study locally, then through SLURM."""
+    base = tmp_path_factory.mktemp("runs")
+    profile = site_profile(base / "site-profile")
+    print("\n[cluster test] a run that fails at its first sample, through SLURM, in the "
+          "background ...", flush=True)
+    failing = through_slurm(cluster_repo(base / "failing", failing_config()), profile,
+                            FAILING_TARGET)
+    try:
+        wait_until_ended(failing)   # so that it does not share the cores with the study
+        config = study_config()
+        print(f"[cluster test] the study ({STUDY_RUNS} runs) locally, --cores 2 ...", flush=True)
+        local = cluster_repo(base / "local", config)
+        local_result, local_s = Run(local, "--cores", "2", "studies").finish()
+        assert local_result.returncode == 0, local_result.stdout[-4000:]
+        print("[cluster test] the same study through SLURM ...", flush=True)
+        slurm = cluster_repo(base / "slurm", config)
+        slurm_result, slurm_s = through_slurm(slurm, profile, "studies").finish()
+        failing_result, _ = failing.finish()
+    except BaseException:
+        failing.end()
+        raise
+    return Results(local, local_s, slurm, slurm_result, slurm_s, failing.repo, failing_result)
+
+
+def test_a_study_through_slurm_is_byte_identical_to_the_local_run(results):
+    result, local, repo = results.slurm_result, results.local, results.slurm
     assert result.returncode == 0, result.stdout[-4000:]
 
     # Every job but the target rule `studies` (a local rule, it runs nothing) was
@@ -134,20 +232,19 @@ def test_a_study_through_slurm_is_byte_identical_to_the_local_run(tmp_path):
     assert set(work.values()) == expected | {"study_probe_summary"}
     sent = submitted(result.stdout)
     assert set(sent) == set(work), f"jobs not sent to SLURM: {set(work) - set(sent)}"
-    slurm_ids = [sent[i][0] for i in sorted(work)]
-    states = slurm_states(slurm_ids)
+    states = slurm_states([sent[i][0] for i in work])
     records = completion_records()
     for i in sorted(work):
         slurm_id = sent[i][0]
         assert states[slurm_id][0] == "COMPLETED", (work[i], slurm_id, states.get(slurm_id))
         assert states[slurm_id][1] == f"rule_{work[i]}", (work[i], states[slurm_id])
         assert records.get(slurm_id) == "COMPLETED", (work[i], slurm_id, records.get(slurm_id))
-    print(f"[cluster test] SLURM job ids: "
+    print("\n[cluster test] SLURM job ids: "
           + ", ".join(f"{sent[i][0]} ({work[i]})" for i in sorted(work)), flush=True)
 
     # The same files with the same bytes (run metadata with wall times left out).
-    points = local / "results" / "studies" / "probe" / "points.csv"
-    assert "status" in points.read_text() and ",failed," not in points.read_text()
+    points = (local / "results" / "studies" / "probe" / "points.csv").read_text()
+    assert "status" in points and ",failed," not in points
     local_sums, slurm_sums = output_checksums(local), output_checksums(repo)
     assert "results/studies/probe/points.csv" in local_sums
     assert len([f for f in local_sums if f.startswith("results/metrics/")]) == STUDY_RUNS
@@ -155,18 +252,12 @@ def test_a_study_through_slurm_is_byte_identical_to_the_local_run(tmp_path):
                        if local_sums.get(f) != slurm_sums.get(f))
     assert not differing, f"SLURM and local results differ: {differing}"
     print(f"[cluster test] {len(local_sums)} files byte-identical; the study took "
-          f"{local_s:.1f} s locally (--cores 2) and {slurm_s:.1f} s through SLURM", flush=True)
+          f"{results.local_s:.1f} s locally (--cores 2) and {results.slurm_s:.1f} s through "
+          "SLURM", flush=True)
 
 
-def test_a_failed_job_fails_the_run_and_names_its_log(tmp_path):
-    """An actuator force limit of 1 N breaks at the first sample (SimulationError)."""
-    config = short_config()
-    config["plant"]["actuator_force_limit"] = 1.0
-    repo = cluster_repo(tmp_path / "failing", config)
-    target = "results/sim/second/PID.csv.gz"
-    print("\n[cluster test] a run that fails, through SLURM ...", flush=True)
-    result, _ = through_slurm(repo, site_profile(tmp_path / "site-profile"), target)
-
+def test_a_failed_job_fails_the_run_and_names_its_log(results):
+    result, repo = results.failing_result, results.failing
     assert result.returncode == 1, result.stdout[-4000:]
     log = "logs/simulate/second/PID.log"
     assert re.search(rf"Error in rule simulate:(\n\s+.*)*\n\s+log: {re.escape(log)}",
@@ -177,7 +268,7 @@ def test_a_failed_job_fails_the_run_and_names_its_log(tmp_path):
     assert slurm_states([slurm_id])[slurm_id][0] == "FAILED"
     assert completion_records().get(slurm_id) == "FAILED"
     assert slurm_log in result.stdout and Path(slurm_log).is_file()   # kept for a failure
-    for output in (target, "results/sim/second/PID.json"):
+    for output in (FAILING_TARGET, "results/sim/second/PID.json"):
         assert not (repo / output).exists(), f"a failed job left {output}"
-    print(f"[cluster test] SLURM job {slurm_id} FAILED, as it must; Snakemake named "
+    print(f"\n[cluster test] SLURM job {slurm_id} FAILED, as it must; Snakemake named "
           f"{log} and {slurm_log}", flush=True)
