@@ -120,7 +120,8 @@ _slurm_node_idle() { [[ $(slurm_client sinfo -h -N -o %T) == idle ]]; }
 slurm_start() {
     local dir=$1 running
     # Another SLURM's daemons hold the ports: say so and stop, leave them alone.
-    if running=$(pgrep -a -x 'slurmctld|slurmd'); then
+    running=$({ pgrep -a -x slurmctld; pgrep -a -x slurmd; } || true)
+    if [[ -n $running ]]; then
         slurm_log "SLURM daemons are already running, not started by this test: $running"
         return 1
     fi
