@@ -6,7 +6,7 @@ Usage (from the repository root, inside the project venv)::
     python benchmarks/rule_resources.py [--config config/config.yaml] [--out benchmarks/out/rule_resources.json]
 
 In a temporary copy of the workflow with the default config (its studies cut to
-:data:`STUDIES`), it first makes every output (``snakemake --cores 2``, about 2 min), then
+:data:`STUDIES`), it first makes every output (``snakemake --cores 2``, a few minutes), then
 reruns one job of each rule on its own, as ``snakemake --cores 1 --force <one output>``.
 That is what a cluster job runs: a Snakemake process that parses the workflow and
 builds the DAG, and the rule's script under it. Every :data:`POLL_S` the resident
@@ -120,7 +120,7 @@ def main() -> None:
     config = load_config(args.config)
     config["studies"] = {s: config["studies"][s] for s in STUDIES}
     repo = workflow_copy(config)
-    print(f"Making every output in {repo} first (snakemake --cores 2, about 2 min) ...",
+    print(f"Making every output in {repo} first (snakemake --cores 2, a few minutes) ...",
           flush=True)
     subprocess.run(snakemake(repo, "--cores", "2", "all", "studies", "baselines_check"),
                    cwd=repo, check=True, timeout=TIMEOUT_S)

@@ -108,18 +108,19 @@ def test_a_long_job_asks_for_its_steps_with_margin(runs):
     assert minutes * 60 >= expected_s > (minutes - 1) * 60   # rounded up to a minute
 
 
-def _collected(env: dict) -> str:
+def _collected(env: dict, path: str) -> str:
     return subprocess.run([sys.executable, "-m", "pytest", "--collect-only", "-q",
-                           "-p", "no:cacheprovider", "tests/cluster"], cwd=ROOT,
+                           "-p", "no:cacheprovider", path], cwd=ROOT,
                           env=env, capture_output=True, text=True).stdout
 
 
-def test_the_cluster_tests_are_collected_only_with_the_cluster():
-    """Without run.sh's variable they are not even collected (make test); with it,
-    both are. run.sh sets that variable."""
+def test_the_cluster_tests_are_collected_only_when_named():
+    """`make test` (pytest on tests/) never collects them: they need the SLURM that
+    run.sh starts. run.sh names their file, and then both are collected."""
     env = {k: v for k, v in os.environ.items() if not k.startswith("DASCS_SLURM")}
-    assert "no tests collected" in _collected(env)
-    with_cluster = _collected(env | {"DASCS_SLURM_DIR": "/nonexistent",
-                                     "DASCS_SLURM_PARTITION": "ci"})
-    assert "2 tests collected" in with_cluster, with_cluster
-    assert "DASCS_SLURM_DIR=" in (ROOT / "tests" / "cluster" / "run.sh").read_text()
+    assert "no tests collected" in _collected(env, "tests/cluster")
+    checks = "tests/cluster/slurm_checks.py"
+    named = _collected(env | {"DASCS_SLURM_DIR": "/nonexistent", "DASCS_SLURM_PARTITION": "ci"},
+                       checks)
+    assert "2 tests collected" in named, named
+    assert checks in (ROOT / "tests" / "cluster" / "run.sh").read_text()

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The cluster test (issue #15; `make cluster-test`, also the last step of .ci/run): from
-# scratch, a real one-node SLURM from Debian's packages, then tests/cluster/test_slurm.py
+# scratch, a real one-node SLURM from Debian's packages, then tests/cluster/slurm_checks.py
 # sends a small study and a failing run through `--executor slurm` with the project's
 # profile. Every daemon it started is stopped by PID when it ends, also on failure.
 # Needs root (apt-get, daemons); installs the venv's slurm extra itself. Prints its wall
@@ -30,7 +30,7 @@ stop_cluster() {
 }
 tests_pid=
 # Stopped from outside: end the tests first (their Snakemake's process group goes with
-# them, see test_slurm.py; `timeout -k` below bounds that), then the EXIT trap stops SLURM.
+# them, see slurm_checks.py; `timeout -k` below bounds that), then the EXIT trap stops SLURM.
 on_signal() {
     if [[ -n $tests_pid ]]; then
         kill -TERM "$tests_pid" 2>/dev/null || true
@@ -62,7 +62,8 @@ start=$SECONDS
 status=0
 # In the background, so that a signal to this script is handled at once (see on_signal).
 DASCS_SLURM_DIR=$SCRATCH/slurm DASCS_SLURM_PARTITION=$PARTITION MPLBACKEND=Agg \
-    timeout -k 30 "$RUN_TIMEOUT_S" "$PYTHON" -m pytest tests/cluster -v -s -p no:cacheprovider \
+    timeout -k 30 "$RUN_TIMEOUT_S" "$PYTHON" -m pytest tests/cluster/slurm_checks.py -v -s \
+    -p no:cacheprovider \
     --basetemp "$SCRATCH/pytest" &
 tests_pid=$!
 wait "$tests_pid" || status=$?

@@ -1,8 +1,9 @@
 """The workflow on a real SLURM (issue #15), through `--executor slurm` and the project's
 profile profiles/slurm, as README "Running on a cluster" tells a user to run it.
 
-Run by tests/cluster/run.sh (`make cluster-test`), which starts a one-node SLURM and sets
-DASCS_SLURM_DIR (its files) and DASCS_SLURM_PARTITION. Each test works in copies of the
+Run by tests/cluster/run.sh (`make cluster-test`), which starts a one-node SLURM, sets
+DASCS_SLURM_DIR (its files) and DASCS_SLURM_PARTITION, and names this file to pytest
+(its name is not test_*.py, so that `make test`, which has no SLURM, never collects it). Each test works in copies of the
 workflow (tests/workflow_helpers.make_repo) plus the profiles, with short runs:
 
 * a study of 9 runs (3 payload masses x 3 controllers of a 1 s scenario) in 3 batch
