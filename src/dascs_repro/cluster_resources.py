@@ -8,7 +8,9 @@ Notes
 Measured with ``benchmarks/rule_resources.py``: one job of each rule run alone as
 ``snakemake --cores 1 --force <output>`` (a Snakemake process that builds the DAG, and
 the rule's script under it), on the 2-core development machine while it was shared with
-other work (load about 6), so the wall times are those of a busy node. Memory is the
+other work (load about 6), so the wall times are those of a busy node. The `paper`
+scenario ran SMRAC and DASCS only: its PID run fails at t = 5.97 s with the gains of the
+commit measured (12b06c7), so the jobs that read it could not run with it. Memory is the
 peak of the summed resident memory of the process tree ("tree") and of the script alone:
 
 =================================  ======  =======  =========  ============  ========
