@@ -17,6 +17,11 @@ RUN_TIMEOUT_S=600
 PYTHON=.venv/bin/python
 
 if [[ $(id -u) != 0 ]]; then
+    # A CI runner that is not root but may sudo without a password (GitHub's): go again
+    # as root, keeping the environment (PYTHON, MPLBACKEND).
+    if sudo -n true 2>/dev/null; then
+        exec sudo -E bash "$0" "$@"
+    fi
     echo "the cluster test installs packages and starts daemons: run it as root" >&2
     exit 2
 fi
