@@ -87,12 +87,15 @@ def test_reference_run_executes_every_job(reference):
 
 def test_expected_probe_failure_stays_in_its_log(reference):
     """The literal-layout probe's runs fail (as the audit expects): Exudyn's banner is in
-    the job's log, and the console has one line about it (issue 12)."""
-    controllers = reference.config["scenarios"]["paper"]["controllers"]
+    the job's log, and the console has one line about it (issue 12). It runs the paper's
+    controllers, not the PID baseline."""
+    config = reference.config
+    controllers = [c for c in config["scenarios"]["paper"]["controllers"]
+                   if config["controllers"][c]["type"] != "pid"]
     assert "SOLVER FAILED" not in reference.console
     lines = [ln for ln in reference.console.splitlines() if "literal-layout probe" in ln]
     assert lines == [f"literal-layout probe: {', '.join(controllers)} failed, as the audit "
-                     "expects (EQ28-29-literal-layout); the solver's messages are in "
+                     "expects (UNSTATED-joint-layout); the solver's messages are in "
                      "logs/audit/literal_layout_probe.log"]
     log = (reference.repo / "logs/audit/literal_layout_probe.log").read_text()
     assert log.count("DYNAMIC SOLVER FAILED") == len(controllers)
@@ -147,7 +150,8 @@ def test_tables(reference):
 
 def test_paper_experiment_table_sets_ours_against_the_paper(tmp_path):
     """A scenario with compare_with_paper (the paper's circle and 40 kg at 3 s, here cut
-    to 3.2 s) gets the paper's columns: {controller}_{max|mean}_{paper|ours|ratio}."""
+    to 3.2 s) gets the paper's columns: {controller}_{max|mean}_{paper|ours|ratio}; a
+    controller the paper does not have (the PID baseline) gets its own values only."""
     config = short_config()
     paper = config["scenarios"]["paper"]
     paper.update(duration=3.2, payload=dict(paper["payload"], time=3.0), compare_with_paper=True)
@@ -156,11 +160,14 @@ def test_paper_experiment_table_sets_ours_against_the_paper(tmp_path):
     snakemake(repo, "--cores", "2", "results/tables/table2_paper.csv")
     table = pd.read_csv(repo / "results/tables/table2_paper.csv", dtype={"quantity": str})
     printed = read_paper_table2(ROOT / "config" / "paper" / "table2.csv")
+    in_paper = [c for c in paper["controllers"] if f"{c}_max" in printed.columns]
+    assert in_paper == ["SMRAC", "DASCS"]
     expected = ["quantity", "unit"]
     for c in paper["controllers"]:
-        expected += [f"{c}_{s}_{k}" for s in ("max", "mean") for k in ("paper", "ours", "ratio")]
+        kinds = ("paper", "ours", "ratio") if c in in_paper else ("ours",)
+        expected += [f"{c}_{s}_{k}" for s in ("max", "mean") for k in kinds]
     assert table.columns.tolist() == expected
-    for c in paper["controllers"]:
+    for c in in_paper:
         np.testing.assert_array_equal(table[f"{c}_max_paper"], printed[f"{c}_max"].astype(float))
         np.testing.assert_array_equal(table[f"{c}_max_ratio"],
                                       table[f"{c}_max_ours"] / table[f"{c}_max_paper"])

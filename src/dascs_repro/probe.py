@@ -18,7 +18,7 @@ from .simulate import SimulationError, run_closed_loop
 __all__ = ["with_joint_layout", "probe_run", "probe_summary", "write_probe", "read_probe"]
 
 #: The audit finding the probe of eqs. (28)-(29) feeds (config/paper/equations.yaml).
-LITERAL_LAYOUT_FINDING = "EQ28-29-literal-layout"
+LITERAL_LAYOUT_FINDING = "UNSTATED-joint-layout"
 
 
 def with_joint_layout(rc: dict, layout: str) -> dict:
@@ -47,7 +47,7 @@ def probe_summary(outcomes: dict, log) -> str:
     """One console line on the literal-layout probe: which runs failed (as the audit
     expects of the printed joint layout) or completed, and where the solver's messages
     went, e.g. ``literal-layout probe: SMRAC, DASCS failed, as the audit expects
-    (EQ28-29-literal-layout); the solver's messages are in logs/...``."""
+    (UNSTATED-joint-layout); the solver's messages are in logs/...``."""
     failed = [c for c, o in outcomes.items() if o["status"] == "failed"]
     completed = [c for c, o in outcomes.items() if o["status"] == "completed"]
     parts = [] if outcomes else ["no run (the config has no scenario `paper`)"]

@@ -1,10 +1,12 @@
 # The audit reads the paper as data (config/paper/), the metrics and run metadata of
 # the scenarios the claims are tested on (claim_scenarios() in common.smk), and a probe
 # of the paper scenario on the literal joint-angle reading of eqs. (28)-(29): does the
-# printed geometry work at all?
+# printed geometry work at all? It runs the paper's controllers (not a baseline such as
+# the PID, which is not the paper's).
 PROBE_SCENARIO = "paper" if "paper" in SCENARIOS else None
 PROBE_RUN_CONFIGS = {c: with_joint_layout(run_config(config, PROBE_SCENARIO, c), "literal")
-                     for c in (scenario_controllers(PROBE_SCENARIO) if PROBE_SCENARIO else [])}
+                     for c in (scenario_controllers(PROBE_SCENARIO) if PROBE_SCENARIO else [])
+                     if config["controllers"][c]["type"] != "pid"}
 
 
 rule literal_layout_probe:
