@@ -210,11 +210,13 @@ tuning:
     sensor_noise:                  # 1 um on the leg lengths, 1 mm/s on their rates, 30 s
       sensor_noise: {position_std: 1.0e-6, velocity_std: 1.0e-3, seed: 1}
       duration: 30.0
-  # A margin on the adaptation rates: a candidate counts only if its controller also
-  # survives the whole set with every rate of eq. (25) times this factor. Without it the
-  # search ends where the start at rest just survives (the previous tuning ended at the
-  # edge of 2 T_s) and any added loop gain crosses that edge: a heavier plant, or DASCS's
-  # alpha, beta (a first search without it found no stable alpha > 0, beta > 0 at all).
+  # A margin on the gains a controller is built on (stage 1: the common rates, on SMRAC;
+  # stage 3: the PID's gains): a candidate counts only if it also survives the whole set
+  # with every rate of eq. (25) (PID: every gain) times this factor. Without it the search
+  # ends where the start at rest just survives (the previous tuning ended at the edge of
+  # 2 T_s), and any added loop gain, such as a heavier plant, crosses that edge. DASCS's
+  # alpha, beta are protected by the neighbour rule of stage 2 instead; the tuning record
+  # reports the margin each chosen controller has (measured_margin).
   rate_margin: 3.0
   growth_check:                    # "bounded" made testable
     window: 5.0                    # s

@@ -26,11 +26,13 @@ is inside the stable region, not on its edge.
 Stage 3 chooses the fixed-gain PID's kp, ki, kd (the baseline, not in the paper) by a
 coordinate search with the same J, from :data:`PID_START`.
 
-Every stage demands a margin on the adaptation rates (config ``tuning.rate_margin``): a
-candidate counts only if its controller also survives the whole robustness set with
-every rate of eq. (25) (PID: every gain) times the margin; otherwise its J is infinite. Without it, stage 1
-drives the rates to the edge where the start at rest or twice the sample period just
-survives, and any further loop gain (a heavier plant, DASCS's alpha and beta) crosses it.
+Stages 1 and 3, which choose the gains a controller is built on, demand a margin (config
+``tuning.rate_margin``): a candidate counts only if its controller also survives the
+whole robustness set with every rate of eq. (25) (PID: every gain) times the margin;
+otherwise its J is infinite. Without it, stage 1 drives the rates to the edge where the
+start at rest or twice the sample period just survives. Stage 2 protects alpha and beta
+by the neighbour rule instead; the record measures the rate margin every chosen
+controller actually has (:data:`MARGIN_FACTORS`), DASCS's included.
 
 The initial gains k0(0), k1(0) are not searched: they are a conventional servo design
 (config comment); a search over them finds the stiffest loop the sampling tolerates,
@@ -189,15 +191,32 @@ def _with_margin(config: dict, controller: str, factor: float) -> dict:
 
 
 def _j_of(args) -> float:
-    """J of one candidate, infinite without the rate margin. The margin is checked only
-    for a candidate whose J is finite and below ``stop_above`` (one that can win)."""
-    config, controller, stop_above = args
+    """J of one candidate; with ``margin``, infinite unless it survives the rate margin
+    too (checked only for a candidate whose J is finite and below ``stop_above``: one
+    that can win)."""
+    config, controller, stop_above, margin = args
     j = evaluate(config, controller, stop_above)[0]
-    if math.isfinite(j) and j < stop_above:
+    if margin and math.isfinite(j) and j < stop_above:
         margin = config["tuning"]["rate_margin"]
         if not math.isfinite(evaluate(_with_margin(config, controller, margin), controller)[0]):
             return math.inf
     return j
+
+
+#: Factors at which the chosen gains' margin is measured (rates, or the PID's gains).
+MARGIN_FACTORS = (1.5, 2.0, 3.0, 5.0)
+
+
+def _measured_margin(config: dict, controller: str) -> float:
+    """The largest of :data:`MARGIN_FACTORS` (1 if none) at which the controller still
+    survives the robustness set with its rates (PID: gains) times the factor, the smaller
+    ones included."""
+    survived = 1.0
+    for factor in MARGIN_FACTORS:
+        if not math.isfinite(evaluate(_with_margin(config, controller, factor), controller)[0]):
+            break
+        survived = factor
+    return survived
 
 
 def _details(config: dict, controller: str) -> list[dict]:
@@ -245,7 +264,7 @@ def _stage1(config, pool, smrac, progress, checkpoint) -> dict:
         return saved["stage1"]
 
     def evaluate_common(points, incumbent_j):
-        jobs = [(_with_common(config, p), smrac, incumbent_j) for p in points]
+        jobs = [(_with_common(config, p), smrac, incumbent_j, True) for p in points]
         return list(pool.map(_j_of, jobs))
 
     def keep(best, best_j, history, n_pass):
@@ -295,7 +314,7 @@ def _write_json(path, data) -> None:
 
 def _stage2(tuned, pool, dascs, progress) -> dict:
     grid = [(a, b) for a in ALPHA_GRID for b in BETA_GRID]
-    jobs = [(_with_alpha_beta(tuned, dascs, a, b), dascs, math.inf) for a, b in grid]
+    jobs = [(_with_alpha_beta(tuned, dascs, a, b), dascs, math.inf, False) for a, b in grid]
     grid_j = []
     for k, j in enumerate(pool.map(_j_of, jobs)):
         grid_j.append(j)
@@ -312,7 +331,7 @@ def _stage2(tuned, pool, dascs, progress) -> dict:
 def _stage3(config, pool, pid, progress) -> dict:
     """The fixed-gain PID by the same objective: a coordinate search on kp, ki, kd."""
     def evaluate_pid(points, incumbent_j):
-        jobs = [(_with_pid(config, pid, p), pid, incumbent_j) for p in points]
+        jobs = [(_with_pid(config, pid, p), pid, incumbent_j, True) for p in points]
         return list(pool.map(_j_of, jobs))
 
     start = time.perf_counter()
@@ -353,17 +372,20 @@ def tune(config: dict, smrac: str = "SMRAC", dascs: str = "DASCS", pid: str | No
             result |= _stage3(config, pool, pid, progress)
     final = tuned if result["alpha"] is None else _with_alpha_beta(tuned, dascs, result["alpha"],
                                                                      result["beta"])
-    members = {smrac: _details(final, smrac)}
+    chosen = {smrac: final}
     if result["alpha"] is not None:
-        members[dascs] = _details(final, dascs)
+        chosen[dascs] = final
     if pid is not None:
-        members[pid] = _details(_with_pid(final, pid, result["pid"]), pid)
+        chosen[pid] = _with_pid(final, pid, result["pid"])
+    members = {c: _details(cfg, c) for c, cfg in chosen.items()}
+    margins = {c: _measured_margin(cfg, c) for c, cfg in chosen.items()}
     return {"objective": ("worst over tuning.robustness of the mean over legs of RMS(q_e) "
                           "[mm]; a failed or growing run, or one that fails with its rates "
                           "(PID: gains) times tuning.rate_margin, is J = inf"),
             "robustness": config["tuning"],
             "start": _named(START), "pid_start": PID_START,
-            **result, "members": members, "wall_time_s": time.perf_counter() - wall}
+            **result, "members": members, "measured_margin": margins,
+            "wall_time_s": time.perf_counter() - wall}
 
 
 def write_tuning(result: dict, path) -> None:
