@@ -7,7 +7,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 CORES  ?= 2
 
-.PHONY: reproduce test baselines-check baselines-update benchmark report tune clean
+.PHONY: reproduce test baselines-check baselines-update benchmark report tune clean mutation
 
 $(STAMP): requirements.lock pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -37,7 +37,20 @@ benchmark: $(STAMP)
 	$(BIN)/python benchmarks/run_benchmark.py
 
 clean:
-	rm -rf results/sim results/metrics results/tables results/audit results/tuning paper_figures/*/ logs .snakemake report.html
+	rm -rf mutants results/sim results/metrics results/tables results/audit results/tuning paper_figures/*/ logs .snakemake report.html
+
+# Mutation testing (docs/mutation.md), not part of CI: mutmut 3 mutates the modules of
+# [tool.mutmut] in pyproject.toml and runs the fast and the dynamics tests on each mutant,
+# one at a time (the machine's 2 cores are shared). MODULES narrows the run, e.g.
+# `make mutation MODULES="plant metrics"`; `.venv/bin/mutmut results` lists survivors.
+MODULES ?= plant simulate controllers synchronization metrics
+$(VENV)/.mutation-installed: $(STAMP)
+	$(BIN)/python -m pip install --quiet -c requirements.lock -e '.[test,mutation]'
+	touch $@
+
+mutation: $(VENV)/.mutation-installed
+	nice -n 10 $(BIN)/mutmut run --max-children 1 $(foreach m,$(MODULES),'dascs_repro.$(m).*')
+	$(BIN)/python tests/mutation_summary.py mutants
 
 tune: $(STAMP)
 	$(BIN)/dascs-repro tune --config config/config.yaml --out results/tuning/tuning.json

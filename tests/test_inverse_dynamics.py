@@ -5,7 +5,8 @@ statics, its leg kinematics reproduce the legs and their rates, and the forces i
 computes deliver the power that its kinetic and potential energy take up.
 
 Slow part: short closed-loop runs of the real runner (``run_closed_loop``) on the paper's
-circle and on a rotation, each through the payload event. The platform's motion is read
+circle and on a rotation, each through the payload event (:data:`SHORT_RUN`: 1 s, the
+40 kg payload at 0.5 s instead of 3 s, so that CI and ``make mutation`` stay fast). The platform's motion is read
 from the plant at every control sample (pose, twist and the accelerations the solver
 found). The state at t_k ends the solver step [t_(k-1), t_k], over which the runner held
 force[k-1] with the payload present if t_(k-1) is at or after the payload time; the
@@ -27,9 +28,14 @@ from dascs_repro.trajectories import angular_velocity, desired_pose
 from inverse_dynamics import (PlatformMotion, kinetic_energy, leg_coordinates, mechanism,
                               potential_energy, required_leg_forces, with_payload)
 
+pytestmark = pytest.mark.dynamics
+
 #: A rotation the circle lacks: the issue's 8 / 8 / 15 deg at 1 Hz about the home pose.
 ROTATION = {"type": "rotation", "amplitude_deg": [8.0, 8.0, 15.0], "frequency": 1.0,
             "center": [0.0, 0.0, 0.5]}
+#: Scenario changes of the short runs: 0.5 s on the circle before the payload and 0.5 s
+#: after it (shared with tests/test_second_formulation.py).
+SHORT_RUN = {"duration": 1.0, "payload_time": 0.5}
 #: Central-difference step of the fast checks, s: truncation O(DT^2 x third derivative)
 #: ~ 1e-12 relative, rounding ~ 1e-16 / DT ~ 1e-10 relative.
 DT = 1e-6
@@ -39,11 +45,11 @@ START_UP = 0.05  # s
 #: Residual bound inside START_UP, N: measured 0.17 N (circle) and 0.06 N (rotation),
 #: an O(h) transient (0.024 N at a 0.5 ms step); 3x for other machines.
 START_UP_TOLERANCE = 0.5
-#: Residual bound everywhere else, N. Measured 0.025 N at most: the Newton-termination
-#: error of the configured solver (1.6e-4 N with 1e-11 Newton tolerances) plus the
-#: generalized-alpha transient after the payload's jump in mass (0.01-0.024 N within
-#: 50 ms). 4x for other machines; 1/9 of the smallest model error this test must see,
-#: the payload's inertia on the circle (0.9 N; 3.9 N on the rotation).
+#: Residual bound everywhere else, N. Measured 0.027 N at most (RMS 0.6-2.1e-3 N): the
+#: Newton-termination error of the configured solver (1.6e-4 N with 1e-11 Newton
+#: tolerances) plus the generalized-alpha transient after the payload's jump in mass
+#: (0.01-0.027 N within 50 ms). 4x for other machines; 1/13 of the smallest model error
+#: this test must see, the payload's inertia on the circle (1.4 N; 4.6 N on the rotation).
 TOLERANCE = 0.1
 
 
@@ -123,14 +129,22 @@ def test_leg_forces_deliver_the_power_the_energy_takes(mech):
 
 # -- the plant ------------------------------------------------------------------------
 
-def _recorded_run(config, trajectory, controller):
-    """The paper scenario shortened to 3.5 s (payload at 3 s), with the platform's motion
-    read from the plant at every control sample; also the six cylinders' orientations."""
+def short_paper_run(config, trajectory, controller):
+    """Run config of the paper scenario shortened to :data:`SHORT_RUN`, on ``trajectory``
+    (None: the paper's circle)."""
     cfg = copy.deepcopy(config)
     sc = cfg["scenarios"]["paper"]
-    sc["duration"] = 3.5
+    sc["duration"] = SHORT_RUN["duration"]
+    sc["payload"]["time"] = SHORT_RUN["payload_time"]
     if trajectory is not None:
         sc["trajectory"] = trajectory
+    return run_config(cfg, "paper", controller)
+
+
+def _recorded_run(config, trajectory, controller):
+    """A short paper run with the platform's motion read from the plant at every control
+    sample; also the six cylinders' orientations."""
+    rc = short_paper_run(config, trajectory, controller)
     samples = []
     read_state = StewartPlant.read_state
 
@@ -145,7 +159,6 @@ def _recorded_run(config, trajectory, controller):
                          for body in plant.bodies[1::2]]))  # platform, (cylinder, piston) x 6
         return state
 
-    rc = run_config(cfg, "paper", controller)
     with pytest.MonkeyPatch.context() as patch:
         patch.setattr(StewartPlant, "read_state", recording_read_state)
         series, _ = run_closed_loop(rc)
@@ -188,13 +201,14 @@ def test_recorded_forces_are_the_inverse_dynamics_of_the_recorded_motion(recorde
     rc, series, motion, _, mech = recorded
     residual, t = _residual(rc, series, motion, mech)
     start = t <= START_UP
-    worst = np.abs(residual).max(axis=1)
-    assert worst[start].max() < START_UP_TOLERANCE, worst[start].max()
-    before, after = ~start & (t <= rc["payload"]["time"]), t > rc["payload"]["time"]
-    for window in (before, after):
-        assert worst[window].max() < TOLERANCE, (
-            f"max {worst[window].max():.3g} N at t = {t[window][np.argmax(worst[window])]:.3f} s, "
-            f"RMS {np.sqrt(np.mean(residual[window] ** 2)):.3g} N")
+    windows = {"start-up": (start, START_UP_TOLERANCE),
+               "before the payload": (~start & (t <= rc["payload"]["time"]), TOLERANCE),
+               "after the payload": (t > rc["payload"]["time"], TOLERANCE)}
+    for name, (window, tolerance) in windows.items():
+        worst = np.abs(residual[window]).max(axis=1)
+        assert worst.max() < tolerance, (
+            f"{name}: max {worst.max():.3g} N at t = {t[window][np.argmax(worst)]:.3f} s, "
+            f"RMS {np.sqrt(np.mean(residual[window] ** 2)):.3g} N (allowed {tolerance} N)")
     assert np.abs(series["force1"]).max() > 100.0  # N: the legs carry real loads
 
 
@@ -206,8 +220,8 @@ def test_the_check_sees_the_payload_inertia_and_its_timing(recorded):
     no_inertia, t = _residual(rc, series, motion, mech, payload_inertia=[0.0, 0.0, 0.0])
     late, _ = _residual(rc, series, motion, mech, payload_delay=1)
     after = t > rc["payload"]["time"]
-    assert np.abs(no_inertia[after]).max() > 5 * TOLERANCE  # measured 0.9 N / 3.9 N
-    assert np.abs(late).max() > 100 * TOLERANCE  # measured 63 N / 24 N, one sample
+    assert np.abs(no_inertia[after]).max() > 5 * TOLERANCE  # measured 1.4 N / 4.6 N
+    assert np.abs(late).max() > 100 * TOLERANCE  # measured 65 N / 24 N, one sample
 
 
 @pytest.mark.slow

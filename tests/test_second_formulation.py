@@ -5,8 +5,10 @@
 redundant coordinates. The same runner drives both, with the same controller, scenario
 and solver settings, through the payload event.
 
-Tolerance, from a step-size study (paper circle with SMRAC, and the 8/8/15 deg rotation,
-3.5 s each, payload at 3 s; max |q_tree - q_plant| over the six legs and all samples):
+Tolerance, from a step-size study of the short runs of the test (paper circle with DASCS
+and the 8/8/15 deg rotation with SMRAC, 1 s, payload at 0.5 s; max |q_tree - q_plant|
+over the six legs and all samples; the same maxima over 3.5 s runs with the payload at 3 s,
+and 7.0e-9 m with SMRAC on the circle):
 
 =========  ==========  ==========
 step       circle      rotation
@@ -20,10 +22,8 @@ The gap falls 4-5x per halving, as O(h^2): it is the difference of two discretiz
 one mechanism, not a modelling difference (which would stay as h shrinks). Each
 formulation's own discretization error at 1 ms is 2.6e-5 / 3.2e-5 m (against 0.25 ms),
 and almost all of it is common to both. GAP_TOLERANCE allows 3x the gap measured at the
-configured 1 ms step.
+configured 1 ms step. A plant without the pistons' gravity is 8.5e-5 m off.
 """
-import copy
-
 import numpy as np
 import pytest
 
@@ -31,22 +31,13 @@ from dascs_repro import simulate
 from dascs_repro.simulate import run_closed_loop, run_config
 
 from kinematic_tree_plant import build_kinematic_tree_plant
-from test_inverse_dynamics import ROTATION
+from test_inverse_dynamics import ROTATION, short_paper_run
 
-pytestmark = pytest.mark.slow
+pytestmark = [pytest.mark.slow, pytest.mark.dynamics]
 
 #: m; see the module docstring (measured 8.1e-9 m at the configured step).
 GAP_TOLERANCE = 2.5e-8
 LEGS = [f"q{i}" for i in range(1, 7)]
-
-
-def _paper(config, trajectory=None, duration=3.5):
-    cfg = copy.deepcopy(config)
-    sc = cfg["scenarios"]["paper"]
-    sc["duration"] = duration
-    if trajectory is not None:
-        sc["trajectory"] = trajectory
-    return cfg
 
 
 def _run_tree(rc):
@@ -82,7 +73,7 @@ def test_tree_plant_has_minimal_unknowns_and_six_dof(config, geometry):
 @pytest.mark.parametrize("trajectory, controller", [(None, "DASCS"), (ROTATION, "SMRAC")],
                          ids=["circle-DASCS", "rotation-SMRAC"])
 def test_both_formulations_agree_in_closed_loop(config, trajectory, controller):
-    rc = run_config(_paper(config, trajectory), "paper", controller)
+    rc = short_paper_run(config, trajectory, controller)
     plant_series, _ = run_closed_loop(rc)
     tree_series, tree = _run_tree(rc)
     gap = np.abs(tree_series[LEGS].to_numpy() - plant_series[LEGS].to_numpy())
