@@ -50,7 +50,8 @@ $(VENV)/.mutation-installed: $(STAMP)
 
 mutation: $(VENV)/.mutation-installed
 	nice -n 10 $(BIN)/mutmut run --max-children 1 $(foreach m,$(MODULES),'dascs_repro.$(m).*')
-	$(BIN)/python tests/mutation_summary.py mutants
+	$(BIN)/mutmut export-cicd-stats
+	$(BIN)/mutmut results
 
 tune: $(STAMP)
 	$(BIN)/dascs-repro tune --config config/config.yaml --out results/tuning/tuning.json

@@ -120,10 +120,6 @@ def with_payload(mech: Mechanism, mass: float, inertia) -> Mechanism:
                    platform_inertia=mech.platform_inertia + np.asarray(inertia, dtype=float))
 
 
-def _cross(a, b):
-    return np.cross(a, b)
-
-
 def _dot(a, b):
     return np.einsum("...k,...k->...", a, b)
 
@@ -148,9 +144,9 @@ def leg_coordinates(mech: Mechanism, motion: PlatformMotion):
     rho = np.einsum("njk,ik->nij", motion.rotation, mech.platform_joints)  # R a_i
     w = motion.angular_velocity[:, None, :]
     s = motion.position[:, None, :] + rho - mech.base_joints
-    s_dot = motion.velocity[:, None, :] + _cross(w, rho)
-    s_ddot = (motion.acceleration[:, None, :] + _cross(motion.angular_acceleration[:, None, :], rho)
-              + _cross(w, _cross(w, rho)))
+    s_dot = motion.velocity[:, None, :] + np.cross(w, rho)
+    s_ddot = (motion.acceleration[:, None, :] + np.cross(motion.angular_acceleration[:, None, :], rho)
+              + np.cross(w, np.cross(w, rho)))
     s, s_dot, s_ddot = (_in_joint_frames(mech, v) for v in (s, s_dot, s_ddot))
     d = np.linalg.norm(s, axis=-1)
     u = s / d[..., None]
@@ -203,7 +199,21 @@ def _body_inertia(moments, u):
 def _euler_torque(inertia, omega, alpha):
     """I alpha + omega x I omega."""
     return (np.einsum("...ij,...j->...i", inertia, alpha)
-            + _cross(omega, np.einsum("...ij,...j->...i", inertia, omega)))
+            + np.cross(omega, np.einsum("...ij,...j->...i", inertia, omega)))
+
+
+def _leg_bodies(mech: Mechanism, u, omega, alpha, d, d_dot, d_ddot):
+    """Cylinder and piston of every leg: ``(mass, inertia, r, v, a)`` with r the centre of
+    mass from b_i (in C_i) and v, a its velocity and acceleration; the piston also slides,
+    v += d' u and a += d'' u + 2 d' omega x u."""
+    for mass, moments, com, slides in (
+            (mech.cylinder_mass, mech.cylinder_inertia, np.full_like(d, mech.cylinder_com), 0.0),
+            (mech.piston_mass, mech.piston_inertia, d - mech.piston_com_from_top, 1.0)):
+        r = u * com[..., None]
+        v = np.cross(omega, r) + slides * d_dot[..., None] * u
+        a = (np.cross(alpha, r) + np.cross(omega, np.cross(omega, r))
+             + slides * (d_ddot[..., None] * u + 2 * d_dot[..., None] * np.cross(omega, u)))
+        yield mass, _body_inertia(moments, u), r, v, a
 
 
 def required_leg_forces(mech: Mechanism, motion: PlatformMotion) -> np.ndarray:
@@ -212,27 +222,19 @@ def required_leg_forces(mech: Mechanism, motion: PlatformMotion) -> np.ndarray:
     See the module Notes for the derivation; ``mech`` holds the platform mass and inertia
     in force over the whole motion (use :func:`with_payload` after the event).
     """
-    u, w1, w2, omega, alpha, (d, dd, ddd) = _leg_kinematics(mech, motion)
+    u, w1, w2, omega, alpha, (d, d_dot, d_ddot) = _leg_kinematics(mech, motion)
     g_local = _in_joint_frames(mech, np.broadcast_to([0.0, 0.0, -mech.gravity], u.shape))
     moment = np.zeros_like(u)  # H: moments of the effective forces about b_i
-    for mass, com, moments, is_piston in (
-            (mech.cylinder_mass, mech.cylinder_com * np.ones_like(d), mech.cylinder_inertia, False),
-            (mech.piston_mass, d - mech.piston_com_from_top, mech.piston_inertia, True)):
-        r = u * com[..., None]
-        acc = _cross(alpha, r) + _cross(omega, _cross(omega, r))
-        if is_piston:  # sliding: d'' u + 2 d' omega x u
-            acc = acc + u * ddd[..., None] + 2 * dd[..., None] * _cross(omega, u)
-        effective = mass * (acc - g_local)
-        moment += _cross(r, effective) + _euler_torque(_body_inertia(moments, u), omega, alpha)
-        if is_piston:
-            q3 = _dot(u, effective)
+    for mass, inertia, r, _, a in _leg_bodies(mech, u, omega, alpha, d, d_dot, d_ddot):
+        effective = mass * (a - g_local)
+        moment += np.cross(r, effective) + _euler_torque(inertia, omega, alpha)
+    q3 = _dot(u, effective)  # the piston's: the last body
     # f_perp from w_j . (d u x f) = w_j . H (j = 1, 2) and (d u x f) . u = 0
     rows = np.stack([w1, w2, u], axis=-2)
     rhs = np.stack([_dot(w1, moment), _dot(w2, moment), np.zeros_like(d)], axis=-1)
     joint_moment = np.linalg.solve(rows, rhs[..., None])[..., 0]  # d u x f
-    g_leg = _to_world(mech, _cross(joint_moment, u) / d[..., None] + u * q3[..., None])
-    n = _to_world(mech, u)
-    return _solve_platform(mech, motion, n, g_leg)
+    g_leg = _to_world(mech, np.cross(joint_moment, u) / d[..., None] + u * q3[..., None])
+    return _solve_platform(mech, motion, _to_world(mech, u), g_leg)
 
 
 def _solve_platform(mech: Mechanism, motion: PlatformMotion, n, g_leg) -> np.ndarray:
@@ -243,34 +245,29 @@ def _solve_platform(mech: Mechanism, motion: PlatformMotion, n, g_leg) -> np.nda
     gravity = np.array([0.0, 0.0, -mech.gravity])
     force = mech.platform_mass * (motion.acceleration - gravity) + g_leg.sum(axis=1)
     torque = (_euler_torque(inertia, motion.angular_velocity, motion.angular_acceleration)
-              + _cross(rho, g_leg).sum(axis=1))
-    jacobian = np.concatenate([n, _cross(rho, n)], axis=-1)  # (n, 6 legs, 6)
+              + np.cross(rho, g_leg).sum(axis=1))
+    jacobian = np.concatenate([n, np.cross(rho, n)], axis=-1)  # (n, 6 legs, 6)
     wrench = np.concatenate([force, torque], axis=-1)
     return np.linalg.solve(np.swapaxes(jacobian, -1, -2), wrench[..., None])[..., 0]
 
 
 def kinetic_energy(mech: Mechanism, motion: PlatformMotion) -> np.ndarray:
-    """Kinetic energy of platform and legs (J), shape (n,): the energy check's half."""
-    u, _, _, omega, _, (d, dd, _) = _leg_kinematics(mech, motion)
-    R = motion.rotation
-    w_body = np.einsum("nji,nj->ni", R, motion.angular_velocity)
-    energy = 0.5 * mech.platform_mass * _dot(motion.velocity, motion.velocity)
-    energy += 0.5 * _dot(w_body, mech.platform_inertia * w_body)
-    for mass, com, moments, slide in (
-            (mech.cylinder_mass, mech.cylinder_com * np.ones_like(d), mech.cylinder_inertia, 0.0),
-            (mech.piston_mass, d - mech.piston_com_from_top, mech.piston_inertia, 1.0)):
-        v = _cross(omega, u * com[..., None]) + slide * u * dd[..., None]
-        inertia = _body_inertia(moments, u)
-        energy += (0.5 * mass * _dot(v, v)
-                   + 0.5 * _dot(omega, np.einsum("...ij,...j->...i", inertia, omega))).sum(axis=1)
+    """Kinetic energy of platform and legs (J), shape (n,)."""
+    u, _, _, omega, alpha, (d, d_dot, d_ddot) = _leg_kinematics(mech, motion)
+    w_body = np.einsum("nji,nj->ni", motion.rotation, motion.angular_velocity)
+    energy = (0.5 * mech.platform_mass * _dot(motion.velocity, motion.velocity)
+              + 0.5 * _dot(w_body, mech.platform_inertia * w_body))
+    for mass, inertia, _, v, _ in _leg_bodies(mech, u, omega, alpha, d, d_dot, d_ddot):
+        spin = _dot(omega, np.einsum("...ij,...j->...i", inertia, omega))
+        energy += (0.5 * mass * _dot(v, v) + 0.5 * spin).sum(axis=1)
     return energy
 
 
 def potential_energy(mech: Mechanism, motion: PlatformMotion) -> np.ndarray:
     """Gravitational potential energy of platform and legs (J), shape (n,)."""
-    u, _, _, _, _, (d, _, _) = _leg_kinematics(mech, motion)
-    n_z = _to_world(mech, u)[..., 2]
-    b_z = mech.base_joints[:, 2]
-    z_legs = (mech.cylinder_mass * (b_z + mech.cylinder_com * n_z)
-              + mech.piston_mass * (b_z + (d - mech.piston_com_from_top) * n_z))
-    return mech.gravity * (mech.platform_mass * motion.position[:, 2] + z_legs.sum(axis=1))
+    u, _, _, omega, alpha, (d, d_dot, d_ddot) = _leg_kinematics(mech, motion)
+    energy = mech.platform_mass * motion.position[:, 2]
+    for mass, _, r, _, _ in _leg_bodies(mech, u, omega, alpha, d, d_dot, d_ddot):
+        z = mech.base_joints[:, 2] + _to_world(mech, r)[..., 2]
+        energy += mass * z.sum(axis=1)
+    return mech.gravity * energy
