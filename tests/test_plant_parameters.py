@@ -12,8 +12,10 @@ import exudyn as exu
 import numpy as np
 import pytest
 
-from dascs_repro.geometry import leg_vectors, rotation_zyx
+from dascs_repro.geometry import leg_lengths, leg_vectors, rotation_zyx
 from dascs_repro.plant import build_plant
+
+from inverse_dynamics import PlatformMotion, kinetic_energy, mechanism, potential_energy
 
 pytestmark = pytest.mark.dynamics
 
@@ -96,3 +98,23 @@ def test_payload_adds_its_mass_and_each_moment(config, geometry):
                                [*(np.add(platform["inertia"], [0.1, 0.2, 0.3])), 0.0, 0.0, 0.0],
                                rtol=1e-15, atol=0)
     assert plant.payload_added is True
+
+
+def test_actuators_measure_the_leg_lengths(geometry, plant):
+    np.testing.assert_allclose(plant.measured_leg_lengths(), leg_lengths(geometry, TILTED),
+                               rtol=0, atol=1e-15)
+
+
+def test_mechanical_energy_is_that_of_the_hand_model(config, geometry):
+    """At a moving initial state the plant's kinetic + potential energy equals the
+    independent model's (tests/inverse_dynamics.py; the legs start without spin, as the
+    Cardan model does at its reference), to rounding."""
+    velocity, omega = np.array([0.3, -0.2, 0.1]), np.array([0.4, -0.3, 0.5])
+    moving = build_plant(geometry, config["plant"], TILTED, velocity, omega)
+    mech = mechanism(geometry, config["plant"], TILTED)
+    zero = np.zeros((1, 3))
+    motion = PlatformMotion(TILTED[None, :3], rotation_zyx(*TILTED[3:])[None], velocity[None],
+                            omega[None], zero, zero)
+    expected = kinetic_energy(mech, motion)[0] + potential_energy(mech, motion)[0]
+    assert kinetic_energy(mech, motion)[0] > 1.0  # J: the bodies move
+    assert moving.mechanical_energy() == pytest.approx(expected, rel=1e-12)
