@@ -39,6 +39,9 @@ plant:
   # Largest actuator force magnitude, N; a run that commands more fails with a clear
   # error. null: unlimited (the paper states no limit).
   actuator_force_limit: null
+  # First-order lag from the commanded to the applied leg force (a drive's bandwidth), s.
+  # null: ideal actuators, as the paper models them.
+  actuator_time_constant: null
 
 solver:                            # Exudyn implicit generalized-alpha, fixed step
   step: 0.001                      # s (the paper does not state its solver step)
@@ -100,10 +103,22 @@ controllers:
       a: 0.0
       b: 0.0
       c: 0.0
+    # Not in the paper: sigma-modification (Ioannou & Sun, Robust Adaptive Control, 8.4.1),
+    # g' = (eq. 25)' - sigma (g - g(0)), 1/s; 0 is the paper's law.
+    leakage:
+      f: 0.0
+      k0: 0.0
+      k1: 0.0
+      a: 0.0
+      b: 0.0
+      c: 0.0
+    # Multiplies every rate above, integral and proportional (1: as given). Studies vary it
+    # to scale the adaptation of both controllers alike.
+    adaptation_rate_scale: 1.0
   SMRAC:
     type: smrac                    # Seraji's decentralized MRAC, ref. [30]
   DASCS:
-    type: dascs
+    type: dascs_ablation
     # Stage 2 of `dascs-repro tune` (J_DASCS = 0.0197 mm on the grid alpha x beta).
     alpha: 0.0                     # eqs. (13)-(14), 1/s
     beta: 3.0                      # eq. (8), m/s (eps is dimensionless)
@@ -131,6 +146,9 @@ scenarios:
     # "desired": every body starts on the desired pose and velocity of t = 0, so
     # X(0) = X_m(0) = 0 as eq. (20) assumes; "rest": at the desired pose, at rest.
     initial_condition: desired
+    # Not in the paper (ideal sensors): white Gaussian noise on the controller's q and q',
+    # e.g. {position_std: 1.0e-6, velocity_std: 1.0e-3, seed: 1}; null: none.
+    sensor_noise: null
     controllers: [SMRAC, DASCS]
 
 metrics:
@@ -143,3 +161,41 @@ metrics:
   settling_reference: pre_payload
   settling_band: 1.2               # 20 % above the pre-payload envelope
   settling_hold: 1.0               # s
+  # A second settling rule, judged beside the first (columns settled_abs,
+  # settling_time_abs): an absolute band, the same for every controller and run. Why
+  # 0.023 mm: Section 4.1 builds each leg from a DC motor and a ball-screw drive, and
+  # ±23 um over a travel of 200-315 mm is the mean-travel tolerance of the loosest
+  # positioning class of ball screw (ISO 3408-3 / JIS B 1192 class 5, "C5"); the legs'
+  # stroke is 0.30 m (plant.leg). A leg error inside it is below what such a drive
+  # positions. X, Y, Z use the same band, an eps row the band two such legs allow by
+  # eq. (7) (dascs_repro.metrics.compute_metrics).
+  absolute_settling_band: 0.023    # mm
+  # A maximum within this time of the start or of the payload is a "start" or
+  # "payload" transient (column t_max_phase). The reference model of eq. (18) with
+  # omega = 10 rad/s, zeta = 1 (Section 4.2) decays as (1 + omega t) exp(-omega t):
+  # to 4 % of its initial value after 0.5 s.
+  transient_window: 0.5            # s
+  # Convergence toward zero at the end of the run (tail_envelope, tail_ratio): the
+  # envelope of each row (its max |error| per window) over the last trend_span
+  # seconds. A window is one period of the paper's circle (eq. 42, 1 Hz), so each
+  # sees the whole periodic pattern; 4 windows give a trend, and in the 10 s paper
+  # scenario they begin 3 s after the payload.
+  envelope_window: 1.0             # s
+  trend_span: 4.0                  # s, a whole multiple >= 2 of envelope_window
+
+# The robust objective of `dascs-repro tune` (README "How the gains were chosen"): J is the
+# worst, over these variants of `scenario`, of the mean over the legs of RMS(q_e) in mm; a
+# run that fails, or grows by the growth check, makes J infinite.
+tuning:
+  scenario: paper
+  robustness:                      # name: {scenario key (dotted path): value}
+    nominal: {}
+    rest_start: {initial_condition: rest}          # the README's worked example starts so
+    rest_start_double_sample_period: {initial_condition: rest, sample_period: 0.002}
+    double_sample_period: {sample_period: 0.002, duration: 30.0}   # a sampling margin of 2
+    sensor_noise:                  # 1 um on the leg lengths, 1 mm/s on their rates, 30 s
+      sensor_noise: {position_std: 1.0e-6, velocity_std: 1.0e-3, seed: 1}
+      duration: 30.0
+  growth_check:                    # "bounded" made testable
+    window: 5.0                    # s
+    max_growth: 0.10               # max |q_e| of the last window <= 1.1 x the one before

@@ -38,24 +38,59 @@ $defs:
       b: {type: number, description: "feedforward gain b (on u'), N s/m"}
       c: {type: number, description: "feedforward gain c (on u''), N s^2/m"}
   rate_set:
-    description: Adaptation rates of eq. (25); zero or positive.
+    description: Proportional adaptation rates of eq. (25); "zero or positive" (after eq. 25).
     type: object
     additionalProperties: false
     required: [f, k0, k1, a, b, c]
     properties:
-      f: {$ref: "#/$defs/nonnegative", description: "rate of f (eta)"}
-      k0: {$ref: "#/$defs/nonnegative", description: "rate of k0 (gamma)"}
-      k1: {$ref: "#/$defs/nonnegative", description: "rate of k1 (lambda)"}
-      a: {$ref: "#/$defs/nonnegative", description: "rate of a (mu)"}
-      b: {$ref: "#/$defs/nonnegative", description: "rate of b (rho)"}
-      c: {$ref: "#/$defs/nonnegative", description: "rate of c (sigma)"}
+      f: {$ref: "#/$defs/nonnegative", description: "rate of f (eta_2)"}
+      k0: {$ref: "#/$defs/nonnegative", description: "rate of k0 (gamma_2)"}
+      k1: {$ref: "#/$defs/nonnegative", description: "rate of k1 (lambda_2)"}
+      a: {$ref: "#/$defs/nonnegative", description: "rate of a (mu_2)"}
+      b: {$ref: "#/$defs/nonnegative", description: "rate of b (rho_2)"}
+      c: {$ref: "#/$defs/nonnegative", description: "rate of c (sigma_2)"}
+  positive_rate_set:
+    description: Integral adaptation rates of eq. (25); "positive constant" (after eq. 25).
+    type: object
+    additionalProperties: false
+    required: [f, k0, k1, a, b, c]
+    properties:
+      f: {$ref: "#/$defs/positive", description: "rate of f (eta_1), > 0"}
+      k0: {$ref: "#/$defs/positive", description: "rate of k0 (gamma_1), > 0"}
+      k1: {$ref: "#/$defs/positive", description: "rate of k1 (lambda_1), > 0"}
+      a: {$ref: "#/$defs/positive", description: "rate of a (mu_1), > 0"}
+      b: {$ref: "#/$defs/positive", description: "rate of b (rho_1), > 0"}
+      c: {$ref: "#/$defs/positive", description: "rate of c (sigma_1), > 0"}
+  leakage_set:
+    description: sigma-modification of each gain's adaptation, 1/s; 0 = eq. (25) as printed.
+    type: object
+    additionalProperties: false
+    required: [f, k0, k1, a, b, c]
+    properties:
+      f: {$ref: "#/$defs/nonnegative", description: "leakage of f, 1/s"}
+      k0: {$ref: "#/$defs/nonnegative", description: "leakage of k0, 1/s"}
+      k1: {$ref: "#/$defs/nonnegative", description: "leakage of k1, 1/s"}
+      a: {$ref: "#/$defs/nonnegative", description: "leakage of a, 1/s"}
+      b: {$ref: "#/$defs/nonnegative", description: "leakage of b, 1/s"}
+      c: {$ref: "#/$defs/nonnegative", description: "leakage of c, 1/s"}
+  sensor_noise:
+    description: "white Gaussian noise on the controller's q and q' (the time series keeps the true q); null: none"
+    anyOf:
+      - {type: "null"}
+      - type: object
+        additionalProperties: false
+        required: [position_std, velocity_std, seed]
+        properties:
+          position_std: {$ref: "#/$defs/nonnegative", description: "standard deviation on q, m"}
+          velocity_std: {$ref: "#/$defs/nonnegative", description: "standard deviation on q', m/s"}
+          seed: {type: integer, minimum: 0, description: "seed of the noise generator"}
 
 properties:
   plant:
     description: The manipulator (Table 1 and the choices the paper leaves open).
     type: object
     additionalProperties: false
-    required: [geometry, platform, leg, gravity, actuator_force_limit]
+    required: [geometry, platform, leg, gravity, actuator_force_limit, actuator_time_constant]
     properties:
       geometry:
         description: Table 1 geometry.
@@ -102,6 +137,9 @@ properties:
       actuator_force_limit:
         description: "largest |force| a leg may command, N; null = unlimited"
         anyOf: [{type: "null"}, {$ref: "#/$defs/positive"}]
+      actuator_time_constant:
+        description: "first-order lag from the commanded to the applied leg force, s; null or 0 = ideal actuators (the paper)"
+        anyOf: [{type: "null"}, {$ref: "#/$defs/nonnegative"}]
   solver:
     description: Exudyn implicit generalized-alpha integration with a fixed step.
     type: object
@@ -128,7 +166,7 @@ properties:
         type: object
         additionalProperties: false
         required: [reference_model, lyapunov_Q, initial_gains, integral_rates,
-                   proportional_rates]
+                   proportional_rates, leakage, adaptation_rate_scale]
         properties:
           reference_model:
             description: "eq. (18) of every leg; omega, zeta > 0 make it Hurwitz"
@@ -147,20 +185,31 @@ properties:
             maxItems: 2
             items: {type: array, items: {type: number}, minItems: 2, maxItems: 2}
           initial_gains: {$ref: "#/$defs/gain_set", description: "gains at t = 0"}
-          integral_rates: {$ref: "#/$defs/rate_set", description: "integral adaptation rates"}
+          integral_rates: {$ref: "#/$defs/positive_rate_set",
+                           description: "integral adaptation rates eta_1 ... sigma_1 of eq. (25)"}
           proportional_rates: {$ref: "#/$defs/rate_set",
-                               description: "proportional adaptation rates"}
+                               description: "proportional adaptation rates eta_2 ... sigma_2 of eq. (25)"}
+          leakage: {$ref: "#/$defs/leakage_set",
+                    description: "sigma-modification toward the initial gains, 1/s (0: the paper's law)"}
+          adaptation_rate_scale: {$ref: "#/$defs/positive",
+                                  description: "multiplies every rate of eq. (25), integral and proportional (1: as given; for studies)"}
     additionalProperties:
       description: A controller; its name is used in file names and tables.
       type: object
       additionalProperties: false
       required: [type]
       properties:
-        type: {enum: [smrac, dascs], description: "controller family"}
-        alpha: {$ref: "#/$defs/nonnegative", description: "DASCS alpha, 1/s; required for dascs"}
-        beta: {$ref: "#/$defs/nonnegative", description: "DASCS beta, m/s; required for dascs"}
+        type: {enum: [smrac, dascs, dascs_ablation, pid],
+               description: "controller family; dascs_ablation is DASCS admitting alpha = 0 or beta = 0; pid is a fixed-gain baseline, not in the paper"}
+        alpha: {$ref: "#/$defs/nonnegative",
+                description: "DASCS alpha, 1/s; required for dascs (> 0) and dascs_ablation (>= 0)"}
+        beta: {$ref: "#/$defs/nonnegative",
+               description: "DASCS beta, m/s; required for dascs (> 0) and dascs_ablation (>= 0)"}
         coupling_reading: {enum: [consistent, literal],
                            description: "optional, DASCS: reading of eq. (13); see config.yaml"}
+        kp: {$ref: "#/$defs/nonnegative", description: "PID proportional gain, N/m; required for pid"}
+        ki: {$ref: "#/$defs/nonnegative", description: "PID integral gain, N/(m s); required for pid"}
+        kd: {$ref: "#/$defs/nonnegative", description: "PID derivative gain, N s/m; required for pid"}
   scenarios:
     description: One entry per simulated scenario; `paper` reproduces Section 4.2.
     type: object
@@ -217,14 +266,44 @@ properties:
           uniqueItems: true
         joint_layout: {enum: [literal, conventional],
                        description: "optional override of plant.geometry.joint_layout"}
+        sensor_noise: {$ref: "#/$defs/sensor_noise", description: "optional; null or absent: perfect sensors"}
+        overrides:
+          description: "optional: config values this scenario changes, {dotted path under plant, solver or controllers: value} (studies generate these)"
+          type: object
   metrics:
     description: Settling-time figures after the payload step.
     type: object
     additionalProperties: false
-    required: [settling_reference, settling_band, settling_hold]
+    required: [settling_reference, settling_band, settling_hold, absolute_settling_band,
+               transient_window, envelope_window, trend_span]
     properties:
       settling_reference:
         enum: [absolute, pre_payload]
         description: "absolute: settling_band in mm (1e-3 for eps); pre_payload: a factor of each row's max |error| in the settling_hold s before the payload"
       settling_band: {$ref: "#/$defs/positive", description: "band half-width (see settling_reference)"}
       settling_hold: {$ref: "#/$defs/nonnegative", description: "s inside the band; also the pre-payload window"}
+      absolute_settling_band: {$ref: "#/$defs/positive", description: "mm: band of the second, absolute settling rule (eps rows: the band two legs inside it allow by eq. 7)"}
+      transient_window: {$ref: "#/$defs/nonnegative", description: "s after the start and after the payload within which a maximum is a start or payload transient"}
+      envelope_window: {$ref: "#/$defs/positive", description: "s: window of the error envelope (max |error| per window) at the end of the run"}
+      trend_span: {$ref: "#/$defs/positive", description: "s: the last trend_span s of the run, over which the envelope trend is fitted; a whole multiple >= 2 of envelope_window"}
+  tuning:
+    description: "optional: the robust objective of `dascs-repro tune` (dascs_repro.tuning)"
+    type: object
+    additionalProperties: false
+    required: [scenario, robustness, growth_check]
+    properties:
+      scenario: {type: string, description: "the scenario every robustness member varies"}
+      robustness:
+        description: "members of the robustness set: name -> {dotted scenario key: value} ({} = the scenario itself)"
+        type: object
+        minProperties: 1
+        propertyNames: {$ref: "#/$defs/name"}
+        additionalProperties: {type: object}
+      growth_check:
+        description: "a run fails when max |q_e| of its last window exceeds that of the window before by more than max_growth"
+        type: object
+        additionalProperties: false
+        required: [window, max_growth]
+        properties:
+          window: {$ref: "#/$defs/positive", description: "window length, s"}
+          max_growth: {$ref: "#/$defs/nonnegative", description: "largest allowed relative growth"}

@@ -37,9 +37,11 @@ quantity_groups:
   sync: [eps1, eps2, eps3, eps4, eps5, eps6]
 
 statistic_groups:
-  peak: [max_abs, max_abs_before, max_abs_after]
+  peak: [max_abs, max_abs_before, max_abs_after, tail_envelope]
   average: [mean_abs, rms, mean_abs_before, rms_before, mean_abs_after, rms_after]
-  settling: [settling_time]
+  settling: [settling_time, settling_time_abs, t_max]
+  band: [absolute_band]
+  trend: [tail_ratio]
 
 tolerances:
   - {quantities: pose, statistics: peak, rel: 2.0e-6, abs: 2.0e-6}     # 50 x 3.84e-8
@@ -53,3 +55,20 @@ tolerances:
   # sits on the band edge at a sample. One sample plus half a sample for the rounding
   # of k * sample_period.
   - {quantities: [pose, leg, sync], statistics: settling, rel: 0.0, abs: 1.5e-3}
+  # Columns added 2026-12-16 (issue #18), measured the same way with the Newton
+  # variant of tests/test_solver_accuracy.py (relative tolerance 1e-11), gains B, both
+  # controllers. t_max, settling_time_abs, t_max_phase, settled_abs: unchanged. t_max
+  # lies on the sample grid and shares the settling tolerance; it would move by more
+  # only if two separate peaks were equal to within the peak tolerance, and then the
+  # violation says that the time of the maximum is not determined. tail_envelope (a
+  # peak: the max over the last envelope window) moved by at most 4.5e-9 mm / 3.5e-9
+  # (rel 1.8e-7: the envelope is 10-100 x smaller than the run's maximum), inside the
+  # peak group's floor above. absolute_band comes from the config's band and the desired
+  # leg lengths (inverse kinematics of the trajectory), which no solver setting moves:
+  # unchanged, so rounding only.
+  - {quantities: [pose, leg, sync], statistics: band, rel: 1.0e-12, abs: 1.0e-12}
+  # tail_ratio = exp(b (c_K - c_1)), b the least-squares slope of the log envelope: it
+  # moved by at most rel 1.7e-7 (abs 1.1e-7). 50 x 1.7e-7 = 8.4e-6, rounded up. (A
+  # relative change d of every envelope moves it by less than 3 d: (K - 1) sum|x_k| /
+  # sum x_k^2 < 3 for K centred windows x_k.)
+  - {quantities: [pose, leg, sync], statistics: trend, rel: 1.0e-5, abs: 1.0e-5}
