@@ -9,6 +9,7 @@ import json
 import os
 import shutil
 import signal
+import stat
 import subprocess
 import time
 from collections.abc import Callable
@@ -44,16 +45,19 @@ POLL = 0.01
 
 
 class Run(NamedTuple):
-    """A finished Snakemake run: its repository copy, config and the jobs it executed."""
+    """A finished Snakemake run: its repository copy, config, the jobs it executed and
+    its console (stdout and stderr)."""
 
     repo: Path
     config: dict
     jobs: set[str]
+    console: str
 
 
 def full_run(repo: Path, config: dict) -> Run:
     result = snakemake(repo, "--cores", "2", *RUN_ARGS)
-    return Run(repo, config, {job.name for job in parse_jobs(result.stdout).values()})
+    return Run(repo, config, {job.name for job in parse_jobs(result.stdout).values()},
+               result.stdout)
 
 
 @pytest.fixture(scope="module")
@@ -79,6 +83,19 @@ def scenarios(run: Run):
 
 def test_reference_run_executes_every_job(reference):
     assert reference.jobs == run_jobs(reference.config)
+
+
+def test_expected_probe_failure_stays_in_its_log(reference):
+    """The literal-layout probe's runs fail (as the audit expects): Exudyn's banner is in
+    the job's log, and the console has one line about it (issue 12)."""
+    controllers = reference.config["scenarios"]["paper"]["controllers"]
+    assert "SOLVER FAILED" not in reference.console
+    lines = [ln for ln in reference.console.splitlines() if "literal-layout probe" in ln]
+    assert lines == [f"literal-layout probe: {', '.join(controllers)} failed, as the audit "
+                     "expects (EQ28-29-literal-layout); the solver's messages are in "
+                     "logs/audit/literal_layout_probe.log"]
+    log = (reference.repo / "logs/audit/literal_layout_probe.log").read_text()
+    assert log.count("DYNAMIC SOLVER FAILED") == len(controllers)
 
 
 def test_time_series_and_metadata(reference):
@@ -112,12 +129,41 @@ def test_tables(reference):
         assert tuple(table["quantity"]) == QUANTITIES
         ours = [f"{c}_{s}_ours" for c in sc["controllers"] for s in ("max", "mean")]
         assert np.isfinite(table[ours].to_numpy(float)).all()
+        # Not the paper's experiment: the controllers against the first, no paper column.
+        assert not sc.get("compare_with_paper")
+        first, *others = sc["controllers"]
+        ratios = [f"{c}_{s}_ratio_to_{first}" for c in others for s in ("max", "mean")]
+        assert set(table.columns) == {"quantity", "unit", *ours, *ratios}
+        for c in others:
+            np.testing.assert_array_equal(table[f"{c}_max_ratio_to_{first}"],
+                                          table[f"{c}_max_ours"] / table[f"{first}_max_ours"])
         md_rows = [line for line in Path(f"{stem}.md").read_text().splitlines()
                    if line.startswith("|")]
         assert len(md_rows) == 2 + PAPER_ROWS  # header and rule
         tex = Path(f"{stem}.tex").read_text()
         body = tex.split(r"\midrule")[1].split(r"\bottomrule")[0]
         assert tex.startswith(r"\begin{tabular}") and body.count(r"\\") == PAPER_ROWS
+
+
+def test_paper_experiment_table_sets_ours_against_the_paper(tmp_path):
+    """A scenario with compare_with_paper (the paper's circle and 40 kg at 3 s, here cut
+    to 3.2 s) gets the paper's columns: {controller}_{max|mean}_{paper|ours|ratio}."""
+    config = short_config()
+    paper = config["scenarios"]["paper"]
+    paper.update(duration=3.2, payload=dict(paper["payload"], time=3.0), compare_with_paper=True)
+    config["scenarios"] = {"paper": paper}
+    repo = make_repo(tmp_path / "repo", config)
+    snakemake(repo, "--cores", "2", "results/tables/table2_paper.csv")
+    table = pd.read_csv(repo / "results/tables/table2_paper.csv", dtype={"quantity": str})
+    printed = read_paper_table2(ROOT / "config" / "paper" / "table2.csv")
+    expected = ["quantity", "unit"]
+    for c in paper["controllers"]:
+        expected += [f"{c}_{s}_{k}" for s in ("max", "mean") for k in ("paper", "ours", "ratio")]
+    assert table.columns.tolist() == expected
+    for c in paper["controllers"]:
+        np.testing.assert_array_equal(table[f"{c}_max_paper"], printed[f"{c}_max"].astype(float))
+        np.testing.assert_array_equal(table[f"{c}_max_ratio"],
+                                      table[f"{c}_max_ours"] / table[f"{c}_max_paper"])
 
 
 def test_figures(reference):
@@ -129,6 +175,18 @@ def test_figures(reference):
             data = (reference.repo / f).read_bytes()
             head, tail = MAGIC[Path(f).suffix]
             assert data.startswith(head) and data.rstrip().endswith(tail), f
+
+
+def test_outputs_follow_the_umask(reference):
+    """Every output has the mode of any new file (0666 less the umask: 0644 under 022),
+    not the 0600 of a private temporary file (issue 12)."""
+    umask = os.umask(0)
+    os.umask(umask)
+    outputs = [p for top in ("results", "paper_figures") for p in (reference.repo / top).rglob("*")
+               if p.is_file()]
+    assert outputs
+    assert {str(p.relative_to(reference.repo)): oct(stat.S_IMODE(p.stat().st_mode))
+            for p in outputs if stat.S_IMODE(p.stat().st_mode) != 0o666 & ~umask} == {}
 
 
 def test_audit(completed_copy):

@@ -50,8 +50,10 @@ def test_members_are_the_tuning_scenario_with_their_overrides(config):
         for key, value in overrides.items():
             assert members[name][key] == value
         untouched = {k: v for k, v in base.items() if k not in overrides}
+        untouched.pop("compare_with_paper")  # a variant is not the paper's experiment
         assert {k: members[name][k] for k in untouched} == untouched
-    assert members["nominal"] == base
+        assert members[name]["compare_with_paper"] is False
+    assert members["nominal"] == {**base, "compare_with_paper": False}
 
 
 def test_evaluate_takes_the_worst_member_and_stops_early(config, monkeypatch):

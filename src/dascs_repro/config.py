@@ -4,10 +4,12 @@
 then the checks a schema cannot express: finite numbers, a leg stroke that fits the leg
 bodies, a Lyapunov weight Q that is positive definite, time steps that fit together, a
 payload inside the run and on a control sample, trajectory keys that match their type,
+the paper's experiment in a scenario that declares ``compare_with_paper``,
 and trajectories the manipulator can reach (legs inside their stroke, platform above
 the base, leg Jacobian far from singular) and a pre-payload window for the settling band
-when it is relative to it. :func:`read_yaml` rejects duplicate keys,
-which YAML would otherwise resolve silently to the last one. Every error is a
+when it is relative to it. :func:`read_yaml` rejects a YAML syntax error (with file,
+line and column) and duplicate keys, which YAML would otherwise resolve silently to the
+last one. Every error is a
 :class:`ConfigError` whose message names the key, the value and what is allowed;
 ``docs/bad_inputs.md`` lists the cases.
 """
@@ -29,7 +31,8 @@ from .reference_model import lyapunov_matrix, reference_matrix
 from .trajectories import desired_pose
 
 __all__ = ["ConfigError", "SCHEMA_PATH", "TRAJECTORY_KEYS", "TRAJECTORY_OPTIONAL_KEYS",
-           "MAX_CONDITION_NUMBER", "read_yaml", "load_config", "validate_config"]
+           "MAX_CONDITION_NUMBER", "PAPER_EXPERIMENT", "read_yaml", "load_config",
+           "validate_config", "compares_with_paper"]
 
 SCHEMA_PATH = Path(__file__).resolve().parents[2] / "config" / "schema.yaml"
 #: Keys each trajectory type needs beyond ``type`` and ``center``.
@@ -51,6 +54,19 @@ PAPER_SIGN_CONSTRAINTS = {
     "alpha": 'after eq. (13): "alpha is a positive constant"',
     "beta": 'after eq. (8): "beta is a positive coupling parameter"',
 }
+#: The experiment Section 4.2 states, which a scenario with ``compare_with_paper: true``
+#: must have: key below the scenario -> (value, where the paper states it). What the
+#: paper leaves open (sample period, duration, initial condition, payload inertia, ...)
+#: may differ. An absent ``phase_deg`` is 0, as eq. (42) has it.
+PAPER_EXPERIMENT = {
+    "trajectory.type": ("circle", "eq. 42"),
+    "trajectory.radius": (0.1, "m, eq. 42"),
+    "trajectory.frequency": (1.0, "Hz, eq. 42: cos(2 pi t)"),
+    "trajectory.center": ([0.0, 0.0, 0.5], "m, eq. 42"),
+    "trajectory.phase_deg": (0.0, "deg, eq. 42: x(0) = 0.1 m, y(0) = 0"),
+    "payload.mass": (40.0, "kg, Section 4.2"),
+    "payload.time": (3.0, "s, Section 4.2"),
+}
 #: Relative tolerance for "is a whole multiple of".
 MULTIPLE_TOLERANCE = 1e-9
 #: Longest value shown in a message.
@@ -62,6 +78,17 @@ _BOUNDS = (("minimum", ">="), ("exclusiveMinimum", ">"), ("maximum", "<="),
 _VARIANT = "__variant__"
 #: YAML tag of a merge key (``<<: *anchor``).
 _MERGE_TAG = "tag:yaml.org,2002:merge"
+#: What PyYAML's most frequent syntax problems usually mean in a hand-edited config.
+_YAML_HINTS = {
+    "mapping values are not allowed here":
+        "usually this line is indented deeper than the key above it, or a line holds two "
+        "`key:`",
+    "expected <block end>, but found '<block mapping start>'":
+        "the indentation of this line does not match the keys around it",
+    "found character '\\t' that cannot start any token":
+        "a tab character: YAML indents with spaces only",
+    "could not find expected ':'": "a line inside a mapping that is not `key: value`",
+}
 
 
 class _StrictLoader(yaml.SafeLoader):
@@ -88,9 +115,29 @@ _StrictLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _c
 
 
 def read_yaml(path):
-    """Read a YAML file; raise :class:`ConfigError` on a key repeated in a mapping."""
-    with open(path) as fh:
-        return yaml.load(fh, Loader=_StrictLoader)  # noqa: S506 - a SafeLoader subclass
+    """Read a YAML file; raise :class:`ConfigError` if it is missing, is not valid YAML
+    (the message gives file, line, column and the problem) or repeats a key in a mapping."""
+    try:
+        with open(path) as fh:
+            return yaml.load(fh, Loader=_StrictLoader)  # noqa: S506 - a SafeLoader subclass
+    except FileNotFoundError:
+        raise ConfigError(f"config file {path} not found") from None
+    except yaml.YAMLError as err:
+        raise ConfigError(_syntax_message(path, err)) from None
+
+
+def _syntax_message(path, err: yaml.YAMLError) -> str:
+    """``{path}, line L, column C: not valid YAML: {problem} ({context}): {hint}``."""
+    mark = getattr(err, "problem_mark", None)
+    if mark is None:
+        return f"{path}: not valid YAML: {' '.join(str(err).split())}"
+    problem = getattr(err, "problem", None) or "syntax error"
+    text = f"{path}, line {mark.line + 1}, column {mark.column + 1}: not valid YAML: {problem}"
+    context, where = getattr(err, "context", None), getattr(err, "context_mark", None)
+    if context and where is not None:
+        text += f" ({context} from line {where.line + 1}, column {where.column + 1})"
+    hint = _YAML_HINTS.get(problem)
+    return f"{text}: {hint}" if hint else text
 
 
 def load_config(path) -> dict:
@@ -98,6 +145,16 @@ def load_config(path) -> dict:
     config = read_yaml(path)
     validate_config(config)
     return config
+
+
+def compares_with_paper(scenario: dict) -> bool:
+    """Whether a scenario declares that it reproduces the paper's experiment (Section 4.2).
+
+    Its Table 2 is then set against the paper's (``compare_with_paper: true``, validated
+    against :data:`PAPER_EXPERIMENT`); otherwise (the default) it compares the controllers
+    with each other.
+    """
+    return bool(scenario.get("compare_with_paper", False))
 
 
 def validate_config(config) -> None:
@@ -331,12 +388,14 @@ def _scenario_errors(config, name: str, sc: dict, where: str | None = None):
     step = config["solver"]["step"]
     ts, duration = sc["sample_period"], sc["duration"]
     if step > ts or not _is_multiple(ts, step):
-        yield (f"config key `{where}.sample_period` = {ts}: must be a whole multiple >= 1 of "
-               f"solver.step = {step} s")
+        yield (f"config keys `{where}.sample_period` = {ts} and `solver.step` = {step}: the "
+               "sample period must be a whole multiple >= 1 of the solver step (s); change "
+               "one of them")
     timing_ok = duration >= ts and _is_multiple(duration, ts)
     if not timing_ok:
-        yield (f"config key `{where}.duration` = {duration}: must be a whole multiple >= 1 of "
-               f"{where}.sample_period = {ts} s")
+        yield (f"config keys `{where}.duration` = {duration} and `{where}.sample_period` = "
+               f"{ts}: the duration must be a whole multiple >= 1 of the sample period (s); "
+               "change one of them")
     known = [c for c in config["controllers"] if c != "common"]
     for c in sc["controllers"]:
         if c not in known:
@@ -355,6 +414,8 @@ def _scenario_errors(config, name: str, sc: dict, where: str | None = None):
                    f"= {metrics['settling_hold']} s when metrics.settling_reference is "
                    "pre_payload (the settling band is measured over that long before the "
                    "payload); or set metrics.settling_reference: absolute")
+    if compares_with_paper(sc):
+        yield from _paper_experiment_errors(where, sc)
     trajectory = sc["trajectory"]
     kind = trajectory["type"]
     missing = [k for k in TRAJECTORY_KEYS[kind] if k not in trajectory]
@@ -397,11 +458,11 @@ def _tuning_errors(config, tuning: dict):
 
 def variant_errors(config, base: str, overrides: dict, where: str) -> list[str]:
     """Errors of scenario ``base`` with ``overrides`` applied
-    (:func:`~dascs_repro.variants.apply_overrides`), each naming ``where``."""
-    from .variants import apply_overrides
+    (:func:`~dascs_repro.variants.variant_scenario`), each naming ``where``."""
+    from .variants import variant_scenario
 
     try:
-        scenario = apply_overrides(config["scenarios"][base], overrides, where)
+        scenario = variant_scenario(config["scenarios"][base], overrides, where)
     except ConfigError as err:
         return [str(err)]
     try:
@@ -409,6 +470,25 @@ def variant_errors(config, base: str, overrides: dict, where: str) -> list[str]:
     except ConfigError as err:
         return [line.replace(f"scenarios.{_VARIANT}", where) for line in str(err).splitlines()]
     return list(_scenario_errors(config, _VARIANT, scenario, where))
+
+
+def _paper_experiment_errors(where: str, sc: dict):
+    """Keys of a ``compare_with_paper`` scenario that differ from :data:`PAPER_EXPERIMENT`.
+
+    An absent key is skipped: a required one is reported by the other checks, and the
+    only optional one, ``phase_deg``, is then 0.
+    """
+    why = (f"in a scenario with `{where}.compare_with_paper: true`, which reproduces the "
+           f"paper's experiment; set it to false to compare the controllers with each other")
+    if sc["payload"] is None:
+        mass, time = PAPER_EXPERIMENT["payload.mass"][0], PAPER_EXPERIMENT["payload.time"][0]
+        yield (f"config key `{where}.payload` = null: must be the paper's payload, {mass:g} kg "
+               f"at t = {time:g} s (Section 4.2), {why}")
+    for key, (value, source) in PAPER_EXPERIMENT.items():
+        block, leaf = key.split(".")
+        if sc[block] is not None and leaf in sc[block] and sc[block][leaf] != value:
+            yield (f"config key `{where}.{key}` = {_shown(sc[block][leaf])}: must be "
+                   f"{_shown(value)} ({source}) {why}")
 
 
 def _reach_errors(config, where: str, sc: dict):

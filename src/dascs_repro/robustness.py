@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .simulate import SimulationError, run_closed_loop, run_config
-from .variants import apply_overrides
+from .variants import variant_scenario
 
 __all__ = ["MemberResult", "member_scenarios", "mean_leg_rms_mm", "window_maxima_mm",
            "growth_failure", "run_member", "evaluate"]
@@ -42,7 +42,7 @@ def member_scenarios(config: dict) -> dict[str, dict]:
     """Each robustness member as a scenario: ``tuning.scenario`` with its overrides."""
     tuning = config["tuning"]
     base = config["scenarios"][tuning["scenario"]]
-    return {name: apply_overrides(base, overrides, f"tuning.robustness.{name}")
+    return {name: variant_scenario(base, overrides, f"tuning.robustness.{name}")
             for name, overrides in tuning["robustness"].items()}
 
 

@@ -59,10 +59,14 @@ def apply_overrides(base: Mapping, overrides: Mapping, where: str) -> dict:
 
 
 def variant_scenario(base: Mapping, values: Mapping, where: str) -> dict:
-    """``base`` with ``values`` set: scenario keys in place, config keys into ``overrides``."""
+    """``base`` with ``values`` set: scenario keys in place, config keys into ``overrides``.
+
+    A variant is not the paper's experiment, even of a base that is: its
+    ``compare_with_paper`` is false unless ``values`` sets it.
+    """
     config_keys = {k: v for k, v in values.items() if str(k).split(".")[0] in CONFIG_SECTIONS}
-    scenario = apply_overrides(base, {k: v for k, v in values.items() if k not in config_keys},
-                               where)
+    scenario = apply_overrides({**base, "compare_with_paper": False},
+                               {k: v for k, v in values.items() if k not in config_keys}, where)
     if config_keys:
         scenario["overrides"] = {**scenario.get("overrides", {}), **config_keys}
     return scenario

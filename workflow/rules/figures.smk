@@ -8,15 +8,21 @@ for _scenario in SCENARIOS:
         input:
             **series_of(_scenario),
         output:
-            [report(f, caption="../report/figure.rst", category="Figures 8-14",
+            # Each figure its own caption: workflow/report/fig08.rst ... fig14.rst.
+            [report(f, caption=f"../report/{Path(f).name[:5]}.rst", category="Figures 8-14",
                     subcategory=_scenario)
              if f.endswith(".png") else f
              for f in figure_files(_scenario)],
         params:
             code=CODE,
+            # The scenario's block and name, for the captions (a mapping: Snakemake's lint
+            # takes a plain "paper" for a hard-coded prefix of paper_figures/).
+            scenario={"name": _scenario, **config["scenarios"][_scenario]},
             payload_time=payload_time(_scenario),
             controllers=scenario_controllers(_scenario),
         log:
             f"logs/figures/{_scenario}.log",
+        conda:
+            "../envs/dascs_repro.yaml"
         script:
             "../scripts/figures.py"

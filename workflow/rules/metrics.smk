@@ -9,6 +9,8 @@ rule metrics:
         metrics=config["metrics"],
     log:
         "logs/metrics/{scenario}/{controller}.log",
+    conda:
+        "../envs/dascs_repro.yaml"
     script:
         "../scripts/metrics.py"
 
