@@ -18,10 +18,12 @@ dependencies:
       - attrs==26.1.0
       - certifi==2026.10.19.post1
       - charset-normalizer==3.5.3
+      - click==8.5.1
       - conda-inject==1.3.2
       - ConfigArgParse==1.10.2
       - connection_pool==0.0.3
       - contourpy==1.3.3
+      - coverage==7.18.0
       - cycler==0.12.1
       - docutils==0.22.4
       - dpath==2.2.0
@@ -40,8 +42,14 @@ dependencies:
       - jsonschema-specifications==2025.9.1
       - jupyter_core==5.9.1
       - kiwisolver==1.5.1
+      - libcst==1.9.0
+      - linkify-it-py==2.2.1
+      - markdown-it-py==4.3.0
       - MarkupSafe==3.0.4
       - matplotlib==3.11.2
+      - mdit-py-plugins==0.7.0
+      - mdurl==0.1.2
+      - mutmut==3.8.1
       - nbformat==5.11.1
       - numpy==2.4.6
       - packaging==25.0
@@ -60,8 +68,10 @@ dependencies:
       - PyYAML==6.0.4
       - referencing==0.37.0
       - requests==2.34.2
+      - rich==15.0.0
       - rpds-py==2026.9.1
       - scipy==1.17.1
+      - setproctitle==1.3.8
       - smart_open==7.7.1
       - smmap==5.0.3
       - snakemake==9.27.1
@@ -75,6 +85,7 @@ dependencies:
       - sqlmodel==0.0.37
       - tabulate==0.10.0
       - tenacity==9.2.1
+      - textual==8.2.8
       - throttler==1.2.3
       - traitlets==5.16.1
       - typing-inspection==0.4.5
