@@ -29,8 +29,10 @@ def _cylinder(mass, length, radius):
     return [transverse, transverse, mass * radius**2 / 2.0, 0.0, 0.0, 0.0]
 
 
-@pytest.fixture(scope="module")
+@pytest.fixture
 def plant(config, geometry):
+    """Function-scoped (50 ms): mutmut attributes a test to the code it runs itself, so a
+    plant built once for the module would hide build_plant from the later tests."""
     return build_plant(geometry, config["plant"], TILTED, [0.0, 0.0, 0.0], [0.0, 0.0, 0.0])
 
 
