@@ -6,8 +6,10 @@ lengths and rates, qd the inverse kinematics (eq. 41) of the desired pose, qe = 
 (eq. 6), eps eq. (7) of them, and force what the plant was given. Mutation testing found
 these columns unchecked by the fast tests (e.g. ``qe = qd + q`` survived). The circle runs
 at 0.7 Hz so that the start pose differs from the pose one second later; a second case
-steps the solver twice per control sample. (Starting at rest is not covered: with the
-configured gains both controllers fail within 5 ms from rest.)
+steps the solver twice per control sample, and a third adds a first-order actuator lag
+(``plant.actuator_time_constant``), whose applied forces are checked against the exact
+step response tau F' = F_cmd - F. (Starting at rest is not covered: with the configured
+gains both controllers fail within 5 ms from rest.)
 """
 import copy
 import time
@@ -27,13 +29,14 @@ LEGS = range(1, 7)
 POSE = ("x", "y", "z", "roll", "pitch", "yaw")
 
 
-def _run(config, solver_step):
+def _run(config, solver_step, time_constant):
     cfg = copy.deepcopy(config)
     sc = cfg["scenarios"]["paper"]
     sc["duration"] = 0.2
     sc["trajectory"] = dict(sc["trajectory"], frequency=0.7)
     sc["payload"]["time"] = 0.1
     cfg["solver"]["step"] = solver_step
+    cfg["plant"]["actuator_time_constant"] = time_constant
     rc = run_config(cfg, "paper", "DASCS")
     states, forces = [], []
     read_state, set_leg_forces = StewartPlant.read_state, StewartPlant.set_leg_forces
@@ -55,13 +58,23 @@ def _run(config, solver_step):
     return rc, series, meta, states, np.array(forces), elapsed
 
 
-@pytest.mark.parametrize("solver_step", [0.001, 0.0005])
-def test_columns_and_metadata_are_their_definitions(config, solver_step):
-    rc, series, meta, states, forces, elapsed = _run(config, solver_step)
+@pytest.mark.parametrize("solver_step, time_constant", [(0.001, None), (0.0005, None),
+                                                        (0.0005, 0.0002)])
+def test_columns_and_metadata_are_their_definitions(config, solver_step, time_constant):
+    rc, series, meta, states, applied, elapsed = _run(config, solver_step, time_constant)
     n = int(round(rc["duration"] / rc["sample_period"]))
     assert list(series.columns) == list(TIME_SERIES_COLUMNS) and len(series) == n
     assert all(series[c].dtype == float for c in TIME_SERIES_COLUMNS)
-    assert len(states) == n and len(forces) == n  # the controller runs once per sample only
+    assert len(states) == n  # the controller runs once per sample only
+    command = series[[f"force{i}" for i in LEGS]].to_numpy()
+    if time_constant is None:  # ideal: the command, once per sample
+        np.testing.assert_array_equal(applied, command)
+    else:  # the lag advances every solver step on the command held over the sample
+        held = np.repeat(command, int(round(rc["sample_period"] / solver_step)), axis=0)
+        expected = [held[0]]
+        for value in held[1:]:
+            expected.append(value + (expected[-1] - value) * np.exp(-solver_step / time_constant))
+        np.testing.assert_allclose(applied, expected, rtol=1e-13, atol=1e-9)
     t = series["t"].to_numpy()
     np.testing.assert_array_equal(t, np.arange(n) * rc["sample_period"])
     pose_d = desired_pose(rc["trajectory"], t)[0]
@@ -80,7 +93,6 @@ def test_columns_and_metadata_are_their_definitions(config, solver_step):
     np.testing.assert_array_equal(qe, qd - q)
     np.testing.assert_allclose(series[[f"eps{i}" for i in LEGS]].to_numpy(),
                                qe / qd - np.roll(qe / qd, -1, axis=1), rtol=0, atol=1e-15)
-    np.testing.assert_array_equal(series[[f"force{i}" for i in LEGS]].to_numpy(), forces)
     assert np.abs(states[0].q_dot).max() > 0.05  # m/s: on the circle from t = 0
 
     assert meta["run_config"] == rc and meta["payload"] == rc["payload"]
