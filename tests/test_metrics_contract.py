@@ -110,3 +110,55 @@ def test_missing_columns_name_the_table(t, tmp_path):
     table.drop(columns=["rms"]).to_csv(path, index=False)
     with pytest.raises(m.SeriesError, match="metrics file .*b.csv lacks column"):
         m.read_metrics(path)
+
+
+def test_empty_windows_are_float_nan_and_flags_stay_bool(t):
+    """No payload, or a payload after the run's end: every undefined number is a float NaN
+    and every flag a bool (a None would turn the column into objects)."""
+    for payload_time in (None, t[-1] + 1.0):
+        out = _compute(make_series(t, {"qe1": 1e-3}), payload_time, 0.1, HOLD)
+        for column in ("max_abs_after", "rms_after", "settling_time", "settling_time_abs"):
+            assert out[column].dtype == float and out[column].isna().all(), column
+        for column in ("settled", "settled_abs"):
+            assert out[column].dtype == bool and not out[column].any(), column
+
+
+def test_infinite_trend_span_is_named(t):
+    with pytest.raises(ValueError, match="trend_span must be a whole multiple"):
+        m.compute_metrics(make_series(t), PAYLOAD, 0.1, HOLD,
+                          **{**SETTINGS, "trend_span": np.inf})
+
+
+def test_absolute_eps_band_pairs_each_leg_with_its_next_at_the_same_sample(t):
+    """eps_i's band is B min_t (1/q_di + 1/q_d(i+1)) (Notes of compute_metrics), with leg 6
+    paired with leg 1 of the same sample."""
+    series = make_series(t)
+    out = _compute(series, PAYLOAD, 0.1, HOLD)
+    inverse = 1.0 / series[[f"qd{i}" for i in range(1, 7)]].to_numpy()
+    expected = SETTINGS["absolute_settling_band"] * np.min(
+        inverse + inverse[:, [1, 2, 3, 4, 5, 0]], axis=0)
+    np.testing.assert_allclose(out["absolute_band"].to_numpy()[9:], expected, rtol=1e-15)
+
+
+@pytest.mark.parametrize("spike, phase", [(PAYLOAD, "payload"),
+                                          (SETTINGS["transient_window"], "steady motion")])
+def test_phase_of_a_maximum_on_a_window_edge(t, spike, phase):
+    """The payload phase starts at the payload sample itself; the start phase ends before
+    t_0 + transient_window."""
+    qe = np.where(t == spike, 1e-3, 0.0)
+    assert _row(_compute(make_series(t, {"qe2": qe}), PAYLOAD, 0.1, HOLD), "qe2")[
+        "t_max_phase"] == phase
+
+
+def test_tail_envelope_and_ratio_closed_form(t):
+    """Without a payload the 2 s tail is the whole run: two 1 s windows with envelopes
+    e_1, e_2 give tail_envelope = e_2 and tail_ratio = e_2 / e_1 (two points fit exactly);
+    an e_1 of 0 makes the ratio undefined; a run shorter than the tail has neither."""
+    first = t < 1.0
+    out = _compute(make_series(t, {"qe3": np.where(first, 0.5e-3, 1e-3)}), None, 0.1, HOLD)
+    assert _row(out, "qe3")["tail_envelope"] == 1.0
+    assert _row(out, "qe3")["tail_ratio"] == pytest.approx(2.0, rel=1e-12)
+    out = _compute(make_series(t, {"qe3": np.where(first, 0.0, 1e-3)}), None, 0.1, HOLD)
+    assert np.isnan(_row(out, "qe3")["tail_ratio"])
+    short = _compute(make_series(t[first], {"qe3": 1e-3}), None, 0.1, HOLD)
+    assert short["tail_envelope"].isna().all() and short["tail_ratio"].isna().all()
