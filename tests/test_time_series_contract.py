@@ -1,4 +1,6 @@
-"""Every column and metadata key of a closed-loop run against its definition (DESIGN.md).
+"""The runner's contract: every column and metadata key of a closed-loop run against its
+definition (DESIGN.md), and the run config, initial plant, payload event and force-limit
+failure it builds on.
 
 A 0.2 s run of the real runner, with the plant's state and the forces it receives
 recorded at the plant boundary: the pose columns are the plant's pose, q and qdot its leg
@@ -18,10 +20,13 @@ from importlib import metadata
 import numpy as np
 import pytest
 
+from dascs_repro.controllers import make_controller
 from dascs_repro.geometry import geometry_from_config, leg_lengths
 from dascs_repro.plant import StewartPlant
-from dascs_repro.simulate import RECORDED_PACKAGES, TIME_SERIES_COLUMNS, run_closed_loop, run_config
-from dascs_repro.trajectories import desired_pose
+from dascs_repro.simulate import (RECORDED_PACKAGES, TIME_SERIES_COLUMNS, SimulationError,
+                                  apply_payload_if_due, initial_plant, run_closed_loop,
+                                  run_config)
+from dascs_repro.trajectories import desired_leg_motion, desired_pose
 
 pytestmark = pytest.mark.dynamics
 
@@ -103,3 +108,74 @@ def test_columns_and_metadata_are_their_definitions(config, solver_step, time_co
     np.testing.assert_array_equal(meta["base_joints"], geometry.base_joints)
     np.testing.assert_array_equal(meta["platform_joints"], geometry.platform_joints)
     assert 0.0 < meta["wall_time_s"] <= elapsed
+
+
+def test_run_config_applies_the_scenario_s_layout_and_names_bad_overrides(config):
+    cfg = copy.deepcopy(config)
+    cfg["scenarios"]["paper"]["joint_layout"] = "literal"
+    rc = run_config(cfg, "paper", "SMRAC")
+    assert rc["plant"]["geometry"]["joint_layout"] == "literal"
+    assert cfg["plant"]["geometry"]["joint_layout"] == "conventional"  # a copy was changed
+    cfg["scenarios"]["paper"]["overrides"] = {"metrics.settling_band": 2.0}
+    with pytest.raises(ValueError, match=r"`scenarios\.paper\.overrides\.metrics\.settling_band`"):
+        run_config(cfg, "paper", "SMRAC")
+
+
+@pytest.mark.parametrize("initial_condition", ["desired", "rest"])
+def test_initial_plant_starts_on_the_desired_pose_moving_or_at_rest(config, initial_condition):
+    cfg = copy.deepcopy(config)
+    cfg["scenarios"]["paper"]["initial_condition"] = initial_condition
+    rc = run_config(cfg, "paper", "SMRAC")
+    state = initial_plant(rc, geometry_from_config(rc["plant"]["geometry"]))
+    np.testing.assert_allclose(state.read_state().pose, desired_pose(rc["trajectory"], 0.0)[0][0],
+                               rtol=0, atol=1e-15)
+    speed = np.abs(state.read_state().q_dot).max()
+    assert speed < 1e-15 if initial_condition == "rest" else speed > 0.1
+
+
+class _PayloadProbe:
+    """Stands in for the plant: records add_payload calls."""
+
+    def __init__(self):
+        self.payload_added, self.calls = False, []
+
+    def add_payload(self, mass, inertia):
+        self.calls.append((mass, inertia))
+        self.payload_added = True
+
+
+@pytest.mark.parametrize("mass", [0.5, 40.0])
+def test_payload_of_any_positive_mass_lands_once_on_its_sample(mass):
+    probe = _PayloadProbe()
+    payload = {"mass": mass, "time": 0.003, "inertia": [0.0, 0.0, 0.0]}
+    for k in range(6):
+        apply_payload_if_due(probe, payload, k * 0.001, 0.001)
+        assert probe.calls == ([] if k < 3 else [(mass, [0.0, 0.0, 0.0])])
+
+
+def test_force_limit_failure_names_the_leg_and_its_force(config):
+    """With a 1 N limit the run fails at the first sample whose force exceeds it; the
+    message names the leg whose force is largest in magnitude and that force, both
+    recomputed here by replaying the same controller on the states the plant reported."""
+    cfg = copy.deepcopy(config)
+    cfg["plant"]["actuator_force_limit"] = 1.0
+    cfg["scenarios"]["paper"]["duration"] = 0.01
+    rc = run_config(cfg, "paper", "SMRAC")
+    states = []
+    read_state = StewartPlant.read_state
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setattr(StewartPlant, "read_state",
+                      lambda plant: states.append(read_state(plant)) or states[-1])
+        with pytest.raises(SimulationError) as failure:
+            run_closed_loop(rc)
+    geometry = geometry_from_config(rc["plant"]["geometry"])
+    t = np.arange(len(states)) * rc["sample_period"]
+    qd, qd_dot, qd_ddot = desired_leg_motion(geometry, *desired_pose(rc["trajectory"], t))
+    controller = make_controller(rc["controller_config"], rc["common_gains"], rc["sample_period"])
+    for k, state in enumerate(states):
+        force = controller.step(state.q, state.q_dot, qd[k], qd_dot[k], qd_ddot[k]).force
+    leg = int(np.argmax(np.abs(force)))
+    assert np.abs(force).max() > 1.0 and len(states) > 1
+    assert str(failure.value).endswith(
+        f"actuator force {force[leg]:.1f} N on leg {leg + 1} exceeds "
+        f"plant.actuator_force_limit = 1.0 N at t = {t[-1]:.4f} s")
