@@ -161,4 +161,5 @@ def test_tail_envelope_and_ratio_closed_form(t):
     out = _compute(make_series(t, {"qe3": np.where(first, 0.0, 1e-3)}), None, 0.1, HOLD)
     assert np.isnan(_row(out, "qe3")["tail_ratio"])
     short = _compute(make_series(t[first], {"qe3": 1e-3}), None, 0.1, HOLD)
-    assert short["tail_envelope"].isna().all() and short["tail_ratio"].isna().all()
+    for column in ("tail_envelope", "tail_ratio"):
+        assert short[column].dtype == float and short[column].isna().all()
