@@ -5,9 +5,12 @@ PYTHON ?= python3.11
 VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
+# The venv plus the optional extra `slurm` (snakemake-executor-plugin-slurm): only the
+# cluster test and a cluster user need it (README "Running on a cluster").
+SLURM_STAMP := $(VENV)/.installed-slurm
 CORES  ?= 2
 
-.PHONY: reproduce test lint baselines-check baselines-update benchmark report tune clean mutation
+.PHONY: reproduce test lint baselines-check baselines-update benchmark report tune calibrate studies clean cluster-test mutation
 
 # Measured on fresh clones (2 shared cores, pip's cache warm): 33 s idle, 62 s busy.
 $(STAMP): requirements.lock pyproject.toml
@@ -19,16 +22,32 @@ $(STAMP): requirements.lock pyproject.toml
 	touch $(STAMP)
 	@echo "$(VENV) is ready."
 
+$(SLURM_STAMP): $(STAMP)
+	@echo "Adding the slurm extra (snakemake-executor-plugin-slurm, pinned) to $(VENV) ..."
+	$(BIN)/python -m pip install --quiet -c requirements.lock -e '.[test,slurm]'
+	touch $(SLURM_STAMP)
+
 # --rerun-incomplete: after an interruption, jobs whose outputs Snakemake had not yet
 # registered as complete are simply redone (every output is written atomically).
 reproduce: $(STAMP)
 	$(BIN)/snakemake --cores $(CORES) --rerun-incomplete
+
+# The studies of config `studies` (README "Where the paper's claims hold"); not part of
+# `reproduce`. The report then includes them.
+studies: $(STAMP)
+	$(BIN)/snakemake --cores $(CORES) --rerun-incomplete studies
 
 report: reproduce
 	$(BIN)/snakemake --cores $(CORES) --report report.html
 
 test: $(STAMP)
 	$(BIN)/python -m pytest
+
+# A real one-node SLURM from Debian's packages (needs root), a small study through
+# `--executor slurm` compared byte for byte with the local run, and a failing job; about
+# 2 min (tests/cluster/run.sh installs the slurm extra itself and prints its wall time).
+cluster-test: $(STAMP)
+	bash tests/cluster/run.sh
 
 # Snakemake's linter (catalog style: conda environments, functions in common.smk, logs);
 # exits 1 on any lint.
@@ -46,7 +65,7 @@ benchmark: $(STAMP)
 	$(BIN)/python benchmarks/run_benchmark.py
 
 clean:
-	rm -rf mutants results/sim results/metrics results/tables results/audit results/tuning paper_figures/*/ logs .snakemake report.html
+	rm -rf mutants results/sim results/metrics results/tables results/audit results/tuning results/studies results/calibration paper_figures/*/ logs .snakemake report.html
 
 # Mutation testing (docs/mutation.md), not part of CI: mutmut 3 mutates the modules of
 # [tool.mutmut] in pyproject.toml and runs the fast and the dynamics tests on each mutant,
@@ -64,3 +83,8 @@ mutation: $(VENV)/.mutation-installed
 
 tune: $(STAMP)
 	$(BIN)/dascs-repro tune --config config/config.yaml --out results/tuning/tuning.json
+
+# The search of the unstated choices against Table 2 (README "Can the paper's numbers be
+# reproduced?"); progress on the terminal. `snakemake calibration` runs the same.
+calibrate: $(STAMP)
+	$(BIN)/dascs-repro calibrate --config config/config.yaml --out results/calibration/calibration.json

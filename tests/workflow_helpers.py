@@ -60,10 +60,12 @@ SHORT_SETTLING_HOLD = 0.25
 
 
 class Job(NamedTuple):
-    """One job of a Snakemake listing: ``rule[wildcards]`` and its output files."""
+    """One job of a Snakemake listing: ``rule[wildcards]``, its output files and the
+    resources it asks for (name -> value as listed, a string)."""
 
     name: str
     outputs: tuple[str, ...]
+    resources: dict[str, str] = {}
 
 
 def base_config() -> dict:
@@ -74,8 +76,10 @@ def base_config() -> dict:
 def short_config() -> dict:
     """The default config with two short scenarios only: `paper` cut to 1 s (payload at
     0.5 s, so not compared with the paper) and `second`: 0.5 s, `paper`'s last controller
-    only, no payload; the settling hold shortened to match."""
+    only, no payload; the settling hold shortened to match. No studies: theirs vary the
+    10 s `paper` (a payload at 5 s does not fit in 1 s)."""
     config = base_config()
+    config.pop("studies", None)
     config["metrics"]["settling_hold"] = SHORT_SETTLING_HOLD
     paper = copy.deepcopy(config["scenarios"]["paper"])
     paper["duration"] = 1.0
@@ -150,7 +154,9 @@ def parse_jobs(text: str) -> dict[int, Job]:
         fields = dict(_FIELD.findall(body))
         name = f"{rule}[{fields['wildcards']}]" if "wildcards" in fields else rule
         outputs = tuple(fields["output"].split(", ")) if "output" in fields else ()
-        jobs[int(fields["jobid"])] = Job(name, outputs)
+        resources = dict(item.split("=", 1) for item in fields["resources"].split(", ")) \
+            if "resources" in fields else {}
+        jobs[int(fields["jobid"])] = Job(name, outputs, resources)
     return jobs
 
 

@@ -23,6 +23,15 @@ Stage 2 chooses DASCS's alpha > 0 and beta > 0 on the grid :data:`ALPHA_GRID` x
 among those whose eight grid neighbours are all stable (finite J), so the chosen point
 is inside the stable region, not on its edge.
 
+Stage 3 chooses the fixed-gain PID's kp, ki, kd (the baseline, not in the paper) by a
+coordinate search with the same J, from :data:`PID_START`.
+
+Every stage demands a margin on the adaptation rates (config ``tuning.rate_margin``): a
+candidate counts only if its controller also survives the whole robustness set with
+every rate of eq. (25) (PID: every gain) times the margin; otherwise its J is infinite. Without it, stage 1
+drives the rates to the edge where the start at rest or twice the sample period just
+survives, and any further loop gain (a heavier plant, DASCS's alpha and beta) crosses it.
+
 The initial gains k0(0), k1(0) are not searched: they are a conventional servo design
 (config comment); a search over them finds the stiffest loop the sampling tolerates,
 where neither adaptation nor synchronization matters any more.
@@ -40,19 +49,24 @@ import math
 import sys
 import time
 from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
 
 import numpy as np
 
 from .controllers import GAIN_NAMES
 from .robustness import evaluate
 
-__all__ = ["COORDINATES", "MULTIPLIERS", "MIN_PASS_GAIN", "MAX_PASSES", "START",
+__all__ = ["COORDINATES", "MULTIPLIERS", "MIN_PASS_GAIN", "MAX_PASSES", "START", "PID_START",
            "ALPHA_GRID", "BETA_GRID", "coordinate_candidates", "coordinate_search",
            "interior_best", "tune", "write_tuning"]
 
+#: The stage-1 direction that scales every integral rate together (first in a pass: the
+#: common level of adaptation, before each rate is balanced against the others).
+ALL_INTEGRAL_RATES = ("integral_rates", "all")
 #: Stage-1 coordinates: (group of ``controllers.common``, gain).
-COORDINATES = tuple((group, gain) for group in ("integral_rates", "proportional_rates", "leakage")
-                    for gain in GAIN_NAMES)
+COORDINATES = (ALL_INTEGRAL_RATES,) + tuple(
+    (group, gain) for group in ("integral_rates", "proportional_rates", "leakage")
+    for gain in GAIN_NAMES)
 #: Factors tried on a non-zero coordinate per pass, besides the incumbent (factor 1).
 MULTIPLIERS = (0.1, 0.3, 3.0, 10.0)
 #: From zero, a proportional rate is tried at the gain's integral rate times these
@@ -65,14 +79,18 @@ MIN_PASS_GAIN = 0.02
 #: ... or, as a budget the record reports, after this many passes.
 MAX_PASSES = 10
 #: Fixed start of stage 1, so that rerunning the procedure reproduces the config: the
-#: integral rates of the previous tuning (nominal objective only) times 0.03, which is
-#: where a start at rest stops diverging; no proportional rate, no leakage.
+#: integral rates of the previous tuning (nominal objective only) times 0.01, so that the
+#: start keeps the rate margin (times 0.1 a start at rest diverges); no proportional
+#: rate, no leakage.
 START = {
     **{("integral_rates", g): v for g, v in
-       {"f": 3e5, "k0": 2.7e12, "k1": 9e7, "a": 3e4, "b": 2.7e6, "c": 3e4}.items()},
+       {"f": 1e5, "k0": 9e11, "k1": 3e7, "a": 1e4, "b": 9e5, "c": 1e4}.items()},
     **{("proportional_rates", g): 0.0 for g in GAIN_NAMES},
     **{("leakage", g): 0.0 for g in GAIN_NAMES},
 }
+#: Start of stage 3 (PID): the adaptive controllers' initial servo gains k0(0), k1(0)
+#: and an integral at the reference model's 10 rad/s (ki = 10 kp).
+PID_START = {"kp": 11133.0, "ki": 111330.0, "kd": 354.0}
 ALPHA_GRID = (0.5, 1.0, 2.0, 5.0, 10.0, 20.0, 50.0)  # 1/s
 BETA_GRID = (0.3, 1.0, 3.0, 10.0, 30.0, 100.0)  # m/s
 
@@ -80,6 +98,9 @@ BETA_GRID = (0.3, 1.0, 3.0, 10.0, 30.0, 100.0)  # m/s
 def coordinate_candidates(point: dict, coordinate) -> list[dict]:
     """The points a pass tries on one coordinate of ``point`` (incumbent excluded)."""
     group, gain = coordinate
+    if coordinate == ALL_INTEGRAL_RATES:
+        return [{**point, **{(group, g): point[(group, g)] * m for g in GAIN_NAMES}}
+                for m in MULTIPLIERS]
     value = point[coordinate]
     if value > 0:
         values = [value * m for m in MULTIPLIERS]
@@ -94,18 +115,24 @@ def coordinate_candidates(point: dict, coordinate) -> list[dict]:
 
 def coordinate_search(evaluate_many, start: dict, coordinates, candidates=coordinate_candidates,
                       min_gain: float = MIN_PASS_GAIN, max_passes: int = MAX_PASSES,
-                      report=lambda *args: None):
+                      report=lambda *args: None, after_pass=lambda *args: None, resume=None):
     """Minimize one coordinate at a time until a pass gains less than ``min_gain``.
 
     ``evaluate_many(points, incumbent_j) -> list of J`` (a J at or above ``incumbent_j``
     may be a lower bound); ``candidates(point, coordinate)`` lists the trial points.
+    ``after_pass(best, best_j, history, n_pass)`` runs after each pass that does not end
+    the search; ``resume`` = such a tuple continues the search after that pass (the
+    same result as a search that was never interrupted).
     Returns the best point, its J, the history (list of (point, J)) and the number of
     passes, and whether the stop rule (not the budget) ended the search.
     """
-    best = dict(start)
-    best_j = evaluate_many([best], math.inf)[0]
-    history = [(dict(best), best_j)]
-    for n_pass in range(1, max_passes + 1):
+    if resume is None:
+        best = dict(start)
+        best_j = evaluate_many([best], math.inf)[0]
+        history, done = [(dict(best), best_j)], 0
+    else:
+        best, best_j, history, done = resume
+    for n_pass in range(done + 1, max_passes + 1):
         j_before = best_j
         for k, coordinate in enumerate(coordinates):
             trials = candidates(best, coordinate)
@@ -114,9 +141,10 @@ def coordinate_search(evaluate_many, start: dict, coordinates, candidates=coordi
             i = int(np.argmin(js))
             if js[i] < best_j:
                 best, best_j = trials[i], js[i]
-            report(n_pass, k + 1, len(coordinates), best_j)
+            report(n_pass, k + 1, len(coordinates), best_j, best)
         if not best_j < (1.0 - min_gain) * j_before:
             return best, best_j, history, n_pass, True
+        after_pass(best, best_j, history, n_pass)
     return best, best_j, history, max_passes, False
 
 
@@ -149,9 +177,27 @@ def _finite(value: float) -> float | None:
     return value if math.isfinite(value) else None
 
 
+def _with_margin(config: dict, controller: str, factor: float) -> dict:
+    """The adaptive rates (a fixed-gain PID: its gains) times ``factor``."""
+    cfg = copy.deepcopy(config)
+    block = cfg["controllers"][controller]
+    if block["type"] == "pid":
+        block.update({k: block[k] * factor for k in ("kp", "ki", "kd")})
+    else:
+        cfg["controllers"]["common"]["adaptation_rate_scale"] *= factor
+    return cfg
+
+
 def _j_of(args) -> float:
+    """J of one candidate, infinite without the rate margin. The margin is checked only
+    for a candidate whose J is finite and below ``stop_above`` (one that can win)."""
     config, controller, stop_above = args
-    return evaluate(config, controller, stop_above)[0]
+    j = evaluate(config, controller, stop_above)[0]
+    if math.isfinite(j) and j < stop_above:
+        margin = config["tuning"]["rate_margin"]
+        if not math.isfinite(evaluate(_with_margin(config, controller, margin), controller)[0]):
+            return math.inf
+    return j
 
 
 def _details(config: dict, controller: str) -> list[dict]:
@@ -163,63 +209,161 @@ class _Progress:
     """One line per finished unit of work: done/total, best so far, time left."""
 
     def __init__(self, stream=sys.stderr):
-        self.stream, self.start = stream, time.perf_counter()
+        self.stream = stream
+        self.start = self.section_start = time.perf_counter()
 
-    def __call__(self, stage: str, done: int, total: int, best: float) -> None:
-        elapsed = time.perf_counter() - self.start
-        self.stream.write(f"[{elapsed / 60:5.1f} min] {stage}: {done}/{total}, best J "
-                          f"{best:.4g} mm, ~{elapsed / max(done, 1) * (total - done) / 60:.1f} "
-                          "min left in this stage\n")
+    def __call__(self, stage: str, done: int, total: int, best: float, point=None) -> None:
+        now = time.perf_counter()
+        left = (now - self.section_start) / done * (total - done)
+        self.stream.write(f"[{(now - self.start) / 60:5.1f} min] {stage}: {done}/{total}, best "
+                          f"J {best:.4g} mm, ~{left / 60:.1f} min left in this pass"
+                          + (f"; at {point}" if point else "") + "\n")
         self.stream.flush()
+        if done == total:  # the next report starts a new pass (or stage)
+            self.section_start = now
 
 
-def tune(config: dict, smrac: str = "SMRAC", dascs: str = "DASCS", workers: int = 2) -> dict:
-    """Run both stages; return the chosen gains, every evaluated candidate and the
-    robustness set's results for the chosen gains."""
-    progress, wall = _Progress(), time.perf_counter()
-    with ProcessPoolExecutor(max_workers=workers) as pool:
-        def evaluate_common(points, incumbent_j):
-            jobs = [(_with_common(config, p), smrac, incumbent_j) for p in points]
-            return list(pool.map(_j_of, jobs))
+def _inputs_key(config: dict) -> str:
+    """What stage 1's result depends on: the config and the procedure's constants."""
+    return json.dumps({"config": config, "start": _named(START), "coordinates": COORDINATES,
+                       "multipliers": MULTIPLIERS, "min_gain": MIN_PASS_GAIN,
+                       "max_passes": MAX_PASSES}, sort_keys=True, default=str)
 
-        stage1_start = time.perf_counter()
-        best, best_j, history, passes, converged = coordinate_search(
-            evaluate_common, START, COORDINATES,
-            report=lambda n, k, total, j: progress(f"stage 1 pass {n}, coordinate", k, total, j))
-        stage1_time = time.perf_counter() - stage1_start
-        tuned = _with_common(config, best)
-        grid = [(a, b) for a in ALPHA_GRID for b in BETA_GRID]
-        jobs = [(_with_alpha_beta(tuned, dascs, a, b), dascs, math.inf) for a, b in grid]
-        grid_j = []
-        for k, j in enumerate(pool.map(_j_of, jobs)):
-            grid_j.append(j)
-            progress("stage 2 grid", k + 1, len(grid), min(grid_j))
+
+def _stage1(config, pool, smrac, progress, checkpoint) -> dict:
+    """Stage 1, or its result from ``checkpoint`` when that was written for the same
+    inputs; a search interrupted after a pass resumes there (a long search is not lost to
+    a later failure)."""
+    key = _inputs_key(config)
+    saved = {}
+    if checkpoint is not None and Path(checkpoint).is_file():
+        saved = json.loads(Path(checkpoint).read_text())
+        if saved.get("inputs") != key:
+            saved = {}
+    if "stage1" in saved:
+        progress.stream.write(f"stage 1: reusing {checkpoint}\n")
+        return saved["stage1"]
+
+    def evaluate_common(points, incumbent_j):
+        jobs = [(_with_common(config, p), smrac, incumbent_j) for p in points]
+        return list(pool.map(_j_of, jobs))
+
+    def keep(best, best_j, history, n_pass):
+        if checkpoint is not None:
+            _write_json(checkpoint, {"inputs": key, "after_pass": {
+                "best": _named(best), "best_j": best_j, "passes": n_pass,
+                "history": [(_named(p), _finite(j)) for p, j in history]}})
+
+    resume = None
+    if "after_pass" in saved:
+        partial = saved["after_pass"]
+        resume = (_keyed(partial["best"]), partial["best_j"],
+                  [(_keyed(p), math.inf if j is None else j) for p, j in partial["history"]],
+                  partial["passes"])
+        progress.stream.write(f"stage 1: resuming after pass {partial['passes']} from "
+                              f"{checkpoint}\n")
+    start = time.perf_counter()
+    best, best_j, history, passes, converged = coordinate_search(
+        evaluate_common, START, COORDINATES, after_pass=keep, resume=resume,
+        report=lambda n, k, total, j, point: progress(f"stage 1 pass {n}, coordinate", k,
+                                                      total, j, _named(point)))
+    result = {
+        "common": _named(best),
+        "common_J_smrac": best_j, "stage1_passes": passes, "stage1_stopped_by_rule": converged,
+        "stage1_wall_time_s": time.perf_counter() - start,
+        # a J at or above the incumbent's is a lower bound (robustness.evaluate stopped early)
+        "stage1_history": [(_named(p), _finite(j)) for p, j in history],
+    }
+    if checkpoint is not None:
+        _write_json(checkpoint, {"inputs": key, "stage1": result})
+    return result
+
+
+def _named(point: dict) -> dict:
+    """A stage-1 point with "group.gain" keys (JSON)."""
+    return {f"{g}.{n}": v for (g, n), v in point.items()}
+
+
+def _keyed(named: dict) -> dict:
+    return {tuple(k.split(".")): v for k, v in named.items()}
+
+
+def _write_json(path, data) -> None:
+    Path(path).parent.mkdir(parents=True, exist_ok=True)
+    Path(path).write_text(json.dumps(data, indent=2) + "\n")
+
+
+def _stage2(tuned, pool, dascs, progress) -> dict:
+    grid = [(a, b) for a in ALPHA_GRID for b in BETA_GRID]
+    jobs = [(_with_alpha_beta(tuned, dascs, a, b), dascs, math.inf) for a, b in grid]
+    grid_j = []
+    for k, j in enumerate(pool.map(_j_of, jobs)):
+        grid_j.append(j)
+        progress("stage 2 grid", k + 1, len(grid), min(grid_j))
     grid_j = np.reshape(grid_j, (len(ALPHA_GRID), len(BETA_GRID)))
     chosen = interior_best(grid_j)
-    if chosen is None:
-        raise RuntimeError("stage 2: no grid point with all eight neighbours stable; widen "
-                           "ALPHA_GRID x BETA_GRID or revisit stage 1")
-    alpha, beta = ALPHA_GRID[chosen[0]], BETA_GRID[chosen[1]]
-    final = _with_alpha_beta(tuned, dascs, alpha, beta)
-    return {
-        "objective": ("worst over tuning.robustness of the mean over legs of RMS(q_e) [mm]; "
-                      "a failed or growing run is J = inf"),
-        "robustness": config["tuning"],
-        "start": {f"{g}.{n}": v for (g, n), v in START.items()},
-        "common": {f"{g}.{n}": v for (g, n), v in best.items()},
-        "common_J_smrac": best_j,
-        "stage1_passes": passes,
-        "stage1_stopped_by_rule": converged,
-        "stage1_wall_time_s": stage1_time,
-        # a J at or above the incumbent's is a lower bound (robustness.evaluate stopped early)
-        "stage1_history": [({f"{g}.{n}": v for (g, n), v in p.items()}, _finite(j))
-                           for p, j in history],
-        "alpha": alpha, "beta": beta, "dascs_J": float(grid_j[chosen]),
-        "stage2_grid": {"alpha": list(ALPHA_GRID), "beta": list(BETA_GRID),
-                        "J": [[_finite(v) for v in row] for row in grid_j.tolist()]},
-        "members": {smrac: _details(final, smrac), dascs: _details(final, dascs)},
-        "wall_time_s": time.perf_counter() - wall,
-    }
+    return {"alpha": None if chosen is None else ALPHA_GRID[chosen[0]],
+            "beta": None if chosen is None else BETA_GRID[chosen[1]],
+            "dascs_J": None if chosen is None else float(grid_j[chosen]),
+            "stage2_grid": {"alpha": list(ALPHA_GRID), "beta": list(BETA_GRID),
+                            "J": [[_finite(v) for v in row] for row in grid_j.tolist()]}}
+
+
+def _stage3(config, pool, pid, progress) -> dict:
+    """The fixed-gain PID by the same objective: a coordinate search on kp, ki, kd."""
+    def evaluate_pid(points, incumbent_j):
+        jobs = [(_with_pid(config, pid, p), pid, incumbent_j) for p in points]
+        return list(pool.map(_j_of, jobs))
+
+    start = time.perf_counter()
+    best, best_j, history, passes, converged = coordinate_search(
+        evaluate_pid, PID_START, tuple(PID_START), candidates=_pid_candidates,
+        report=lambda n, k, total, j, point: progress(f"stage 3 (PID) pass {n}, gain", k,
+                                                      total, j, point))
+    return {"pid": best, "pid_J": best_j, "stage3_passes": passes,
+            "stage3_stopped_by_rule": converged, "stage3_wall_time_s": time.perf_counter() - start,
+            "stage3_history": [(p, _finite(j)) for p, j in history]}
+
+
+def _pid_candidates(point: dict, gain: str) -> list[dict]:
+    return [{**point, gain: point[gain] * m} for m in MULTIPLIERS]
+
+
+def _with_pid(config: dict, pid: str, gains: dict) -> dict:
+    cfg = copy.deepcopy(config)
+    cfg["controllers"][pid].update({k: float(v) for k, v in gains.items()})
+    return cfg
+
+
+def tune(config: dict, smrac: str = "SMRAC", dascs: str = "DASCS", pid: str | None = "PID",
+         workers: int = 2, checkpoint=None) -> dict:
+    """Run the three stages; return the chosen gains, every evaluated candidate and the
+    robustness set's results for the chosen gains.
+
+    ``checkpoint``: a file that keeps stage 1's result (reused by a rerun with the same
+    inputs). A stage 2 without an interior stable point leaves ``alpha``, ``beta`` None
+    and says so in the record: that is a result, not a crash.
+    """
+    progress, wall = _Progress(), time.perf_counter()
+    with ProcessPoolExecutor(max_workers=workers) as pool:
+        result = _stage1(config, pool, smrac, progress, checkpoint)
+        tuned = _with_common(config, _keyed(result["common"]))
+        result |= _stage2(tuned, pool, dascs, progress)
+        if pid is not None:
+            result |= _stage3(config, pool, pid, progress)
+    final = tuned if result["alpha"] is None else _with_alpha_beta(tuned, dascs, result["alpha"],
+                                                                     result["beta"])
+    members = {smrac: _details(final, smrac)}
+    if result["alpha"] is not None:
+        members[dascs] = _details(final, dascs)
+    if pid is not None:
+        members[pid] = _details(_with_pid(final, pid, result["pid"]), pid)
+    return {"objective": ("worst over tuning.robustness of the mean over legs of RMS(q_e) "
+                          "[mm]; a failed or growing run, or one that fails with its rates "
+                          "(PID: gains) times tuning.rate_margin, is J = inf"),
+            "robustness": config["tuning"],
+            "start": _named(START), "pid_start": PID_START,
+            **result, "members": members, "wall_time_s": time.perf_counter() - wall}
 
 
 def write_tuning(result: dict, path) -> None:

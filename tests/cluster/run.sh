@@ -1,0 +1,83 @@
+#!/usr/bin/env bash
+# The cluster test (issue #15; `make cluster-test`, also the last step of .ci/run): from
+# scratch, a real one-node SLURM from Debian's packages, then tests/cluster/slurm_checks.py
+# sends a small study and a failing run through `--executor slurm` with the project's
+# profile. Every daemon it started is stopped by PID when it ends, also on failure.
+# Needs root (apt-get, daemons); installs the venv's slurm extra itself. Prints its wall
+# time: set-up, run, stop.
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+source tests/cluster/slurm_node.sh
+
+#: The partition of the test cluster: given to Snakemake as a user would, never in the
+#: project's profile.
+PARTITION=ci
+#: Bound of the pytest run (s); the test's own Snakemake calls are bounded tighter.
+RUN_TIMEOUT_S=600
+PYTHON=.venv/bin/python
+
+if [[ $(id -u) != 0 ]]; then
+    # A CI runner that is not root but may sudo without a password (GitHub's): go again
+    # as root, keeping the environment (PYTHON, MPLBACKEND).
+    if sudo -n true 2>/dev/null; then
+        exec sudo -E bash "$0" "$@"
+    fi
+    echo "the cluster test installs packages and starts daemons: run it as root" >&2
+    exit 2
+fi
+SCRATCH=$(mktemp -d /tmp/dascs-cluster-test.XXXXXX)
+chmod 755 "$SCRATCH"
+stopped=
+stop_cluster() {
+    [[ -n $stopped ]] && return 0
+    stopped=1
+    slurm_stop "$SCRATCH/slurm"
+}
+tests_pid=
+# Stopped from outside: end the tests first (their Snakemake's process group goes with
+# them, see slurm_checks.py; `timeout -k` below bounds that), then the EXIT trap stops SLURM.
+on_signal() {
+    if [[ -n $tests_pid ]]; then
+        kill -TERM "$tests_pid" 2>/dev/null || true
+        wait "$tests_pid" 2>/dev/null || true
+    fi
+    exit 130
+}
+# Any exit, also a failed set-up: stop SLURM; keep its files and the runs if it failed.
+on_exit() {
+    local code=$?
+    stop_cluster
+    if ((code == 0)); then
+        rm -rf "$SCRATCH"
+    else
+        echo "cluster test FAILED (exit $code); SLURM's logs and the runs are kept in $SCRATCH" >&2
+    fi
+}
+trap on_exit EXIT
+trap on_signal INT TERM
+
+start=$SECONDS
+make --no-print-directory .venv/.installed-slurm
+slurm_install
+slurm_configure "$SCRATCH/slurm" "$PARTITION"
+slurm_start "$SCRATCH/slurm"
+setup_s=$((SECONDS - start))
+
+start=$SECONDS
+status=0
+# In the background, so that a signal to this script is handled at once (see on_signal).
+DASCS_SLURM_DIR=$SCRATCH/slurm DASCS_SLURM_PARTITION=$PARTITION MPLBACKEND=Agg \
+    timeout -k 30 "$RUN_TIMEOUT_S" "$PYTHON" -m pytest tests/cluster/slurm_checks.py -v -s \
+    -p no:cacheprovider \
+    --basetemp "$SCRATCH/pytest" &
+tests_pid=$!
+wait "$tests_pid" || status=$?
+tests_pid=
+run_s=$((SECONDS - start))
+
+start=$SECONDS
+stop_cluster
+stop_s=$((SECONDS - start))
+echo "cluster test wall time: set-up ${setup_s} s (plugin, packages, slurm.conf, daemons, node" \
+     "idle), run ${run_s} s (the tests), stop ${stop_s} s; total $((setup_s + run_s + stop_s)) s"
+exit "$status"
