@@ -10,7 +10,7 @@ STAMP  := $(VENV)/.installed
 SLURM_STAMP := $(VENV)/.installed-slurm
 CORES  ?= 2
 
-.PHONY: reproduce test lint baselines-check baselines-update benchmark report tune calibrate studies clean cluster-test
+.PHONY: reproduce test lint baselines-check baselines-update benchmark report tune calibrate studies clean cluster-test mutation
 
 # Measured on fresh clones (2 shared cores, pip's cache warm): 33 s idle, 62 s busy.
 $(STAMP): requirements.lock pyproject.toml
@@ -65,7 +65,21 @@ benchmark: $(STAMP)
 	$(BIN)/python benchmarks/run_benchmark.py
 
 clean:
-	rm -rf results/sim results/metrics results/tables results/audit results/tuning results/studies results/calibration paper_figures/*/ logs .snakemake report.html
+	rm -rf mutants results/sim results/metrics results/tables results/audit results/tuning results/studies results/calibration paper_figures/*/ logs .snakemake report.html
+
+# Mutation testing (docs/mutation.md), not part of CI: mutmut 3 mutates the modules of
+# [tool.mutmut] in pyproject.toml and runs the fast and the dynamics tests on each mutant,
+# one at a time (the machine's 2 cores are shared). MODULES narrows the run, e.g.
+# `make mutation MODULES="plant metrics"`; `.venv/bin/mutmut results` lists survivors.
+MODULES ?= plant simulate controllers synchronization metrics
+$(VENV)/.mutation-installed: $(STAMP)
+	$(BIN)/python -m pip install --quiet -c requirements.lock -e '.[test,mutation]'
+	touch $@
+
+mutation: $(VENV)/.mutation-installed
+	nice -n 10 $(BIN)/mutmut run --max-children 1 $(foreach m,$(MODULES),'dascs_repro.$(m).*')
+	$(BIN)/mutmut export-cicd-stats
+	$(BIN)/mutmut results
 
 tune: $(STAMP)
 	$(BIN)/dascs-repro tune --config config/config.yaml --out results/tuning/tuning.json
