@@ -9,7 +9,7 @@ rule calibration:
         "results/calibration/calibration.json",
     params:
         code=CODE,
-    threads: workflow.cores
+    threads: 2  # both controllers of an evaluation at once; Snakemake caps it at --cores
     log:
         "logs/calibration/calibration.log",
     conda:
