@@ -86,31 +86,33 @@ controllers:
       a: 0.0
       b: 0.0
       c: 0.0
-    # eta_1, gamma_1, lambda_1, mu_1, rho_1, sigma_1 of eq. (25): the output of
-    # `dascs-repro tune` (stage 1, J_SMRAC = 0.0364 mm; README "How the gains were chosen";
+    # The rates and the leakage below are stage 1 of `dascs-repro tune` (the robust
+    # objective of `tuning`, on SMRAC: J = 0.140 mm; README "How the gains were chosen";
     # the record of that run: docs/tuning_record.json).
+    # eta_1, gamma_1, lambda_1, mu_1, rho_1, sigma_1 of eq. (25), > 0:
     integral_rates:
-      f: 1.0e+7
-      k0: 9.0e+13
-      k1: 3.0e+9
+      f: 1.0e+6
+      k0: 9.0e+12
+      k1: 3.0e+7
       a: 1.0e+6
-      b: 9.0e+7
-      c: 1.0e+6
+      b: 8.1e+6
+      c: 100000.0
     proportional_rates:            # eta_2, gamma_2, lambda_2, mu_2, rho_2, sigma_2 of eq. (25)
-      f: 0.0
-      k0: 0.0
-      k1: 0.0
-      a: 0.0
-      b: 0.0
-      c: 0.0
+      f: 10000.0
+      k0: 9.0e+9
+      k1: 300000.0
+      a: 10000.0
+      b: 27000.0
+      c: 1000.0
     # Not in the paper: sigma-modification (Ioannou & Sun, Robust Adaptive Control, 8.4.1),
-    # g' = (eq. 25)' - sigma (g - g(0)), 1/s; 0 is the paper's law.
+    # g' = (eq. 25)' - sigma (g - g(0)), 1/s; 0 is the paper's law. (b's: 0.1 x 3, which
+    # the tuning record prints as 0.30000000000000004.)
     leakage:
-      f: 0.0
+      f: 0.001
       k0: 0.0
       k1: 0.0
-      a: 0.0
-      b: 0.0
+      a: 3.0
+      b: 0.3
       c: 0.0
     # Multiplies every rate above, integral and proportional (1: as given). Studies vary it
     # to scale the adaptation of both controllers alike.
@@ -118,20 +120,22 @@ controllers:
   SMRAC:
     type: smrac                    # Seraji's decentralized MRAC, ref. [30]
   DASCS:
-    type: dascs_ablation
-    # Stage 2 of `dascs-repro tune` (J_DASCS = 0.0197 mm on the grid alpha x beta).
-    alpha: 0.0                     # eqs. (13)-(14), 1/s
-    beta: 3.0                      # eq. (8), m/s (eps is dimensionless)
+    type: dascs
+    # Stage 2 of `dascs-repro tune`: the least J (0.093 mm) of the alpha x beta grid whose
+    # eight neighbours are all stable (README "How the gains were chosen"). The paper
+    # requires alpha > 0, beta > 0 (type dascs; dascs_ablation admits 0).
+    alpha: 5.0                     # eqs. (13)-(14), 1/s
+    beta: 1.0                      # eq. (8), m/s (eps is dimensionless)
     # eq. (13) as printed uses eps_n - eps_(n-1) for every leg, which breaks eq. (14);
     # "consistent" uses eps_i - eps_(i-1) as eqs. (8) and (14) require. "literal" is
     # kept selectable.
     coupling_reading: consistent
   # Not in the paper: a decentralized PID on q_e with fixed gains, the baseline that shows
   # what adaptation itself adds. Gains: stage 3 of `dascs-repro tune`, the same robust
-  # objective as the adaptive controllers' (README "How the gains were chosen").
+  # objective as the adaptive controllers' (J = 1.53 mm; README "How the gains were chosen").
   PID:
     type: pid
-    kp: 11133.0                    # N/m
+    kp: 111330.0                   # N/m
     ki: 111330.0                   # N/(m s)
     kd: 354.0                      # N s/m
 
