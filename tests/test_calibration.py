@@ -61,3 +61,10 @@ def test_every_sample_is_a_valid_variant_of_the_paper_scenario(config):
         assert variant_errors(config, "paper", values, "calibration") == []
         assert values["controllers.DASCS.type"] == "dascs"
         assert not any(k.startswith("controllers.SMRAC") for k in values)
+
+
+def test_the_goal_counts_means_within_1p5_and_maxima_within_2(paper_table):
+    from dascs_repro.calibration import within_goal
+    ratios = pd.DataFrame({"SMRAC_max": [1.9, 2.1, 0.55], "SMRAC_mean": [1.4, 1.6, 0.7]})
+    assert within_goal(ratios).to_numpy().tolist() == [[True, True], [False, False],
+                                                       [True, True]]

@@ -44,13 +44,15 @@ from .simulate import SimulationError, run_closed_loop, run_config
 from .tables import STATISTICS
 from .variants import variant_scenario
 
-__all__ = ["Parameter", "PARAMETERS", "CHOICES", "BUDGET", "SCAN_FACTORS", "variant_values",
-           "residual", "calibrate", "write_calibration"]
+__all__ = ["Parameter", "PARAMETERS", "CHOICES", "BUDGET", "GOAL_FACTORS", "SCAN_FACTORS",
+           "variant_values", "within_goal", "residual", "calibrate", "write_calibration"]
 
 #: The residual of a point whose run fails (larger than any fit we would keep).
 FAILED_RESIDUAL = 10.0
 #: Evaluations per stage: coarse samples, local optimizer, and per direction of a scan.
-BUDGET = {"coarse": 64, "local": 160, "scan_per_direction": 4}
+BUDGET = {"coarse": 96, "local": 240, "scan_per_direction": 4}
+#: The goal: every mean within this factor of the paper's value, every maximum within...
+GOAL_FACTORS = {"mean": 1.5, "max": 2.0}
 #: Factors of the identifiability scan, in the order tried, each direction.
 SCAN_FACTORS = (1.25, 1.6, 2.5, 4.0)
 #: Seed of the coarse samples.
@@ -93,17 +95,22 @@ class Parameter:
 
 #: Velocity noise per position noise (1/s): 1 mm/s per um, as the tuning's noise member.
 NOISE_RATE = 1e3
+#: Ranges: wide enough to hold the paper's magnitudes (errors up to 10x ours) and the
+#: tuned values, narrow enough that most samples run: a first pass over 1e-4..10 x the
+#: rates, k0(0) up to 1e6, k1(0) up to 3e4, alpha, beta up to 100 and lags up to 50 ms saw
+#: 58 of 64 samples diverge (the studies put the stable region at rates <= 3x, beta <= 3,
+#: alpha <= 20, lags < 2 ms).
 PARAMETERS = (
-    Parameter("rate_scale", 1e-4, 10.0, "every adaptation rate of eq. (25), times the config's"),
-    Parameter("proportional_time", 1e-5, 0.1,
+    Parameter("rate_scale", 1e-3, 3.0, "every adaptation rate of eq. (25), times the config's"),
+    Parameter("proportional_time", 1e-5, 0.03,
               "proportional rates = this time (s) x the integral rates, per gain"),
-    Parameter("k0_initial", 1e3, 1e6, "k0(0), N/m"),
-    Parameter("k1_initial", 10.0, 3e4, "k1(0), N s/m"),
-    Parameter("leakage", 1e-3, 10.0, "sigma of every gain, 1/s"),
-    Parameter("alpha", 0.1, 100.0, "DASCS alpha, 1/s"),
-    Parameter("beta", 0.1, 100.0, "DASCS beta, m/s"),
-    Parameter("noise", 1e-8, 1e-4, "leg-length noise, m (rates: 1e3 x, m/s)"),
-    Parameter("lag", 1e-4, 0.05, "actuator time constant, s"),
+    Parameter("k0_initial", 1e3, 1e5, "k0(0), N/m"),
+    Parameter("k1_initial", 30.0, 3e3, "k1(0), N s/m"),
+    Parameter("leakage", 1e-4, 1.0, "sigma of every gain, 1/s"),
+    Parameter("alpha", 0.5, 20.0, "DASCS alpha, 1/s"),
+    Parameter("beta", 0.1, 3.0, "DASCS beta, m/s"),
+    Parameter("noise", 1e-8, 1e-5, "leg-length noise, m (rates: 1e3 x, m/s)"),
+    Parameter("lag", 1e-4, 2e-3, "actuator time constant, s"),
 )
 #: The discrete choices: scenario key -> values.
 CHOICES = {"initial_condition": ("desired", "rest"),
@@ -123,6 +130,12 @@ def _paper_values(paper: pd.DataFrame) -> pd.DataFrame:
     """The 60 Table 2 values, indexed by quantity, columns {controller}_{max|mean}."""
     columns = [f"{c}_{s}" for c in _CONTROLLERS for s in STATISTICS]
     return paper.set_index("quantity")[columns].astype(float)
+
+
+def within_goal(ratios: pd.DataFrame) -> pd.DataFrame:
+    """For each Table 2 value, whether ours is within :data:`GOAL_FACTORS` of the paper's."""
+    factor = {c: GOAL_FACTORS[c.rsplit("_", 1)[1]] for c in ratios.columns}
+    return ratios.apply(lambda col: (col <= factor[col.name]) & (col >= 1 / factor[col.name]))
 
 
 def residual(metrics: dict, paper: pd.DataFrame) -> tuple[float, pd.DataFrame]:
@@ -229,6 +242,8 @@ def calibrate(config: dict, paper: pd.DataFrame, workers: int = 2, budget: dict 
             "parameters": {p.name: [p.low, p.high, p.description] for p in PARAMETERS},
             "choices": {k: list(v) for k, v in CHOICES.items()},
             "best": best, "best_residual": best_r, "ratios": best_entry["ratios"],
+            "goal": GOAL_FACTORS,
+            "within_goal": int(within_goal(pd.DataFrame(best_entry["ratios"])).to_numpy().sum()),
             "scenario_values": final, "local_optimizer": {
                 "method": "Nelder-Mead", "evaluations": int(local.nfev),
                 "converged": bool(local.success), "message": str(local.message)},

@@ -40,6 +40,8 @@ from .metrics import EPS_SCALE, LEGS, MM_PER_M, require_columns
 __all__ = ["FIGURE_STEMS", "figure_stems", "shared_ylim", "plot_sync_errors_overlay",
            "plot_leg_errors", "plot_xy_tracking", "plot_xyz_tracking", "make_all_figures"]
 
+#: Columns of a legend of controllers at column width (more entries wrap to a new row).
+_CONTROLLER_LEGEND_COLUMNS = 3
 #: Per-leg error kinds: column prefix, scale to the plotted unit, axis label.
 _KINDS = {
     "eps": ("eps", EPS_SCALE, r"$\varepsilon$ ($\times 10^{-3}$)"),
@@ -107,7 +109,8 @@ def plot_sync_errors_overlay(series: Mapping[str, pd.DataFrame],
         fig.supxlabel(_TIME_LABEL, fontsize="medium")
         fig.supylabel(_KINDS["eps"][2], fontsize="medium")
         handles, labels = axes.flat[0].get_legend_handles_labels()
-        fig.legend(handles, labels, loc="outside upper center", ncols=len(labels))
+        fig.legend(handles, labels, loc="outside upper center",
+                   ncols=min(len(labels), _CONTROLLER_LEGEND_COLUMNS))
     return fig
 
 
@@ -330,7 +333,8 @@ def _path_legend(fig: Figure, ax, point: list | None, payload_time: float | None
     if point is not None:
         handles.append(tuple(point))
         labels.append(plotstyle.payload_label(payload_time))
-    fig.legend(handles, labels, loc="outside upper center", ncols=len(labels),
+    fig.legend(handles, labels, loc="outside upper center",
+               ncols=min(len(labels), _CONTROLLER_LEGEND_COLUMNS),
                columnspacing=1.2, handlelength=1.8,
                handler_map={tuple: HandlerTuple(ndivide=None)})
 

@@ -123,7 +123,7 @@ def _metric_panels(plan: StudyPlan, spec: dict, points: pd.DataFrame, layout: st
         axes = fig.subplots(2, 2, sharex=True)
         x_all, labels = _positions(points[column].tolist(), factor)
         for ax, (metric, label) in zip(axes.flat, METRICS.items()):
-            for controller in plan.controllers:
+            for k, controller in enumerate(plan.controllers):
                 rows = points[points["controller"] == controller]
                 x, _ = _positions(rows[column].tolist(), factor) if labels is None else (
                     np.array([labels.index(str(v)) for v in rows[column]], float), None)
@@ -140,9 +140,9 @@ def _metric_panels(plan: StudyPlan, spec: dict, points: pd.DataFrame, layout: st
                             markersize=3, label=name)
                     if len(means) < ok.sum():  # replicates (seeds): every run as a dot
                         ax.plot(x[ok], y[ok], ".", color=colors[controller], alpha=0.5)
-                if (~ok).any():
-                    ax.plot(x[~ok], np.zeros((~ok).sum()), color=colors[controller],
-                            transform=ax.get_xaxis_transform(), clip_on=False,
+                if (~ok).any():  # each controller's crosses on their own height
+                    ax.plot(x[~ok], np.full((~ok).sum(), 0.03 + 0.045 * k),
+                            color=colors[controller], transform=ax.get_xaxis_transform(),
                             label=f"{controller} failed", **_FAILED_STYLE)
             ax.set_ylabel(label)
             _scale_axis(ax, points[metric].to_numpy(float), "y")
@@ -158,7 +158,7 @@ def _metric_panels(plan: StudyPlan, spec: dict, points: pd.DataFrame, layout: st
             _scale_axis(axes[0, 0], x_all, "x")
         fig.suptitle(f"Study {plan.name}: {spec['description']}", fontsize="medium")
         handles, names = _unique_legend(axes)
-        fig.legend(handles, names, loc="outside lower center", ncols=min(len(names), 6))
+        fig.legend(handles, names, loc="outside lower center", ncols=min(len(names), 4))
     return fig
 
 
