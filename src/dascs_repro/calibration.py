@@ -44,8 +44,9 @@ from .simulate import SimulationError, run_closed_loop, run_config
 from .tables import STATISTICS
 from .variants import variant_scenario
 
-__all__ = ["Parameter", "PARAMETERS", "CHOICES", "BUDGET", "GOAL_FACTORS", "SCAN_FACTORS",
-           "variant_values", "within_goal", "residual", "calibrate", "write_calibration"]
+__all__ = ["BASE", "RESULT", "CONTROLLERS", "Parameter", "PARAMETERS", "CHOICES", "BUDGET", "GOAL_FACTORS", "SCAN_FACTORS",
+           "variant_values", "within_goal", "residual", "evaluation_count", "calibrate",
+           "write_calibration"]
 
 #: The residual of a point whose run fails (larger than any fit we would keep).
 FAILED_RESIDUAL = 10.0
@@ -55,11 +56,14 @@ BUDGET = {"coarse": 96, "local": 240, "scan_per_direction": 4}
 GOAL_FACTORS = {"mean": 1.5, "max": 2.0}
 #: Factors of the identifiability scan, in the order tried, each direction.
 SCAN_FACTORS = (1.25, 1.6, 2.5, 4.0)
+#: Coarse samples run between two progress lines.
+PROGRESS_EVERY = 4
 #: Seed of the coarse samples.
 SEED = 2026
 #: The scenario calibrated, and the name of the result.
 BASE, RESULT = "paper", "paper_calibrated"
-_CONTROLLERS = ("SMRAC", "DASCS")
+#: The controllers of an evaluation (the paper's two).
+CONTROLLERS = ("SMRAC", "DASCS")
 
 
 @dataclass(frozen=True)
@@ -128,7 +132,7 @@ def variant_values(config: dict, point: dict) -> dict:
 
 def _paper_values(paper: pd.DataFrame) -> pd.DataFrame:
     """The 60 Table 2 values, indexed by quantity, columns {controller}_{max|mean}."""
-    columns = [f"{c}_{s}" for c in _CONTROLLERS for s in STATISTICS]
+    columns = [f"{c}_{s}" for c in CONTROLLERS for s in STATISTICS]
     return paper.set_index("quantity")[columns].astype(float)
 
 
@@ -142,7 +146,7 @@ def residual(metrics: dict, paper: pd.DataFrame) -> tuple[float, pd.DataFrame]:
     """R of one point, and ours / paper for every Table 2 value (our eps is 1000 eps)."""
     reference = _paper_values(paper)
     ours = pd.DataFrame({f"{c}_{s}": metrics[c].set_index("quantity").loc[reference.index, col]
-                         for c in _CONTROLLERS for s, col in STATISTICS.items()})
+                         for c in CONTROLLERS for s, col in STATISTICS.items()})
     ratio = ours / reference
     logs = np.log(ratio.to_numpy(float))
     value = float(np.sqrt(np.mean(logs**2))) if np.all(np.isfinite(logs)) else FAILED_RESIDUAL
@@ -169,11 +173,11 @@ class _Evaluator:
 
     def many(self, points: list[dict], stage: str) -> list[float]:
         jobs = [(self.config, variant_values(self.config, p), c) for p in points
-                for c in _CONTROLLERS]
+                for c in CONTROLLERS]
         results = list(self.pool.map(_run, jobs))
         values = []
         for k, point in enumerate(points):
-            metrics = dict(zip(_CONTROLLERS, results[2 * k:2 * k + 2]))
+            metrics = dict(zip(CONTROLLERS, results[2 * k:2 * k + 2]))
             if any(m is None for m in metrics.values()):
                 value, ratio = FAILED_RESIDUAL, None
             else:
@@ -222,7 +226,8 @@ def calibrate(config: dict, paper: pd.DataFrame, workers: int = 2, budget: dict 
     with ProcessPoolExecutor(max_workers=workers) as pool:
         ev = _Evaluator(config, paper, pool, progress)
         coarse = _coarse_points(budget["coarse"], SEED)
-        coarse_r = ev.many(coarse, "coarse")
+        coarse_r = [r for k in range(0, len(coarse), PROGRESS_EVERY)
+                    for r in ev.many(coarse[k:k + PROGRESS_EVERY], "coarse")]
         best = coarse[int(np.argmin(coarse_r))]
         choices = {k: best[k] for k in CHOICES}
         local = minimize(lambda x: ev.many([_from_log(x, choices)], "local")[0], _to_log(best),
@@ -235,7 +240,7 @@ def calibrate(config: dict, paper: pd.DataFrame, workers: int = 2, budget: dict 
     final = variant_values(config, best)
     robust_cfg = {**config, "scenarios": {**config["scenarios"], BASE: variant_scenario(
         config["scenarios"][BASE], final, "calibration")}}
-    robust = {c: evaluate(robust_cfg, c)[1] for c in _CONTROLLERS}
+    robust = {c: evaluate(robust_cfg, c)[1] for c in CONTROLLERS}
     best_entry = next(h for h in reversed(ev.history) if h["point"] == best)
     return {"objective": "RMS over the 60 Table 2 values of log(ours / paper), eps as 1000 eps",
             "budget": budget, "seed": SEED,
@@ -252,6 +257,13 @@ def calibrate(config: dict, paper: pd.DataFrame, workers: int = 2, budget: dict 
                                 "failure": r.failure} for r in results]
                            for c, results in robust.items()},
             "history": ev.history, "wall_time_s": time.perf_counter() - start}
+
+
+def evaluation_count(budget: dict = BUDGET) -> int:
+    """The most evaluations :func:`calibrate` makes (each: both controllers on the paper
+    scenario): the coarse and local budgets, the best point again and the full scans."""
+    scans = 2 * len(PARAMETERS) * budget["scan_per_direction"]
+    return budget["coarse"] + budget["local"] + 1 + scans
 
 
 def _simplex(x0: np.ndarray) -> np.ndarray:

@@ -5,6 +5,8 @@ from pathlib import Path
 
 from snakemake.utils import validate
 
+from dascs_repro.calibration import BASE as CALIBRATED_SCENARIO, evaluation_count
+from dascs_repro.calibration import CONTROLLERS as CALIBRATED_CONTROLLERS
 from dascs_repro.cluster_resources import (CPUS_PER_TASK, LIGHT_MEM_MB, MIN_RUNTIME_MIN,
                                            SIMULATION_MEM_MB, simulation_runtime)
 from dascs_repro.config import compares_with_paper
