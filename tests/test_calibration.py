@@ -68,3 +68,25 @@ def test_the_goal_counts_means_within_1p5_and_maxima_within_2(paper_table):
     ratios = pd.DataFrame({"SMRAC_max": [1.9, 2.1, 0.55], "SMRAC_mean": [1.4, 1.6, 0.7]})
     assert within_goal(ratios).to_numpy().tolist() == [[True, True], [False, False],
                                                        [True, True]]
+
+
+def test_the_calibrated_scenario_is_the_paper_experiment_with_the_record_values(config):
+    """What `dascs-repro calibrate` prints for config.yaml: valid, compared with the paper,
+    the paper's two controllers, and every value of the record in its runs (rounded)."""
+    from dascs_repro.calibration import calibrated_scenario
+    from dascs_repro.config import validate_config
+    from dascs_repro.simulate import run_config
+
+    point = _coarse_points(1, 5)[0]
+    scenario = calibrated_scenario(config, {"scenario_values": variant_values(config, point)})
+    assert scenario["compare_with_paper"] and scenario["controllers"] == ["SMRAC", "DASCS"]
+    full = {**config, "scenarios": {**config["scenarios"], "paper_calibrated": scenario}}
+    validate_config(full)
+    dascs = run_config(full, "paper_calibrated", "DASCS")
+    assert dascs["controller_config"]["beta"] == pytest.approx(point["beta"], rel=1e-3)
+    assert dascs["plant"]["actuator_time_constant"] == pytest.approx(point["lag"], rel=1e-3)
+    assert dascs["initial_condition"] == point["initial_condition"]
+    smrac = run_config(full, "paper_calibrated", "SMRAC")
+    assert smrac["common_gains"] == dascs["common_gains"]
+    assert smrac["common_gains"]["initial_gains"]["k1"] == pytest.approx(point["k1_initial"],
+                                                                          rel=1e-3)

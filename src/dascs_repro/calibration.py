@@ -46,12 +46,12 @@ from .variants import variant_scenario
 
 __all__ = ["BASE", "RESULT", "CONTROLLERS", "Parameter", "PARAMETERS", "CHOICES", "BUDGET", "GOAL_FACTORS", "SCAN_FACTORS",
            "variant_values", "within_goal", "residual", "evaluation_count", "calibrate",
-           "write_calibration"]
+           "calibrated_scenario", "write_calibration"]
 
 #: The residual of a point whose run fails (larger than any fit we would keep).
 FAILED_RESIDUAL = 10.0
 #: Evaluations per stage: coarse samples, local optimizer, and per direction of a scan.
-BUDGET = {"coarse": 96, "local": 240, "scan_per_direction": 4}
+BUDGET = {"coarse": 128, "local": 320, "scan_per_direction": 4}
 #: The goal: every mean within this factor of the paper's value, every maximum within...
 GOAL_FACTORS = {"mean": 1.5, "max": 2.0}
 #: Factors of the identifiability scan, in the order tried, each direction.
@@ -100,21 +100,25 @@ class Parameter:
 #: Velocity noise per position noise (1/s): 1 mm/s per um, as the tuning's noise member.
 NOISE_RATE = 1e3
 #: Ranges: wide enough to hold the paper's magnitudes (errors up to 10x ours) and the
-#: tuned values, narrow enough that most samples run: a first pass over 1e-4..10 x the
+#: tuned values, narrow enough that most samples run. A first pass over 1e-4..10 x the
 #: rates, k0(0) up to 1e6, k1(0) up to 3e4, alpha, beta up to 100 and lags up to 50 ms saw
-#: 58 of 64 samples diverge (the studies put the stable region at rates <= 3x, beta <= 3,
-#: alpha <= 20, lags < 2 ms).
+#: 58 of 64 samples diverge (the studies put the stable region at rates <= 3x and lags
+#: < 2 ms), but its best fit had beta = 29 (R = 0.97); a second with alpha <= 20 and
+#: beta <= 3 as well fitted worse (R = 1.13), its best on the bounds of beta, k1(0), the
+#: lag and the proportional rates: the paper's ATE ratios of 3.5-4 need a strong DASCS
+#: term (the alpha-beta study: beta >= 10 or alpha >= 20), so alpha and beta keep their
+#: wide ranges, and those three bounds are widened.
 PARAMETERS = (
     Parameter("rate_scale", 1e-3, 3.0, "every adaptation rate of eq. (25), times the config's"),
-    Parameter("proportional_time", 1e-5, 0.03,
+    Parameter("proportional_time", 1e-6, 0.03,
               "proportional rates = this time (s) x the integral rates, per gain"),
     Parameter("k0_initial", 1e3, 1e5, "k0(0), N/m"),
-    Parameter("k1_initial", 30.0, 3e3, "k1(0), N s/m"),
+    Parameter("k1_initial", 3.0, 3e3, "k1(0), N s/m"),
     Parameter("leakage", 1e-4, 1.0, "sigma of every gain, 1/s"),
-    Parameter("alpha", 0.5, 20.0, "DASCS alpha, 1/s"),
-    Parameter("beta", 0.1, 3.0, "DASCS beta, m/s"),
+    Parameter("alpha", 0.5, 100.0, "DASCS alpha, 1/s"),
+    Parameter("beta", 0.1, 100.0, "DASCS beta, m/s"),
     Parameter("noise", 1e-8, 1e-5, "leg-length noise, m (rates: 1e3 x, m/s)"),
-    Parameter("lag", 1e-4, 2e-3, "actuator time constant, s"),
+    Parameter("lag", 1e-4, 1e-2, "actuator time constant, s"),
 )
 #: The discrete choices: scenario key -> values.
 CHOICES = {"initial_condition": ("desired", "rest"),
@@ -217,10 +221,11 @@ def calibrate(config: dict, paper: pd.DataFrame, workers: int = 2, budget: dict 
 
     def progress(stage, done, best):
         elapsed = time.perf_counter() - start
-        total = budget["coarse"] + budget["local"]
-        stream.write(f"[{elapsed / 60:5.1f} min] {stage}: {done} evaluations (budget "
-                     f"{total} + scans), best R {best:.4f}, ~"
-                     f"{elapsed / done * max(total - done, 0) / 60:.1f} min left before the scans\n")
+        total = evaluation_count(budget)
+        stream.write(f"[{elapsed / 60:5.1f} min] {stage}: {done} of at most {total} "
+                     f"evaluations, best R {best:.4f}, at most ~"
+                     f"{elapsed / done * max(total - done, 0) / 60:.1f} min left (and the "
+                     "robustness check)\n")
         stream.flush()
 
     with ProcessPoolExecutor(max_workers=workers) as pool:
@@ -292,6 +297,20 @@ def _scans(ev: _Evaluator, best: dict, best_r: float, per_direction: int) -> dic
         scans[p.name] = {"within_10_percent": [reach["down"], reach["up"]],
                          "value": best[p.name]}
     return scans
+
+
+def calibrated_scenario(config: dict, record: dict, digits: int = 4) -> dict:
+    """The scenario :data:`RESULT`: the paper scenario with a calibration record's values
+    (each number to ``digits`` significant digits), run by the paper's two controllers and
+    set against the paper's Table 2, as its experiment is the paper's."""
+    values = {k: float(f"{v:.{digits}g}") if isinstance(v, float) else v
+              for k, v in record["scenario_values"].items()}
+    noise = values.get("sensor_noise")
+    if noise:
+        values["sensor_noise"] = {k: float(f"{v:.{digits}g}") if isinstance(v, float) else v
+                                  for k, v in noise.items()}
+    scenario = variant_scenario(config["scenarios"][BASE], values, f"scenarios.{RESULT}")
+    return {**scenario, "controllers": list(CONTROLLERS), "compare_with_paper": True}
 
 
 def write_calibration(result: dict, path) -> None:

@@ -49,15 +49,16 @@ def _tune(args) -> None:
 def _calibrate(args) -> None:
     import yaml
 
-    from .calibration import RESULT, calibrate, write_calibration
+    from .calibration import RESULT, calibrate, calibrated_scenario, write_calibration
     from .tables import read_paper_table2
 
     config = load_config(args.config)
     result = calibrate(config, read_paper_table2(args.paper), workers=args.workers)
     write_calibration(result, args.out)
-    print(f"best residual R = {result['best_residual']:.4f}; scenario `{RESULT}` (copy into "
-          f"config/config.yaml under scenarios, as the paper scenario with these values):")
-    print(yaml.safe_dump({"values": result["scenario_values"]}, sort_keys=True))
+    print(f"best residual R = {result['best_residual']:.4f}, {result['within_goal']} of 60 "
+          f"values within the goal; the scenario `{RESULT}` (README \"Can the paper's numbers "
+          "be reproduced?\"), to copy into config/config.yaml under `scenarios:`:")
+    print(yaml.safe_dump({RESULT: calibrated_scenario(config, result)}, sort_keys=False))
 
 
 def _validate(args) -> None:
