@@ -20,7 +20,7 @@ from audit_helpers import metrics_table, run_configs
 from conftest import PAPER_DIR, ROOT
 from dascs_repro.audit import AuditError, read_runs, run_audit, write_audit
 from dascs_repro.audit.records import KINDS, SEVERITIES
-from dascs_repro.audit.report import audit_json
+from dascs_repro.audit.report import audit_json, audit_markdown
 from dascs_repro.metrics import write_metrics
 
 #: Findings the audit must report on the real paper (issues #5 and #18, each verified
@@ -188,3 +188,27 @@ def test_read_runs_pairs_metrics_with_run_configs(tmp_path, config):
         read_runs([("paper", "DASCS")], [tmp_path / "m.csv"], [tmp_path / "bad.json"])
     with pytest.raises(AuditError, match="1 runs but 0 metrics files"):
         read_runs([("paper", "DASCS")], [], [])
+
+
+def test_the_calibration_record_is_part_3_with_every_value_against_the_goal():
+    """Part 3 renders the record: its residual and goal count, each ratio marked when it
+    misses the goal (here X's DASCS mean, 3x the paper's), the scans and the robustness."""
+    quantities = ("X", "qe1")
+    ratios = {"SMRAC_max": {"X": 1.9, "qe1": 0.6}, "SMRAC_mean": {"X": 1.2, "qe1": 0.9},
+              "DASCS_max": {"X": 0.6, "qe1": 1.1}, "DASCS_mean": {"X": 3.0, "qe1": 0.7}}
+    record = {"objective": "RMS of log(ours / paper)", "best_residual": 0.5,
+              "goal": {"mean": 1.5, "max": 2.0}, "within_goal": 6, "ratios": ratios,
+              "identifiability": {"beta": {"value": 29.2, "within_10_percent": [0.625, 1.0]}},
+              "robustness": {"DASCS": [{"member": "nominal", "rms_mm": 0.1, "failure": ""},
+                                       {"member": "rest_start", "rms_mm": None,
+                                        "failure": "solver failure after t = 0.2 s"}]}}
+    result = run_audit(PAPER_DIR, extra={"calibration": record})
+    text = audit_markdown(result)
+    part = text[text.index("## Part 3"):]
+    assert "R = 0.5000" in part and "6 of 60 values within the goal" in part
+    rows = {line.split(" | ")[0].strip("| "): line for line in part.splitlines()
+            if line.startswith("| ") and line.split(" | ")[0].strip("| ") in quantities}
+    assert rows["X"].count("*") == 1 and "3 *" in rows["X"] and "*" not in rows["qe1"]
+    assert "| beta | 29.2 | 0.625 | 1 |" in part
+    assert "| DASCS | rest_start | n/a | solver failure after t = 0.2 s |" in part
+    assert "## Part 3" not in audit_markdown(run_audit(PAPER_DIR))

@@ -25,7 +25,7 @@ from dascs_repro.figures import figure_stems
 
 ROOT = Path(__file__).resolve().parents[1]
 #: What a repository copy holds: the workflow and its config, nothing generated.
-COPIED = ("Snakefile", "workflow", "config")
+COPIED = ("Snakefile", "workflow", "config", "docs/calibration_record.json")
 #: Generated folders compared between runs.
 OUTPUT_DIRS = ("results", "paper_figures")
 #: Upper bound of one Snakemake call (s); a short-scenario run takes about 15 s.
@@ -115,6 +115,7 @@ def make_repo(dest: Path, config: dict | str) -> Path:
         if src.is_dir():
             shutil.copytree(src, dest / name, ignore=shutil.ignore_patterns("__pycache__"))
         else:
+            (dest / name).parent.mkdir(parents=True, exist_ok=True)
             shutil.copy2(src, dest / name)
     write_config(dest, config)
     return dest

@@ -140,9 +140,9 @@ def _paper_values(paper: pd.DataFrame) -> pd.DataFrame:
     return paper.set_index("quantity")[columns].astype(float)
 
 
-def within_goal(ratios: pd.DataFrame) -> pd.DataFrame:
-    """For each Table 2 value, whether ours is within :data:`GOAL_FACTORS` of the paper's."""
-    factor = {c: GOAL_FACTORS[c.rsplit("_", 1)[1]] for c in ratios.columns}
+def within_goal(ratios: pd.DataFrame, goal: dict = GOAL_FACTORS) -> pd.DataFrame:
+    """For each Table 2 value, whether ours is within ``goal`` of the paper's."""
+    factor = {c: goal[c.rsplit("_", 1)[1]] for c in ratios.columns}
     return ratios.apply(lambda col: (col <= factor[col.name]) & (col >= 1 / factor[col.name]))
 
 

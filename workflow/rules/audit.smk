@@ -31,6 +31,7 @@ rule audit:
         metrics=[f"results/metrics/{s}/{c}.csv" for s, c in claim_runs()],
         meta=[f"results/sim/{s}/{c}.json" for s, c in claim_runs()],
         probe="results/audit/literal_layout_probe.json",
+        calibration="docs/calibration_record.json",
         paper=sorted(str(p) for p in Path("config/paper").glob("*") if p.is_file()),
     output:
         json="results/audit/paper_audit.json",

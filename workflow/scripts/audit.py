@@ -1,4 +1,5 @@
 """Adapter: the paper audit (see dascs_repro.audit)."""
+import json
 import sys
 from pathlib import Path
 
@@ -9,6 +10,7 @@ from dascs_repro.probe import read_probe
 
 p = snakemake.params
 runs, run_configs = read_runs(p.runs, snakemake.input.metrics, snakemake.input.meta)
-extra = {"literal_layout": read_probe(snakemake.input.probe)}
+extra = {"literal_layout": read_probe(snakemake.input.probe),
+         "calibration": json.loads(Path(snakemake.input.calibration).read_text())}
 result = run_audit(Path("config/paper"), runs, run_configs, p.metrics, extra)
 write_audit(result, snakemake.output.json, snakemake.output.md, snakemake.output.claims)

@@ -17,9 +17,11 @@ from decimal import Decimal
 from pathlib import Path
 
 import numpy as np
+import pandas as pd
 
 from ..atomic import atomic_output
-from ..metrics import PHASES
+from ..calibration import within_goal
+from ..metrics import PHASES, QUANTITIES
 from .records import KINDS, SEVERITIES, VERDICTS, format_value
 
 __all__ = ["JSON_DIGITS", "CLAIMS_KEYS", "audit_json", "audit_markdown", "write_audit"]
@@ -59,8 +61,12 @@ def audit_json(result) -> str:
 
 
 def audit_markdown(result: dict) -> str:
-    """The audit for people: part 1 the paper's inconsistencies, part 2 our verdicts."""
-    return "\n".join(_paper_part(result) + _claims_part(result)).rstrip("\n") + "\n"
+    """The audit for people: part 1 the paper's inconsistencies, part 2 our verdicts,
+    part 3 (with a calibration record) how close the paper's magnitudes can be brought."""
+    lines = _paper_part(result) + _claims_part(result)
+    if result.get("calibration"):
+        lines += _calibration_part(result["calibration"])
+    return "\n".join(lines).rstrip("\n") + "\n"
 
 
 def _paper_part(result: dict) -> list[str]:
@@ -143,6 +149,41 @@ def _claims_part(result: dict) -> list[str]:
         lines += ["In all: " + ", ".join(f"{tally[p]} at the {p}" if p != "steady motion"
                                          else f"{tally[p]} in steady motion" for p in PHASES)
                   + f", of {len(rows)}.", ""]
+    return lines
+
+
+def _calibration_part(record: dict) -> list[str]:
+    """Part 3: the calibration's fit to Table 2 (:mod:`dascs_repro.calibration`): its
+    residual, the ratio ours/paper of every value against the goal, how far each
+    parameter can move, and the calibrated point on the tuning's robustness set."""
+    goal = record["goal"]
+    ratios = pd.DataFrame(record["ratios"])
+    ratios = ratios.loc[[q for q in QUANTITIES if q in ratios.index], sorted(ratios.columns)]
+    met = within_goal(ratios, goal)
+
+    lines = ["## Part 3: can Table 2's magnitudes be reproduced?", "",
+             f"The calibration (`dascs-repro calibrate`, record docs/calibration_record.json) "
+             f"searched the choices the paper leaves open for the least {record['objective']}: "
+             f"R = {record['best_residual']:.4f} (a factor e^R = "
+             f"{math.exp(record['best_residual']):.2f} off on the RMS of the logs), with "
+             f"{record['within_goal']} of 60 values within the goal (means within "
+             f"{goal['mean']}x, maxima within {goal['max']}x of the paper's). The scenario "
+             "paper_calibrated runs this point; its Table 2 and its claims are above.", "",
+             "Ratio ours / paper at the calibrated point (* : outside the goal):", ""]
+    lines += _table(("quantity", *ratios.columns),
+                    [(q, *(f"{ratios.at[q, c]:.3g}" + ("" if met.at[q, c] else " *")
+                           for c in ratios.columns)) for q in ratios.index])
+    lines += ["Identifiability: the factors each parameter can move by, alone, while R stays "
+              "within 10 % of the best (1: not even the first step of 1.25x):", ""]
+    lines += _table(("parameter", "calibrated value", "down to", "up to"),
+                    [(name, format_value(scan["value"]), f"{scan['within_10_percent'][0]:.3g}",
+                      f"{scan['within_10_percent'][1]:.3g}")
+                     for name, scan in sorted(record["identifiability"].items())])
+    lines += ["The calibrated point on the tuning's robustness set (tuning.robustness; a "
+              "controller's members after its first failure are not run):", ""]
+    lines += _table(("controller", "member", "RMS q_e (mm)", "failure"),
+                    [(c, m["member"], format_value(m["rms_mm"]), m["failure"] or "")
+                     for c, members in sorted(record["robustness"].items()) for m in members])
     return lines
 
 

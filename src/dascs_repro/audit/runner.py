@@ -17,8 +17,10 @@ from .runs import summarize_runs, where_maxima_occur
 __all__ = ["EXTRA_KEYS", "PAPER_SCENARIO", "run_audit"]
 
 #: Keys ``extra`` may hold: ``literal_layout`` maps controller name to the metrics of the
-#: paper scenario run with the literal joint layout of eqs. (28)-(29).
-EXTRA_KEYS = ("literal_layout",)
+#: paper scenario run with the literal joint layout of eqs. (28)-(29); ``calibration`` is
+#: the calibration record (docs/calibration_record.json, :mod:`dascs_repro.calibration`),
+#: reported as it is in part 3.
+EXTRA_KEYS = ("literal_layout", "calibration")
 #: The scenario that reproduces Section 4.2 (DESIGN.md); the literal-layout probe runs it.
 PAPER_SCENARIO = "paper"
 
@@ -55,7 +57,7 @@ def run_audit(paper_dir: Path, runs: Mapping[str, Mapping[str, pd.DataFrame]] | 
         :data:`~dascs_repro.audit.records.KINDS` order, then id); ``passed_checks`` (by
         check family, then id); ``claims`` (claims.yaml order); ``conditions``
         (per scenario), ``settling_rules`` and ``maxima`` (per scenario, where each
-        Table 2 maximum occurs).
+        Table 2 maximum occurs); ``calibration`` (``extra``'s, or None).
 
     Raises
     ------
@@ -104,7 +106,8 @@ def run_audit(paper_dir: Path, runs: Mapping[str, Mapping[str, pd.DataFrame]] | 
             "claims": [c.as_dict() for c in claims],
             "conditions": conditions,
             "settling_rules": rules,
-            "maxima": {s: where_maxima_occur(metrics) for s, metrics in runs.items()}}
+            "maxima": {s: where_maxima_occur(metrics) for s, metrics in runs.items()},
+            "calibration": extra.get("calibration")}
 
 
 def _literal_layout_text(literal_runs, paper_runs) -> str | None:
