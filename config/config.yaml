@@ -168,6 +168,53 @@ scenarios:
     # paper's. Optional, default false: Table 2 then compares the controllers with each
     # other (ratios to the first of `controllers`).
     compare_with_paper: true
+  # The paper's experiment at the point of the calibration (README "Can the paper's
+  # numbers be reproduced?"; record docs/calibration_record.json): the choices the paper
+  # leaves open set to the values that bring our Table 2 closest to its Table 2, the same
+  # for both controllers but alpha and beta. Copied from `dascs-repro calibrate`'s output,
+  # exactly: this point lies where a 25 % change of almost any value makes a run diverge.
+  # Not robust (it fails a start at rest): a fit, not a recommended tuning.
+  paper_calibrated:
+    trajectory:
+      type: circle
+      radius: 0.1
+      frequency: 1.0
+      center: [0.0, 0.0, 0.5]
+    payload:
+      mass: 40.0
+      time: 3.0
+      inertia: [0.1333, 0.1333, 0.2]
+    duration: 10.0
+    sample_period: 0.001
+    initial_condition: desired
+    sensor_noise:                  # calibrated: 0.18 um, and 1e3 x that in m/s
+      position_std: 1.7837481867813117e-07
+      velocity_std: 0.00017837481867813117
+      seed: 1
+    controllers: [SMRAC, DASCS]
+    compare_with_paper: true
+    overrides:
+      controllers.DASCS.type: dascs
+      controllers.DASCS.alpha: 0.5                 # 1/s, the lower bound of its range
+      controllers.DASCS.beta: 34.17399114665332    # m/s
+      controllers.common.adaptation_rate_scale: 0.17961244237849777
+      controllers.common.initial_gains.k0: 1424.0070714580347   # N/m
+      controllers.common.initial_gains.k1: 21.400620358117404   # N s/m
+      # one sigma for every gain, 1/s
+      controllers.common.leakage.f: 0.003386495945935098
+      controllers.common.leakage.k0: 0.003386495945935098
+      controllers.common.leakage.k1: 0.003386495945935098
+      controllers.common.leakage.a: 0.003386495945935098
+      controllers.common.leakage.b: 0.003386495945935098
+      controllers.common.leakage.c: 0.003386495945935098
+      # the integral rates times 78.7 us
+      controllers.common.proportional_rates.f: 78.7219046655395
+      controllers.common.proportional_rates.k0: 708497141.9898554
+      controllers.common.proportional_rates.k1: 2361.657139966185
+      controllers.common.proportional_rates.a: 78.7219046655395
+      controllers.common.proportional_rates.b: 637.6474277908699
+      controllers.common.proportional_rates.c: 7.87219046655395
+      plant.actuator_time_constant: 0.0010181792060431059   # s
 
 metrics:
   # Settling after the payload: each row's |error| must return inside a band and stay

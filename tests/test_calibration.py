@@ -72,7 +72,7 @@ def test_the_goal_counts_means_within_1p5_and_maxima_within_2(paper_table):
 
 def test_the_calibrated_scenario_is_the_paper_experiment_with_the_record_values(config):
     """What `dascs-repro calibrate` prints for config.yaml: valid, compared with the paper,
-    the paper's two controllers, and every value of the record in its runs (rounded)."""
+    the paper's two controllers, and every value of the record in its runs, exactly."""
     from dascs_repro.calibration import calibrated_scenario
     from dascs_repro.config import validate_config
     from dascs_repro.simulate import run_config
@@ -83,10 +83,21 @@ def test_the_calibrated_scenario_is_the_paper_experiment_with_the_record_values(
     full = {**config, "scenarios": {**config["scenarios"], "paper_calibrated": scenario}}
     validate_config(full)
     dascs = run_config(full, "paper_calibrated", "DASCS")
-    assert dascs["controller_config"]["beta"] == pytest.approx(point["beta"], rel=1e-3)
-    assert dascs["plant"]["actuator_time_constant"] == pytest.approx(point["lag"], rel=1e-3)
+    assert dascs["controller_config"]["beta"] == point["beta"]
+    assert dascs["plant"]["actuator_time_constant"] == point["lag"]
     assert dascs["initial_condition"] == point["initial_condition"]
     smrac = run_config(full, "paper_calibrated", "SMRAC")
     assert smrac["common_gains"] == dascs["common_gains"]
-    assert smrac["common_gains"]["initial_gains"]["k1"] == pytest.approx(point["k1_initial"],
-                                                                          rel=1e-3)
+    assert smrac["common_gains"]["initial_gains"]["k1"] == point["k1_initial"]
+
+
+def test_the_config_runs_the_point_of_the_committed_calibration_record(config):
+    """config/config.yaml's paper_calibrated is docs/calibration_record.json's point,
+    exactly: a new record without the config copied (or the reverse) fails here."""
+    import json
+
+    from conftest import ROOT
+    from dascs_repro.calibration import RESULT, calibrated_scenario
+
+    record = json.loads((ROOT / "docs" / "calibration_record.json").read_text())
+    assert config["scenarios"][RESULT] == calibrated_scenario(config, record)

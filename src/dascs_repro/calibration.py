@@ -299,17 +299,13 @@ def _scans(ev: _Evaluator, best: dict, best_r: float, per_direction: int) -> dic
     return scans
 
 
-def calibrated_scenario(config: dict, record: dict, digits: int = 4) -> dict:
-    """The scenario :data:`RESULT`: the paper scenario with a calibration record's values
-    (each number to ``digits`` significant digits), run by the paper's two controllers and
-    set against the paper's Table 2, as its experiment is the paper's."""
-    values = {k: float(f"{v:.{digits}g}") if isinstance(v, float) else v
-              for k, v in record["scenario_values"].items()}
-    noise = values.get("sensor_noise")
-    if noise:
-        values["sensor_noise"] = {k: float(f"{v:.{digits}g}") if isinstance(v, float) else v
-                                  for k, v in noise.items()}
-    scenario = variant_scenario(config["scenarios"][BASE], values, f"scenarios.{RESULT}")
+def calibrated_scenario(config: dict, record: dict) -> dict:
+    """The scenario :data:`RESULT`: the paper scenario with a calibration record's values,
+    exactly (the calibrated point can lie where a small change makes a run diverge), run
+    by the paper's two controllers and set against the paper's Table 2, as its experiment
+    is the paper's."""
+    scenario = variant_scenario(config["scenarios"][BASE], record["scenario_values"],
+                                f"scenarios.{RESULT}")
     return {**scenario, "controllers": list(CONTROLLERS), "compare_with_paper": True}
 
 
