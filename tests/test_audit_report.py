@@ -199,6 +199,15 @@ def test_the_calibration_record_is_part_3_with_every_value_against_the_goal():
     record = {"objective": "RMS of log(ours / paper)", "best_residual": 0.5,
               "goal": {"mean": 1.5, "max": 2.0}, "within_goal": 6, "ratios": ratios,
               "identifiability": {"beta": {"value": 29.2, "within_10_percent": [0.625, 1.0]}},
+              "best": {"beta": 29.2},
+              "history": [{"stage": "coarse", "point": {"beta": 3.0}, "residual": 10.0,
+                           "ratios": None},
+                          {"stage": "scan beta", "point": {"beta": 29.2 / 1.25},
+                           "residual": 0.51, "ratios": {}},
+                          {"stage": "scan beta", "point": {"beta": 29.2 / 1.6},
+                           "residual": 0.6, "ratios": {}},
+                          {"stage": "scan beta", "point": {"beta": 29.2 * 1.25},
+                           "residual": 10.0, "ratios": None}],
               "robustness": {"DASCS": [{"member": "nominal", "rms_mm": 0.1, "failure": ""},
                                        {"member": "rest_start", "rms_mm": None,
                                         "failure": "solver failure after t = 0.2 s"}]}}
@@ -209,6 +218,7 @@ def test_the_calibration_record_is_part_3_with_every_value_against_the_goal():
     rows = {line.split(" | ")[0].strip("| "): line for line in part.splitlines()
             if line.startswith("| ") and line.split(" | ")[0].strip("| ") in quantities}
     assert rows["X"].count("*") == 1 and "3 *" in rows["X"] and "*" not in rows["qe1"]
-    assert "| beta | 29.2 | 0.625 | 1 |" in part
+    assert ("| beta | 29.2 | 0.625 | 1 | x0.8: R 0.5100; x0.625: R 0.6000; x1.25: diverged |"
+            in part) and "1 of 3 steps diverged" in part
     assert "| DASCS | rest_start | n/a | solver failure after t = 0.2 s |" in part
     assert "## Part 3" not in audit_markdown(run_audit(PAPER_DIR))

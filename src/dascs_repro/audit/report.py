@@ -173,11 +173,17 @@ def _calibration_part(record: dict) -> list[str]:
     lines += _table(("quantity", *ratios.columns),
                     [(q, *(f"{ratios.at[q, c]:.3g}" + ("" if met.at[q, c] else " *")
                            for c in ratios.columns)) for q in ratios.index])
+    steps = _scan_steps(record)
+    diverged = sum(r is None for tried in steps.values() for _, r in tried)
     lines += ["Identifiability: the factors each parameter can move by, alone, while R stays "
-              "within 10 % of the best (1: not even the first step of 1.25x):", ""]
-    lines += _table(("parameter", "calibrated value", "down to", "up to"),
+              "within 10 % of the best (1: not even the first step), and every step tried "
+              f"(its factor and R; \"diverged\": the run failed). {diverged} of "
+              f"{sum(map(len, steps.values()))} steps diverged.", ""]
+    lines += _table(("parameter", "calibrated value", "down to", "up to", "steps tried"),
                     [(name, format_value(scan["value"]), f"{scan['within_10_percent'][0]:.3g}",
-                      f"{scan['within_10_percent'][1]:.3g}")
+                      f"{scan['within_10_percent'][1]:.3g}",
+                      "; ".join(f"x{f:.3g}: " + ("diverged" if r is None else f"R {r:.4f}")
+                                for f, r in steps.get(name, [])))
                      for name, scan in sorted(record["identifiability"].items())])
     lines += ["The calibrated point on the tuning's robustness set (tuning.robustness; a "
               "controller's members after its first failure are not run):", ""]
@@ -185,6 +191,20 @@ def _calibration_part(record: dict) -> list[str]:
                     [(c, m["member"], format_value(m["rms_mm"]), m["failure"] or "")
                      for c, members in sorted(record["robustness"].items()) for m in members])
     return lines
+
+
+def _scan_steps(record: dict) -> dict[str, list[tuple[float, float | None]]]:
+    """Parameter -> (factor, R or None if the run failed) of each identifiability step in
+    the record's history (stages ``scan <parameter>``)."""
+    best, steps = record["best"], {}
+    for entry in record["history"]:
+        stage = entry["stage"].split()
+        if stage[0] == "scan":
+            name = stage[1]
+            steps.setdefault(name, []).append(
+                (entry["point"][name] / best[name],
+                 None if entry["ratios"] is None else entry["residual"]))
+    return steps
 
 
 def _conditions_lines(scenario: str, measured: dict) -> list[str]:
