@@ -10,7 +10,7 @@ STAMP  := $(VENV)/.installed
 SLURM_STAMP := $(VENV)/.installed-slurm
 CORES  ?= 2
 
-.PHONY: reproduce test lint baselines-check baselines-update benchmark report tune calibrate studies clean cluster-test mutation
+.PHONY: reproduce test lint baselines-check baselines-update benchmark report tune calibrate calibration-margin studies clean cluster-test mutation
 
 # Measured on fresh clones (2 shared cores, pip's cache warm): 33 s idle, 62 s busy.
 $(STAMP): requirements.lock pyproject.toml
@@ -88,3 +88,7 @@ tune: $(STAMP)
 # reproduced?"); progress on the terminal. `snakemake calibration` runs the same.
 calibrate: $(STAMP)
 	$(BIN)/dascs-repro calibrate --config config/config.yaml --out results/calibration/calibration.json
+
+# How far the config's paper_calibrated lies from divergence (about a minute).
+calibration-margin: $(STAMP)
+	$(BIN)/dascs-repro calibration-margin --config config/config.yaml --out results/calibration/margin.json

@@ -101,3 +101,28 @@ def test_the_config_runs_the_point_of_the_committed_calibration_record(config):
 
     record = json.loads((ROOT / "docs" / "calibration_record.json").read_text())
     assert config["scenarios"][RESULT] == calibrated_scenario(config, record)
+
+
+def test_the_margin_check_changes_one_value_at_a_time(config):
+    """Two long runs, then each perturbed value alone, for the controllers it acts on;
+    the config it was given is left as it was."""
+    from dascs_repro.calibration_margin import (LONG_FACTOR, PERTURBATIONS, PERTURBED,
+                                                margin_cases)
+
+    before = repr(config["scenarios"]["paper_calibrated"])
+    cases = margin_cases(config)
+    assert len(cases) == 2 + len(PERTURBATIONS) * sum(map(len, PERTURBED.values()))
+    base = config["scenarios"]["paper_calibrated"]
+    for case in cases:
+        changed = case["config"]["scenarios"]["paper_calibrated"]
+        if case["change"].startswith("duration"):
+            assert changed["duration"] == LONG_FACTOR * base["duration"]
+            assert changed["overrides"] == base["overrides"]
+            continue
+        key, factor = case["change"].split(" x ")
+        assert changed["duration"] == base["duration"]
+        differing = {k for k in base["overrides"] if changed["overrides"][k] != base["overrides"][k]}
+        assert differing == {key}
+        assert changed["overrides"][key] == base["overrides"][key] * float(factor)
+        assert case["controller"] in PERTURBED[key]
+    assert repr(config["scenarios"]["paper_calibrated"]) == before

@@ -61,6 +61,17 @@ def _calibrate(args) -> None:
     print(yaml.safe_dump({RESULT: calibrated_scenario(config, result)}, sort_keys=False))
 
 
+def _calibration_margin(args) -> None:
+    from .calibration_margin import margin_check, write_margin
+
+    results = margin_check(load_config(args.config), workers=args.workers)
+    write_margin(results, args.out)
+    for r in results:
+        outcome = (f"ok, max |q_e| per 2 s {r['window_max_mm']} mm" if r["status"] == "ok"
+                   else r["failure"])
+        print(f"{r['controller']:6s} {r['change']}: {outcome}")
+
+
 def _validate(args) -> None:
     load_config(args.config)
     print(f"{args.config}: valid")
@@ -112,6 +123,14 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--workers", type=int, default=2)
     p.add_argument("--out", default="results/calibration/calibration.json")
     p.set_defaults(func=_calibrate)
+
+    p = sub.add_parser("calibration-margin", help="how far paper_calibrated lies from "
+                       "divergence: longer runs, values changed by 0.1 %% "
+                       "(dascs_repro.calibration_margin)")
+    p.add_argument("--config", default="config/config.yaml")
+    p.add_argument("--workers", type=int, default=2)
+    p.add_argument("--out", default="results/calibration/margin.json")
+    p.set_defaults(func=_calibration_margin)
 
     p = sub.add_parser("validate", help="check a config file and exit")
     p.add_argument("--config", default="config/config.yaml")

@@ -41,7 +41,9 @@ __all__ = ["FIGURE_STEMS", "figure_stems", "shared_ylim", "plot_sync_errors_over
            "plot_leg_errors", "plot_xy_tracking", "plot_xyz_tracking", "make_all_figures"]
 
 #: Columns of a legend of controllers at column width (more entries wrap to a new row).
-_CONTROLLER_LEGEND_COLUMNS = 3
+_CONTROLLER_LEGEND_COLUMNS = 2
+#: How a context controller is drawn behind the paper's in Figure 8: thinner and fainter.
+_CONTEXT_LINE = {"zorder": 0.5, "linewidth": 0.6, "alpha": 0.6}
 #: Per-leg error kinds: column prefix, scale to the plotted unit, axis label.
 _KINDS = {
     "eps": ("eps", EPS_SCALE, r"$\varepsilon$ ($\times 10^{-3}$)"),
@@ -94,17 +96,33 @@ def plot_sync_errors_overlay(series: Mapping[str, pd.DataFrame],
     payload_time : float or None
         Payload instant (s), marked in every panel and named in the legend; None: no
         marker.
+
+    Each panel's y-range is that of the paper's controllers; a context controller
+    (:data:`~dascs_repro.plotstyle.CONTEXT_LABELS`) is drawn behind them and clipped to
+    it, its legend entry ending "; clipped" when it is.
     """
     _check(series, ["t", *_leg_columns("eps")])
     colors = plotstyle.controller_colors(series)
+    # the paper's controllers set each panel's range; a context controller beyond it
+    # (the PID's errors are ten times theirs) is clipped, and its legend entry says so
+    paper = {n: df for n, df in series.items() if n not in plotstyle.CONTEXT_LABELS} or series
+    ylims = {leg: _padded_range(np.concatenate([df[f"eps{leg}"].to_numpy(float) * EPS_SCALE
+                                                for df in paper.values()])) for leg in LEGS}
+    clipped = {n for n, df in series.items() if n not in paper and any(
+        not ylims[leg][0] <= v <= ylims[leg][1]
+        for leg in LEGS for v in (df[f"eps{leg}"].min() * EPS_SCALE,
+                                  df[f"eps{leg}"].max() * EPS_SCALE))}
     with plotstyle.style_context():
         fig = plotstyle.new_figure(_GRID_HEIGHT)
         axes = fig.subplots(3, 2, sharex=True)
         for leg, ax in zip(LEGS, axes.flat):
             for name, df in series.items():
                 ax.plot(df["t"], df[f"eps{leg}"] * EPS_SCALE, color=colors[name],
-                        label=plotstyle.legend_label(name))
+                        label=plotstyle.legend_label(name) + ("; clipped" if name in clipped
+                                                              else ""),
+                        **({} if name in paper else _CONTEXT_LINE))
             plotstyle.mark_payload(ax, payload_time, legend=leg == 1)
+            ax.set_ylim(ylims[leg])
             ax.set_title(f"leg {leg}")
         fig.supxlabel(_TIME_LABEL, fontsize="medium")
         fig.supylabel(_KINDS["eps"][2], fontsize="medium")
@@ -161,8 +179,12 @@ def shared_ylim(frames, kind: str) -> tuple[float, float]:
     autoscaling would give for all frames in one axes.
     """
     prefix, scale, _ = _KINDS[kind]
-    values = np.concatenate([df[_leg_columns(prefix)].to_numpy(float).ravel() * scale
-                             for df in frames])
+    return _padded_range(np.concatenate([df[_leg_columns(prefix)].to_numpy(float).ravel()
+                                         * scale for df in frames]))
+
+
+def _padded_range(values: np.ndarray) -> tuple[float, float]:
+    """The range of ``values`` plus :data:`_Y_MARGIN` of it on each side."""
     lo, hi = float(values.min()), float(values.max())
     pad = _Y_MARGIN * (hi - lo)
     return lo - pad, hi + pad
