@@ -28,10 +28,10 @@ import time
 from pathlib import Path
 
 import psutil
-import yaml
 
 from dascs_repro.config import load_config
 from dascs_repro.studies import plan_study
+from dascs_repro.workflow_copy import copy_workflow
 
 ROOT = Path(__file__).resolve().parents[1]
 #: Studies kept in the copy: `sample_period` holds the longest runs (0.25 ms steps),
@@ -65,13 +65,8 @@ def representative_targets(config: dict) -> dict[str, str]:
 
 def workflow_copy(config: dict) -> Path:
     """The workflow, its config and the stored baselines in a temporary folder."""
-    repo = Path(tempfile.mkdtemp(prefix="dascs-resources-"))
-    for item in ("Snakefile", "workflow", "config", "tests/baselines"):
-        src = ROOT / item
-        (repo / item).parent.mkdir(parents=True, exist_ok=True)
-        (shutil.copytree if src.is_dir() else shutil.copy)(src, repo / item)
-    (repo / "config" / "config.yaml").write_text(yaml.safe_dump(config, sort_keys=False))
-    return repo
+    return copy_workflow(ROOT, Path(tempfile.mkdtemp(prefix="dascs-resources-")), config,
+                         extra=("tests/baselines",))
 
 
 def snakemake(repo: Path, *args: str) -> list[str]:

@@ -33,7 +33,6 @@ import argparse
 import copy
 import json
 import resource
-import shutil
 import statistics
 import subprocess
 import sys
@@ -42,7 +41,6 @@ import time
 from pathlib import Path
 
 import numpy as np
-import yaml
 
 from dascs_repro.config import load_config
 from dascs_repro.controllers import make_controller
@@ -51,6 +49,7 @@ from dascs_repro.simulate import (apply_payload_if_due, initial_plant, run_close
                                   write_run)
 from dascs_repro.solver import simulation_settings, solve
 from dascs_repro.trajectories import desired_leg_motion, desired_pose
+from dascs_repro.workflow_copy import copy_workflow
 
 ROOT = Path(__file__).resolve().parents[1]
 FORCE_COLUMNS = [f"force{i}" for i in range(1, 7)]
@@ -139,13 +138,7 @@ def peak_memory_mb(controller: str) -> float:
 
 
 def _repo_copy(config: dict | None = None) -> Path:
-    tmp = Path(tempfile.mkdtemp(prefix="dascs-bench-"))
-    for item in ("Snakefile", "workflow", "config"):
-        src = ROOT / item
-        (shutil.copytree if src.is_dir() else shutil.copy)(src, tmp / item)
-    if config is not None:
-        (tmp / "config" / "config.yaml").write_text(yaml.safe_dump(config, sort_keys=False))
-    return tmp
+    return copy_workflow(ROOT, Path(tempfile.mkdtemp(prefix="dascs-bench-")), config)
 
 
 def _snakemake_wall(workdir: Path, cores: int, targets=("all",)) -> float:

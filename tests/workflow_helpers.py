@@ -13,7 +13,6 @@ import copy
 import hashlib
 import os
 import re
-import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -22,10 +21,9 @@ from typing import NamedTuple
 import yaml
 
 from dascs_repro.figures import figure_stems
+from dascs_repro.workflow_copy import copy_workflow
 
 ROOT = Path(__file__).resolve().parents[1]
-#: What a repository copy holds: the workflow and its config, nothing generated.
-COPIED = ("Snakefile", "workflow", "config", "docs/calibration_record.json")
 #: Generated folders compared between runs.
 OUTPUT_DIRS = ("results", "paper_figures")
 #: Upper bound of one Snakemake call (s); a short-scenario run takes about 15 s.
@@ -109,14 +107,7 @@ def write_config(repo: Path, config: dict | str) -> None:
 
 def make_repo(dest: Path, config: dict | str) -> Path:
     """Copy the workflow and config into ``dest`` (no results) and write ``config``."""
-    dest.mkdir(parents=True, exist_ok=True)
-    for name in COPIED:
-        src = ROOT / name
-        if src.is_dir():
-            shutil.copytree(src, dest / name, ignore=shutil.ignore_patterns("__pycache__"))
-        else:
-            (dest / name).parent.mkdir(parents=True, exist_ok=True)
-            shutil.copy2(src, dest / name)
+    copy_workflow(ROOT, dest)
     write_config(dest, config)
     return dest
 
