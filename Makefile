@@ -89,6 +89,8 @@ tune: $(STAMP)
 calibrate: $(STAMP)
 	$(BIN)/dascs-repro calibrate --config config/config.yaml --out results/calibration/calibration.json
 
-# How far the config's paper_calibrated lies from divergence (about a minute).
+# How far the config's paper_calibrated lies from divergence, and the best point of the
+# calibration record that passes the same check (minutes; progress on the terminal).
 calibration-margin: $(STAMP)
 	$(BIN)/dascs-repro calibration-margin --config config/config.yaml --out results/calibration/margin.json
+	$(BIN)/dascs-repro calibration-margin --config config/config.yaml --stable-fit 30 --out results/calibration/stable_fit.json

@@ -8,6 +8,7 @@ import pytest
 from dascs_repro.calibration import (CHOICES, PARAMETERS, _coarse_points, residual,
                                      variant_values)
 from dascs_repro.config import variant_errors
+from dascs_repro.variants import variant_scenario
 from dascs_repro.metrics import QUANTITIES
 from dascs_repro.tables import read_paper_table2
 from conftest import PAPER_DIR
@@ -126,3 +127,24 @@ def test_the_margin_check_changes_one_value_at_a_time(config):
         assert changed["overrides"][key] == base["overrides"][key] * float(factor)
         assert case["controller"] in PERTURBED[key]
     assert repr(config["scenarios"]["paper_calibrated"]) == before
+
+
+@pytest.mark.slow
+def test_an_evaluation_measures_the_scenario_within_a_longer_run(config):
+    """The metrics of an evaluation are those of the scenario's own run, bit for bit,
+    although it runs STABILITY_FACTOR times longer to catch a later divergence."""
+    import copy
+
+    from dascs_repro.calibration import STABILITY_FACTOR, _run
+    from dascs_repro.execution import run_metrics
+    from dascs_repro.simulate import run_closed_loop, run_config
+
+    short = copy.deepcopy(config)
+    short["scenarios"]["paper"].update(duration=1.0, payload=dict(
+        short["scenarios"]["paper"]["payload"], time=0.5), compare_with_paper=False)
+    assert STABILITY_FACTOR > 1
+    values = {"controllers.DASCS.beta": 2.0}
+    ours = _run((short, values, "DASCS"))
+    scenario = variant_scenario(short["scenarios"]["paper"], values, "test")
+    direct = run_closed_loop(run_config({**short, "scenarios": {"x": scenario}}, "x", "DASCS"))
+    assert ours.equals(run_metrics(*direct, short["metrics"]))

@@ -7,7 +7,8 @@ paper's, by the residual
 
     R = sqrt(mean over the 60 values of log(ours / paper)^2)
 
-(a run that fails gives :data:`FAILED_RESIDUAL`). Both controllers share every common
+(a run that fails, or whose run :data:`STABILITY_FACTOR` times longer fails or grows,
+gives :data:`FAILED_RESIDUAL`). Both controllers share every common
 value; only alpha and beta are DASCS's own, as in the paper, so the comparison stays fair.
 
 The search is staged, with a stated budget (:data:`BUDGET`):
@@ -39,14 +40,15 @@ from scipy.optimize import minimize
 from .atomic import atomic_output
 from .controllers import GAIN_NAMES
 from .execution import run_metrics
-from .robustness import evaluate
+from .robustness import evaluate, growth_failure
 from .simulate import SimulationError, run_closed_loop, run_config
 from .tables import STATISTICS
 from .variants import variant_scenario
 
-__all__ = ["BASE", "RESULT", "CONTROLLERS", "Parameter", "PARAMETERS", "CHOICES", "BUDGET", "GOAL_FACTORS", "SCAN_FACTORS",
-           "variant_values", "within_goal", "residual", "evaluation_count", "calibrate",
-           "calibrated_scenario", "write_calibration"]
+__all__ = ["BASE", "RESULT", "CONTROLLERS", "Parameter", "PARAMETERS", "CHOICES", "BUDGET",
+           "GOAL_FACTORS", "SCAN_FACTORS", "STABILITY_FACTOR", "variant_values", "within_goal",
+           "residual", "evaluation_count", "calibrate", "calibrated_scenario",
+           "write_calibration"]
 
 #: The residual of a point whose run fails (larger than any fit we would keep).
 FAILED_RESIDUAL = 10.0
@@ -56,6 +58,12 @@ BUDGET = {"coarse": 128, "local": 320, "scan_per_direction": 4}
 GOAL_FACTORS = {"mean": 1.5, "max": 2.0}
 #: Factors of the identifiability scan, in the order tried, each direction.
 SCAN_FACTORS = (1.25, 1.6, 2.5, 4.0)
+#: Every evaluation runs this many times the scenario's duration, and a point whose
+#: longer run fails or grows (the tuning's growth check, tuning.growth_check, over its
+#: last two windows) counts as failed; its metrics are those of the scenario's own
+#: duration. Without it the fit found points that diverge just after 10 s (the best of a
+#: run without it diverged at 10.035 s, and its 30 best points all at 10.03-10.44 s).
+STABILITY_FACTOR = 1.5
 #: Coarse samples run between two progress lines.
 PROGRESS_EVERY = 4
 #: Seed of the coarse samples.
@@ -158,14 +166,22 @@ def residual(metrics: dict, paper: pd.DataFrame) -> tuple[float, pd.DataFrame]:
 
 
 def _run(args):
+    """The metrics of one controller at one point over the scenario's duration, from a run
+    :data:`STABILITY_FACTOR` times longer; None if that run fails or grows."""
     config, values, controller = args
     scenario = variant_scenario(config["scenarios"][BASE], values, "calibration")
-    cfg = {**config, "scenarios": {RESULT: scenario}}
+    duration = scenario["duration"]
+    cfg = {**config, "scenarios": {RESULT: {**scenario, "duration": STABILITY_FACTOR * duration}}}
     try:
         series, meta = run_closed_loop(run_config(cfg, RESULT, controller))
     except SimulationError:
         return None
-    return run_metrics(series, meta, config["metrics"])
+    growth = config["tuning"]["growth_check"]
+    if growth_failure(series, growth["window"], growth["max_growth"]):
+        return None
+    # the causal run's first `duration` seconds are the scenario's run, bit for bit
+    within = series[series["t"] < duration - 0.5 * scenario["sample_period"]]
+    return run_metrics(within.reset_index(drop=True), meta, config["metrics"])
 
 
 class _Evaluator:
@@ -248,6 +264,7 @@ def calibrate(config: dict, paper: pd.DataFrame, workers: int = 2, budget: dict 
     robust = {c: evaluate(robust_cfg, c)[1] for c in CONTROLLERS}
     best_entry = next(h for h in reversed(ev.history) if h["point"] == best)
     return {"objective": "RMS over the 60 Table 2 values of log(ours / paper), eps as 1000 eps",
+            "stability_factor": STABILITY_FACTOR,
             "budget": budget, "seed": SEED,
             "parameters": {p.name: [p.low, p.high, p.description] for p in PARAMETERS},
             "choices": {k: list(v) for k, v in CHOICES.items()},

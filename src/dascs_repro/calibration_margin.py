@@ -6,6 +6,10 @@ runs the scenario ``paper_calibrated`` (:data:`dascs_repro.calibration.RESULT`) 
 :data:`LONG_FACTOR` times its duration, and with each value of :data:`PERTURBED` changed
 alone by the factors of :data:`PERTURBATIONS` (0.1 %), for the controllers it acts on. A
 run that fails is a result here, recorded with the solver's message and time.
+
+:func:`stable_fit` asks the next question: which of the calibration's evaluated points,
+best residual first, is the first to pass the same check, and how close does it come to
+the paper?
 """
 
 from __future__ import annotations
@@ -16,13 +20,15 @@ import sys
 import time
 from concurrent.futures import ProcessPoolExecutor
 
+import pandas as pd
+
 from .atomic import atomic_output
-from .calibration import CONTROLLERS, RESULT
+from .calibration import CONTROLLERS, RESULT, calibrated_scenario, variant_values, within_goal
 from .robustness import window_maxima_mm
 from .simulate import SimulationError, run_closed_loop, run_config
 
 __all__ = ["LONG_FACTOR", "PERTURBATIONS", "PERTURBED", "margin_cases", "margin_check",
-           "write_margin"]
+           "stable_fit", "write_margin"]
 
 #: The long runs last this many times the scenario's duration.
 LONG_FACTOR = 3
@@ -85,7 +91,61 @@ def margin_check(config: dict, scenario: str = RESULT, workers: int = 2,
     return results
 
 
-def write_margin(results: list[dict], path) -> None:
+def _passes(args) -> str:
+    """The empty string if every margin case of ``config`` runs, else its first failure."""
+    config, scenario = args
+    for case in margin_cases(config, scenario):
+        outcome = _run((case["config"], scenario, case["controller"]))
+        if outcome["status"] == "failed":
+            return f"{case['controller']}, {case['change']}: {outcome['failure']}"
+    return ""
+
+
+def stable_fit(config: dict, record: dict, candidates: int = 30, workers: int = 2,
+               stream=sys.stderr) -> dict:
+    """The best point of the calibration ``record``'s history that passes the margin
+    check: its evaluated points that ran, best residual first, ``candidates`` at most,
+    each checked (in parallel, ``workers`` at a time) until one passes. Returns every
+    candidate's residual and first failure, and the first that passed (its point, R,
+    the ratios ours / paper and how many of them meet the goal), or None."""
+    ran = sorted((h for h in record["history"] if h["ratios"] is not None),
+                 key=lambda h: h["residual"])
+    seen, queue = set(), []
+    for entry in ran:
+        key = json.dumps(entry["point"], sort_keys=True)
+        if key not in seen:
+            seen.add(key)
+            queue.append(entry)
+    queue = queue[:candidates]
+    checked, start = [], time.perf_counter()
+    with ProcessPoolExecutor(max_workers=workers) as pool:
+        for k in range(0, len(queue), workers):
+            chunk = queue[k:k + workers]
+            jobs = [({**config, "scenarios": {**config["scenarios"], RESULT: calibrated_scenario(
+                config, {"scenario_values": variant_values(config, e["point"])})}}, RESULT)
+                for e in chunk]
+            for entry, failure in zip(chunk, pool.map(_passes, jobs)):
+                checked.append({"residual": entry["residual"], "stage": entry["stage"],
+                                "failure": failure})
+            passed = next((c for c in checked if not c["failure"]), None)
+            elapsed = time.perf_counter() - start
+            stream.write(f"[{elapsed / 60:4.1f} min] {len(checked)} of at most {len(queue)} "
+                         f"candidates checked, best R {checked[0]['residual']:.4f}, first "
+                         f"to pass: {'none yet' if passed is None else round(passed['residual'], 4)}\n")
+            stream.flush()
+            if passed is not None:
+                break
+    winner = next((e for e, c in zip(queue, checked) if not c["failure"]), None)
+    result = {"candidates": checked, "passed": None}
+    if winner is not None:
+        ratios = pd.DataFrame(winner["ratios"])
+        result["passed"] = {"point": winner["point"], "residual": winner["residual"],
+                            "ratios": winner["ratios"],
+                            "within_goal": int(within_goal(ratios).to_numpy().sum())}
+    return result
+
+
+def write_margin(results, path) -> None:
     """Write the check's results as JSON (atomically)."""
     with atomic_output(path) as tmp:
         tmp.write_text(json.dumps(results, indent=2) + "\n")

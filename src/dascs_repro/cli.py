@@ -62,9 +62,23 @@ def _calibrate(args) -> None:
 
 
 def _calibration_margin(args) -> None:
-    from .calibration_margin import margin_check, write_margin
+    import json
+    from pathlib import Path
 
-    results = margin_check(load_config(args.config), workers=args.workers)
+    from .calibration_margin import margin_check, stable_fit, write_margin
+
+    config = load_config(args.config)
+    if args.stable_fit:
+        record = json.loads(Path(args.record).read_text())
+        result = stable_fit(config, record, candidates=args.stable_fit, workers=args.workers)
+        write_margin(result, args.out)
+        passed = result["passed"]
+        print(f"{len(result['candidates'])} candidates checked; " + (
+            "none passed" if passed is None else
+            f"the best that passes: R = {passed['residual']:.4f}, {passed['within_goal']} "
+            f"of 60 within the goal"))
+        return
+    results = margin_check(config, workers=args.workers)
     write_margin(results, args.out)
     for r in results:
         outcome = (f"ok, max |q_e| per 2 s {r['window_max_mm']} mm" if r["status"] == "ok"
@@ -130,6 +144,10 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--config", default="config/config.yaml")
     p.add_argument("--workers", type=int, default=2)
     p.add_argument("--out", default="results/calibration/margin.json")
+    p.add_argument("--stable-fit", type=int, metavar="N", default=0,
+                   help="instead: the best of the record's first N points (by R) that "
+                        "passes the check")
+    p.add_argument("--record", default="docs/calibration_record.json")
     p.set_defaults(func=_calibration_margin)
 
     p = sub.add_parser("validate", help="check a config file and exit")

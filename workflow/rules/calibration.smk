@@ -11,12 +11,13 @@ rule calibration:
         code=CODE,
     threads: 2  # both controllers of an evaluation at once; Snakemake caps it at --cores
     resources:
-        # Its evaluations one after the other (it runs two at once: that, and the margin
-        # of simulation_runtime, cover the robustness check at the end). A function, so
-        # that a config without the calibrated scenario is read until this job is asked for.
+        # Its evaluations one after the other, each STABILITY_FACTOR times the scenario's
+        # length (it runs two at once: that, and the margin of simulation_runtime, cover
+        # the robustness check at the end). A function, so that a config without the
+        # calibrated scenario is read until this job is asked for.
         runtime=lambda w: simulation_runtime(
             [run_config(config, CALIBRATED_SCENARIO, c) for c in CALIBRATED_CONTROLLERS]
-            * evaluation_count()),
+            * round(CALIBRATION_STABILITY_FACTOR * evaluation_count())),
         mem_mb=2 * SIMULATION_MEM_MB,
         cpus_per_task=2,
     log:

@@ -6,6 +6,7 @@ from pathlib import Path
 from snakemake.utils import validate
 
 from dascs_repro.calibration import BASE as CALIBRATED_SCENARIO, evaluation_count
+from dascs_repro.calibration import STABILITY_FACTOR as CALIBRATION_STABILITY_FACTOR
 from dascs_repro.calibration import CONTROLLERS as CALIBRATED_CONTROLLERS
 from dascs_repro.cluster_resources import (CPUS_PER_TASK, LIGHT_MEM_MB, MIN_RUNTIME_MIN,
                                            SIMULATION_MEM_MB, simulation_runtime)
