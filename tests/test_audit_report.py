@@ -218,7 +218,7 @@ def test_the_calibration_record_is_part_3_with_every_value_against_the_goal():
     rows = {line.split(" | ")[0].strip("| "): line for line in part.splitlines()
             if line.startswith("| ") and line.split(" | ")[0].strip("| ") in quantities}
     assert rows["X"].count("*") == 1 and "3 *" in rows["X"] and "*" not in rows["qe1"]
-    assert ("| beta | 29.2 | 0.625 | 1 | x0.8: R 0.5100; x0.625: R 0.6000; x1.25: diverged |"
-            in part) and "1 of 3 steps diverged" in part
+    assert ("| beta | 29.2 | 0.625 | 1 | x0.8: R 0.5100; x0.625: R 0.6000; x1.25: failed |"
+            in part) and "1 of 3 steps failed" in part
     assert "| DASCS | rest_start | n/a | solver failure after t = 0.2 s |" in part
     assert "## Part 3" not in audit_markdown(run_audit(PAPER_DIR))

@@ -168,21 +168,24 @@ def _calibration_part(record: dict) -> list[str]:
              f"{math.exp(record['best_residual']):.2f} off on the RMS of the logs), with "
              f"{record['within_goal']} of 60 values within the goal (means within "
              f"{goal['mean']}x, maxima within {goal['max']}x of the paper's). The scenario "
-             "paper_calibrated runs this point; its Table 2 and its claims are above.", "",
+             "paper_calibrated runs this point; its Table 2 and its claims are above."
+             + (f" Each evaluation ran {record['stability_factor']:g} times the scenario's "
+                "duration, and a point whose longer run diverged or grew counted as failed."
+                if record.get("stability_factor") else ""), "",
              "Ratio ours / paper at the calibrated point (* : outside the goal):", ""]
     lines += _table(("quantity", *ratios.columns),
                     [(q, *(f"{ratios.at[q, c]:.3g}" + ("" if met.at[q, c] else " *")
                            for c in ratios.columns)) for q in ratios.index])
     steps = _scan_steps(record)
-    diverged = sum(r is None for tried in steps.values() for _, r in tried)
+    failed = sum(r is None for tried in steps.values() for _, r in tried)
     lines += ["Identifiability: the factors each parameter can move by, alone, while R stays "
               "within 10 % of the best (1: not even the first step), and every step tried "
-              f"(its factor and R; \"diverged\": the run failed). {diverged} of "
-              f"{sum(map(len, steps.values()))} steps diverged.", ""]
+              f"(its factor and R; \"failed\": a run diverged, or grew in its longer run). "
+              f"{failed} of {sum(map(len, steps.values()))} steps failed.", ""]
     lines += _table(("parameter", "calibrated value", "down to", "up to", "steps tried"),
                     [(name, format_value(scan["value"]), f"{scan['within_10_percent'][0]:.3g}",
                       f"{scan['within_10_percent'][1]:.3g}",
-                      "; ".join(f"x{f:.3g}: " + ("diverged" if r is None else f"R {r:.4f}")
+                      "; ".join(f"x{f:.3g}: " + ("failed" if r is None else f"R {r:.4f}")
                                 for f, r in steps.get(name, [])))
                      for name, scan in sorted(record["identifiability"].items())])
     lines += ["The calibrated point on the tuning's robustness set (tuning.robustness; a "
