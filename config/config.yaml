@@ -171,9 +171,10 @@ scenarios:
   # The paper's experiment at the point of the calibration (README "Can the paper's
   # numbers be reproduced?"; record docs/calibration_record.json): the choices the paper
   # leaves open set to the values that bring our Table 2 closest to its Table 2, the same
-  # for both controllers but alpha and beta. Copied from `dascs-repro calibrate`'s output,
-  # exactly: this point lies where a 25 % change of almost any value makes a run diverge.
-  # Not robust (it fails a start at rest): a fit, not a recommended tuning.
+  # for both controllers but alpha and beta, among points that survive 1.5 x the run
+  # without growing. Copied from `dascs-repro calibrate`'s output, exactly: this point
+  # lies where a 25 % change of most values makes a run fail. Not robust (it fails a
+  # start at rest): a fit, not a recommended tuning.
   paper_calibrated:
     trajectory:
       type: circle
@@ -187,34 +188,34 @@ scenarios:
     duration: 10.0
     sample_period: 0.001
     initial_condition: desired
-    sensor_noise:                  # calibrated: 0.18 um, and 1e3 x that in m/s
-      position_std: 1.7837481867813117e-07
-      velocity_std: 0.00017837481867813117
+    sensor_noise:                  # calibrated: 0.17 um, and 1e3 x that in m/s
+      position_std: 1.6625769344855342e-07
+      velocity_std: 0.0001662576934485534
       seed: 1
     controllers: [SMRAC, DASCS]
     compare_with_paper: true
     overrides:
       controllers.DASCS.type: dascs
-      controllers.DASCS.alpha: 0.5                 # 1/s, the lower bound of its range
-      controllers.DASCS.beta: 34.17399114665332    # m/s
-      controllers.common.adaptation_rate_scale: 0.17961244237849777
-      controllers.common.initial_gains.k0: 1424.0070714580347   # N/m
-      controllers.common.initial_gains.k1: 21.400620358117404   # N s/m
+      controllers.DASCS.alpha: 2.1476635757557965   # 1/s
+      controllers.DASCS.beta: 29.27340864188469    # m/s
+      controllers.common.adaptation_rate_scale: 0.18527044197607728
+      controllers.common.initial_gains.k0: 1701.9238166180717   # N/m
+      controllers.common.initial_gains.k1: 14.336886570431652   # N s/m
       # one sigma for every gain, 1/s
-      controllers.common.leakage.f: 0.003386495945935098
-      controllers.common.leakage.k0: 0.003386495945935098
-      controllers.common.leakage.k1: 0.003386495945935098
-      controllers.common.leakage.a: 0.003386495945935098
-      controllers.common.leakage.b: 0.003386495945935098
-      controllers.common.leakage.c: 0.003386495945935098
-      # the integral rates times 78.7 us
-      controllers.common.proportional_rates.f: 78.7219046655395
-      controllers.common.proportional_rates.k0: 708497141.9898554
-      controllers.common.proportional_rates.k1: 2361.657139966185
-      controllers.common.proportional_rates.a: 78.7219046655395
-      controllers.common.proportional_rates.b: 637.6474277908699
-      controllers.common.proportional_rates.c: 7.87219046655395
-      plant.actuator_time_constant: 0.0010181792060431059   # s
+      controllers.common.leakage.f: 0.0002517004598686325
+      controllers.common.leakage.k0: 0.0002517004598686325
+      controllers.common.leakage.k1: 0.0002517004598686325
+      controllers.common.leakage.a: 0.0002517004598686325
+      controllers.common.leakage.b: 0.0002517004598686325
+      controllers.common.leakage.c: 0.0002517004598686325
+      # the integral rates times 87.7 us
+      controllers.common.proportional_rates.f: 87.69211830512543
+      controllers.common.proportional_rates.k0: 789229064.7461289
+      controllers.common.proportional_rates.k1: 2630.763549153763
+      controllers.common.proportional_rates.a: 87.69211830512543
+      controllers.common.proportional_rates.b: 710.306158271516
+      controllers.common.proportional_rates.c: 8.769211830512543
+      plant.actuator_time_constant: 0.0011704410292599156   # s
 
 metrics:
   # Settling after the payload: each row's |error| must return inside a band and stay
