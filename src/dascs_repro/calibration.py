@@ -42,7 +42,7 @@ from .controllers import GAIN_NAMES
 from .execution import run_metrics
 from .robustness import evaluate, growth_failure
 from .simulate import SimulationError, run_closed_loop, run_config
-from .tables import STATISTICS
+from .tables import GOAL_FACTORS, STATISTICS, within_goal
 from .variants import variant_scenario
 
 __all__ = ["BASE", "RESULT", "CONTROLLERS", "Parameter", "PARAMETERS", "CHOICES", "BUDGET",
@@ -54,8 +54,6 @@ __all__ = ["BASE", "RESULT", "CONTROLLERS", "Parameter", "PARAMETERS", "CHOICES"
 FAILED_RESIDUAL = 10.0
 #: Evaluations per stage: coarse samples, local optimizer, and per direction of a scan.
 BUDGET = {"coarse": 128, "local": 320, "scan_per_direction": 4}
-#: The goal: every mean within this factor of the paper's value, every maximum within...
-GOAL_FACTORS = {"mean": 1.5, "max": 2.0}
 #: Factors of the identifiability scan, in the order tried, each direction.
 SCAN_FACTORS = (1.25, 1.6, 2.5, 4.0)
 #: Every evaluation runs this many times the scenario's duration, and a point whose
@@ -146,12 +144,6 @@ def _paper_values(paper: pd.DataFrame) -> pd.DataFrame:
     """The 60 Table 2 values, indexed by quantity, columns {controller}_{max|mean}."""
     columns = [f"{c}_{s}" for c in CONTROLLERS for s in STATISTICS]
     return paper.set_index("quantity")[columns].astype(float)
-
-
-def within_goal(ratios: pd.DataFrame, goal: dict = GOAL_FACTORS) -> pd.DataFrame:
-    """For each Table 2 value, whether ours is within ``goal`` of the paper's."""
-    factor = {c: goal[c.rsplit("_", 1)[1]] for c in ratios.columns}
-    return ratios.apply(lambda col: (col <= factor[col.name]) & (col >= 1 / factor[col.name]))
 
 
 def residual(metrics: dict, paper: pd.DataFrame) -> tuple[float, pd.DataFrame]:

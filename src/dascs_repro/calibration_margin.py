@@ -23,7 +23,8 @@ from concurrent.futures import ProcessPoolExecutor
 import pandas as pd
 
 from .atomic import atomic_output
-from .calibration import CONTROLLERS, RESULT, calibrated_scenario, variant_values, within_goal
+from .calibration import CONTROLLERS, RESULT, calibrated_scenario, variant_values
+from .tables import within_goal
 from .robustness import window_maxima_mm
 from .simulate import SimulationError, run_closed_loop, run_config
 
@@ -117,7 +118,7 @@ def stable_fit(config: dict, record: dict, candidates: int = 30, workers: int = 
             seen.add(key)
             queue.append(entry)
     queue = queue[:candidates]
-    checked, start = [], time.perf_counter()
+    checked, winner, start = [], None, time.perf_counter()
     with ProcessPoolExecutor(max_workers=workers) as pool:
         for k in range(0, len(queue), workers):
             chunk = queue[k:k + workers]
@@ -127,15 +128,16 @@ def stable_fit(config: dict, record: dict, candidates: int = 30, workers: int = 
             for entry, failure in zip(chunk, pool.map(_passes, jobs)):
                 checked.append({"residual": entry["residual"], "stage": entry["stage"],
                                 "failure": failure})
-            passed = next((c for c in checked if not c["failure"]), None)
+                if not failure and winner is None:
+                    winner = entry
             elapsed = time.perf_counter() - start
             stream.write(f"[{elapsed / 60:4.1f} min] {len(checked)} of at most {len(queue)} "
                          f"candidates checked, best R {checked[0]['residual']:.4f}, first "
-                         f"to pass: {'none yet' if passed is None else round(passed['residual'], 4)}\n")
+                         "to pass: " + ("none yet" if winner is None
+                                        else f"{winner['residual']:.4f}") + "\n")
             stream.flush()
-            if passed is not None:
+            if winner is not None:
                 break
-    winner = next((e for e, c in zip(queue, checked) if not c["failure"]), None)
     result = {"candidates": checked, "passed": None}
     if winner is not None:
         ratios = pd.DataFrame(winner["ratios"])

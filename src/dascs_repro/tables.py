@@ -22,11 +22,14 @@ import pandas as pd
 from .atomic import atomic_output
 from .metrics import require_columns
 
-__all__ = ["STATISTICS", "read_paper_table2", "paper_controllers", "build_table2",
+__all__ = ["STATISTICS", "GOAL_FACTORS", "within_goal", "read_paper_table2", "paper_controllers", "build_table2",
            "write_table2", "table2_markdown", "table2_latex"]
 
 #: Table 2 statistic -> column of our metrics table.
 STATISTICS = {"max": "max_abs", "mean": "mean_abs"}
+#: The calibration's goal (issue 14): every mean within this factor of the paper's value,
+#: every maximum within this one.
+GOAL_FACTORS = {"mean": 1.5, "max": 2.0}
 #: Significant digits of our values and of the ratios in the Markdown/LaTeX renderings
 #: (the CSV keeps full precision).
 _OURS_DIGITS = 4
@@ -35,6 +38,12 @@ _MISSING = "–"
 _LATEX_SPECIAL = {"\\": r"\textbackslash{}", "&": r"\&", "%": r"\%", "$": r"\$",
                   "#": r"\#", "_": r"\_", "{": r"\{", "}": r"\}",
                   "~": r"\textasciitilde{}", "^": r"\textasciicircum{}"}
+
+
+def within_goal(ratios: pd.DataFrame, goal: dict = GOAL_FACTORS) -> pd.DataFrame:
+    """For each Table 2 value, whether ours is within ``goal`` of the paper's."""
+    factor = {c: goal[c.rsplit("_", 1)[1]] for c in ratios.columns}
+    return ratios.apply(lambda col: (col <= factor[col.name]) & (col >= 1 / factor[col.name]))
 
 
 def read_paper_table2(path: str | os.PathLike) -> pd.DataFrame:

@@ -20,7 +20,7 @@ import numpy as np
 import pandas as pd
 
 from ..atomic import atomic_output
-from ..calibration import within_goal
+from ..tables import within_goal
 from ..metrics import PHASES, QUANTITIES
 from .records import KINDS, SEVERITIES, VERDICTS, format_value
 
