@@ -34,7 +34,10 @@ LOG_RANGE = 20.0
 DISPLAY_UNITS = {"sensor_noise.position_std": (1e6, "µm"), "sensor_noise.velocity_std": (1e3, "mm/s"),
                  "sample_period": (1e3, "ms"), "solver.step": (1e3, "ms"),
                  "plant.actuator_time_constant": (1e3, "ms"), "payload.mass": (1.0, "kg"),
-                 "payload.time": (1.0, "s"), "plant.platform.mass": (1.0, "kg")}
+                 "payload.time": (1.0, "s"), "plant.platform.mass": (1.0, "kg"),
+                 "controllers.DASCS.alpha": (1.0, "1/s"), "controllers.DASCS.beta": (1.0, "m/s")}
+#: Candidate colour-bar ticks of a log scale (those inside its range are labelled).
+_LOG_TICKS = tuple(m * 10.0**e for e in range(-3, 4) for m in (1, 2, 5))
 _FAILED_STYLE = {"marker": "x", "linestyle": "none", "markersize": 5, "markeredgewidth": 1.2}
 _BASE_STYLE = {"color": "0.3", "linestyle": "--", "linewidth": 0.8}
 
@@ -109,7 +112,7 @@ def _base_value(plan: StudyPlan, key: str):
 
 
 def _base_label(spec: dict) -> str:
-    return ("the paper scenario's value" if spec["base"] == "paper"
+    return ("the config's value in scenario `paper`" if spec["base"] == "paper"
             else f"the base scenario's ({spec['base']})")
 
 
@@ -249,6 +252,8 @@ def _ratio_maps(plan: StudyPlan, spec: dict, points: pd.DataFrame):
             ax.set_title(f"{RATIO[0]}/{RATIO[1]} {what} ratio (> 1: DASCS better)" if ratio
                          else f"{plan.controllers[0]} {what}")
             bar = fig.colorbar(image, ax=ax, shrink=0.9)
+            if norm is not None:
+                bar.set_ticks([v for v in _LOG_TICKS if norm.vmin <= v <= norm.vmax])
             bar.ax.yaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
             bar.ax.yaxis.set_minor_formatter(NullFormatter())
         fig.suptitle(f"Study {plan.name}: {spec['description']} (x: failed)", fontsize="medium")
