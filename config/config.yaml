@@ -42,6 +42,8 @@ plant:
   # First-order lag from the commanded to the applied leg force (a drive's bandwidth), s.
   # null: ideal actuators, as the paper models them.
   actuator_time_constant: null
+  # Optional, absent here: actuator_gain, the force each drive applies over the force
+  # commanded (a gain error; absent or null: 1, exact drives).
   # Optional, absent here (ideal legs, the paper's simulation; docs/model.md "Leg
   # drives"): each leg's DC motor and ball screw (Section 4.1), set by scenario
   # paper_drives and the studies below:

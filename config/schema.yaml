@@ -160,6 +160,12 @@ properties:
       actuator_time_constant:
         description: "first-order lag from the commanded to the applied leg force, s; null or 0 = ideal actuators (the paper)"
         anyOf: [{type: "null"}, {$ref: "#/$defs/nonnegative"}]
+      actuator_gain:
+        description: >
+          Optional. The force each drive applies over the force commanded (eq. 15): an
+          actuator gain error, and the factor a gain margin is measured by. Absent or
+          null: 1 (exact drives, the paper).
+        anyOf: [{type: "null"}, {$ref: "#/$defs/positive"}]
       friction:
         description: >
           Optional. Friction of each leg between cylinder and piston, opposing its

@@ -30,3 +30,13 @@ def test_a_step_of_the_command_is_the_exact_exponential_response():
 def test_the_first_command_is_applied_at_once():
     lag = ActuatorLag(5e-3, 1e-3)
     np.testing.assert_array_equal(lag.apply(np.full(6, 42.0)), np.full(6, 42.0))
+
+
+def test_a_gain_error_scales_the_applied_force_after_the_lag():
+    tau, h, gain = 2e-3, 1e-4, 1.25
+    exact, off = ActuatorLag(tau, h), ActuatorLag(tau, h, gain)
+    for command in (np.zeros(6), np.full(6, 100.0), np.arange(6.0), np.arange(6.0)):
+        np.testing.assert_allclose(off.apply(command), gain * exact.apply(command), rtol=1e-15)
+    ideal = ActuatorLag(None, h, 0.5)
+    assert ideal.ideal   # a gain alone needs no update between samples
+    np.testing.assert_array_equal(ideal.apply(np.full(6, 8.0)), np.full(6, 4.0))

@@ -203,10 +203,12 @@ def recorded(request, config, geometry):
     return rc, series, motion, cylinders, mech
 
 
-def _residual(rc, series, motion, mech, payload_inertia=None, payload_delay=0, **changes):
-    """required force(state k) - force[k-1] for k >= 1, shape (n - 1, 6); the payload is
-    on during the step that starts at sample j >= its sample (+ ``payload_delay``);
-    ``changes``: Mechanism fields of a model that differs from the plant."""
+def _residual(rc, series, motion, mech, payload_inertia=None, payload_delay=0, gain=1.0,
+              **changes):
+    """required force(state k) - gain force[k-1] for k >= 1, shape (n - 1, 6); the payload
+    is on during the step that starts at sample j >= its sample (+ ``payload_delay``);
+    ``gain``: applied over commanded force; ``changes``: Mechanism fields of a model that
+    differs from the plant."""
     payload = rc["payload"]
     inertia = payload["inertia"] if payload_inertia is None else payload_inertia
     mech = replace(mech, **changes)
@@ -217,7 +219,7 @@ def _residual(rc, series, motion, mech, payload_inertia=None, payload_delay=0, *
     required = np.where((step >= first)[:, None], required_leg_forces(loaded, after),
                         required_leg_forces(mech, after))
     force = series[[f"force{i}" for i in range(1, 7)]].to_numpy()
-    return required - force[:-1], series["t"].to_numpy()[1:]
+    return required - gain * force[:-1], series["t"].to_numpy()[1:]
 
 
 def test_recorded_forces_are_the_inverse_dynamics_of_the_recorded_motion(recorded):
@@ -273,3 +275,16 @@ def test_cylinders_turn_as_the_cardan_joint_of_the_model(recorded):
     model = np.einsum("ijk,nikl->nijl", mech.joint_frames, rx @ ry)
     np.testing.assert_allclose(cylinders, model, rtol=0, atol=1e-8)
     assert np.abs(phi2).max() > 0.05  # rad: the legs really swing
+
+
+def test_a_gain_error_applies_gain_times_the_recorded_command(config, geometry):
+    """plant.actuator_gain = 1.2: the motion is the inverse dynamics of 1.2 times the
+    recorded command (the command of eq. 15 is what the series records), not of the
+    command itself."""
+    gain = 1.2
+    rc, series, motion, _ = _recorded_run(config, ROTATION, "SMRAC", {"actuator_gain": gain})
+    mech = mechanism(geometry, rc["plant"], desired_pose(rc["trajectory"], 0.0)[0][0])
+    residual, t = _residual(rc, series, motion, mech, gain=gain)
+    assert np.abs(residual[t > START_UP]).max() < TOLERANCE
+    as_commanded, _ = _residual(rc, series, motion, mech)
+    assert np.abs(as_commanded[t > START_UP]).max() > 100 * TOLERANCE

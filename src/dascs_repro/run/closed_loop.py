@@ -104,7 +104,8 @@ def run_closed_loop(rc: dict) -> tuple[pd.DataFrame, dict]:
     plant = initial_plant(rc, geometry)
     controller = make_controller(rc["controller_config"], rc["common_gains"], ts)
     sensors = LegSensors(rc.get("sensor_noise"), n)
-    actuators = ActuatorLag(rc["plant"].get("actuator_time_constant"), h)
+    actuators = ActuatorLag(rc["plant"].get("actuator_time_constant"), h,
+                            rc["plant"].get("actuator_gain") or 1.0)
     payload = rc.get("payload") or None
     force_limit = rc["plant"].get("actuator_force_limit")
     stroke = (rc["plant"]["leg"]["min_length"], rc["plant"]["leg"]["max_length"])
