@@ -372,6 +372,19 @@ tuning:
     drift_gains: [k0, k1]
     max_gain_drift: 0.02
 
+# Stability margins, the same for every controller (`dascs-repro margins`; issue 24): the
+# largest actuator lag (delay margin, plant.actuator_time_constant) and the largest factor
+# on the commanded force (gain margin, plant.actuator_gain) a controller's loop survives,
+# judged by tuning.growth_check on a run of `duration` s (a lag survived for 15 s can
+# fail at 24 s). Each is bracketed from `start` by factors of 2, then bisected on a log
+# scale to `tolerance`.
+margins:
+  scenario: paper
+  duration: 60.0      # s, the long-horizon lag member's length
+  tolerance: 0.05     # the failing value within 5 % of the surviving one
+  delay: {start: 0.001}   # s
+  gain: {start: 1.0}      # the nominal drive
+
 # Studies: where the paper's claims hold (`snakemake --cores 2 studies`; not part of `all`;
 # docs/studies.md). A key is a dotted path into the config (under
 # plant, solver, controllers) or into the base scenario. Each point is a generated

@@ -384,6 +384,28 @@ properties:
             uniqueItems: true
             items: {enum: [f, k0, k1, a, b, c]}
           max_gain_drift: {$ref: "#/$defs/nonnegative", description: "largest allowed change of a drift gain's mean (over the legs and a window) from one window to the next, relative to its value"}
+  margins:
+    description: "optional: the stability margins of `dascs-repro margins` (dascs_repro.search.stability_margins)"
+    type: object
+    additionalProperties: false
+    required: [scenario, duration, tolerance, delay, gain]
+    properties:
+      scenario: {type: string, description: "the scenario each margin's runs vary"}
+      duration: {$ref: "#/$defs/positive", description: "s, every margin run (the growth check of tuning.growth_check judges it)"}
+      tolerance: {type: number, exclusiveMinimum: 0, maximum: 1,
+                  description: "the bisection stops when the failing value is within this fraction above the surviving one"}
+      delay:
+        type: object
+        additionalProperties: false
+        required: [start]
+        properties:
+          start: {$ref: "#/$defs/positive", description: "first actuator time constant tried, s"}
+      gain:
+        type: object
+        additionalProperties: false
+        required: [start]
+        properties:
+          start: {$ref: "#/$defs/positive", description: "first factor on the commanded force tried"}
   studies:
     description: "optional: studies of where the paper's claims hold (`snakemake studies`, not part of `all`); a key is a dotted path into the config (under plant, solver, controllers) or into the base scenario"
     type: object

@@ -90,6 +90,34 @@ def _calibration_margin(args) -> None:
         print(f"{r['controller']:6s} {r['change']}: {outcome}")
 
 
+def _margins(args) -> None:
+    from dascs_repro.atomic import atomic_output
+    from dascs_repro.search.stability_margins import stability_margins
+
+    config = load_config(args.config)
+    for section in ("margins", "tuning"):
+        if section not in config:
+            raise ConfigError(f"{args.config} has no `{section}` section (config/config.yaml "
+                              "shows one)")
+    known = [c for c in config["controllers"] if c != "common"]
+    for name in args.controllers:
+        if name not in known:
+            raise ConfigError(f"controller {name!r} is not in `controllers` of {args.config} "
+                              f"(known: {', '.join(known)})")
+    result = stability_margins(config, args.controllers, args.margin, workers=args.workers,
+                               executor=args.executor,
+                               checkpoint=Path(args.out).with_suffix(".evaluations.jsonl"))
+    with atomic_output(args.out) as tmp:
+        tmp.write_text(json.dumps(result, indent=2) + "\n")
+    for controller, found in result["margins"].items():
+        for margin, r in found.items():
+            low, high = r["bracket"]
+            shown = ("fails at the smallest value tried" if low is None else
+                     f">= {low:.4g} (nothing tried up to it failed)" if high is None else
+                     f"{low:.4g} (fails at {high:.4g})")
+            print(f"{controller:8s} {margin} margin: {shown}")
+
+
 def _validate(args) -> None:
     load_config(args.config)
     print(f"{args.config}: valid")
@@ -224,6 +252,15 @@ def _parser() -> argparse.ArgumentParser:
                         "passes the check")
     p.add_argument("--record", default="docs/calibration_record.json")
     p.set_defaults(func=_calibration_margin)
+
+    p = sub.add_parser("margins", help="the delay and gain margins of controllers, "
+                       "measured alike (dascs_repro.search.stability_margins)")
+    p.add_argument("--config", default="config/config.yaml")
+    p.add_argument("--controllers", nargs="+", default=["SMRAC", "DASCS", "PID"])
+    p.add_argument("--margin", nargs="+", choices=["delay", "gain"], default=["delay", "gain"])
+    _executor_arguments(p)
+    p.add_argument("--out", default="results/margins/margins.json")
+    p.set_defaults(func=_margins)
 
     p = sub.add_parser("validate", help="check a config file and exit")
     p.add_argument("--config", default="config/config.yaml")
