@@ -12,6 +12,12 @@ STAMP  := $(VENV)/.installed
 # cluster test and a cluster user need it (docs/cluster.md).
 SLURM_STAMP := $(VENV)/.installed-slurm
 CORES  ?= 2
+# Where `make tune`, `make calibrate` and `make calibration-margin` run their evaluations,
+# and how many workers (dascs-repro tune --help): local (default), dask, slurm (Dask
+# workers as SLURM jobs, docs/cluster.md) or tcp://host:port. The record is the same.
+EXECUTOR ?= local
+WORKERS  ?= 2
+SEARCH  = --executor $(EXECUTOR) --workers $(WORKERS)
 
 .PHONY: reproduce test lint baselines-check baselines-update benchmark report tune calibrate calibration-margin studies study studies-list docs docs-check clean cluster-test mutation
 
@@ -107,15 +113,15 @@ mutation: $(VENV)/.mutation-installed
 	$(BIN)/mutmut results
 
 tune: $(STAMP)
-	$(BIN)/dascs-repro tune --config config/config.yaml --out results/tuning/tuning.json
+	$(BIN)/dascs-repro tune --config config/config.yaml $(SEARCH) --out results/tuning/tuning.json
 
 # The search of the unstated choices against Table 2 (docs/calibration.md); progress on
 # the terminal. `snakemake calibration` runs the same.
 calibrate: $(STAMP)
-	$(BIN)/dascs-repro calibrate --config config/config.yaml --out results/calibration/calibration.json
+	$(BIN)/dascs-repro calibrate --config config/config.yaml $(SEARCH) --out results/calibration/calibration.json
 
 # How far the config's paper_calibrated lies from divergence, and the best point of the
 # calibration record that passes the same check (minutes; progress on the terminal).
 calibration-margin: $(STAMP)
-	$(BIN)/dascs-repro calibration-margin --config config/config.yaml --out results/calibration/margin.json
-	$(BIN)/dascs-repro calibration-margin --config config/config.yaml --stable-fit 30 --out results/calibration/stable_fit.json
+	$(BIN)/dascs-repro calibration-margin --config config/config.yaml $(SEARCH) --out results/calibration/margin.json
+	$(BIN)/dascs-repro calibration-margin --config config/config.yaml $(SEARCH) --stable-fit 30 --out results/calibration/stable_fit.json

@@ -38,7 +38,7 @@ def _tune(args) -> None:
     if "tuning" not in config:
         raise ConfigError(f"{args.config} has no `tuning` section: the robust objective's set "
                           "(config/config.yaml shows one)")
-    result = tune(config, workers=args.workers,
+    result = tune(config, workers=args.workers, executor=args.executor,
                   checkpoint=Path(args.out).with_suffix(".evaluations.jsonl"))
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     write_tuning(result, args.out)
@@ -57,6 +57,7 @@ def _calibrate(args) -> None:
 
     config = load_config(args.config)
     result = calibrate(config, read_paper_table2(args.paper), workers=args.workers,
+                       executor=args.executor, budget=args.budget,
                        checkpoint=Path(args.out).with_suffix(".evaluations.jsonl"))
     write_calibration(result, args.out)
     print(f"best residual R = {result['best_residual']:.4f}, {result['within_goal']} of 60 "
@@ -74,7 +75,8 @@ def _calibration_margin(args) -> None:
     config = load_config(args.config)
     if args.stable_fit:
         record = json.loads(Path(args.record).read_text())
-        result = stable_fit(config, record, candidates=args.stable_fit, workers=args.workers)
+        result = stable_fit(config, record, candidates=args.stable_fit, workers=args.workers,
+                            executor=args.executor)
         write_margin(result, args.out)
         passed = result["passed"]
         print(f"{len(result['candidates'])} candidates checked; " + (
@@ -82,7 +84,7 @@ def _calibration_margin(args) -> None:
             f"the best that passes: R = {passed['residual']:.4f}, {passed['within_goal']} "
             f"of 60 within the goal"))
         return
-    results = margin_check(config, workers=args.workers)
+    results = margin_check(config, workers=args.workers, executor=args.executor)
     write_margin(results, args.out)
     for r in results:
         outcome = (f"ok, max |q_e| per 2 s {r['window_max_mm']} mm" if r["status"] == "ok"
@@ -187,6 +189,47 @@ def _studies(args) -> None:
           "results/studies/<study>/summary.md); all: make studies.")
 
 
+def _executor_arguments(parser: argparse.ArgumentParser) -> None:
+    """--executor and --workers of a search (dascs_repro.search.executors)."""
+    parser.add_argument("--executor", default="local", type=_executor,
+                        help="where the evaluations run: local (this machine's processes), "
+                             "dask (a Dask cluster on this machine), slurm (Dask workers as "
+                             "SLURM jobs, settings from your Dask configuration; "
+                             "docs/cluster.md) or a running Dask scheduler tcp://host:port")
+    parser.add_argument("--workers", type=_workers, default=2,
+                        help="worker processes (slurm: SLURM jobs)")
+
+
+def _executor(name: str) -> str:
+    from dascs_repro.search.executors import check_executor
+
+    try:
+        check_executor(name, 1)
+    except ValueError as err:
+        raise argparse.ArgumentTypeError(str(err).removeprefix("--executor = ")) from None
+    return name
+
+
+def _workers(text: str) -> int:
+    if not text.isdigit() or int(text) < 1:
+        raise argparse.ArgumentTypeError(f"{text!r}: must be an integer >= 1")
+    return int(text)
+
+
+def _budget(text: str) -> dict:
+    """--budget coarse=N,local=N,scan_per_direction=N: the calibration's stages."""
+    from dascs_repro.search.calibration_space import BUDGET
+
+    budget = dict(BUDGET)
+    for item in filter(None, text.split(",")):
+        key, _, value = item.partition("=")
+        if key not in BUDGET or not value.isdigit():
+            raise argparse.ArgumentTypeError(
+                f"{item!r}: expected KEY=N with KEY one of {', '.join(BUDGET)} and N >= 0")
+        budget[key] = int(value)
+    return budget
+
+
 def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="dascs-repro", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
@@ -201,7 +244,7 @@ def _parser() -> argparse.ArgumentParser:
     p = sub.add_parser("tune", help="rerun the gain-selection procedure "
                        "(dascs_repro.search.tuning)")
     p.add_argument("--config", default="config/config.yaml")
-    p.add_argument("--workers", type=int, default=2)
+    _executor_arguments(p)
     p.add_argument("--out", default="results/tuning/tuning.json")
     p.set_defaults(func=_tune)
 
@@ -209,7 +252,10 @@ def _parser() -> argparse.ArgumentParser:
                        "paper's Table 2 (dascs_repro.search.calibration)")
     p.add_argument("--config", default="config/config.yaml")
     p.add_argument("--paper", default="config/paper/table2.csv")
-    p.add_argument("--workers", type=int, default=2)
+    p.add_argument("--budget", type=_budget, default=_budget(""), metavar="KEY=N,...",
+                   help="evaluations per stage, e.g. coarse=8,local=4,scan_per_direction=0 "
+                        "for a quick look (default: the procedure's, docs/calibration.md)")
+    _executor_arguments(p)
     p.add_argument("--out", default="results/calibration/calibration.json")
     p.set_defaults(func=_calibrate)
 
@@ -217,7 +263,7 @@ def _parser() -> argparse.ArgumentParser:
                        "divergence: longer runs, values changed by 0.1 %% "
                        "(dascs_repro.search.margin)")
     p.add_argument("--config", default="config/config.yaml")
-    p.add_argument("--workers", type=int, default=2)
+    _executor_arguments(p)
     p.add_argument("--out", default="results/calibration/margin.json")
     p.add_argument("--stable-fit", type=int, metavar="N", default=0,
                    help="instead: the best of the record's first N points (by R) that "

@@ -9,7 +9,8 @@ import time
 import numpy as np
 import pytest
 
-from dascs_repro.search.harness import Checkpoint, LocalPool, Progress, Search
+from dascs_repro.search.executors import LocalPool
+from dascs_repro.search.harness import Checkpoint, Progress, Search
 from dascs_repro.search.tuning import coordinate_search
 
 

@@ -19,41 +19,51 @@ dependencies:
       - certifi==2026.10.19.post1
       - charset-normalizer==3.5.3
       - click==8.5.1
+      - cloudpickle==3.1.3
       - conda-inject==1.3.2
       - ConfigArgParse==1.10.2
       - connection_pool==0.0.3
       - contourpy==1.3.3
       - coverage==7.18.0
       - cycler==0.12.1
+      - dask==2026.11.0
+      - dask-jobqueue==0.9.0
+      - distributed==2026.11.0
       - docutils==0.22.4
       - dpath==2.2.0
       - exudyn==1.13.6
       - fastjsonschema==2.22.3
       - fonttools==4.69.1
+      - fsspec==2026.9.0
       - gitdb==4.0.12
       - GitPython==3.2.1
       - greenlet==3.5.6
       - humanfriendly==10.1
       - idna==3.22
       - immutables==0.21
+      - importlib_metadata==10.2.0
       - iniconfig==2.3.1
       - Jinja2==3.1.6
       - jsonschema==4.26.0
       - jsonschema-specifications==2025.9.1
       - jupyter_core==5.9.1
       - kiwisolver==1.5.1
+      - lazy-importer==0.1.0
       - libcst==1.9.0
       - linkify-it-py==2.2.1
+      - locket==1.0.0
       - markdown-it-py==4.3.0
       - MarkupSafe==3.0.4
       - matplotlib==3.11.2
       - mdit-py-plugins==0.7.0
       - mdurl==0.1.2
+      - msgpack==1.2.4
       - mutmut==3.8.1
       - nbformat==5.11.1
       - numpy==2.4.6
       - packaging==25.0
       - pandas==3.1.2
+      - partd==1.4.2
       - pillow==13.0.0
       - platformdirs==4.14.10
       - pluggy==1.7.0
@@ -84,17 +94,23 @@ dependencies:
       - snakemake-interface-report-plugins==1.3.0
       - snakemake-interface-scheduler-plugins==2.0.2
       - snakemake-interface-storage-plugins==4.4.1
+      - sortedcontainers==2.4.0
       - SQLAlchemy==2.0.59
       - sqlmodel==0.0.37
       - tabulate==0.10.0
+      - tblib==3.2.2
       - tenacity==9.2.1
       - textual==8.2.8
       - throttler==1.2.3
+      - toolz==1.2.0
+      - tornado==6.6.2
       - traitlets==5.16.1
-      - typing-inspection==0.4.5
       - typing_extensions==4.16.0
+      - typing-inspection==0.4.5
       - tzdata==2026.6
       - urllib3==2.8.0
       - wrapt==2.5.2
       - yte==1.9.4
+      - zict==3.0.0
+      - zipp==4.1.2
       - -e ../..

@@ -52,7 +52,8 @@ from dascs_repro.search.calibration_space import (
     evaluation_count,
     variant_values,
 )
-from dascs_repro.search.harness import Checkpoint, LocalPool, Progress, Search
+from dascs_repro.search.executors import open_executor
+from dascs_repro.search.harness import Checkpoint, Progress, Search
 from dascs_repro.search.objective import evaluate, judged_run
 
 __all__ = ["FAILED_RESIDUAL", "residual", "calibrate", "write_calibration"]
@@ -151,14 +152,17 @@ def _from_log(x: np.ndarray, choices: dict) -> dict:
 
 
 def calibrate(config: dict, paper: pd.DataFrame, workers: int = 2, budget: dict = BUDGET,
-              stream=sys.stderr, checkpoint=None) -> dict:
+              stream=sys.stderr, checkpoint=None, executor: str = "local") -> dict:
     """Run the four stages; return the best point, its ratios, the scans and the record.
 
     ``checkpoint``: a file of finished evaluations (:class:`~dascs_repro.search.harness.
     Checkpoint`); an interrupted calibration rerun with it continues where it stopped.
+    ``executor``, ``workers``: where the evaluations run
+    (:func:`~dascs_repro.search.executors.open_executor`; the record does not depend on
+    them).
     """
     start = time.perf_counter()
-    with LocalPool(workers) as pool:
+    with open_executor(executor, workers) as pool:
         search = Search(pool, Checkpoint(checkpoint))
         ev = _Evaluator(config, paper, search, Progress(stream), evaluation_count(budget))
         coarse = _coarse_points(budget["coarse"], SEED)

@@ -3,8 +3,9 @@ margin checks submit their evaluations through it.
 
 * An **executor** runs a batch of evaluations and yields their results in the order of
   the batch, whatever order they finish in, so that a search is deterministic: the same
-  record whatever the executor and the number of workers. :class:`LocalPool` (this
-  machine's processes) is the default.
+  record whatever the executor and the number of workers
+  (:mod:`dascs_repro.search.executors`: this machine's processes by default, or a Dask
+  cluster, SLURM's included).
 * A **checkpoint** (:class:`Checkpoint`) keeps every finished evaluation, keyed by what it
   computed; a search rerun with the same file replays those and runs only the rest, so
   an interrupted search ends exactly as an uninterrupted one would.
@@ -21,36 +22,10 @@ import json
 import os
 import sys
 import time
-from collections.abc import Callable, Iterable, Iterator
-from concurrent.futures import ProcessPoolExecutor
+from collections.abc import Callable, Iterable
 from pathlib import Path
 
-__all__ = ["LocalPool", "Checkpoint", "Progress", "Search"]
-
-
-class LocalPool:
-    """Evaluations in ``workers`` processes of this machine (each a fresh interpreter
-    state for Exudyn), results in submission order. Use as a context manager."""
-
-    def __init__(self, workers: int = 2):
-        if workers < 1:
-            raise ValueError(f"workers = {workers}: must be >= 1")
-        self.workers = workers
-        self._pool: ProcessPoolExecutor | None = None
-
-    def __enter__(self) -> LocalPool:
-        self._pool = ProcessPoolExecutor(max_workers=self.workers)
-        return self
-
-    def __exit__(self, *exc) -> None:
-        self._pool.shutdown()
-        self._pool = None
-
-    def map(self, fn: Callable, jobs: list) -> Iterator:
-        """``fn(job)`` for each job, yielded in the order of ``jobs``."""
-        if self._pool is None:
-            raise RuntimeError("LocalPool.map outside its `with` block")
-        return self._pool.map(fn, jobs)
+__all__ = ["Checkpoint", "Progress", "Search"]
 
 
 class Checkpoint:
@@ -133,7 +108,7 @@ class Search:
     ----------
     executor
         An object with ``map(fn, jobs)`` yielding results in job order
-        (:class:`LocalPool`).
+        (:mod:`dascs_repro.search.executors`).
     checkpoint : Checkpoint, optional
         Where finished evaluations are kept and found again.
     """

@@ -29,7 +29,8 @@ from dascs_repro.search.calibration_space import (
     calibrated_scenario,
     variant_values,
 )
-from dascs_repro.search.harness import LocalPool, Progress, Search
+from dascs_repro.search.executors import open_executor
+from dascs_repro.search.harness import Progress, Search
 from dascs_repro.search.objective import judged_run
 
 __all__ = ["LONG_FACTOR", "PERTURBATIONS", "PERTURBED", "margin_cases", "margin_check",
@@ -77,7 +78,7 @@ def _run(args) -> dict:
 
 
 def margin_check(config: dict, scenario: str = RESULT, workers: int = 2,
-                 stream=sys.stderr) -> list[dict]:
+                 stream=sys.stderr, executor: str = "local") -> list[dict]:
     """Run :func:`margin_cases` in parallel; one result per case: controller, change,
     status (ok / failed), the failure message, and max |q_e| (mm) per WINDOW s."""
     cases = margin_cases(config, scenario)
@@ -89,7 +90,7 @@ def margin_check(config: dict, scenario: str = RESULT, workers: int = 2,
         progress("margin check runs", k + 1, len(cases),
                  f"{case['controller']}, {case['change']}: {outcome['status']}")
 
-    with LocalPool(workers) as pool:
+    with open_executor(executor, workers) as pool:
         Search(pool).map(_run, [(c["config"], scenario, c["controller"]) for c in cases],
                          on_result=report)
     return results
@@ -106,7 +107,7 @@ def _passes(args) -> str:
 
 
 def stable_fit(config: dict, record: dict, candidates: int = 30, workers: int = 2,
-               stream=sys.stderr) -> dict:
+               stream=sys.stderr, executor: str = "local") -> dict:
     """The best point of the calibration ``record``'s history that passes the margin
     check: its evaluated points that ran, best residual first, ``candidates`` at most,
     each checked (in parallel, ``workers`` at a time) until one passes. Returns every
@@ -122,7 +123,7 @@ def stable_fit(config: dict, record: dict, candidates: int = 30, workers: int = 
             queue.append(entry)
     queue = queue[:candidates]
     checked, winner, progress = [], None, Progress(stream)
-    with LocalPool(workers) as pool:
+    with open_executor(executor, workers) as pool:
         search = Search(pool)
         for k in range(0, len(queue), workers):
             chunk = queue[k:k + workers]

@@ -54,7 +54,8 @@ import time
 import numpy as np
 
 from dascs_repro.control.adaptive_law import GAIN_NAMES
-from dascs_repro.search.harness import Checkpoint, LocalPool, Progress, Search
+from dascs_repro.search.executors import open_executor
+from dascs_repro.search.harness import Checkpoint, Progress, Search
 from dascs_repro.search.objective import evaluate
 
 __all__ = ["COORDINATES", "MULTIPLIERS", "MIN_PASS_GAIN", "MAX_PASSES", "START", "PID_START",
@@ -293,17 +294,19 @@ def _with_pid(config: dict, pid: str, gains: dict) -> dict:
 
 
 def tune(config: dict, smrac: str = "SMRAC", dascs: str = "DASCS", pid: str | None = "PID",
-         workers: int = 2, checkpoint=None) -> dict:
+         workers: int = 2, checkpoint=None, executor: str = "local") -> dict:
     """Run the three stages; return the chosen gains, every evaluated candidate and the
     robustness set's results for the chosen gains.
 
     ``checkpoint``: a file of finished evaluations
     (:class:`~dascs_repro.search.harness.Checkpoint`); a tuning rerun with it replays them
-    and continues where it stopped. A stage 2 without an interior stable point leaves
+    and continues where it stopped. ``executor``, ``workers``: where the candidates run
+    (:func:`~dascs_repro.search.executors.open_executor`; the record does not depend on
+    them). A stage 2 without an interior stable point leaves
     ``alpha``, ``beta`` None and says so in the record: that is a result, not a crash.
     """
     progress, wall = Progress(), time.perf_counter()
-    with LocalPool(workers) as pool:
+    with open_executor(executor, workers) as pool:
         search = Search(pool, Checkpoint(checkpoint))
         result = _stage1(config, search, smrac, progress)
         tuned = _with_common(config, _keyed(result["common"]))
