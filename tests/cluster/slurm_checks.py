@@ -1,5 +1,6 @@
-"""The workflow on a real SLURM (issue #15), through `--executor slurm` and the project's
-profile profiles/slurm, as docs/cluster.md tells a user to run it.
+"""The workflow and a search on a real SLURM (issues #15, #26), as docs/cluster.md tells a
+user to run them: the workflow through `--executor slurm` and the project's profile
+profiles/slurm, a search through Dask workers that are SLURM jobs.
 
 Run by tests/cluster/run.sh (`make cluster-test`), which starts a one-node SLURM, sets
 DASCS_SLURM_DIR (its files) and DASCS_SLURM_PARTITION, and names this file to pytest
@@ -13,12 +14,15 @@ workflow (tests/workflow_helpers.make_repo) plus the profiles, with short runs:
 * a run that fails at its first sample: the Snakemake run fails, names the job's log,
   SLURM records the job as FAILED, and no output is left behind. It runs in the
   background: most of a SLURM run here is the executor's polling, and that overlaps
-  the study's runs (its job has ended before they start).
-"""
+  the study's runs (its job has ended before they start);
+* a small calibration (`dascs-repro calibrate --executor slurm`) on two Dask workers that
+  are SLURM jobs, stopped and resumed from its checkpoint, one worker job cancelled
+  mid-search: its record equals the local run's."""
 
 from __future__ import annotations
 
 import contextlib
+import json
 import os
 import re
 import shutil
@@ -273,3 +277,123 @@ def test_a_failed_job_fails_the_run_and_names_its_log(results):
         assert not (repo / output).exists(), f"a failed job left {output}"
     print(f"\n[cluster test] SLURM job {slurm_id} FAILED, as it must; Snakemake named "
           f"{log} and {slurm_log}", flush=True)
+
+
+#: The search: a calibration of the 1 s scenario with a small budget (the `calibrate`
+#: command of docs/cluster.md), both controllers of each point at once on two workers.
+SEARCH_BUDGET = "coarse=8,local=4,scan_per_direction=0"
+SEARCH_WORKERS = 2
+#: What a user puts in ~/.config/dask/jobqueue.yaml for this cluster (docs/cluster.md),
+#: here as Dask's environment variables: one core and 1 GiB per worker job.
+DASK_SLURM = {"QUEUE": PARTITION, "CORES": "1", "MEMORY": "1GiB", "WALLTIME": "00:10:00"}
+
+
+def search_config(dest: Path) -> Path:
+    """The short config with the robustness check of the calibrated point cut to the
+    nominal run (it runs in the search's own process, not on the workers)."""
+    config = short_config()
+    config["tuning"]["robustness"] = {"nominal": {}}
+    dest.mkdir(parents=True, exist_ok=True)
+    (dest / "config.yaml").write_text(yaml.safe_dump(config, sort_keys=False))
+    return dest / "config.yaml"
+
+
+def calibrate(config: Path, out: Path, executor: str) -> subprocess.Popen:
+    """`dascs-repro calibrate` as docs/cluster.md runs it, from the repository (the config
+    names its example controller), in its own process group."""
+    env = os.environ | {f"DASK_JOBQUEUE__SLURM__{k}": v for k, v in DASK_SLURM.items()}
+    env["DASK_JOBQUEUE__SLURM__LOG_DIRECTORY"] = str(out.parent / "worker-logs")
+    return subprocess.Popen(
+        [str(ROOT / ".venv" / "bin" / "dascs-repro"), "calibrate", "--config", str(config),
+         "--paper", str(ROOT / "config" / "paper" / "table2.csv"), "--budget", SEARCH_BUDGET,
+         "--executor", executor, "--workers", str(SEARCH_WORKERS), "--out", str(out)],
+        cwd=ROOT, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+        start_new_session=True, preexec_fn=_interruptible)
+
+
+def _interruptible() -> None:
+    """Ctrl-C (SIGINT) as a terminal gives it: run.sh runs the tests in the background,
+    where the shell ignores SIGINT, and its children would inherit that."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
+def checkpoint_lines(out: Path) -> list[str]:
+    path = out.with_suffix(".evaluations.jsonl")
+    return path.read_text().splitlines() if path.exists() else []
+
+
+def dask_worker_jobs() -> list[str]:
+    """SLURM job ids of the running Dask workers (dask-jobqueue names them dask-worker)."""
+    out = subprocess.run(["timeout", "-k", "5", str(CLIENT_LIMIT_S), "squeue", "-h", "-t",
+                          "RUNNING", "-n", "dask-worker", "-o", "%i"],
+                         capture_output=True, text=True, check=True).stdout
+    return out.split()
+
+
+def wait_for(condition, proc: subprocess.Popen, what: str) -> None:
+    start = time.perf_counter()
+    while not condition():
+        if proc.poll() is not None:
+            raise AssertionError(f"the search ended before {what}:\n{proc.stdout.read()[-4000:]}")
+        if time.perf_counter() - start > SNAKEMAKE_LIMIT_S:
+            proc.kill()
+            raise AssertionError(f"no {what} within {SNAKEMAKE_LIMIT_S} s")
+        time.sleep(0.2)
+
+
+def finished(proc: subprocess.Popen) -> str:
+    try:
+        output, _ = proc.communicate(timeout=SNAKEMAKE_LIMIT_S)
+    except BaseException:
+        os.killpg(proc.pid, signal.SIGKILL)
+        raise
+    assert proc.returncode == 0, output[-4000:]
+    return output
+
+
+def record(out: Path) -> dict:
+    data = json.loads(out.read_text())
+    data.pop("wall_time_s")
+    return data
+
+
+def test_a_search_through_slurm_workers_resumes_and_writes_the_local_record(tmp_path):
+    """The calibration through Dask workers that are SLURM jobs: stopped (Ctrl-C) after
+    two evaluations and started again, it replays them from its checkpoint; one of its
+    worker jobs is cancelled mid-search; its record equals the local run's."""
+    config = search_config(tmp_path)
+    start = time.perf_counter()
+    local = tmp_path / "local" / "calibration.json"
+    local.parent.mkdir()
+    finished(calibrate(config, local, "local"))
+    local_s = time.perf_counter() - start
+
+    start = time.perf_counter()
+    out = tmp_path / "slurm" / "calibration.json"
+    out.parent.mkdir()
+    first = calibrate(config, out, "slurm")
+    wait_for(lambda: len(checkpoint_lines(out)) >= 4, first, "four finished runs")
+    os.killpg(first.pid, signal.SIGINT)       # the user's Ctrl-C: the worker jobs end too
+    first.communicate(timeout=SNAKEMAKE_LIMIT_S)
+    kept = len(checkpoint_lines(out))
+    assert first.returncode == -signal.SIGINT, f"Ctrl-C ended the search with {first.returncode}"
+    assert not out.exists(), "the stopped search wrote a record"
+
+    second = calibrate(config, out, "slurm")
+    wait_for(lambda: len(dask_worker_jobs()) == SEARCH_WORKERS
+             and len(checkpoint_lines(out)) > kept, second, "both workers running")
+    cancelled = dask_worker_jobs()[0]
+    subprocess.run(["scancel", cancelled], check=True, timeout=CLIENT_LIMIT_S)
+    assert second.poll() is None, "the search ended before a worker could be cancelled"
+    finished(second)
+    slurm_s = time.perf_counter() - start
+
+    lines = checkpoint_lines(out)
+    keys = [json.loads(line)["key"] for line in lines]
+    assert len(keys) == len(set(keys)), "an evaluation of the first search ran again"
+    assert record(out) == record(local)
+    print(f"\n[cluster test] a calibration of {len(record(local)['history'])} points "
+          f"({len(lines)} runs) through {SEARCH_WORKERS} Dask workers as SLURM jobs, stopped "
+          f"after {kept} runs and resumed, worker job {cancelled} cancelled mid-search: "
+          f"record equal to the local run's; {local_s:.1f} s locally, {slurm_s:.1f} s "
+          "through SLURM", flush=True)

@@ -2,6 +2,7 @@
 the same results in the same order as the local pool, a worker that dies mid-search loses
 no result, a real search's record does not depend on the executor, and a bad executor is
 refused before anything runs."""
+import importlib.util
 import json
 import os
 import sys
@@ -76,7 +77,9 @@ def test_a_bad_executor_is_refused_with_what_is_allowed(name, workers, message):
 
 
 def test_a_dask_executor_without_its_package_says_what_to_install(monkeypatch):
-    monkeypatch.setitem(sys.modules, "dask_jobqueue", None)   # import fails
+    find_spec = importlib.util.find_spec
+    monkeypatch.setattr(importlib.util, "find_spec",
+                        lambda name: None if name == "dask_jobqueue" else find_spec(name))
     with pytest.raises(ValueError, match=r"'slurm' needs the Python package `dask_jobqueue`: "
                                          r"pip install -c requirements.lock"):
         check_executor("slurm", 2)

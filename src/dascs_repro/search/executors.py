@@ -25,6 +25,8 @@ rerun with it goes on from there.
 from __future__ import annotations
 
 import contextlib
+import importlib.util
+import signal
 from collections.abc import Callable, Iterator
 from concurrent.futures import ProcessPoolExecutor
 
@@ -86,11 +88,9 @@ def check_executor(name: str, workers: int) -> None:
                          "Dask scheduler's address tcp://host:port")
     needed = {"local": (), "slurm": ("distributed", "dask_jobqueue")}.get(name, ("distributed",))
     for module in needed:
-        try:
-            __import__(module)
-        except ImportError:
+        if importlib.util.find_spec(module) is None:   # found, not imported (see below)
             raise ValueError(f"--executor = {name!r} needs the Python package `{module}`: "
-                             f"{DASK_INSTALL}") from None
+                             f"{DASK_INSTALL}")
 
 
 @contextlib.contextmanager
@@ -119,7 +119,11 @@ def _dask_cluster(name: str, workers: int):
 
         return LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
                             dashboard_address=None)
+    # dask_jobqueue 0.9.0 sets SIGINT to sys.exit() when imported (its runner module):
+    # Ctrl-C would end the search with exit status 0. Keep Python's KeyboardInterrupt.
+    handler = signal.getsignal(signal.SIGINT)
     from dask_jobqueue import SLURMCluster
+    signal.signal(signal.SIGINT, handler)
 
     cluster = SLURMCluster(processes=1)   # the rest from the user's Dask configuration
     cluster.scale(jobs=workers)
