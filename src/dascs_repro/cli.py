@@ -32,13 +32,14 @@ def _simulate(args) -> None:
 
 
 def _tune(args) -> None:
-    from dascs_repro.search.tuning import tune, write_tuning
+    from dascs_repro.search.tuning import MAX_PASSES, tune, write_tuning
 
     config = load_config(args.config)
     if "tuning" not in config:
         raise ConfigError(f"{args.config} has no `tuning` section: the robust objective's set "
                           "(config/config.yaml shows one)")
     result = tune(config, workers=args.workers, executor=args.executor,
+                  max_passes=args.max_passes or MAX_PASSES,
                   checkpoint=Path(args.out).with_suffix(".evaluations.jsonl"))
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     write_tuning(result, args.out)
@@ -196,7 +197,7 @@ def _executor_arguments(parser: argparse.ArgumentParser) -> None:
                              "dask (a Dask cluster on this machine), slurm (Dask workers as "
                              "SLURM jobs, settings from your Dask configuration; "
                              "docs/cluster.md) or a running Dask scheduler tcp://host:port")
-    parser.add_argument("--workers", type=_workers, default=2,
+    parser.add_argument("--workers", type=_positive_int, default=2,
                         help="worker processes (slurm: SLURM jobs)")
 
 
@@ -210,7 +211,7 @@ def _executor(name: str) -> str:
     return name
 
 
-def _workers(text: str) -> int:
+def _positive_int(text: str) -> int:
     if not text.isdigit() or int(text) < 1:
         raise argparse.ArgumentTypeError(f"{text!r}: must be an integer >= 1")
     return int(text)
@@ -246,6 +247,9 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--config", default="config/config.yaml")
     _executor_arguments(p)
     p.add_argument("--out", default="results/tuning/tuning.json")
+    p.add_argument("--max-passes", type=_positive_int, default=None, metavar="N",
+                   help="budget of the coordinate searches (stages 1 and 3); default: the "
+                        "procedure's (dascs_repro.search.tuning.MAX_PASSES)")
     p.set_defaults(func=_tune)
 
     p = sub.add_parser("calibrate", help="search the unstated choices that reproduce the "

@@ -281,7 +281,7 @@ def test_a_failed_job_fails_the_run_and_names_its_log(results):
 
 #: The search: a calibration of the 1 s scenario with a small budget (the `calibrate`
 #: command of docs/cluster.md), both controllers of each point at once on two workers.
-SEARCH_BUDGET = "coarse=8,local=4,scan_per_direction=0"
+SEARCH_BUDGET = "coarse=16,local=6,scan_per_direction=0"
 SEARCH_WORKERS = 2
 #: What a user puts in ~/.config/dask/jobqueue.yaml for this cluster (docs/cluster.md),
 #: here as Dask's environment variables: one core and 1 GiB per worker job.
@@ -322,10 +322,11 @@ def checkpoint_lines(out: Path) -> list[str]:
     return path.read_text().splitlines() if path.exists() else []
 
 
-def dask_worker_jobs() -> list[str]:
-    """SLURM job ids of the running Dask workers (dask-jobqueue names them dask-worker)."""
+def dask_worker_jobs(states: str = "RUNNING") -> list[str]:
+    """SLURM job ids of the Dask workers (dask-jobqueue names them dask-worker) in
+    ``states`` (all: finished ones too, for MinJobAge = 300 s)."""
     out = subprocess.run(["timeout", "-k", "5", str(CLIENT_LIMIT_S), "squeue", "-h", "-t",
-                          "RUNNING", "-n", "dask-worker", "-o", "%i"],
+                          states, "-n", "dask-worker", "-o", "%i"],
                          capture_output=True, text=True, check=True).stdout
     return out.split()
 
@@ -360,7 +361,7 @@ def record(out: Path) -> dict:
 def test_a_search_through_slurm_workers_resumes_and_writes_the_local_record(tmp_path):
     """The calibration through Dask workers that are SLURM jobs: stopped (Ctrl-C) after
     two evaluations and started again, it replays them from its checkpoint; one of its
-    worker jobs is cancelled mid-search; its record equals the local run's."""
+    worker jobs is cancelled mid-search and replaced; its record equals the local run's."""
     config = search_config(tmp_path)
     start = time.perf_counter()
     local = tmp_path / "local" / "calibration.json"
@@ -379,6 +380,7 @@ def test_a_search_through_slurm_workers_resumes_and_writes_the_local_record(tmp_
     assert first.returncode == -signal.SIGINT, f"Ctrl-C ended the search with {first.returncode}"
     assert not out.exists(), "the stopped search wrote a record"
 
+    first_jobs = set(dask_worker_jobs("all"))
     second = calibrate(config, out, "slurm")
     wait_for(lambda: len(dask_worker_jobs()) == SEARCH_WORKERS
              and len(checkpoint_lines(out)) > kept, second, "both workers running")
@@ -386,6 +388,8 @@ def test_a_search_through_slurm_workers_resumes_and_writes_the_local_record(tmp_
     subprocess.run(["scancel", cancelled], check=True, timeout=CLIENT_LIMIT_S)
     assert second.poll() is None, "the search ended before a worker could be cancelled"
     finished(second)
+    second_jobs = sorted(set(dask_worker_jobs("all")) - first_jobs, key=int)
+    assert len(second_jobs) > SEARCH_WORKERS, f"no job replaced the cancelled one: {second_jobs}"
     slurm_s = time.perf_counter() - start
 
     lines = checkpoint_lines(out)
@@ -394,6 +398,7 @@ def test_a_search_through_slurm_workers_resumes_and_writes_the_local_record(tmp_
     assert record(out) == record(local)
     print(f"\n[cluster test] a calibration of {len(record(local)['history'])} points "
           f"({len(lines)} runs) through {SEARCH_WORKERS} Dask workers as SLURM jobs, stopped "
-          f"after {kept} runs and resumed, worker job {cancelled} cancelled mid-search: "
+          f"after {kept} runs and resumed, worker job {cancelled} cancelled mid-search "
+          f"(the resumed search's worker jobs: {', '.join(second_jobs)}): "
           f"record equal to the local run's; {local_s:.1f} s locally, {slurm_s:.1f} s "
           "through SLURM", flush=True)

@@ -15,8 +15,8 @@ the executor and the number of workers (:mod:`dascs_repro.search.harness`).
 * ``tcp://host:port``: the workers of a Dask scheduler that is already running.
 
 A Dask worker that dies mid-search (a node lost, a job ended by the queue) loses no
-result: Dask's scheduler gives its evaluations to the other workers, and a new worker
-joins where the cluster replaces it. An evaluation whose workers die
+result: Dask's scheduler gives its evaluations to the other workers (``slurm``: a new
+SLURM job replaces the worker; ``dask``: its nanny restarts it). An evaluation whose workers die
 ``distributed.scheduler.allowed-failures`` times (Dask's default 3) fails the search with
 ``KilledWorker``; every evaluation finished before it is in the checkpoint, and the search
 rerun with it goes on from there.
@@ -126,5 +126,7 @@ def _dask_cluster(name: str, workers: int):
     signal.signal(signal.SIGINT, handler)
 
     cluster = SLURMCluster(processes=1)   # the rest from the user's Dask configuration
-    cluster.scale(jobs=workers)
+    # adaptive with minimum = maximum: a worker job that ends (cancelled, out of wall
+    # time, its node lost) is replaced by a new one
+    cluster.adapt(minimum_jobs=workers, maximum_jobs=workers)
     return cluster

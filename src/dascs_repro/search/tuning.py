@@ -219,7 +219,7 @@ def _details(config: dict, controller: str) -> list[dict]:
              "window_max_mm": r.window_max_mm} for r in evaluate(config, controller)[1]]
 
 
-def _stage1(config, search, smrac, progress) -> dict:
+def _stage1(config, search, smrac, progress, max_passes) -> dict:
     """Stage 1: the coordinate search of the common gains on SMRAC."""
     def evaluate_common(points, incumbent_j):
         jobs = [(_with_common(config, p), smrac, incumbent_j, True) for p in points]
@@ -227,7 +227,7 @@ def _stage1(config, search, smrac, progress) -> dict:
 
     start = time.perf_counter()
     best, best_j, history, passes, converged = coordinate_search(
-        evaluate_common, START, COORDINATES,
+        evaluate_common, START, COORDINATES, max_passes=max_passes,
         report=lambda n, k, total, j, point: progress(
             f"stage 1 pass {n}, coordinate", k, total, f"best J {j:.4g} mm; at {_named(point)}"))
     return {
@@ -249,6 +249,7 @@ def _keyed(named: dict) -> dict:
 
 
 def _stage2(tuned, search, dascs, progress) -> dict:
+    start = time.perf_counter()
     grid = [(a, b) for a in ALPHA_GRID for b in BETA_GRID]
     jobs = [(_with_alpha_beta(tuned, dascs, a, b), dascs, math.inf, False) for a, b in grid]
     done = []
@@ -263,11 +264,12 @@ def _stage2(tuned, search, dascs, progress) -> dict:
     return {"alpha": None if chosen is None else ALPHA_GRID[chosen[0]],
             "beta": None if chosen is None else BETA_GRID[chosen[1]],
             "dascs_J": None if chosen is None else float(grid_j[chosen]),
+            "stage2_wall_time_s": time.perf_counter() - start,
             "stage2_grid": {"alpha": list(ALPHA_GRID), "beta": list(BETA_GRID),
                             "J": [[_finite(v) for v in row] for row in grid_j.tolist()]}}
 
 
-def _stage3(config, search, pid, progress) -> dict:
+def _stage3(config, search, pid, progress, max_passes) -> dict:
     """The fixed-gain PID by the same objective: a coordinate search on kp, ki, kd."""
     def evaluate_pid(points, incumbent_j):
         jobs = [(_with_pid(config, pid, p), pid, incumbent_j, True) for p in points]
@@ -276,7 +278,7 @@ def _stage3(config, search, pid, progress) -> dict:
     start = time.perf_counter()
     best, best_j, history, passes, converged = coordinate_search(
         evaluate_pid, PID_START, tuple(PID_START), candidates=_pid_candidates,
-        report=lambda n, k, total, j, point: progress(f"stage 3 (PID) pass {n}, gain", k,
+        max_passes=max_passes, report=lambda n, k, total, j, point: progress(f"stage 3 (PID) pass {n}, gain", k,
                                                       total, f"best J {j:.4g} mm; at {point}"))
     return {"pid": best, "pid_J": best_j, "stage3_passes": passes,
             "stage3_stopped_by_rule": converged, "stage3_wall_time_s": time.perf_counter() - start,
@@ -294,7 +296,8 @@ def _with_pid(config: dict, pid: str, gains: dict) -> dict:
 
 
 def tune(config: dict, smrac: str = "SMRAC", dascs: str = "DASCS", pid: str | None = "PID",
-         workers: int = 2, checkpoint=None, executor: str = "local") -> dict:
+         workers: int = 2, checkpoint=None, executor: str = "local",
+         max_passes: int = MAX_PASSES) -> dict:
     """Run the three stages; return the chosen gains, every evaluated candidate and the
     robustness set's results for the chosen gains.
 
@@ -302,17 +305,18 @@ def tune(config: dict, smrac: str = "SMRAC", dascs: str = "DASCS", pid: str | No
     (:class:`~dascs_repro.search.harness.Checkpoint`); a tuning rerun with it replays them
     and continues where it stopped. ``executor``, ``workers``: where the candidates run
     (:func:`~dascs_repro.search.executors.open_executor`; the record does not depend on
-    them). A stage 2 without an interior stable point leaves
+    them). ``max_passes``: the budget of stages 1 and 3 (:data:`MAX_PASSES`; fewer for a
+    quick look, which the record's ``stage1_stopped_by_rule`` then shows). A stage 2 without an interior stable point leaves
     ``alpha``, ``beta`` None and says so in the record: that is a result, not a crash.
     """
     progress, wall = Progress(), time.perf_counter()
     with open_executor(executor, workers) as pool:
         search = Search(pool, Checkpoint(checkpoint))
-        result = _stage1(config, search, smrac, progress)
+        result = _stage1(config, search, smrac, progress, max_passes)
         tuned = _with_common(config, _keyed(result["common"]))
         result |= _stage2(tuned, search, dascs, progress)
         if pid is not None:
-            result |= _stage3(config, search, pid, progress)
+            result |= _stage3(config, search, pid, progress, max_passes)
     final = tuned if result["alpha"] is None else _with_alpha_beta(tuned, dascs, result["alpha"],
                                                                      result["beta"])
     chosen = {smrac: final}
