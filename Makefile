@@ -93,6 +93,7 @@ baselines-update: $(STAMP)
 
 benchmark: $(STAMP)
 	$(BIN)/python benchmarks/run_benchmark.py
+	$(BIN)/python benchmarks/search_scaling.py
 
 clean:
 	rm -rf mutants results/sim results/metrics results/tables results/audit results/tuning results/studies results/calibration results/baselines results/summary.md paper_figures/*/ logs .snakemake report.html

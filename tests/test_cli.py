@@ -1,5 +1,6 @@
 """The command line: one run from one command, clear errors, exit codes."""
 import gzip
+from pathlib import Path
 
 import pandas as pd
 import pytest
@@ -7,6 +8,8 @@ import yaml
 
 from dascs_repro.cli import main
 from dascs_repro.run.series import TIME_SERIES_COLUMNS
+
+ROOT = Path(__file__).resolve().parents[1]
 
 
 @pytest.fixture
@@ -51,3 +54,27 @@ def test_failed_simulation_exits_1_and_names_the_cause(tmp_path, short_config, c
     err = capsys.readouterr().err
     assert "scenario 'short', controller 'SMRAC'" in err and "actuator_force_limit" in err
     assert not (tmp_path / "sim" / "short" / "SMRAC.csv.gz").exists()
+
+
+def test_search_options_reach_the_search(monkeypatch, tmp_path):
+    # --executor, --workers, --max-passes (tune) and --budget (calibrate) as the search
+    # functions receive them; the searches themselves are replaced by recorders.
+    import dascs_repro.search.calibration as calibration
+    import dascs_repro.search.tuning as tuning
+
+    seen = {}
+    monkeypatch.setattr(tuning, "tune", lambda config, **kw: seen.setdefault("tune", kw) and {})
+    monkeypatch.setattr(tuning, "write_tuning", lambda result, path: None)
+    monkeypatch.setattr(calibration, "calibrate",
+                        lambda config, paper, **kw: seen.setdefault("calibrate", kw) and 1 / 0)
+    config, paper = ROOT / "config" / "config.yaml", ROOT / "config" / "paper" / "table2.csv"
+    assert main(["tune", "--config", str(config), "--executor", "dask", "--workers", "3",
+                 "--max-passes", "1", "--out", str(tmp_path / "t.json")]) == 0
+    assert {k: seen["tune"][k] for k in ("executor", "workers", "max_passes")} == {
+        "executor": "dask", "workers": 3, "max_passes": 1}
+    with pytest.raises(ZeroDivisionError):
+        main(["calibrate", "--config", str(config), "--paper", str(paper), "--budget",
+              "coarse=4,local=0",
+              "--out", str(tmp_path / "c.json")])
+    assert seen["calibrate"]["budget"] == {"coarse": 4, "local": 0, "scan_per_direction": 4}
+    assert seen["calibrate"]["executor"] == "local" and seen["calibrate"]["workers"] == 2
