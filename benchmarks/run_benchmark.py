@@ -19,7 +19,9 @@ Measured, each repeated ``--repeat`` times (min and median reported):
   parallel efficiency = T1 / (2 T2);
 * a study of :data:`STUDY_RUNS` runs (``snakemake --cores 2 studies`` from clean, in
   batches of ``study_batch_size``): its wall time over the floor N x (open-loop time of
-  one run) / 2 cores.
+  one run) / 2 cores, and where the rest goes (:func:`study_breakdown`: the controller,
+  metrics and writing per run, a fresh interpreter per batch job, Snakemake's parse and
+  DAG, the rest).
 
 Targets (:data:`TARGETS`, never asserted in tests; the table prints each with met / not
 met): closed loop <= 1.5 s per 10 s run; controller and state exchange <= 15 % of it;
@@ -41,6 +43,7 @@ from pathlib import Path
 
 import numpy as np
 
+from dascs_repro.analysis.measure import run_metrics
 from dascs_repro.config.loading import load_config
 from dascs_repro.config.resolve import run_config
 from dascs_repro.control.controllers import make_controller
@@ -151,6 +154,48 @@ def _snakemake_wall(workdir: Path, cores: int, targets=("all",)) -> float:
     return time.perf_counter() - start
 
 
+def metrics_seconds(series, meta, settings: dict, repeat: int) -> dict:
+    """Table 2's metrics of one run (what a study job computes after each run)."""
+    return _timed(lambda: run_metrics(series, meta, settings), repeat)[0]
+
+
+def import_seconds(repeat: int) -> dict:
+    """A study job's fresh interpreter: Snakemake's script preamble, the package and Exudyn."""
+    code = "import snakemake.script, dascs_repro.analysis.measure, exudyn"
+    return _timed(lambda: subprocess.run([sys.executable, "-c", code], check=True), repeat)[0]
+
+
+def dry_run_seconds(workdir: Path) -> float:
+    """Snakemake parsing the workflow and building the study's DAG, no job run."""
+    start = time.perf_counter()
+    subprocess.run([sys.executable, "-m", "snakemake", "studies", "--cores", "2", "-n",
+                    "--quiet", "all"], cwd=workdir, check=True, capture_output=True)
+    return time.perf_counter() - start
+
+
+def study_breakdown(r: dict, batches: int) -> dict:
+    """The study's wall time split into what its parts cost on 2 cores: the solver
+    (the floor), the controller (closed minus open loop), metrics and writing per run,
+    what two runs at once lose to each other (from the sweep's parallel efficiency), one
+    fresh interpreter per batch job, Snakemake's parse and DAG; the rest is the summary
+    jobs and Snakemake's scheduling between jobs."""
+    adaptive = [c for name, c in r["controllers"].items() if name in ("SMRAC", "DASCS")]
+    per_run = {key: statistics.mean(fn(c) for c in adaptive) for key, fn in {
+        "controller": lambda c: c["closed_loop_s"]["min"] - c["open_loop_s"]["min"],
+        "metrics": lambda c: c["metrics_s"]["min"],
+        "writing": lambda c: c["write_run_s"]["min"]}.items()}
+    parts = {"solver (the floor)": r["study"]["floor_s"],
+             **{f"{k}, {STUDY_RUNS} runs": STUDY_RUNS * v / 2 for k, v in per_run.items()}}
+    # two runs at once on 2 cores are each slower than one alone: an estimate from the
+    # sweep's parallel efficiency (which also holds its own Snakemake overhead)
+    parts["two runs sharing the cores"] = sum(parts.values()) * (
+        1 / r["sweep8"]["parallel_efficiency"] - 1)
+    parts[f"interpreter start-up, {batches} batch jobs"] = batches * r["imports_s"]["min"] / 2
+    parts["Snakemake: parse and DAG"] = r["study"]["dry_run_s"]
+    parts["the rest: summary jobs, scheduling"] = r["study"]["wall_s"] - sum(parts.values())
+    return parts
+
+
 def sweep_config(config: dict) -> dict:
     """Four variants of the paper scenario (payload time) x two controllers = 8 runs."""
     cfg = copy.deepcopy(config)
@@ -203,6 +248,7 @@ def main() -> None:
             "newton_iterations_per_step": stats["newton_iterations"] / stats["steps"],
             "peak_memory_mb": peak_memory_mb(controller),
             "write_run_s": write_seconds(series, meta, args.repeat),
+            "metrics_s": metrics_seconds(series, meta, config["metrics"], args.repeat),
             "simulated_s": rc["duration"],
         }
     if not args.skip_pipeline:
@@ -211,12 +257,17 @@ def main() -> None:
         t1 = _snakemake_wall(_repo_copy(sweep), 1, ["metrics_all"])
         t2 = _snakemake_wall(_repo_copy(sweep), 2, ["metrics_all"])
         results["sweep8"] = {"cores1_s": t1, "cores2_s": t2, "parallel_efficiency": t1 / (2 * t2)}
-        wall = _snakemake_wall(_repo_copy(study_config(config)), 2, ["studies"])
+        study_copy = _repo_copy(study_config(config))
+        dry_run = dry_run_seconds(study_copy)
+        wall = _snakemake_wall(study_copy, 2, ["studies"])
         floor = STUDY_RUNS * statistics.mean(
             c["open_loop_s"]["min"] for name, c in results["controllers"].items()
             if name in ("SMRAC", "DASCS")) / 2
+        results["imports_s"] = import_seconds(args.repeat)
         results["study"] = {"runs": STUDY_RUNS, "wall_s": wall, "floor_s": floor,
-                            "ratio": wall / floor}
+                            "ratio": wall / floor, "dry_run_s": dry_run}
+        results["study"]["breakdown_s"] = study_breakdown(
+            results, -(-STUDY_RUNS // config["study_batch_size"]))
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     Path(args.out).write_text(json.dumps(results, indent=2) + "\n")
     print(format_table(results))
@@ -291,6 +342,7 @@ def format_table(r: dict) -> str:
         lines += [f"{label:44s} {study['wall_s']:.1f} / {study['floor_s']:.1f}",
                   f"{'study: wall over floor':44s} {study['ratio']:14.2f}{pad}   "
                   + verdict("study", {"": study["ratio"]})]
+        lines += [f"  {part:42s} {seconds:14.1f}" for part, seconds in study["breakdown_s"].items()]
     return "\n".join(lines)
 
 
