@@ -125,5 +125,5 @@ def test_the_cluster_tests_are_collected_only_when_named():
     checks = "tests/cluster/slurm_checks.py"
     named = _collected(env | {"DASCS_SLURM_DIR": "/nonexistent", "DASCS_SLURM_PARTITION": "ci"},
                        checks)
-    assert "2 tests collected" in named, named
+    assert "3 tests collected" in named, named
     assert checks in (ROOT / "tests" / "cluster" / "run.sh").read_text()
