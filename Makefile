@@ -19,7 +19,7 @@ EXECUTOR ?= local
 WORKERS  ?= 2
 SEARCH  = --executor $(EXECUTOR) --workers $(WORKERS)
 
-.PHONY: reproduce test lint baselines-check baselines-update benchmark report tune calibrate calibration-margin studies study studies-list docs docs-check clean cluster-test mutation
+.PHONY: reproduce test lint baselines-check baselines-update benchmark report tune calibrate calibration-margin margins studies study studies-list docs docs-check clean cluster-test mutation
 
 # Measured on fresh clones (2 shared cores, pip's cache warm): 33 s idle, 62 s busy.
 $(STAMP): requirements.lock pyproject.toml
@@ -123,6 +123,11 @@ calibrate: $(STAMP)
 
 # How far the config's paper_calibrated lies from divergence, and the best point of the
 # calibration record that passes the same check (minutes; progress on the terminal).
+# The delay and gain margins of SMRAC, DASCS and the PID, measured alike (config
+# `margins`; dascs_repro.search.stability_margins; minutes, progress on the terminal).
+margins: $(STAMP)
+	$(BIN)/dascs-repro margins --config config/config.yaml $(SEARCH) --out results/margins/margins.json
+
 calibration-margin: $(STAMP)
 	$(BIN)/dascs-repro calibration-margin --config config/config.yaml $(SEARCH) --out results/calibration/margin.json
 	$(BIN)/dascs-repro calibration-margin --config config/config.yaml $(SEARCH) --stable-fit 30 --out results/calibration/stable_fit.json
