@@ -16,7 +16,7 @@ $defs:
     description: "letters, digits, _ and -: it becomes a file name and a Snakemake wildcard"
     pattern: "^[A-Za-z0-9_-]+$"
   built_in_controller:
-    description: "The keys of a built-in controller type (smrac, dascs, dascs_ablation, pid)."
+    description: "The keys of a built-in controller type (smrac, dascs, dascs_ablation, pid, pid_feedforward)."
     type: object
     additionalProperties: false
     properties:
@@ -27,9 +27,9 @@ $defs:
              description: "DASCS beta, m/s; required for dascs (> 0) and dascs_ablation (>= 0)"}
       coupling_reading: {enum: [consistent, literal],
                          description: "optional, DASCS: reading of eq. (13); see config.yaml"}
-      kp: {$ref: "#/$defs/nonnegative", description: "PID proportional gain, N/m; required for pid"}
-      ki: {$ref: "#/$defs/nonnegative", description: "PID integral gain, N/(m s); required for pid"}
-      kd: {$ref: "#/$defs/nonnegative", description: "PID derivative gain, N s/m; required for pid"}
+      kp: {$ref: "#/$defs/nonnegative", description: "PID proportional gain, N/m; required for pid and pid_feedforward"}
+      ki: {$ref: "#/$defs/nonnegative", description: "PID integral gain, N/(m s); required for pid and pid_feedforward"}
+      kd: {$ref: "#/$defs/nonnegative", description: "PID derivative gain, N s/m; required for pid and pid_feedforward"}
   vector3:
     type: array
     items: {type: number}
@@ -258,9 +258,9 @@ properties:
       required: [type]
       properties:
         type:
-          description: "controller family; dascs_ablation is DASCS admitting alpha = 0 or beta = 0; pid is a fixed-gain baseline, not in the paper; python:<module>:<Class> a class of one's own (docs/controllers.md)"
+          description: "controller family; dascs_ablation is DASCS admitting alpha = 0 or beta = 0; pid is a fixed-gain baseline, not in the paper; pid_feedforward the pid plus the nominal inverse dynamics along the desired motion, not in the paper; python:<module>:<Class> a class of one's own (docs/controllers.md)"
           anyOf:
-            - {enum: [smrac, dascs, dascs_ablation, pid]}
+            - {enum: [smrac, dascs, dascs_ablation, pid, pid_feedforward]}
             - {type: string, pattern: "^python:[A-Za-z_][A-Za-z0-9_.]*:[A-Za-z_][A-Za-z0-9_]*$"}
       if: {properties: {type: {type: string, pattern: "^python:"}}}
       else: {$ref: "#/$defs/built_in_controller"}

@@ -26,7 +26,7 @@ import numpy as np
 from dascs_repro.model.geometry import Geometry, rotation_zyx
 from dascs_repro.model.plant import StewartPlant
 
-from inverse_dynamics import PlatformMotion, leg_coordinates, mechanism
+from dascs_repro.model.inverse_dynamics import PlatformMotion, leg_coordinates, mechanism
 
 __all__ = ["KinematicTreePlant", "build_kinematic_tree_plant"]
 

@@ -30,7 +30,7 @@ from dascs_repro.run.closed_loop import run_closed_loop
 from dascs_repro.model.statics import static_leg_forces
 from dascs_repro.model.trajectories import angular_velocity, desired_pose
 
-from inverse_dynamics import (PlatformMotion, kinetic_energy, leg_coordinates, leg_friction,
+from dascs_repro.model.inverse_dynamics import (PlatformMotion, kinetic_energy, leg_coordinates, leg_friction,
                               mechanism, potential_energy, required_leg_forces, with_payload)
 
 pytestmark = pytest.mark.exudyn

@@ -15,7 +15,7 @@ import pytest
 from dascs_repro.model.geometry import leg_lengths, leg_vectors, rotation_zyx
 from dascs_repro.model.plant import build_plant
 
-from inverse_dynamics import PlatformMotion, kinetic_energy, mechanism, potential_energy
+from dascs_repro.model.inverse_dynamics import PlatformMotion, kinetic_energy, mechanism, potential_energy
 
 pytestmark = pytest.mark.exudyn
 
@@ -109,7 +109,7 @@ def test_actuators_measure_the_leg_lengths(geometry, plant):
 
 def test_mechanical_energy_is_that_of_the_hand_model(config, geometry):
     """At a moving initial state the plant's kinetic + potential energy equals the
-    independent model's (tests/inverse_dynamics.py; the legs start without spin, as the
+    independent model's (dascs_repro.model.inverse_dynamics; the legs start without spin, as the
     Cardan model does at its reference), to rounding."""
     velocity, omega = np.array([0.3, -0.2, 0.1]), np.array([0.4, -0.3, 0.5])
     moving = build_plant(geometry, config["plant"], TILTED, velocity, omega)

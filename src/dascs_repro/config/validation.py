@@ -143,11 +143,11 @@ def _controller_errors(config):
         yield (f"config key `controllers.common.lyapunov_Q` = {shown(common['lyapunov_Q'])}: "
                "must be a symmetric positive definite 2x2 matrix (Q of eq. 24)")
     for name, block in controllers.items():
-        if name != "common" and block["type"] == "pid":
+        if name != "common" and block["type"] in ("pid", "pid_feedforward"):
             for key in ("kp", "ki", "kd"):
                 if key not in block:
                     yield (f"config key `controllers.{name}.{key}` is missing: required for a "
-                           "controller of type pid, a finite number >= 0")
+                           f"controller of type {block['type']}, a finite number >= 0")
         if name == "common" or not block["type"].startswith("dascs"):
             continue
         for key in ("alpha", "beta"):

@@ -194,14 +194,23 @@ def _dascs(params: dict, sample_period: float) -> DASCS:
 #: The built-in controller types, each built as ``build(params, sample_period)`` as the
 #: contract builds a class of one's own: the paper's two schemes, DASCS's ablation, which
 #: admits alpha = 0 or beta = 0 (outside the paper's "positive" constants), and a
-#: fixed-gain PID (not in the paper: the baseline that shows what adaptation adds). The
+#: fixed-gain PID (not in the paper: the baseline that shows what adaptation adds), and
+#: the PID plus the nominal inverse dynamics fed forward (not in the paper: the
+#: model-based baseline, dascs_repro.control.feedforward). The
 #: adaptive ones read the common gains from ``params["common"]``.
 BUILT_IN = {
     "smrac": lambda params, ts: SMRAC(adaptive_law(params["common"], ts)),
     "dascs": _dascs,
     "dascs_ablation": _dascs,
     "pid": lambda params, ts: PID(params["kp"], params["ki"], params["kd"], ts),
+    "pid_feedforward": lambda params, ts: _pid_feedforward(params, ts),
 }
+
+
+def _pid_feedforward(params: dict, sample_period: float):
+    from dascs_repro.control.feedforward import PIDFeedforward  # it builds on PID
+
+    return PIDFeedforward(params["kp"], params["ki"], params["kd"], sample_period)
 #: Controller types of the config besides ``python:<module>:<Class>``.
 CONTROLLER_TYPES = tuple(BUILT_IN)
 

@@ -19,9 +19,11 @@ import pandas as pd
 
 from dascs_repro.control.contract import ContractError, checked_forces
 from dascs_repro.control.controllers import make_controller
+from dascs_repro.control.feedforward import MotionPlan
 from dascs_repro.control.synchronization import synchronization_errors
 from dascs_repro.errors import SimulationError
 from dascs_repro.model.actuators import ActuatorLag
+from dascs_repro.model.nominal_dynamics import nominal_leg_forces
 from dascs_repro.model.geometry import euler_zyx_from_rotation, geometry_from_config
 from dascs_repro.model.plant import build_plant
 from dascs_repro.model.sensors import LegSensors
@@ -103,6 +105,9 @@ def run_closed_loop(rc: dict) -> tuple[pd.DataFrame, dict]:
 
     plant = initial_plant(rc, geometry)
     controller = make_controller(rc["controller_config"], rc["common_gains"], ts)
+    if hasattr(controller, "prepare"):   # a model-based controller: the motion ahead
+        controller.prepare(MotionPlan(t, pose_d, rate_d, acc_d, nominal_leg_forces(
+            geometry, rc["plant"], t, pose_d, rate_d, acc_d)))
     sensors = LegSensors(rc.get("sensor_noise"), n)
     actuators = ActuatorLag(rc["plant"].get("actuator_time_constant"), h,
                             rc["plant"].get("actuator_gain") or 1.0)

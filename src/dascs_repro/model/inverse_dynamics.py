@@ -1,4 +1,6 @@
-"""Independent inverse dynamics of the Stewart platform (test helper, no Exudyn).
+"""Inverse dynamics of the Stewart platform, derived by hand (Kane), not by Exudyn: the
+tests check the multibody plant against it (tests/model/test_inverse_dynamics.py), and the
+model-based baseline feeds it forward (:mod:`dascs_repro.model.nominal_dynamics`).
 
 The mechanism of ``dascs_repro.model.plant``, derived again by hand: a rigid platform (mass and
 inertia of Table 1, plus the payload's after the event) carried by six legs. Leg i is a

@@ -1,0 +1,53 @@
+"""The model-based baseline a robotics engineer builds first (not in the paper): the PID
+of eq. (6) on the leg errors plus a feedforward of the nominal inverse dynamics along the
+desired motion, computed before the run
+(:func:`~dascs_repro.model.nominal_dynamics.nominal_leg_forces`: the unloaded plant of
+Table 1, the legs' inertia left out). The payload is left to the PID part.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from dascs_repro.control.controllers import PID, ControllerStep
+
+__all__ = ["MotionPlan", "PIDFeedforward"]
+
+
+@dataclass(frozen=True)
+class MotionPlan:
+    """What the closed loop gives a controller's optional ``prepare`` before the first
+    sample: the sample times (s, shape (n,)), the desired pose and its first two
+    derivatives (each (n, 6): x, y, z in m, roll, pitch, yaw in rad) and the nominal
+    inverse dynamics along it (``nominal_forces``, (n, 6), N)."""
+
+    t: np.ndarray
+    pose: np.ndarray
+    rate: np.ndarray
+    acceleration: np.ndarray
+    nominal_forces: np.ndarray
+
+
+class PIDFeedforward(PID):
+    """T = F_ff(t_k) + kp q_e + ki int q_e + kd q_e' (the feedforward from :meth:`prepare`)."""
+
+    def __init__(self, kp: float, ki: float, kd: float, sample_period: float):
+        super().__init__(kp, ki, kd, sample_period)
+        self.sample_period = sample_period
+        self.feedforward: np.ndarray | None = None
+
+    def prepare(self, plan: MotionPlan) -> None:
+        """Keep the nominal forces at every sample time of the run."""
+        self.feedforward = plan.nominal_forces
+
+    def update(self, q, q_dot, qd, qd_dot, qd_ddot, k: int = 0) -> ControllerStep:
+        feedback = super().update(q, q_dot, qd, qd_dot, qd_ddot)
+        return ControllerStep(feedback.force + self.feedforward[k], feedback.r, feedback.gains)
+
+    def step(self, t, q, q_dot, qd, qd_dot, qd_ddot) -> np.ndarray:
+        if self.feedforward is None:
+            raise RuntimeError("PIDFeedforward.step before prepare(): no feedforward")
+        self.last = self.update(q, q_dot, qd, qd_dot, qd_ddot, int(round(t / self.sample_period)))
+        return self.last.force
