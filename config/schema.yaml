@@ -395,12 +395,14 @@ properties:
       tolerance: {type: number, exclusiveMinimum: 0, maximum: 1,
                   description: "the bisection stops when the failing value is within this fraction above the surviving one"}
       delay:
+        description: "the delay margin: plant.actuator_time_constant"
         type: object
         additionalProperties: false
         required: [start]
         properties:
           start: {$ref: "#/$defs/positive", description: "first actuator time constant tried, s"}
       gain:
+        description: "the gain margin: plant.actuator_gain"
         type: object
         additionalProperties: false
         required: [start]

@@ -159,7 +159,8 @@ BAD_INPUTS = [
          "SlidingMode)"),
     Case("controller-type-malformed", (("set", f"{OWN}.type", "python:examples.sliding_mode"),),
          'config key `controllers.SlidingMode.type` = "python:examples.sliding_mode": must be '
-         'one of "smrac", "dascs", "dascs_ablation", "pid" or a string matching ^python:'),
+         'one of "smrac", "dascs", "dascs_ablation", "pid", "pid_feedforward" or a string '
+         'matching ^python:'),
     Case("controller-constructor-signature",
          (("set", f"{OWN}.type", f"{BROKEN}:OneArgument"),),
          "controller SlidingMode: OneArgument(params) cannot be called as "
