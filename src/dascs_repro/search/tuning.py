@@ -202,19 +202,27 @@ def _j_of(args) -> float:
 MARGIN_FACTORS = (1.5, 2.0, 3.0, 5.0)
 
 
-def _measured_margin(config: dict, controller: str) -> float:
-    """The largest of :data:`MARGIN_FACTORS` (1 if none) at which the controller still
-    survives the robustness set with its rates (PID: gains) times the factor, the smaller
-    ones included."""
-    survived = 1.0
-    for factor in MARGIN_FACTORS:
-        if not math.isfinite(evaluate(_with_margin(config, controller, factor), controller)[0]):
+def _measured_margins(search, chosen: dict, progress) -> dict:
+    """For each chosen controller (name -> its config), the largest of
+    :data:`MARGIN_FACTORS` (1 if none) at which it still survives the robustness set with
+    its rates (PID: gains) times the factor, the smaller ones included; one round of the
+    search per factor, every controller still surviving in it."""
+    survived, alive = {c: 1.0 for c in chosen}, list(chosen)
+    for k, factor in enumerate(MARGIN_FACTORS):
+        js = search.map(_j_of, [(_with_margin(chosen[c], c, factor), c, math.inf, False)
+                                for c in alive])
+        alive = [c for c, j in zip(alive, js) if math.isfinite(j)]
+        survived |= {c: factor for c in alive}
+        progress("measured margins, factors", k + 1, len(MARGIN_FACTORS),
+                 ", ".join(f"{c} x{m:g}" for c, m in survived.items()))
+        if not alive:
             break
-        survived = factor
     return survived
 
 
-def _details(config: dict, controller: str) -> list[dict]:
+def _details(args) -> list[dict]:
+    """Each robustness member's result for one (config, controller)."""
+    config, controller = args
     return [{"member": r.name, "rms_mm": _finite(r.rms_mm), "failure": r.failure,
              "window_max_mm": r.window_max_mm} for r in evaluate(config, controller)[1]]
 
@@ -306,7 +314,9 @@ def tune(config: dict, smrac: str = "SMRAC", dascs: str = "DASCS", pid: str | No
     and continues where it stopped. ``executor``, ``workers``: where the candidates run
     (:func:`~dascs_repro.search.executors.open_executor`; the record does not depend on
     them). ``max_passes``: the budget of stages 1 and 3 (:data:`MAX_PASSES`; fewer for a
-    quick look, which the record's ``stage1_stopped_by_rule`` then shows). A stage 2 without an interior stable point leaves
+    quick look, which the record's ``stage1_stopped_by_rule`` then shows). The chosen
+    gains' member results and measured margins run through the same search. A stage 2
+    without an interior stable point leaves
     ``alpha``, ``beta`` None and says so in the record: that is a result, not a crash.
     """
     progress, wall = Progress(), time.perf_counter()
@@ -317,15 +327,16 @@ def tune(config: dict, smrac: str = "SMRAC", dascs: str = "DASCS", pid: str | No
         result |= _stage2(tuned, search, dascs, progress)
         if pid is not None:
             result |= _stage3(config, search, pid, progress, max_passes)
-    final = tuned if result["alpha"] is None else _with_alpha_beta(tuned, dascs, result["alpha"],
-                                                                     result["beta"])
-    chosen = {smrac: final}
-    if result["alpha"] is not None:
-        chosen[dascs] = final
-    if pid is not None:
-        chosen[pid] = _with_pid(final, pid, result["pid"])
-    members = {c: _details(cfg, c) for c, cfg in chosen.items()}
-    margins = {c: _measured_margin(cfg, c) for c, cfg in chosen.items()}
+        final = tuned if result["alpha"] is None else _with_alpha_beta(
+            tuned, dascs, result["alpha"], result["beta"])
+        chosen = {smrac: final}
+        if result["alpha"] is not None:
+            chosen[dascs] = final
+        if pid is not None:
+            chosen[pid] = _with_pid(final, pid, result["pid"])
+        # the chosen gains' own runs, through the search too (parallel, checkpointed)
+        members = dict(zip(chosen, search.map(_details, [(cfg, c) for c, cfg in chosen.items()])))
+        margins = _measured_margins(search, chosen, progress)
     return {"objective": ("worst over tuning.robustness of the mean over legs of RMS(q_e) "
                           "[mm]; a failed or growing run, or one that fails with its rates "
                           "(PID: gains) times tuning.rate_margin, is J = inf"),
