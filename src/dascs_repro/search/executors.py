@@ -15,8 +15,9 @@ the executor and the number of workers (:mod:`dascs_repro.search.harness`).
 * ``tcp://host:port``: the workers of a Dask scheduler that is already running.
 
 A Dask worker that dies mid-search (a node lost, a job ended by the queue) loses no
-result: Dask's scheduler gives its evaluations to the other workers (``slurm``: a new
-SLURM job replaces the worker; ``dask``: its nanny restarts it). An evaluation whose workers die
+result: Dask's scheduler gives its evaluations to the other workers (``dask``: its nanny
+restarts it; ``slurm``: the cluster is adaptive with minimum = maximum = ``workers``,
+which may submit a job in its place, but does not always: seen in one run of two). An evaluation whose workers die
 ``distributed.scheduler.allowed-failures`` times (Dask's default 3) fails the search with
 ``KilledWorker``; every evaluation finished before it is in the checkpoint, and the search
 rerun with it goes on from there.
@@ -127,6 +128,6 @@ def _dask_cluster(name: str, workers: int):
 
     cluster = SLURMCluster(processes=1)   # the rest from the user's Dask configuration
     # adaptive with minimum = maximum: a worker job that ends (cancelled, out of wall
-    # time, its node lost) is replaced by a new one
+    # time, its node lost) may be replaced by a new one (not guaranteed: module docstring)
     cluster.adapt(minimum_jobs=workers, maximum_jobs=workers)
     return cluster
