@@ -103,8 +103,8 @@ controllers:
       k0: 9.0e+12
       k1: 3.0e+7
       a: 1.0e+6
-      b: 8.1e+6
-      c: 100000.0
+      b: 2.43e+7
+      c: 300000.0
     proportional_rates:            # eta_2, gamma_2, lambda_2, mu_2, rho_2, sigma_2 of eq. (25)
       f: 10000.0
       k0: 9.0e+9
@@ -113,12 +113,13 @@ controllers:
       b: 27000.0
       c: 1000.0
     # Not in the paper: sigma-modification (Ioannou & Sun, Robust Adaptive Control, 8.4.1),
-    # g' = (eq. 25)' - sigma (g - g(0)), 1/s; 0 is the paper's law. (b's: 0.1 x 3, which
-    # the tuning record prints as 0.30000000000000004.)
+    # g' = (eq. 25)' - sigma (g - g(0)), 1/s; 0 is the paper's law. k0 and k1 get 0.1 /s
+    # since the retune over minutes (issue 23): without it they drift under noise until
+    # the sampled loop loses stability.
     leakage:
-      f: 0.001
-      k0: 0.0
-      k1: 0.0
+      f: 0.0
+      k0: 0.1
+      k1: 0.1
       a: 3.0
       b: 0.3
       c: 0.0
@@ -129,7 +130,7 @@ controllers:
     type: smrac                    # Seraji's decentralized MRAC, ref. [30]
   DASCS:
     type: dascs
-    # Stage 2 of `dascs-repro tune`: the least J (0.093 mm) of the alpha x beta grid whose
+    # Stage 2 of `dascs-repro tune`: the least J (0.080 mm) of the alpha x beta grid whose
     # eight neighbours are all stable (docs/tuning.md). The paper
     # requires alpha > 0, beta > 0 (type dascs; dascs_ablation admits 0).
     alpha: 5.0                     # eqs. (13)-(14), 1/s
