@@ -1,11 +1,12 @@
 """The config's gains survive what a real servo loop meets (issue "Gains that survive").
 
-Both controllers, with the gains of config/config.yaml, on every member of the tuning's
-robustness set (the paper scenario; a start at rest; at rest with twice the sample
-period; twice the sample period for 30 s; 1 um / 1 mm/s sensor noise for 30 s) and two
-more runs: the README's worked example (no payload, a start at rest) and 60 s at the
-nominal sample period. Each run must finish and must not grow: max |q_e| of its last
-5 s window within 10 % of the window before (config tuning.growth_check).
+Every controller of the paper scenario, with the gains of config/config.yaml, on every
+member of the tuning's robustness set (the paper scenario; a start at rest; at rest with
+twice the sample period; 90 s of 3 um / 3 mm/s sensor noise at twice the sample period;
+60 s of a 1.5 ms actuator lag) and two more runs: the README's worked example (no
+payload, a start at rest) and 60 s at the nominal sample period. Each run must finish
+and must not grow (config tuning.growth_check: max |q_e|, the forces above
+metrics.effort_cutoff_hz and the drift of k0, k1 over its last two 5 s windows).
 """
 from concurrent.futures import ProcessPoolExecutor
 
