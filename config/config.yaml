@@ -230,6 +230,14 @@ scenarios:
       controllers.common.leakage.a: 0.0002517004598686325
       controllers.common.leakage.b: 0.0002517004598686325
       controllers.common.leakage.c: 0.0002517004598686325
+      # the integral rates the search's rate scale multiplied (the config's before the
+      # retune of issue 23), 1/s
+      controllers.common.integral_rates.f: 1000000.0
+      controllers.common.integral_rates.k0: 9000000000000.0
+      controllers.common.integral_rates.k1: 30000000.0
+      controllers.common.integral_rates.a: 1000000.0
+      controllers.common.integral_rates.b: 8100000.0
+      controllers.common.integral_rates.c: 100000.0
       # the integral rates times 87.7 us
       controllers.common.proportional_rates.f: 87.69211830512543
       controllers.common.proportional_rates.k0: 789229064.7461289

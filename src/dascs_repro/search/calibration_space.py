@@ -46,7 +46,11 @@ class Parameter:
         """The dotted config / scenario keys this value sets."""
         common = config["controllers"]["common"]
         if self.name == "rate_scale":
-            return {"controllers.common.adaptation_rate_scale": value}
+            # the integral rates it scales are stated too, so that a point stays the
+            # same point when the config's rates are retuned after the search
+            return {"controllers.common.adaptation_rate_scale": value,
+                    **{f"controllers.common.integral_rates.{g}": common["integral_rates"][g]
+                       for g in GAIN_NAMES}}
         if self.name == "proportional_time":
             return {f"controllers.common.proportional_rates.{g}": value * common["integral_rates"][g]
                     for g in GAIN_NAMES}
