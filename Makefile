@@ -19,7 +19,7 @@ EXECUTOR ?= local
 WORKERS  ?= 2
 SEARCH  = --executor $(EXECUTOR) --workers $(WORKERS)
 
-.PHONY: reproduce test lint baselines-check baselines-update benchmark report tune calibrate calibration-margin margins studies study studies-list docs docs-check clean cluster-test mutation
+.PHONY: reproduce test lint baselines-check baselines-update benchmark report tune calibrate calibration-margin compare margins studies study studies-list docs docs-check clean cluster-test mutation
 
 # Measured on fresh clones (2 shared cores, pip's cache warm): 33 s idle, 62 s busy.
 $(STAMP): requirements.lock pyproject.toml
@@ -112,6 +112,11 @@ mutation: $(VENV)/.mutation-installed
 	nice -n 10 $(BIN)/mutmut run --max-children 1 $(foreach m,$(MODULES),'dascs_repro.$(m).*')
 	$(BIN)/mutmut export-cicd-stats
 	$(BIN)/mutmut results
+
+# The fair comparison (docs/comparison.md): every family of config `comparison`, measured
+# alike (hours on 2 cores; progress on the terminal; resumes from its checkpoint).
+compare: $(STAMP)
+	$(BIN)/dascs-repro compare --config config/config.yaml $(SEARCH) --out results/comparison/comparison_front.csv
 
 tune: $(STAMP)
 	$(BIN)/dascs-repro tune --config config/config.yaml $(SEARCH) --out results/tuning/tuning.json

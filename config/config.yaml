@@ -154,6 +154,11 @@ controllers:
   # F = m (q_d'' + lambda e') + f0 + k s + K sat(s / phi), s = e' + lambda e. No scenario
   # below runs it, so the default outputs do not change; examples/sliding_mode.yaml adds
   # a scenario and a study that do (`snakemake --configfile examples/sliding_mode.yaml`).
+  PID_FF:                          # not in the paper: the PID plus the nominal inverse dynamics (docs/controllers.md)
+    type: pid_feedforward
+    kp: 111330.0                   # N/m, the PID's
+    ki: 111330.0                   # N/(m s)
+    kd: 354.0                      # N s/m
   SlidingMode:
     type: "python:examples.sliding_mode:SlidingMode"
     lambda: 200.0                  # 1/s, slope of the sliding surface
@@ -393,6 +398,36 @@ margins:
   tolerance: 0.05     # the failing value within 5 % of the surviving one
   delay: {start: 0.001}   # s
   gain: {start: 1.0}      # the nominal drive
+
+# The fair comparison (`make compare`, `dascs-repro compare`; docs/comparison.md; issue 24):
+# every family (a controller of the config) at its best for the same robustness. Its
+# candidates are the config's own point and `samples` seeded Latin-hypercube points of
+# the log ranges below; each is run on tuning.scenario (ATE, MTE), judged on the whole
+# tuning.robustness set, and, if it passes, given both margins of `margins`. The ranges
+# hold the config's point and reach well past where the loops fail (the studies: rates
+# <= 3x, beta <= 3 m/s; a hand-tuned PID at kp ~ 1e6 N/m, kd ~ 3.5e3 N s/m).
+comparison:
+  seed: 1
+  samples: 11
+  matched_delay_margins: [0.0005, 0.001, 0.0015, 0.002]   # s
+  families:
+    SMRAC:
+      rate_scale: {keys: [controllers.common.adaptation_rate_scale], range: [0.1, 10.0]}
+      k0_initial: {keys: [controllers.common.initial_gains.k0], range: [3000.0, 100000.0]}    # N/m
+      k1_initial: {keys: [controllers.common.initial_gains.k1], range: [100.0, 3000.0]}       # N s/m
+      leakage_k0_k1: {keys: [controllers.common.leakage.k0, controllers.common.leakage.k1], range: [0.01, 1.0]}  # 1/s
+    DASCS:
+      alpha: {keys: [controllers.DASCS.alpha], range: [0.5, 50.0]}                            # 1/s
+      beta: {keys: [controllers.DASCS.beta], range: [0.1, 10.0]}                              # m/s
+      rate_scale: {keys: [controllers.common.adaptation_rate_scale], range: [0.1, 10.0]}
+    PID:
+      kp: {keys: [controllers.PID.kp], range: [10000.0, 1.0e+7]}                              # N/m
+      ki: {keys: [controllers.PID.ki], range: [1000.0, 1.0e+8]}                               # N/(m s)
+      kd: {keys: [controllers.PID.kd], range: [30.0, 30000.0]}                                # N s/m
+    PID_FF:
+      kp: {keys: [controllers.PID_FF.kp], range: [10000.0, 1.0e+7]}
+      ki: {keys: [controllers.PID_FF.ki], range: [1000.0, 1.0e+8]}
+      kd: {keys: [controllers.PID_FF.kd], range: [30.0, 30000.0]}
 
 # Studies: where the paper's claims hold (`snakemake --cores 2 studies`; not part of `all`;
 # docs/studies.md). A key is a dotted path into the config (under

@@ -408,6 +408,33 @@ properties:
         required: [start]
         properties:
           start: {$ref: "#/$defs/positive", description: "first factor on the commanded force tried"}
+  comparison:
+    description: "optional: the fair comparison of `dascs-repro compare` (dascs_repro.search.comparison)"
+    type: object
+    additionalProperties: false
+    required: [seed, samples, matched_delay_margins, families]
+    properties:
+      seed: {type: integer, minimum: 0, description: "seed of the Latin-hypercube samples (family k: seed + k)"}
+      samples: {type: integer, minimum: 1, maximum: 1000, description: "candidates per family besides the config's own point"}
+      matched_delay_margins:
+        description: "s, the delay margins at which the families' best ATEs are set side by side"
+        type: array
+        minItems: 1
+        items: {$ref: "#/$defs/positive"}
+      families:
+        description: "controller of the config -> its parameters searched: name -> {keys: dotted config keys set to the value, range: [low, high], searched on a log scale}"
+        type: object
+        minProperties: 1
+        additionalProperties:
+          type: object
+          minProperties: 1
+          additionalProperties:
+            type: object
+            additionalProperties: false
+            required: [keys, range]
+            properties:
+              keys: {type: array, minItems: 1, items: {type: string}}
+              range: {type: array, minItems: 2, maxItems: 2, items: {$ref: "#/$defs/positive"}}
   studies:
     description: "optional: studies of where the paper's claims hold (`snakemake studies`, not part of `all`); a key is a dotted path into the config (under plant, solver, controllers) or into the base scenario"
     type: object

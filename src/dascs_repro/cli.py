@@ -121,6 +121,25 @@ def _margins(args) -> None:
             print(f"{controller:8s} {margin} margin: {shown}")
 
 
+def _compare(args) -> None:
+    from dascs_repro.atomic import atomic_output
+    from dascs_repro.outputs.comparison_figure import write_comparison_outputs
+    from dascs_repro.search.comparison import check_comparison, compare
+
+    config = load_config(args.config)
+    check_comparison(config)
+    out = Path(args.out)
+    table, record = compare(config, workers=args.workers, executor=args.executor,
+                            checkpoint=out.with_suffix(".evaluations.jsonl"))
+    with atomic_output(out.with_suffix(".json")) as tmp:
+        tmp.write_text(json.dumps(record, indent=2, sort_keys=True) + "\n")
+    with atomic_output(out) as tmp:
+        table.to_csv(tmp, index=False)
+    write_comparison_outputs(table, config["comparison"]["matched_delay_margins"], out.parent)
+    print(f"wrote {out}, {out.with_suffix('.json')} and the fronts in {out.parent}; "
+          f"commit {out.name} to docs/ to make it the README's")
+
+
 def _validate(args) -> None:
     load_config(args.config)
     print(f"{args.config}: valid")
@@ -311,6 +330,14 @@ def _parser() -> argparse.ArgumentParser:
     _executor_arguments(p)
     p.add_argument("--out", default="results/margins/margins.json")
     p.set_defaults(func=_margins)
+
+    p = sub.add_parser("compare", help="the fair comparison: every family of config "
+                       "`comparison` at its best for the same robustness "
+                       "(dascs_repro.search.comparison)")
+    p.add_argument("--config", default="config/config.yaml")
+    _executor_arguments(p)
+    p.add_argument("--out", default="results/comparison/comparison_front.csv")
+    p.set_defaults(func=_compare)
 
     p = sub.add_parser("validate", help="check a config file and exit")
     p.add_argument("--config", default="config/config.yaml")

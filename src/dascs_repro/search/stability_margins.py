@@ -34,7 +34,7 @@ from dascs_repro.search.harness import Checkpoint, Progress, Search
 from dascs_repro.search.objective import judged_run
 
 __all__ = ["MARGINS", "BRACKET_FACTOR", "MAX_BRACKET_STEPS", "Bisection", "survives",
-           "stability_margins"]
+           "bisect_margins", "stability_margins", "margin_settings"]
 
 #: margin name -> the plant key it moves.
 MARGINS = {"delay": "plant.actuator_time_constant", "gain": "plant.actuator_gain"}
@@ -105,31 +105,44 @@ def survives(args) -> str:
     return run.failure
 
 
+def bisect_margins(subjects: dict, margins, spec: dict, search: Search, progress: Progress,
+                   part: str = "margin searches finished") -> dict:
+    """Every margin of ``margins`` for each subject ``{label: (config, controller)}``:
+    ``{label: {margin: Bisection.result()}}``. All bisections advance together, one round
+    one batch of ``search``; ``spec`` is the config's ``margins`` block."""
+    searches = {(s, m): Bisection(spec[m]["start"], spec["tolerance"])
+                for s in subjects for m in margins}
+    rounds = 0
+    while active := [k for k, b in searches.items() if not b.done]:
+        values = [searches[k].next_value() for k in active]
+        verdicts = search.map(survives, [(*subjects[s], MARGINS[m], v)
+                                         for (s, m), v in zip(active, values)])
+        for key, value, failure in zip(active, values, verdicts):
+            searches[key].record(value, failure)
+        rounds += 1
+        done = sum(b.done for b in searches.values())
+        open_ones = [(k, b) for k, b in searches.items() if not b.done][:4]
+        progress(part, done, len(searches), f"round {rounds}; " + "; ".join(
+            f"{s} {m} {_shown(b)}" for (s, m), b in open_ones))
+    return {s: {m: searches[(s, m)].result() for m in margins} for s in subjects}
+
+
 def stability_margins(config: dict, controllers, margins=tuple(MARGINS), workers: int = 2,
                       executor: str = "local", checkpoint=None, stream=sys.stderr) -> dict:
     """Every margin of :data:`MARGINS` in ``margins`` for each controller: ``{controller:
     {margin: Bisection.result()}}``, and the settings they were measured with."""
     spec = config["margins"]
-    searches = {(c, m): Bisection(spec[m]["start"], spec["tolerance"])
-                for c in controllers for m in margins}
-    progress, rounds = Progress(stream), 0
     with open_executor(executor, workers) as pool:
-        search = Search(pool, Checkpoint(checkpoint))
-        while active := [k for k, b in searches.items() if not b.done]:
-            values = [searches[k].next_value() for k in active]
-            verdicts = search.map(survives, [(config, c, MARGINS[m], v)
-                                             for (c, m), v in zip(active, values)])
-            for key, value, failure in zip(active, values, verdicts):
-                searches[key].record(value, failure)
-            rounds += 1
-            done = sum(b.done for b in searches.values())
-            progress("margin searches finished", done, len(searches),
-                     f"round {rounds}; " + "; ".join(
-                         f"{c} {m} {_shown(b)}" for (c, m), b in searches.items()))
-    return {"settings": {"scenario": spec["scenario"], "duration_s": spec["duration"],
-                         "tolerance": spec["tolerance"], "keys": {m: MARGINS[m] for m in margins},
-                         "judged_by": "tuning.growth_check"},
-            "margins": {c: {m: searches[(c, m)].result() for m in margins} for c in controllers}}
+        found = bisect_margins({c: (config, c) for c in controllers}, margins, spec,
+                               Search(pool, Checkpoint(checkpoint)), Progress(stream))
+    return {"settings": margin_settings(spec, margins), "margins": found}
+
+
+def margin_settings(spec: dict, margins) -> dict:
+    """What a margin record was measured with (config ``margins``)."""
+    return {"scenario": spec["scenario"], "duration_s": spec["duration"],
+            "tolerance": spec["tolerance"], "keys": {m: MARGINS[m] for m in margins},
+            "judged_by": "tuning.growth_check"}
 
 
 def _shown(b: Bisection) -> str:

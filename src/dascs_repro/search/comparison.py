@@ -1,0 +1,202 @@
+"""The fair comparison (issue 24): every controller family at its best for the same
+robustness, searched alike (config ``comparison``; `make compare`).
+
+For each family (a controller of the config and the parameters of its own that the
+config lists, each on a log range) the candidates are the config's own point and
+``comparison.samples`` seeded Latin-hypercube points of those ranges. Every candidate is
+measured the same way, in three phases through the search harness (parallel,
+checkpointed, with a progress line):
+
+1. the nominal scenario (``tuning.scenario``): ATE = mean over the legs of mean |q_e|,
+   MTE = max over the legs of max |q_e| (mm; also after the payload), and whether it
+   passes the whole robustness set of the tuning (``tuning.robustness`` judged by
+   ``tuning.growth_check``);
+2. the delay margin of each robust candidate, 3. its gain margin
+   (:func:`~dascs_repro.search.stability_margins.bisect_margins`, config ``margins``).
+
+:func:`front` marks, per family, the robust candidates no other robust candidate of the
+family beats in both ATE and delay margin (a Pareto front); :func:`matched` is each
+family's best ATE among robust candidates with at least a given delay margin.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import sys
+
+import numpy as np
+import pandas as pd
+from scipy.stats import qmc
+
+from dascs_repro.config.overrides import apply_overrides
+from dascs_repro.config.resolve import run_config
+from dascs_repro.search.executors import open_executor
+from dascs_repro.search.harness import Checkpoint, Progress, Search
+from dascs_repro.search.objective import judged_run, member_scenarios, run_member
+from dascs_repro.search.stability_margins import bisect_margins, margin_settings
+
+__all__ = ["COLUMNS", "check_comparison", "candidates", "candidate_config", "nominal_and_robust", "compare",
+           "front", "matched"]
+
+#: The columns of comparison_front.csv (docs/data-contracts.md).
+COLUMNS = ["controller", "candidate", "overrides", "robust", "ate_mm", "mte_mm",
+           "delay_margin_s", "gain_margin", "on_front", "ate_after_mm", "mte_after_mm",
+           "failure"]
+_QE = [f"qe{i}" for i in range(1, 7)]
+
+
+def check_comparison(config: dict) -> None:
+    """Refuse, before any run, a comparison whose family is not a controller of the
+    config, or whose key does not lead to a value of the config, or whose range is not
+    low < high."""
+    from dascs_repro.errors import ConfigError
+    for section in ("comparison", "margins", "tuning"):
+        if section not in config:
+            raise ConfigError(f"the config has no `{section}` section (config/config.yaml "
+                              "shows one)")
+    known = [c for c in config["controllers"] if c != "common"]
+    for controller, params in config["comparison"]["families"].items():
+        where = f"comparison.families.{controller}"
+        if controller not in known:
+            raise ConfigError(f"config key `{where}`: {controller!r} is not a controller of "
+                              f"`controllers` (known: {', '.join(known)})")
+        for name, param in params.items():
+            low, high = param["range"]
+            if not low < high:
+                raise ConfigError(f"config key `{where}.{name}.range`: low {low} must be "
+                                  f"below high {high}")
+            for key in param["keys"]:
+                node = config
+                for part in key.split("."):
+                    if not isinstance(node, dict) or part not in node:
+                        raise ConfigError(f"config key `{where}.{name}.keys`: {key!r} is not "
+                                          "a key of the config")
+                    node = node[part]
+
+
+def candidates(config: dict) -> list[tuple[str, int, dict]]:
+    """``(controller, index, overrides)`` of every candidate: per family, index 0 is the
+    config's own point (no override), then ``comparison.samples`` Latin-hypercube points
+    on the log ranges (seeded by ``comparison.seed`` and the family's order)."""
+    spec = config["comparison"]
+    found = []
+    for k, (controller, params) in enumerate(spec["families"].items()):
+        found.append((controller, 0, {}))
+        names = list(params)
+        unit = qmc.LatinHypercube(d=len(names), seed=spec["seed"] + k).random(spec["samples"])
+        for i, row in enumerate(unit, start=1):
+            overrides = {}
+            for name, u in zip(names, row):
+                low, high = params[name]["range"]
+                value = float(math.exp(math.log(low) + u * (math.log(high) - math.log(low))))
+                overrides.update({key: value for key in params[name]["keys"]})
+            found.append((controller, i, overrides))
+    return found
+
+
+def candidate_config(config: dict, overrides: dict) -> dict:
+    """The config a candidate runs with."""
+    return apply_overrides(config, overrides, "comparison.candidate")
+
+
+def nominal_and_robust(args) -> dict:
+    """Phase 1 of one candidate: its errors on the nominal scenario and its verdict on
+    the rest of the robustness set (stopping at the first member that fails)."""
+    config, controller = args
+    tuning, growth = config["tuning"], config["tuning"]["growth_check"]
+    rc = run_config(config, tuning["scenario"], controller)
+    run = judged_run(rc, growth["window"], growth, config["metrics"]["effort_cutoff_hz"])
+    if run.series is None:
+        return {"robust": False, "failure": f"nominal: {run.failure}"}
+    qe = np.abs(run.series[_QE].to_numpy()) * 1000.0
+    after = run.series["t"].to_numpy() >= (rc["payload"] or {}).get("time", math.inf)
+    errors = {"ate_mm": float(qe.mean(axis=0).mean()), "mte_mm": float(qe.max()),
+              "ate_after_mm": float(qe[after].mean(axis=0).mean()) if after.any() else None,
+              "mte_after_mm": float(qe[after].max()) if after.any() else None}
+    failure = f"nominal: {run.failure}" if run.failure else ""
+    for name, scenario in member_scenarios(config).items():
+        if failure:
+            break
+        if name != "nominal":
+            result = run_member(config, name, scenario, controller)
+            failure = f"{name}: {result.failure}" if result.failure else ""
+    return {**errors, "robust": not failure, "failure": failure}
+
+
+def compare(config: dict, workers: int = 2, executor: str = "local", checkpoint=None,
+            stream=sys.stderr) -> tuple[pd.DataFrame, dict]:
+    """Every candidate measured; the table of :data:`COLUMNS` and the record (settings and
+    every margin bisection's runs)."""
+    found = candidates(config)
+    labels = [f"{c}/{i}" for c, i, _ in found]
+    configs = {label: candidate_config(config, o) for label, (_, _, o) in zip(labels, found)}
+    progress = Progress(stream)
+    rows = []
+    with open_executor(executor, workers) as pool:
+        search = Search(pool, Checkpoint(checkpoint))
+
+        def show(i, result):
+            rows.append(result)
+            robust = [r["ate_mm"] for r in rows if r["robust"]]
+            progress("candidates on the robustness set", len(rows), len(found),
+                     f"{len(robust)} robust" + (f", least ATE {min(robust):.4g} mm"
+                                                if robust else ""))
+
+        search.map(nominal_and_robust, [(configs[label], c) for label, (c, _, _)
+                                        in zip(labels, found)], on_result=show)
+        robust = {label: (configs[label], c) for label, (c, _, _), r in zip(labels, found, rows)
+                  if r["robust"]}
+        margins = {}
+        for margin in ("delay", "gain"):
+            done = bisect_margins(robust, (margin,), config["margins"], search, progress,
+                                  f"{margin} margins of the robust candidates")
+            for label, result in done.items():
+                margins.setdefault(label, {})[margin] = result[margin]
+    table = pd.DataFrame([{
+        "controller": c, "candidate": i, "overrides": json.dumps(o, sort_keys=True),
+        "robust": r["robust"], "ate_mm": r.get("ate_mm"), "mte_mm": r.get("mte_mm"),
+        "delay_margin_s": margins.get(label, {}).get("delay", {}).get("margin"),
+        "gain_margin": margins.get(label, {}).get("gain", {}).get("margin"),
+        "ate_after_mm": r.get("ate_after_mm"), "mte_after_mm": r.get("mte_after_mm"),
+        "failure": r["failure"]} for label, (c, i, o), r in zip(labels, found, rows)])
+    table["on_front"] = front(table)
+    record = {"settings": {"comparison": config["comparison"],
+                           "margins": margin_settings(config["margins"], ("delay", "gain")),
+                           "robustness": config["tuning"]["robustness"]},
+              "margins": margins}
+    return table[COLUMNS], record
+
+
+def front(table: pd.DataFrame) -> pd.Series:
+    """Per controller, the robust candidates with a delay margin that no other such
+    candidate beats in both ATE (lower) and delay margin (higher, or equal with a lower
+    ATE)."""
+    on = pd.Series(False, index=table.index)
+    ok = table[table["robust"] & table["delay_margin_s"].notna()]
+    for _, family in ok.groupby("controller"):
+        for i, row in family.iterrows():
+            others = family.drop(index=i)
+            beaten = ((others["ate_mm"] <= row["ate_mm"])
+                      & (others["delay_margin_s"] >= row["delay_margin_s"])
+                      & ((others["ate_mm"] < row["ate_mm"])
+                         | (others["delay_margin_s"] > row["delay_margin_s"]))).any()
+            on[i] = not beaten
+    return on
+
+
+def matched(table: pd.DataFrame, delay_margins) -> pd.DataFrame:
+    """Each controller's least ATE (and that candidate's MTE, and its index) among robust
+    candidates whose delay margin is at least each of ``delay_margins`` (s); NaN where
+    none has it."""
+    rows = []
+    for controller, family in table[table["robust"]].groupby("controller", sort=False):
+        row = {"controller": controller}
+        for d in delay_margins:
+            ok = family[family["delay_margin_s"] >= d]
+            best = ok.loc[ok["ate_mm"].idxmin()] if len(ok) else None
+            row[f"ate_mm@{d * 1e3:g}ms"] = None if best is None else best["ate_mm"]
+            row[f"mte_mm@{d * 1e3:g}ms"] = None if best is None else best["mte_mm"]
+            row[f"candidate@{d * 1e3:g}ms"] = None if best is None else int(best["candidate"])
+        rows.append(row)
+    return pd.DataFrame(rows)

@@ -1,0 +1,107 @@
+"""The fair comparison (issue 24): candidates, fronts, matched margins, a tiny run."""
+
+from __future__ import annotations
+
+import copy
+import json
+import math
+
+import pandas as pd
+import pytest
+
+from dascs_repro.errors import ConfigError
+from dascs_repro.search.comparison import (COLUMNS, candidate_config, candidates,
+                                           check_comparison, compare, front, matched)
+
+
+def test_candidates_are_the_config_point_then_seeded_samples_inside_the_log_ranges(config):
+    found = candidates(config)
+    families = config["comparison"]["families"]
+    n = config["comparison"]["samples"]
+    assert len(found) == len(families) * (n + 1)
+    assert found == candidates(copy.deepcopy(config))          # seeded
+    for controller, params in families.items():
+        own = [(i, o) for c, i, o in found if c == controller]
+        assert own[0] == (0, {}) and [i for i, _ in own] == list(range(n + 1))
+        for _, overrides in own[1:]:
+            for param in params.values():
+                values = {overrides[k] for k in param["keys"]}
+                assert len(values) == 1                        # one value for all its keys
+                low, high = param["range"]
+                assert low <= values.pop() <= high
+    # a candidate's config has its values, and nothing else moved
+    controller, _, overrides = found[1]
+    cfg = candidate_config(config, overrides)
+    key = next(iter(overrides))
+    node = cfg
+    for part in key.split("."):
+        node = node[part]
+    assert node == overrides[key] and cfg["plant"] == config["plant"]
+
+
+@pytest.mark.parametrize("change, message", [
+    (lambda c: c["families"].update(Nobody={"kp": {"keys": ["controllers.PID.kp"],
+                                                    "range": [1.0, 2.0]}}),
+     "`comparison.families.Nobody`: 'Nobody' is not a controller"),
+    (lambda c: c["families"]["PID"]["kp"].update(keys=["controllers.PID.kq"]),
+     "'controllers.PID.kq' is not a key of the config"),
+    (lambda c: c["families"]["PID"]["kp"].update(range=[5.0, 1.0]),
+     "`comparison.families.PID.kp.range`: low 5.0 must be below high 1.0"),
+])
+def test_a_bad_family_is_refused_before_any_run(config, change, message):
+    cfg = copy.deepcopy(config)
+    change(cfg["comparison"])
+    with pytest.raises(ConfigError, match=message.replace("(", r"\(").replace(".", r"\.")):
+        check_comparison(cfg)
+
+
+def _table(rows):
+    return pd.DataFrame(rows, columns=["controller", "candidate", "robust", "ate_mm",
+                                       "mte_mm", "delay_margin_s"])
+
+
+def test_the_front_keeps_the_candidates_no_other_beats_in_both_ate_and_margin():
+    table = _table([
+        ("A", 0, True, 0.10, 1.0, 1e-3),    # front: least ATE
+        ("A", 1, True, 0.20, 1.0, 2e-3),    # front: largest margin
+        ("A", 2, True, 0.25, 1.0, 1.5e-3),  # beaten by 1 in both
+        ("A", 3, False, 0.01, 1.0, None),   # not robust
+        ("A", 4, True, 0.10, 1.0, 1e-3),    # a tie with 0: neither beats the other
+        ("B", 0, True, 0.30, 1.0, 0.5e-3),  # its own family's front
+    ])
+    assert front(table).tolist() == [True, True, False, False, True, True]
+
+
+def test_matched_margins_take_the_least_ate_at_or_above_each_margin():
+    table = _table([("A", 0, True, 0.10, 0.5, 1e-3), ("A", 1, True, 0.20, 0.7, 2e-3),
+                    ("A", 2, False, 0.01, 0.1, 3e-3), ("B", 0, True, 0.30, 0.9, 0.5e-3)])
+    best = matched(table, [0.5e-3, 1.5e-3]).set_index("controller")
+    assert best.loc["A", "ate_mm@0.5ms"] == 0.10 and best.loc["A", "ate_mm@1.5ms"] == 0.20
+    assert best.loc["A", "mte_mm@1.5ms"] == 0.7 and best.loc["A", "candidate@1.5ms"] == 1
+    assert best.loc["B", "ate_mm@0.5ms"] == 0.30 and pd.isna(best.loc["B", "ate_mm@1.5ms"])
+
+
+@pytest.mark.slow
+def test_a_tiny_comparison_measures_every_candidate_and_the_margins_of_the_robust(config,
+                                                                                tmp_path):
+    """Two PID candidates on 0.4 s runs: the table has every column, a robust candidate
+    has both margins and errors from its nominal run, and a rerun over the checkpoint
+    gives the same table without simulating."""
+    cfg = copy.deepcopy(config)
+    cfg["scenarios"]["paper"].update(duration=0.4)
+    cfg["tuning"]["robustness"] = {"nominal": {}, "rest_start": {"initial_condition": "rest"}}
+    cfg["margins"].update(duration=0.4, tolerance=0.5)
+    cfg["comparison"].update(samples=1, families={"PID": cfg["comparison"]["families"]["PID"]})
+    table, record = compare(cfg, workers=1, checkpoint=tmp_path / "c.jsonl")
+    assert list(table.columns) == COLUMNS and len(table) == 2
+    robust = table[table["robust"]]
+    assert len(robust) >= 1
+    for _, row in robust.iterrows():
+        assert row["delay_margin_s"] > 0 and row["gain_margin"] > 0
+        assert 0 < row["ate_mm"] <= row["mte_mm"]
+        runs = record["margins"][f"PID/{row['candidate']}"]["delay"]["runs"]
+        assert any(not r["failure"] for r in runs) and any(r["failure"] for r in runs)
+    assert json.loads(table.loc[0, "overrides"]) == {}
+    again, _ = compare(cfg, workers=1, checkpoint=tmp_path / "c.jsonl")
+    pd.testing.assert_frame_equal(table, again)
+    assert not math.isnan(table.loc[0, "ate_mm"])
