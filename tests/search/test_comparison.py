@@ -84,24 +84,44 @@ def test_matched_margins_take_the_least_ate_at_or_above_each_margin():
 @pytest.mark.slow
 def test_a_tiny_comparison_measures_every_candidate_and_the_margins_of_the_robust(config,
                                                                                 tmp_path):
-    """Two PID candidates on 0.4 s runs: the table has every column, a robust candidate
-    has both margins and errors from its nominal run, and a rerun over the checkpoint
-    gives the same table without simulating."""
+    """Two PID candidates and two of a controller from outside the package (the
+    sliding-mode example of issue 28, a family by config alone) on 0.4 s runs: the table
+    has every column, a robust candidate has both margins and errors from its nominal
+    run, and a rerun over the checkpoint gives the same table."""
     cfg = copy.deepcopy(config)
     cfg["scenarios"]["paper"].update(duration=0.4)
     cfg["tuning"]["robustness"] = {"nominal": {}, "rest_start": {"initial_condition": "rest"}}
     cfg["margins"].update(duration=0.4, tolerance=0.5)
-    cfg["comparison"].update(samples=1, families={"PID": cfg["comparison"]["families"]["PID"]})
+    sliding = {"k": {"keys": ["controllers.SlidingMode.k"], "range": [300.0, 3000.0]}}
+    cfg["comparison"].update(samples=1, families={"PID": cfg["comparison"]["families"]["PID"],
+                                                  "SlidingMode": sliding})
+    check_comparison(cfg)
     table, record = compare(cfg, workers=1, checkpoint=tmp_path / "c.jsonl")
-    assert list(table.columns) == COLUMNS and len(table) == 2
+    assert list(table.columns) == COLUMNS and len(table) == 4
+    assert table["controller"].tolist() == ["PID", "PID", "SlidingMode", "SlidingMode"]
     robust = table[table["robust"]]
     assert len(robust) >= 1
     for _, row in robust.iterrows():
         assert row["delay_margin_s"] > 0 and row["gain_margin"] > 0
         assert 0 < row["ate_mm"] <= row["mte_mm"]
-        runs = record["margins"][f"PID/{row['candidate']}"]["delay"]["runs"]
+        runs = record["margins"][f"{row['controller']}/{row['candidate']}"]["delay"]["runs"]
         assert any(not r["failure"] for r in runs) and any(r["failure"] for r in runs)
     assert json.loads(table.loc[0, "overrides"]) == {}
     again, _ = compare(cfg, workers=1, checkpoint=tmp_path / "c.jsonl")
     pd.testing.assert_frame_equal(table, again)
     assert not math.isnan(table.loc[0, "ate_mm"])
+
+
+def test_the_outputs_render_from_the_table_alone(tmp_path):
+    """fronts.png/.pdf and the matched table from a comparison_front.csv, read back as
+    the pipeline reads the committed one; the baselines say they are not in the paper."""
+    from dascs_repro.outputs.comparison_figure import write_comparison_outputs
+    table = _table([("SMRAC", 0, True, 0.10, 0.6, 1e-3), ("SMRAC", 1, True, 0.2, 0.7, 2e-3),
+                    ("PID", 0, True, 1.1, 3.9, 3e-3), ("PID", 1, False, 0.05, 0.2, None)])
+    table["on_front"] = front(table)
+    table.to_csv(tmp_path / "front.csv", index=False)
+    write_comparison_outputs(pd.read_csv(tmp_path / "front.csv"), [1e-3, 2.5e-3], tmp_path)
+    assert (tmp_path / "fronts.png").stat().st_size > 0 and (tmp_path / "fronts.pdf").exists()
+    text = (tmp_path / "matched.md").read_text()
+    assert "| SMRAC | 0.1 (0.6), #0 | – |" in text
+    assert "| PID (not in the paper) | 1.1 (3.9), #0 | 1.1 (3.9), #0 |" in text
