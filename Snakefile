@@ -27,6 +27,7 @@ include: "workflow/rules/audit.smk"
 include: "workflow/rules/baselines.smk"
 include: "workflow/rules/studies.smk"
 include: "workflow/rules/calibration.smk"
+include: "workflow/rules/comparison.smk"
 include: "workflow/rules/summary.smk"
 
 

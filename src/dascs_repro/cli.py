@@ -123,7 +123,8 @@ def _margins(args) -> None:
 
 def _compare(args) -> None:
     from dascs_repro.atomic import atomic_output
-    from dascs_repro.outputs.comparison_figure import write_comparison_outputs
+    from dascs_repro.outputs.comparison_figure import matched_markdown
+    from dascs_repro.analysis.fronts import matched
     from dascs_repro.search.comparison import check_comparison, compare
 
     config = load_config(args.config)
@@ -135,9 +136,11 @@ def _compare(args) -> None:
         tmp.write_text(json.dumps(record, indent=2, sort_keys=True) + "\n")
     with atomic_output(out) as tmp:
         table.to_csv(tmp, index=False)
-    write_comparison_outputs(table, config["comparison"]["matched_delay_margins"], out.parent)
-    print(f"wrote {out}, {out.with_suffix('.json')} and the fronts in {out.parent}; "
-          f"commit {out.name} to docs/ to make it the README's")
+    margins = config["comparison"]["matched_delay_margins"]
+    print(matched_markdown(matched(table, margins), margins))
+    print(f"wrote {out} and {out.with_suffix('.json')}; copy {out.name} to docs/ and run "
+          "`make reproduce` to render its fronts (results/comparison/) and put them in the "
+          "report")
 
 
 def _validate(args) -> None:

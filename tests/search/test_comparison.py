@@ -10,8 +10,9 @@ import pandas as pd
 import pytest
 
 from dascs_repro.errors import ConfigError
+from dascs_repro.analysis.fronts import front, matched
 from dascs_repro.search.comparison import (COLUMNS, candidate_config, candidates,
-                                           check_comparison, compare, front, matched)
+                                           check_comparison, compare)
 
 
 def test_candidates_are_the_config_point_then_seeded_samples_inside_the_log_ranges(config):

@@ -104,6 +104,18 @@ def figure_files(scenario):
             for ext in ("pdf", "png")]
 
 
+#: The committed run of the fair comparison (make compare; docs/comparison.md).
+COMPARISON_FRONT = "docs/comparison_front.csv"
+
+
+def comparison_outputs():
+    """The comparison's figure and table, once a run of it is committed."""
+    if "comparison" not in config or not Path(COMPARISON_FRONT).is_file():
+        return []
+    return [f"results/comparison/{f}" for f in ("fronts.png", "fronts.pdf", "matched.md",
+                                                 "matched.csv")]
+
+
 def all_outputs():
     outputs = [f"results/audit/paper_audit{s}" for s in (".json", ".md", "_claims.json")]
     for s in SCENARIOS:
@@ -113,7 +125,8 @@ def all_outputs():
         outputs += figure_files(s)
     if claim_scenarios():
         outputs.append("results/summary.md")
-    return outputs + ["paper_figures/mechanism.pdf", "paper_figures/mechanism.png"]
+    return outputs + comparison_outputs() + ["paper_figures/mechanism.pdf",
+                                             "paper_figures/mechanism.png"]
 
 
 def run_files(scenario, controller):

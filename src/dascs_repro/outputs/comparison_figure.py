@@ -13,7 +13,7 @@ import pandas as pd
 from dascs_repro.atomic import atomic_output
 from dascs_repro.outputs.plotstyle import (controller_colors, legend_label, new_figure, save,
                                            style_context)
-from dascs_repro.search.comparison import matched
+from dascs_repro.analysis.fronts import matched
 
 __all__ = ["fronts_figure", "matched_markdown", "write_comparison_outputs"]
 

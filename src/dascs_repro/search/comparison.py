@@ -14,9 +14,7 @@ checkpointed, with a progress line):
 2. the delay margin of each robust candidate, 3. its gain margin
    (:func:`~dascs_repro.search.stability_margins.bisect_margins`, config ``margins``).
 
-:func:`front` marks, per family, the robust candidates no other robust candidate of the
-family beats in both ATE and delay margin (a Pareto front); :func:`matched` is each
-family's best ATE among robust candidates with at least a given delay margin.
+The fronts and the matched-margin table are :mod:`dascs_repro.analysis.fronts`.
 """
 
 from __future__ import annotations
@@ -29,6 +27,7 @@ import numpy as np
 import pandas as pd
 from scipy.stats import qmc
 
+from dascs_repro.analysis.fronts import front
 from dascs_repro.config.overrides import apply_overrides
 from dascs_repro.config.resolve import run_config
 from dascs_repro.search.executors import open_executor
@@ -36,8 +35,8 @@ from dascs_repro.search.harness import Checkpoint, Progress, Search
 from dascs_repro.search.objective import judged_run, member_scenarios, run_member
 from dascs_repro.search.stability_margins import bisect_margins, margin_settings
 
-__all__ = ["COLUMNS", "check_comparison", "candidates", "candidate_config", "nominal_and_robust", "compare",
-           "front", "matched"]
+__all__ = ["COLUMNS", "check_comparison", "candidates", "candidate_config",
+           "nominal_and_robust", "compare"]
 
 #: The columns of comparison_front.csv (docs/data-contracts.md).
 COLUMNS = ["controller", "candidate", "overrides", "robust", "ate_mm", "mte_mm",
@@ -166,37 +165,3 @@ def compare(config: dict, workers: int = 2, executor: str = "local", checkpoint=
                            "robustness": config["tuning"]["robustness"]},
               "margins": margins}
     return table[COLUMNS], record
-
-
-def front(table: pd.DataFrame) -> pd.Series:
-    """Per controller, the robust candidates with a delay margin that no other such
-    candidate beats in both ATE (lower) and delay margin (higher, or equal with a lower
-    ATE)."""
-    on = pd.Series(False, index=table.index)
-    ok = table[table["robust"] & table["delay_margin_s"].notna()]
-    for _, family in ok.groupby("controller"):
-        for i, row in family.iterrows():
-            others = family.drop(index=i)
-            beaten = ((others["ate_mm"] <= row["ate_mm"])
-                      & (others["delay_margin_s"] >= row["delay_margin_s"])
-                      & ((others["ate_mm"] < row["ate_mm"])
-                         | (others["delay_margin_s"] > row["delay_margin_s"]))).any()
-            on[i] = not beaten
-    return on
-
-
-def matched(table: pd.DataFrame, delay_margins) -> pd.DataFrame:
-    """Each controller's least ATE (and that candidate's MTE, and its index) among robust
-    candidates whose delay margin is at least each of ``delay_margins`` (s); NaN where
-    none has it."""
-    rows = []
-    for controller, family in table[table["robust"]].groupby("controller", sort=False):
-        row = {"controller": controller}
-        for d in delay_margins:
-            ok = family[family["delay_margin_s"] >= d]
-            best = ok.loc[ok["ate_mm"].idxmin()] if len(ok) else None
-            row[f"ate_mm@{d * 1e3:g}ms"] = None if best is None else best["ate_mm"]
-            row[f"mte_mm@{d * 1e3:g}ms"] = None if best is None else best["mte_mm"]
-            row[f"candidate@{d * 1e3:g}ms"] = None if best is None else int(best["candidate"])
-        rows.append(row)
-    return pd.DataFrame(rows)
