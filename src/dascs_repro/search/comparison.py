@@ -94,9 +94,18 @@ def candidates(config: dict) -> list[tuple[str, int, dict]]:
     return found
 
 
+#: Config sections a candidate's runs never read: left out of its jobs, so that editing
+#: them (a study, the comparison's own sample count) keeps the checkpoint valid.
+UNUSED_SECTIONS = ("studies", "comparison", "study_batch_size")
+
+
 def candidate_config(config: dict, overrides: dict) -> dict:
-    """The config a candidate runs with."""
-    return apply_overrides(config, overrides, "comparison.candidate")
+    """The config a candidate runs with: ``config`` with its overrides, and of the
+    scenarios only those its runs vary (``tuning.scenario``, ``margins.scenario``)."""
+    used = {config["tuning"]["scenario"], config["margins"]["scenario"]}
+    lean = {k: v for k, v in config.items() if k not in UNUSED_SECTIONS}
+    lean["scenarios"] = {name: config["scenarios"][name] for name in sorted(used)}
+    return apply_overrides(lean, overrides, "comparison.candidate")
 
 
 def nominal_and_robust(args) -> dict:
