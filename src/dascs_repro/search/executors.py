@@ -17,10 +17,10 @@ the executor and the number of workers (:mod:`dascs_repro.search.harness`).
 A Dask worker that dies mid-search (a node lost, a job ended by the queue) loses no
 result: Dask's scheduler gives its evaluations to the other workers (``dask``: its nanny
 restarts it; ``slurm``: the cluster is adaptive with minimum = maximum = ``workers``,
-which may submit a job in its place, but does not always: seen in one run of two). An evaluation whose workers die
-``distributed.scheduler.allowed-failures`` times (Dask's default 3) fails the search with
-``KilledWorker``; every evaluation finished before it is in the checkpoint, and the search
-rerun with it goes on from there.
+which may submit a job in its place, but does not always: seen in one run of two). An
+evaluation whose workers die ``distributed.scheduler.allowed-failures`` times (Dask's
+default 3) fails the search with ``KilledWorker``; every evaluation finished before it is
+in the checkpoint, and the search rerun with it goes on from there.
 """
 
 from __future__ import annotations

@@ -286,7 +286,8 @@ def _stage3(config, search, pid, progress, max_passes) -> dict:
     start = time.perf_counter()
     best, best_j, history, passes, converged = coordinate_search(
         evaluate_pid, PID_START, tuple(PID_START), candidates=_pid_candidates,
-        max_passes=max_passes, report=lambda n, k, total, j, point: progress(f"stage 3 (PID) pass {n}, gain", k,
+        max_passes=max_passes,
+        report=lambda n, k, total, j, point: progress(f"stage 3 (PID) pass {n}, gain", k,
                                                       total, f"best J {j:.4g} mm; at {point}"))
     return {"pid": best, "pid_J": best_j, "stage3_passes": passes,
             "stage3_stopped_by_rule": converged, "stage3_wall_time_s": time.perf_counter() - start,
