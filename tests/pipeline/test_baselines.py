@@ -221,9 +221,10 @@ def test_config_and_version_changes_are_reported(setup, config):
     """Same numbers under a new gain and numpy: passes, and the report says what changed."""
     root, metrics = setup
     changed = copy.deepcopy(config)
-    # an integral rate: one no scenario overrides (paper_calibrated sets the initial gains)
-    rates = changed["controllers"]["common"]["integral_rates"]
-    rates["k0"] = 1.1 * rates["k0"] + 1.0
+    # an initial gain no scenario overrides (paper_calibrated sets k0(0), k1(0) and the
+    # rates)
+    initial = changed["controllers"]["common"]["initial_gains"]
+    initial["f"] = 1.1 * initial["f"] + 1.0
     changed["metrics"]["settling_hold"] += 0.5
     write_results(root, changed, metrics, versions={**VERSIONS, "numpy": "9.9.9"})
     result = compare(root, changed)
@@ -235,15 +236,15 @@ def test_config_and_version_changes_are_reported(setup, config):
             assert p.baseline_hash == p.now_hash and p.config_changes == ()
             continue
         assert p.baseline_hash != p.now_hash and not p.stale
-        assert p.config_changes == (f"common_gains.integral_rates.k0: "
-                                    f"{config['controllers']['common']['integral_rates']['k0']!r}"
-                                    f" -> {rates['k0']!r}",)
+        assert p.config_changes == (f"common_gains.initial_gains.f: "
+                                    f"{config['controllers']['common']['initial_gains']['f']!r}"
+                                    f" -> {initial['f']!r}",)
         assert p.version_changes == ("numpy: 2.4.6 -> 9.9.9",)
     assert result.metrics_settings_changes == (
         f"settling_hold: {config['metrics']['settling_hold']!r} -> "
         f"{changed['metrics']['settling_hold']!r}",)
     report = b.format_comparison(result)
-    assert "CONFIG CHANGED" in report and "common_gains.integral_rates.k0" in report
+    assert "CONFIG CHANGED" in report and "common_gains.initial_gains.f" in report
 
 
 def test_stale_results_fail_and_block_update(setup, config):
