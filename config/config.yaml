@@ -103,8 +103,8 @@ controllers:
       k0: 9.0e+12
       k1: 3.0e+7
       a: 1.0e+6
-      b: 8.1e+6
-      c: 100000.0
+      b: 2.43e+7
+      c: 300000.0
     proportional_rates:            # eta_2, gamma_2, lambda_2, mu_2, rho_2, sigma_2 of eq. (25)
       f: 10000.0
       k0: 9.0e+9
@@ -113,12 +113,13 @@ controllers:
       b: 27000.0
       c: 1000.0
     # Not in the paper: sigma-modification (Ioannou & Sun, Robust Adaptive Control, 8.4.1),
-    # g' = (eq. 25)' - sigma (g - g(0)), 1/s; 0 is the paper's law. (b's: 0.1 x 3, which
-    # the tuning record prints as 0.30000000000000004.)
+    # g' = (eq. 25)' - sigma (g - g(0)), 1/s; 0 is the paper's law. k0 and k1 get 0.1 /s
+    # since the retune over minutes (issue 23): without it they drift under noise until
+    # the sampled loop loses stability.
     leakage:
-      f: 0.001
-      k0: 0.0
-      k1: 0.0
+      f: 0.0
+      k0: 0.1
+      k1: 0.1
       a: 3.0
       b: 0.3
       c: 0.0
@@ -129,7 +130,7 @@ controllers:
     type: smrac                    # Seraji's decentralized MRAC, ref. [30]
   DASCS:
     type: dascs
-    # Stage 2 of `dascs-repro tune`: the least J (0.093 mm) of the alpha x beta grid whose
+    # Stage 2 of `dascs-repro tune`: the least J (0.080 mm) of the alpha x beta grid whose
     # eight neighbours are all stable (docs/tuning.md). The paper
     # requires alpha > 0, beta > 0 (type dascs; dascs_ablation admits 0).
     alpha: 5.0                     # eqs. (13)-(14), 1/s
@@ -229,6 +230,14 @@ scenarios:
       controllers.common.leakage.a: 0.0002517004598686325
       controllers.common.leakage.b: 0.0002517004598686325
       controllers.common.leakage.c: 0.0002517004598686325
+      # the integral rates the search's rate scale multiplied (the config's before the
+      # retune of issue 23), 1/s
+      controllers.common.integral_rates.f: 1000000.0
+      controllers.common.integral_rates.k0: 9000000000000.0
+      controllers.common.integral_rates.k1: 30000000.0
+      controllers.common.integral_rates.a: 1000000.0
+      controllers.common.integral_rates.b: 8100000.0
+      controllers.common.integral_rates.c: 100000.0
       # the integral rates times 87.7 us
       controllers.common.proportional_rates.f: 87.69211830512543
       controllers.common.proportional_rates.k0: 789229064.7461289
@@ -312,20 +321,36 @@ metrics:
   # scenario they begin 3 s after the payload.
   envelope_window: 1.0             # s
   trend_span: 4.0                  # s, a whole multiple >= 2 of envelope_window
+  # The control effort's high-frequency part (results/effort/, and the tuning's growth
+  # check): the forces above 50 Hz, five times the legs' 10 Hz servo design
+  # (controllers.common.initial_gains), so that the commanded motion (the 1 Hz circle and
+  # its harmonics) and the payload response lie below it, and the 100-170 Hz oscillation
+  # that grows before every divergence of these loops at 1-2 ms sampling lies above it.
+  effort_cutoff_hz: 50.0           # Hz
 
 # The robust objective of `dascs-repro tune` (docs/tuning.md): J is the
 # worst, over these variants of `scenario`, of the mean over the legs of RMS(q_e) in mm; a
 # run that fails, or grows by the growth check, makes J infinite.
 tuning:
   scenario: paper
-  robustness:                      # name: {scenario key (dotted path): value}
+  # name: {scenario key (dotted path): value}, in the order they run (an evaluation stops
+  # at the first member that fails): the short ones first. The two long members are what
+  # a servo meets over minutes: noise at twice the sample period for 90 s, and a drive lag
+  # for 60 s. With the previous gains (no leakage on k0, k1) both adaptive controllers
+  # failed them (noise: SMRAC at 57.6 s, DASCS at 47.2 s; lag: 41.6 s, 24.2 s) while every
+  # 30 s member passed; they replace the 30 s members (twice the sample period alone, 1 um
+  # of noise), which are milder in every respect.
+  robustness:
     nominal: {}
-    rest_start: {initial_condition: rest}          # the README's worked example starts so
+    rest_start: {initial_condition: rest}          # the worked example starts so
     rest_start_double_sample_period: {initial_condition: rest, sample_period: 0.002}
-    double_sample_period: {sample_period: 0.002, duration: 30.0}   # a sampling margin of 2
-    sensor_noise:                  # 1 um on the leg lengths, 1 mm/s on their rates, 30 s
-      sensor_noise: {position_std: 1.0e-6, velocity_std: 1.0e-3, seed: 1}
-      duration: 30.0
+    noise_double_sample_period:    # 3 um on the leg lengths, 3 mm/s on their rates, 2 T_s
+      sample_period: 0.002
+      sensor_noise: {position_std: 3.0e-6, velocity_std: 3.0e-3, seed: 1}
+      duration: 90.0
+    actuator_lag:                  # a first-order drive lag of 1.5 ms (plant.actuator_time_constant)
+      plant.actuator_time_constant: 0.0015
+      duration: 60.0
   # A margin on the gains a controller is built on (stage 1: the common rates, on SMRAC;
   # stage 3: the PID's gains): a candidate counts only if it also survives the whole set
   # with every rate of eq. (25) (PID: every gain) times this factor. Without it the search
@@ -334,9 +359,25 @@ tuning:
   # alpha, beta are protected by the neighbour rule of stage 2 instead; the tuning record
   # reports the margin each chosen controller has (measured_margin).
   rate_margin: 3.0
-  growth_check:                    # "bounded" made testable
+  growth_check:                    # "bounded" made testable, over the last two windows
     window: 5.0                    # s
     max_growth: 0.10               # max |q_e| of the last window <= 1.1 x the one before
+    # Under sensor noise a window's max |q_e| is an extreme of the noise: 25 % (a stable
+    # loop's 5 s maxima under 3 um noise vary by up to 16 %, issue 23's runs).
+    max_growth_under_noise: 0.25
+    # The high-frequency effort (metrics.effort_cutoff_hz): its largest leg RMS may grow by
+    # 25 % per window (a stable loop under noise: within 3 %; the loops that diverged: +19
+    # to +53 % per window in their last 30 s), unless it stays below 1 N (no
+    # high-frequency effort at all; the forces are 100-500 N).
+    max_effort_growth: 0.25
+    effort_floor: 1.0              # N
+    # k0 and k1 multiply the errors: under noise their regressors Omega r, Omega r' have a
+    # positive mean, so without leakage they drift (k1 x2.2 in 30 s) until the sampled loop
+    # loses stability. Their mean over the legs and a window may move by at most 2 % of its
+    # value from one window to the next (runs of at least four windows; settled leaky gains
+    # move by < 1 %).
+    drift_gains: [k0, k1]
+    max_gain_drift: 0.02
 
 # Studies: where the paper's claims hold (`snakemake --cores 2 studies`; not part of `all`;
 # docs/studies.md). A key is a dotted path into the config (under

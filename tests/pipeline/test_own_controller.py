@@ -56,7 +56,7 @@ def test_a_controller_from_a_file_outside_the_package_runs_and_reruns_alone(tmp_
     assert meta["run_config"]["controller_source"] == {
         "module": "examples.sliding_mode", "file": "examples/sliding_mode.py",
         "sha256": hashlib.sha256(source.read_bytes()).hexdigest()}
-    assert set(meta["gains"]) == {"stiffness", "damping"}
+    assert meta["gains"]["names"] == ["stiffness", "damping"]
     points = pd.read_csv(repo / f"results/studies/{STUDY}/points.csv")
     assert points["controller"].tolist() == [OWN, OWN] and (points["status"] == "ok").all()
     assert points[f"param:controllers.{OWN}.boundary_layer"].tolist() == [0.1, 0.2]

@@ -20,6 +20,7 @@ and runs deterministically to the last bit."""
 
 import contextlib
 import copy
+import re
 import time
 from importlib import metadata
 
@@ -32,8 +33,8 @@ from dascs_repro.errors import SimulationError
 from dascs_repro.model.geometry import geometry_from_config, leg_lengths
 from dascs_repro.model.plant import StewartPlant
 from dascs_repro.model.trajectories import desired_leg_motion, desired_pose
-from dascs_repro.run.closed_loop import (RECORDED_PACKAGES, apply_payload_if_due, initial_plant,
-                                         run_closed_loop)
+from dascs_repro.run.closed_loop import (GAIN_RECORD_PERIOD, RECORDED_PACKAGES,
+                                         apply_payload_if_due, initial_plant, run_closed_loop)
 from dascs_repro.run.series import TIME_SERIES_COLUMNS
 
 pytestmark = pytest.mark.exudyn
@@ -116,8 +117,11 @@ def test_columns_and_metadata_are_their_definitions(config, solver_step, time_co
     np.testing.assert_array_equal(meta["base_joints"], geometry.base_joints)
     np.testing.assert_array_equal(meta["platform_joints"], geometry.platform_joints)
     assert 0.0 < meta["wall_time_s"] <= elapsed
-    assert list(meta["gains"]) == ["f", "k0", "k1", "a", "b", "c"]
-    assert all(len(v) == 6 for v in meta["gains"].values())
+    record = meta["gains"]   # every GAIN_RECORD_PERIOD from t = 0
+    assert record["names"] == ["f", "k0", "k1", "a", "b", "c"]
+    every = int(round(GAIN_RECORD_PERIOD / rc["sample_period"]))
+    assert record["t"] == series["t"].to_numpy()[::every].tolist()
+    assert np.asarray(record["values"]).shape == (len(record["t"]), 6, 6)
 
 
 def test_run_config_applies_the_scenario_s_layout_and_names_bad_overrides(config):
@@ -212,7 +216,10 @@ def test_a_controller_of_ones_own_closes_the_loop(config):
     expected = [replay.step(t[k], s.q, s.q_dot, qd[k], qd_dot[k], qd_ddot[k])
                 for k, s in enumerate(states)]
     np.testing.assert_array_equal(series[[f"force{i}" for i in LEGS]].to_numpy(), expected)
-    assert meta["gains"] == {k: v.tolist() for k, v in replay.gains().items()}
+    record = meta["gains"]   # the example's gains are constant: every record is the replay's
+    assert record["names"] == list(replay.gains())
+    assert np.asarray(record["values"]).tolist() == [
+        [np.broadcast_to(v, (6,)).tolist() for v in replay.gains().values()]] * len(record["t"])
     assert meta["run_config"]["controller_source"]["module"] == "examples.sliding_mode"
     assert np.abs(series[[f"qe{i}" for i in LEGS]].to_numpy()).max() < 1e-3  # m: it tracks
 
@@ -253,3 +260,47 @@ def test_paper_scenario_closed_loop(short_paper, controller):
     assert meta["solver_statistics"]["dof"] == 6
     again, _ = run_closed_loop(rc)
     assert again.equals(series)  # deterministic to the last bit
+
+
+def _stopped(rc) -> str:
+    with pytest.raises(SimulationError) as failure:
+        run_closed_loop(rc)
+    return str(failure.value)
+
+
+@pytest.mark.slow
+def test_a_diverging_loop_is_named_unstable_with_its_frequency_and_growth(config):
+    """DASCS's ablation with beta = 100 m/s on the paper scenario diverges within 2 s: the
+    message names the loop's instability, the oscillation's frequency (above the 50 Hz
+    cut-off) and its growth, and keeps the solver's own words as the cause."""
+    cfg = copy.deepcopy(config)
+    cfg["controllers"]["DASCS"].update(type="dascs_ablation", beta=100.0)
+    cfg["scenarios"]["paper"]["duration"] = 2.5
+    why = _stopped(run_config(cfg, "paper", "DASCS"))
+    found = re.search(r"control loop unstable: forces oscillate at (\d+) Hz, .* "
+                      r"\(x([0-9.e+]+)\) \(solver failure", why)
+    assert found, why
+    assert float(found.group(1)) >= 50 and float(found.group(2)) >= 2
+
+
+@pytest.mark.slow
+def test_a_solver_stop_with_the_loop_calm_is_a_numerical_failure(config, monkeypatch):
+    """The paper scenario's SMRAC, its solver made to stop at t = 1.5 s as Exudyn does on
+    a Newton failure: forces and gains were steady, so the message says a numerical
+    failure with the loop calm, and gives the forces' growth that shows it."""
+    import dascs_repro.run.closed_loop as closed_loop
+    solve = closed_loop.solve
+
+    def stopping_solve(plant, settings, pre_step):
+        def pre_step_until(mbs, t_end):
+            if t_end > 1.5:
+                raise RuntimeError("SolveDynamic terminated")
+            return pre_step(mbs, t_end)
+        return solve(plant, settings, pre_step_until)
+
+    monkeypatch.setattr(closed_loop, "solve", stopping_solve)
+    cfg = copy.deepcopy(config)
+    why = _stopped(run_config(cfg, "paper", "SMRAC"))
+    assert "numerical failure with the loop calm" in why and "gains steady" in why, why
+    growth = float(re.search(r"\(x([0-9.e+]+)\)", why).group(1))
+    assert growth < 2
