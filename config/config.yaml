@@ -410,6 +410,10 @@ comparison:
   seed: 1
   samples: 11
   matched_delay_margins: [0.0005, 0.001, 0.0015, 0.002]   # s
+  by_hand:                         # measured beside the samples, the same way
+    - controller: PID
+      note: "the PID tuned by hand in three tries when the issue was filed: kp, kd about 10x the config's"
+      overrides: {controllers.PID.kp: 1113300.0, controllers.PID.kd: 3540.0}
   families:
     SMRAC:
       rate_scale: {keys: [controllers.common.adaptation_rate_scale], range: [0.1, 10.0]}

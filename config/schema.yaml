@@ -421,6 +421,17 @@ properties:
         type: array
         minItems: 1
         items: {$ref: "#/$defs/positive"}
+      by_hand:
+        description: "points measured beside the samples, e.g. a PID tuned by hand: the family, the dotted config keys that define it, and a note"
+        type: array
+        items:
+          type: object
+          additionalProperties: false
+          required: [controller, overrides, note]
+          properties:
+            controller: {type: string}
+            overrides: {type: object, minProperties: 1, additionalProperties: {type: number}}
+            note: {type: string}
       families:
         description: "controller of the config -> its parameters searched: name -> {keys: dotted config keys set to the value, range: [low, high], searched on a log scale}"
         type: object

@@ -5,6 +5,7 @@ from __future__ import annotations
 import copy
 import json
 import math
+import re
 
 import pandas as pd
 import pytest
@@ -22,22 +23,35 @@ def test_candidates_are_the_config_point_then_seeded_samples_inside_the_log_rang
     assert len(found) == len(families) * (n + 1)
     assert found == candidates(copy.deepcopy(config))          # seeded
     for controller, params in families.items():
-        own = [(i, o) for c, i, o in found if c == controller]
-        assert own[0] == (0, {}) and [i for i, _ in own] == list(range(n + 1))
-        for _, overrides in own[1:]:
+        own = [(i, o) for c, i, o, _ in found if c == controller]
+        assert own[0] == (0, {}) and [i for i, _ in own][:n + 1] == list(range(n + 1))
+        for _, overrides in own[1:n + 1]:
             for param in params.values():
                 values = {overrides[k] for k in param["keys"]}
                 assert len(values) == 1                        # one value for all its keys
                 low, high = param["range"]
                 assert low <= values.pop() <= high
     # a candidate's config has its values, and nothing else moved
-    controller, _, overrides = found[1]
+    controller, _, overrides, source = found[1]
+    assert source == "sample"
     cfg = candidate_config(config, overrides)
     key = next(iter(overrides))
     node = cfg
     for part in key.split("."):
         node = node[part]
     assert node == overrides[key] and cfg["plant"] == config["plant"]
+
+
+def test_points_by_hand_follow_their_family_samples(config):
+    cfg = copy.deepcopy(config)
+    point = {"controllers.PID.kp": 1.0e6, "controllers.PID.kd": 3.5e3}
+    cfg["comparison"]["by_hand"] = [{"controller": "PID", "overrides": point, "note": "x"}]
+    check_comparison(cfg)
+    pid = [(i, o, s) for c, i, o, s in candidates(cfg) if c == "PID"]
+    n = cfg["comparison"]["samples"]
+    assert pid[-1] == (n + 1, point, "by hand") and len(pid) == n + 2
+    assert candidates(cfg)[:len(candidates(config))] != [] and \
+        [x for x in candidates(cfg) if x[3] != "by hand"] == candidates(config)
 
 
 @pytest.mark.parametrize("change, message", [
@@ -48,11 +62,16 @@ def test_candidates_are_the_config_point_then_seeded_samples_inside_the_log_rang
      "'controllers.PID.kq' is not a key of the config"),
     (lambda c: c["families"]["PID"]["kp"].update(range=[5.0, 1.0]),
      "`comparison.families.PID.kp.range`: low 5.0 must be below high 1.0"),
+    (lambda c: c.update(by_hand=[{"controller": "PID", "overrides": {"controllers.PID.kx": 1.0},
+                                  "note": ""}]),
+     "`comparison.by_hand[0].overrides`: 'controllers.PID.kx' is not a key"),
+    (lambda c: c.update(by_hand=[{"controller": "Nobody", "overrides": {}, "note": ""}]),
+     "`comparison.by_hand[0].controller`: 'Nobody' is not a family"),
 ])
 def test_a_bad_family_is_refused_before_any_run(config, change, message):
     cfg = copy.deepcopy(config)
     change(cfg["comparison"])
-    with pytest.raises(ConfigError, match=message.replace("(", r"\(").replace(".", r"\.")):
+    with pytest.raises(ConfigError, match=re.escape(message)):
         check_comparison(cfg)
 
 
@@ -108,6 +127,12 @@ def test_a_tiny_comparison_measures_every_candidate_and_the_margins_of_the_robus
         runs = record["margins"][f"{row['controller']}/{row['candidate']}"]["delay"]["runs"]
         assert any(not r["failure"] for r in runs) and any(r["failure"] for r in runs)
     assert json.loads(table.loc[0, "overrides"]) == {}
+    assert table["source"].tolist() == ["config", "sample"] * 2
+    on = table[table["on_front"]]
+    assert len(on) >= 1 and set(record["front_check"]) == {
+        f"{c}/{i}" for c, i in zip(on["controller"], on["candidate"])}
+    for verdicts in record["front_check"].values():
+        assert set(verdicts) == {"0.8", "1.25"}
     again, _ = compare(cfg, workers=1, checkpoint=tmp_path / "c.jsonl")
     pd.testing.assert_frame_equal(table, again)
     assert not math.isnan(table.loc[0, "ate_mm"])

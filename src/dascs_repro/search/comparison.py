@@ -33,7 +33,8 @@ from dascs_repro.config.resolve import run_config
 from dascs_repro.search.executors import open_executor
 from dascs_repro.search.harness import Checkpoint, Progress, Search
 from dascs_repro.search.objective import judged_run, member_scenarios, run_member
-from dascs_repro.search.stability_margins import bisect_margins, margin_settings
+from dascs_repro.search.stability_margins import (MARGINS, bisect_margins, margin_settings,
+                                                  survives)
 
 __all__ = ["COLUMNS", "check_comparison", "candidates", "candidate_config",
            "nominal_and_robust", "compare"]
@@ -41,7 +42,10 @@ __all__ = ["COLUMNS", "check_comparison", "candidates", "candidate_config",
 #: The columns of comparison_front.csv (docs/data-contracts.md).
 COLUMNS = ["controller", "candidate", "overrides", "robust", "ate_mm", "mte_mm",
            "delay_margin_s", "gain_margin", "on_front", "ate_after_mm", "mte_after_mm",
-           "failure"]
+           "source", "failure"]
+#: The front check: each front candidate rerun at these factors on its delay margin
+#: should survive (below 1) and fail (above 1), if the margin is an edge and not a gap.
+FRONT_CHECK_FACTORS = (0.8, 1.25)
 _QE = [f"qe{i}" for i in range(1, 7)]
 
 
@@ -66,22 +70,35 @@ def check_comparison(config: dict) -> None:
                 raise ConfigError(f"config key `{where}.{name}.range`: low {low} must be "
                                   f"below high {high}")
             for key in param["keys"]:
-                node = config
-                for part in key.split("."):
-                    if not isinstance(node, dict) or part not in node:
-                        raise ConfigError(f"config key `{where}.{name}.keys`: {key!r} is not "
-                                          "a key of the config")
-                    node = node[part]
+                _check_key(config, key, f"{where}.{name}.keys")
+    for k, point in enumerate(config["comparison"].get("by_hand", [])):
+        where = f"comparison.by_hand[{k}]"
+        if point["controller"] not in config["comparison"]["families"]:
+            raise ConfigError(f"config key `{where}.controller`: {point['controller']!r} is "
+                              "not a family of `comparison.families`")
+        for key in point["overrides"]:
+            _check_key(config, key, f"{where}.overrides")
 
 
-def candidates(config: dict) -> list[tuple[str, int, dict]]:
-    """``(controller, index, overrides)`` of every candidate: per family, index 0 is the
-    config's own point (no override), then ``comparison.samples`` Latin-hypercube points
-    on the log ranges (seeded by ``comparison.seed`` and the family's order)."""
+def _check_key(config: dict, key: str, where: str) -> None:
+    from dascs_repro.errors import ConfigError
+    node = config
+    for part in key.split("."):
+        if not isinstance(node, dict) or part not in node:
+            raise ConfigError(f"config key `{where}`: {key!r} is not a key of the config")
+        node = node[part]
+
+
+def candidates(config: dict) -> list[tuple[str, int, dict, str]]:
+    """``(controller, index, overrides, source)`` of every candidate: per family, index 0
+    is the config's own point (no override, source "config"), then
+    ``comparison.samples`` Latin-hypercube points on the log ranges (seeded by
+    ``comparison.seed`` and the family's order; "sample"), then the family's points of
+    ``comparison.by_hand`` ("by hand": e.g. a PID tuned by hand, measured the same way)."""
     spec = config["comparison"]
     found = []
     for k, (controller, params) in enumerate(spec["families"].items()):
-        found.append((controller, 0, {}))
+        found.append((controller, 0, {}, "config"))
         names = list(params)
         unit = qmc.LatinHypercube(d=len(names), seed=spec["seed"] + k).random(spec["samples"])
         for i, row in enumerate(unit, start=1):
@@ -90,7 +107,10 @@ def candidates(config: dict) -> list[tuple[str, int, dict]]:
                 low, high = params[name]["range"]
                 value = float(math.exp(math.log(low) + u * (math.log(high) - math.log(low))))
                 overrides.update({key: value for key in params[name]["keys"]})
-            found.append((controller, i, overrides))
+            found.append((controller, i, overrides, "sample"))
+        own = [p for p in spec.get("by_hand", []) if p["controller"] == controller]
+        for i, point in enumerate(own, start=spec["samples"] + 1):
+            found.append((controller, i, dict(point["overrides"]), "by hand"))
     return found
 
 
@@ -137,8 +157,8 @@ def compare(config: dict, workers: int = 2, executor: str = "local", checkpoint=
     """Every candidate measured; the table of :data:`COLUMNS` and the record (settings and
     every margin bisection's runs)."""
     found = candidates(config)
-    labels = [f"{c}/{i}" for c, i, _ in found]
-    configs = {label: candidate_config(config, o) for label, (_, _, o) in zip(labels, found)}
+    labels = [f"{c}/{i}" for c, i, _, _ in found]
+    configs = {label: candidate_config(config, o) for label, (_, _, o, _) in zip(labels, found)}
     progress = Progress(stream)
     rows = []
     with open_executor(executor, workers) as pool:
@@ -151,26 +171,41 @@ def compare(config: dict, workers: int = 2, executor: str = "local", checkpoint=
                      f"{len(robust)} robust" + (f", least ATE {min(robust):.4g} mm"
                                                 if robust else ""))
 
-        search.map(nominal_and_robust, [(configs[label], c) for label, (c, _, _)
+        search.map(nominal_and_robust, [(configs[label], c) for label, (c, _, _, _)
                                         in zip(labels, found)], on_result=show)
-        robust = {label: (configs[label], c) for label, (c, _, _), r in zip(labels, found, rows)
-                  if r["robust"]}
+        robust = {label: (configs[label], c)
+                  for label, (c, _, _, _), r in zip(labels, found, rows) if r["robust"]}
         margins = {}
         for margin in ("delay", "gain"):
             done = bisect_margins(robust, (margin,), config["margins"], search, progress,
                                   f"{margin} margins of the robust candidates")
             for label, result in done.items():
                 margins.setdefault(label, {})[margin] = result[margin]
-    table = pd.DataFrame([{
-        "controller": c, "candidate": i, "overrides": json.dumps(o, sort_keys=True),
-        "robust": r["robust"], "ate_mm": r.get("ate_mm"), "mte_mm": r.get("mte_mm"),
-        "delay_margin_s": margins.get(label, {}).get("delay", {}).get("margin"),
-        "gain_margin": margins.get(label, {}).get("gain", {}).get("margin"),
-        "ate_after_mm": r.get("ate_after_mm"), "mte_after_mm": r.get("mte_after_mm"),
-        "failure": r["failure"]} for label, (c, i, o), r in zip(labels, found, rows)])
-    table["on_front"] = front(table)
+        table = pd.DataFrame([{
+            "controller": c, "candidate": i, "overrides": json.dumps(o, sort_keys=True),
+            "robust": r["robust"], "ate_mm": r.get("ate_mm"), "mte_mm": r.get("mte_mm"),
+            "delay_margin_s": margins.get(label, {}).get("delay", {}).get("margin"),
+            "gain_margin": margins.get(label, {}).get("gain", {}).get("margin"),
+            "ate_after_mm": r.get("ate_after_mm"), "mte_after_mm": r.get("mte_after_mm"),
+            "source": source, "failure": r["failure"]}
+            for label, (c, i, o, source), r in zip(labels, found, rows)])
+        table["on_front"] = front(table)
+        checked = _front_check(table, labels, configs, search, progress)
     record = {"settings": {"comparison": config["comparison"],
                            "margins": margin_settings(config["margins"], ("delay", "gain")),
                            "robustness": config["tuning"]["robustness"]},
-              "margins": margins}
+              "margins": margins, "front_check": checked}
     return table[COLUMNS], record
+
+
+def _front_check(table, labels, configs, search, progress) -> dict:
+    """Every front candidate rerun at :data:`FRONT_CHECK_FACTORS` times its delay margin:
+    ``{label: {factor: failure or ""}}``."""
+    on = [(label, row) for label, (_, row) in zip(labels, table.iterrows()) if row["on_front"]]
+    jobs = [(configs[label], row["controller"], MARGINS["delay"], f * row["delay_margin_s"])
+            for label, row in on for f in FRONT_CHECK_FACTORS]
+    verdicts = search.map(survives, jobs)
+    progress("front check", len(on), len(on))
+    n = len(FRONT_CHECK_FACTORS)
+    return {label: {f"{f:g}": verdicts[k * n + j] for j, f in enumerate(FRONT_CHECK_FACTORS)}
+            for k, (label, _) in enumerate(on)}
