@@ -78,3 +78,16 @@ def test_search_options_reach_the_search(monkeypatch, tmp_path):
               "--out", str(tmp_path / "c.json")])
     assert seen["calibrate"]["budget"] == {"coarse": 4, "local": 0, "scan_per_direction": 4}
     assert seen["calibrate"]["executor"] == "local" and seen["calibrate"]["workers"] == 2
+
+
+def test_a_bad_comparison_is_refused_before_any_run(tmp_path, config, capsys):
+    """`dascs-repro compare` with a family that is no controller: exit 2, the key named,
+    nothing written."""
+    cfg = dict(config, comparison=dict(config["comparison"], families={
+        "LQR": {"q": {"keys": ["controllers.LQR.q"], "range": [1.0, 10.0]}}}))
+    path = tmp_path / "config.yaml"
+    path.write_text(yaml.safe_dump(cfg))
+    out = tmp_path / "comparison" / "front.csv"
+    assert main(["compare", "--config", str(path), "--out", str(out)]) == 2
+    assert "`comparison.families.LQR`: 'LQR' is not a controller" in capsys.readouterr().err
+    assert not out.parent.exists()
