@@ -410,6 +410,10 @@ comparison:
   seed: 1
   samples: 11
   matched_delay_margins: [0.0005, 0.001, 0.0015, 0.002]   # s
+  # Members of tuning.robustness a candidate need not pass: the 60 s run at a 1.5 ms lag
+  # is the delay margin's own question (a margin >= 1.5 ms is that member passed), so
+  # that the fronts reach below 1.5 ms and the margins stay an axis, not a filter.
+  skip_members: [actuator_lag]
   by_hand:                         # measured beside the samples, the same way
     - controller: PID
       note: "the PID tuned by hand in three tries when the issue was filed: kp, kd about 10x the config's"

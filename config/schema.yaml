@@ -412,7 +412,7 @@ properties:
     description: "optional: the fair comparison of `dascs-repro compare` (dascs_repro.search.comparison)"
     type: object
     additionalProperties: false
-    required: [seed, samples, matched_delay_margins, families]
+    required: [seed, samples, matched_delay_margins, skip_members, families]
     properties:
       seed: {type: integer, minimum: 0, description: "seed of the Latin-hypercube samples (family k: seed + k)"}
       samples: {type: integer, minimum: 1, maximum: 1000, description: "candidates per family besides the config's own point"}
@@ -421,6 +421,10 @@ properties:
         type: array
         minItems: 1
         items: {$ref: "#/$defs/positive"}
+      skip_members:
+        description: "members of tuning.robustness a candidate need not pass (the margin that takes their place)"
+        type: array
+        items: {type: string}
       by_hand:
         description: "points measured beside the samples, e.g. a PID tuned by hand: the family, the dotted config keys that define it, and a note"
         type: array

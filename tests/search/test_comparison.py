@@ -20,7 +20,8 @@ def test_candidates_are_the_config_point_then_seeded_samples_inside_the_log_rang
     found = candidates(config)
     families = config["comparison"]["families"]
     n = config["comparison"]["samples"]
-    assert len(found) == len(families) * (n + 1)
+    by_hand = config["comparison"].get("by_hand", [])
+    assert len(found) == len(families) * (n + 1) + len(by_hand)
     assert found == candidates(copy.deepcopy(config))          # seeded
     for controller, params in families.items():
         own = [(i, o) for c, i, o, _ in found if c == controller]
@@ -65,6 +66,8 @@ def test_points_by_hand_follow_their_family_samples(config):
     (lambda c: c.update(by_hand=[{"controller": "PID", "overrides": {"controllers.PID.kx": 1.0},
                                   "note": ""}]),
      "`comparison.by_hand[0].overrides`: 'controllers.PID.kx' is not a key"),
+    (lambda c: c.update(skip_members=["lag"]),
+     "`comparison.skip_members`: 'lag' is not a member of `tuning.robustness`"),
     (lambda c: c.update(by_hand=[{"controller": "Nobody", "overrides": {}, "note": ""}]),
      "`comparison.by_hand[0].controller`: 'Nobody' is not a family"),
 ])
@@ -114,7 +117,8 @@ def test_a_tiny_comparison_measures_every_candidate_and_the_margins_of_the_robus
     cfg["margins"].update(duration=0.4, tolerance=0.5)
     sliding = {"k": {"keys": ["controllers.SlidingMode.k"], "range": [300.0, 3000.0]}}
     cfg["comparison"].update(samples=1, families={"PID": cfg["comparison"]["families"]["PID"],
-                                                  "SlidingMode": sliding})
+                                                  "SlidingMode": sliding},
+                             skip_members=["rest_start"], by_hand=[])
     check_comparison(cfg)
     table, record = compare(cfg, workers=1, checkpoint=tmp_path / "c.jsonl")
     assert list(table.columns) == COLUMNS and len(table) == 4

@@ -9,8 +9,9 @@ checkpointed, with a progress line):
 
 1. the nominal scenario (``tuning.scenario``): ATE = mean over the legs of mean |q_e|,
    MTE = max over the legs of max |q_e| (mm; also after the payload), and whether it
-   passes the whole robustness set of the tuning (``tuning.robustness`` judged by
-   ``tuning.growth_check``);
+   passes the robustness set of the tuning (``tuning.robustness`` judged by
+   ``tuning.growth_check``) but ``comparison.skip_members`` (the actuator-lag member,
+   whose place the delay margin takes);
 2. the delay margin of each robust candidate, 3. its gain margin
    (:func:`~dascs_repro.search.stability_margins.bisect_margins`, config ``margins``).
 
@@ -71,6 +72,11 @@ def check_comparison(config: dict) -> None:
                                   f"below high {high}")
             for key in param["keys"]:
                 _check_key(config, key, f"{where}.{name}.keys")
+    members = config["tuning"]["robustness"]
+    for name in config["comparison"]["skip_members"]:
+        if name not in members:
+            raise ConfigError(f"config key `comparison.skip_members`: {name!r} is not a member "
+                              f"of `tuning.robustness` (members: {', '.join(members)})")
     for k, point in enumerate(config["comparison"].get("by_hand", [])):
         where = f"comparison.by_hand[{k}]"
         if point["controller"] not in config["comparison"]["families"]:
@@ -130,8 +136,9 @@ def candidate_config(config: dict, overrides: dict) -> dict:
 
 def nominal_and_robust(args) -> dict:
     """Phase 1 of one candidate: its errors on the nominal scenario and its verdict on
-    the rest of the robustness set (stopping at the first member that fails)."""
-    config, controller = args
+    the rest of the robustness set but the members ``skipped`` (stopping at the first
+    member that fails)."""
+    config, controller, skipped = args
     tuning, growth = config["tuning"], config["tuning"]["growth_check"]
     rc = run_config(config, tuning["scenario"], controller)
     run = judged_run(rc, growth["window"], growth, config["metrics"]["effort_cutoff_hz"])
@@ -146,7 +153,7 @@ def nominal_and_robust(args) -> dict:
     for name, scenario in member_scenarios(config).items():
         if failure:
             break
-        if name != "nominal":
+        if name != "nominal" and name not in skipped:
             result = run_member(config, name, scenario, controller)
             failure = f"{name}: {result.failure}" if result.failure else ""
     return {**errors, "robust": not failure, "failure": failure}
@@ -171,7 +178,8 @@ def compare(config: dict, workers: int = 2, executor: str = "local", checkpoint=
                      f"{len(robust)} robust" + (f", least ATE {min(robust):.4g} mm"
                                                 if robust else ""))
 
-        search.map(nominal_and_robust, [(configs[label], c) for label, (c, _, _, _)
+        skipped = tuple(config["comparison"]["skip_members"])
+        search.map(nominal_and_robust, [(configs[label], c, skipped) for label, (c, _, _, _)
                                         in zip(labels, found)], on_result=show)
         robust = {label: (configs[label], c)
                   for label, (c, _, _, _), r in zip(labels, found, rows) if r["robust"]}
