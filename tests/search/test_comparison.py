@@ -51,8 +51,9 @@ def test_points_by_hand_follow_their_family_samples(config):
     pid = [(i, o, s) for c, i, o, s in candidates(cfg) if c == "PID"]
     n = cfg["comparison"]["samples"]
     assert pid[-1] == (n + 1, point, "by hand") and len(pid) == n + 2
-    assert candidates(cfg)[:len(candidates(config))] != [] and \
-        [x for x in candidates(cfg) if x[3] != "by hand"] == candidates(config)
+    plain = copy.deepcopy(config)
+    plain["comparison"]["by_hand"] = []
+    assert [x for x in candidates(cfg) if x[3] != "by hand"] == candidates(plain)
 
 
 @pytest.mark.parametrize("change, message", [
