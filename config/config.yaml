@@ -409,6 +409,9 @@ margins:
 comparison:
   seed: 1
   samples: 11
+  # The PIDs' three gains span three to five decades each, and most of that box is
+  # unstable (of 11 samples, 3 PIDs and 1 PID_FF passed the set): more samples there.
+  samples_by_family: {PID: 31, PID_FF: 31}
   matched_delay_margins: [0.0005, 0.001, 0.0015, 0.002]   # s
   # Members of tuning.robustness a candidate need not pass: the 60 s run at a 1.5 ms lag
   # is the delay margin's own question (a margin >= 1.5 ms is that member passed), so

@@ -421,6 +421,10 @@ properties:
         type: array
         minItems: 1
         items: {$ref: "#/$defs/positive"}
+      samples_by_family:
+        description: "a family's own number of samples, instead of `samples`"
+        type: object
+        additionalProperties: {type: integer, minimum: 1, maximum: 1000}
       skip_members:
         description: "members of tuning.robustness a candidate need not pass (the margin that takes their place)"
         type: array

@@ -19,11 +19,12 @@ from dascs_repro.search.comparison import (COLUMNS, candidate_config, candidates
 def test_candidates_are_the_config_point_then_seeded_samples_inside_the_log_ranges(config):
     found = candidates(config)
     families = config["comparison"]["families"]
-    n = config["comparison"]["samples"]
-    by_hand = config["comparison"].get("by_hand", [])
-    assert len(found) == len(families) * (n + 1) + len(by_hand)
+    spec = config["comparison"]
+    sizes = {f: spec.get("samples_by_family", {}).get(f, spec["samples"]) for f in families}
+    assert len(found) == sum(n + 1 for n in sizes.values()) + len(spec.get("by_hand", []))
     assert found == candidates(copy.deepcopy(config))          # seeded
     for controller, params in families.items():
+        n = sizes[controller]
         own = [(i, o) for c, i, o, _ in found if c == controller]
         assert own[0] == (0, {}) and [i for i, _ in own][:n + 1] == list(range(n + 1))
         for _, overrides in own[1:n + 1]:
@@ -49,7 +50,7 @@ def test_points_by_hand_follow_their_family_samples(config):
     cfg["comparison"]["by_hand"] = [{"controller": "PID", "overrides": point, "note": "x"}]
     check_comparison(cfg)
     pid = [(i, o, s) for c, i, o, s in candidates(cfg) if c == "PID"]
-    n = cfg["comparison"]["samples"]
+    n = cfg["comparison"]["samples_by_family"]["PID"]
     assert pid[-1] == (n + 1, point, "by hand") and len(pid) == n + 2
     plain = copy.deepcopy(config)
     plain["comparison"]["by_hand"] = []
@@ -117,8 +118,8 @@ def test_a_tiny_comparison_measures_every_candidate_and_the_margins_of_the_robus
     cfg["tuning"]["robustness"] = {"nominal": {}, "rest_start": {"initial_condition": "rest"}}
     cfg["margins"].update(duration=0.4, tolerance=0.5)
     sliding = {"k": {"keys": ["controllers.SlidingMode.k"], "range": [300.0, 3000.0]}}
-    cfg["comparison"].update(samples=1, families={"PID": cfg["comparison"]["families"]["PID"],
-                                                  "SlidingMode": sliding},
+    families = {"PID": cfg["comparison"]["families"]["PID"], "SlidingMode": sliding}
+    cfg["comparison"].update(samples=1, samples_by_family={}, families=families,
                              skip_members=["rest_start"], by_hand=[])
     check_comparison(cfg)
     table, record = compare(cfg, workers=1, checkpoint=tmp_path / "c.jsonl")

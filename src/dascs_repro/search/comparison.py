@@ -72,6 +72,10 @@ def check_comparison(config: dict) -> None:
                                   f"below high {high}")
             for key in param["keys"]:
                 _check_key(config, key, f"{where}.{name}.keys")
+    for controller in config["comparison"].get("samples_by_family", {}):
+        if controller not in config["comparison"]["families"]:
+            raise ConfigError(f"config key `comparison.samples_by_family.{controller}`: "
+                              f"{controller!r} is not a family of `comparison.families`")
     members = config["tuning"]["robustness"]
     for name in config["comparison"]["skip_members"]:
         if name not in members:
@@ -98,7 +102,8 @@ def _check_key(config: dict, key: str, where: str) -> None:
 def candidates(config: dict) -> list[tuple[str, int, dict, str]]:
     """``(controller, index, overrides, source)`` of every candidate: per family, index 0
     is the config's own point (no override, source "config"), then
-    ``comparison.samples`` Latin-hypercube points on the log ranges (seeded by
+    ``comparison.samples`` (or the family's ``samples_by_family``) Latin-hypercube points
+    on the log ranges (seeded by
     ``comparison.seed`` and the family's order; "sample"), then the family's points of
     ``comparison.by_hand`` ("by hand": e.g. a PID tuned by hand, measured the same way)."""
     spec = config["comparison"]
@@ -106,7 +111,8 @@ def candidates(config: dict) -> list[tuple[str, int, dict, str]]:
     for k, (controller, params) in enumerate(spec["families"].items()):
         found.append((controller, 0, {}, "config"))
         names = list(params)
-        unit = qmc.LatinHypercube(d=len(names), seed=spec["seed"] + k).random(spec["samples"])
+        n = spec.get("samples_by_family", {}).get(controller, spec["samples"])
+        unit = qmc.LatinHypercube(d=len(names), seed=spec["seed"] + k).random(n)
         for i, row in enumerate(unit, start=1):
             overrides = {}
             for name, u in zip(names, row):
@@ -115,7 +121,7 @@ def candidates(config: dict) -> list[tuple[str, int, dict, str]]:
                 overrides.update({key: value for key in params[name]["keys"]})
             found.append((controller, i, overrides, "sample"))
         own = [p for p in spec.get("by_hand", []) if p["controller"] == controller]
-        for i, point in enumerate(own, start=spec["samples"] + 1):
+        for i, point in enumerate(own, start=n + 1):
             found.append((controller, i, dict(point["overrides"]), "by hand"))
     return found
 
