@@ -189,27 +189,38 @@ def compare(config: dict, workers: int = 2, executor: str = "local", checkpoint=
                                         in zip(labels, found)], on_result=show)
         robust = {label: (configs[label], c)
                   for label, (c, _, _, _), r in zip(labels, found, rows) if r["robust"]}
-        margins = {}
-        for margin in ("delay", "gain"):
+        margins = {label: {} for label in robust}
+
+        def measure(margin):
             done = bisect_margins(robust, (margin,), config["margins"], search, progress,
                                   f"{margin} margins of the robust candidates")
             for label, result in done.items():
-                margins.setdefault(label, {})[margin] = result[margin]
-        table = pd.DataFrame([{
-            "controller": c, "candidate": i, "overrides": json.dumps(o, sort_keys=True),
-            "robust": r["robust"], "ate_mm": r.get("ate_mm"), "mte_mm": r.get("mte_mm"),
-            "delay_margin_s": margins.get(label, {}).get("delay", {}).get("margin"),
-            "gain_margin": margins.get(label, {}).get("gain", {}).get("margin"),
-            "ate_after_mm": r.get("ate_after_mm"), "mte_after_mm": r.get("mte_after_mm"),
-            "source": source, "failure": r["failure"]}
-            for label, (c, i, o, source), r in zip(labels, found, rows)])
-        table["on_front"] = front(table)
+                margins[label][margin] = result[margin]
+
+        measure("delay")
+        table = _table(found, labels, rows, margins)
         checked = _front_check(table, labels, configs, search, progress)
+        measure("gain")
+    table = _table(found, labels, rows, margins)
     record = {"settings": {"comparison": config["comparison"],
                            "margins": margin_settings(config["margins"], ("delay", "gain")),
                            "robustness": config["tuning"]["robustness"]},
               "margins": margins, "front_check": checked}
     return table[COLUMNS], record
+
+
+def _table(found, labels, rows, margins) -> pd.DataFrame:
+    """The rows of comparison_front.csv, with the fronts (by the delay margin)."""
+    table = pd.DataFrame([{
+        "controller": c, "candidate": i, "overrides": json.dumps(o, sort_keys=True),
+        "robust": r["robust"], "ate_mm": r.get("ate_mm"), "mte_mm": r.get("mte_mm"),
+        "delay_margin_s": margins.get(label, {}).get("delay", {}).get("margin"),
+        "gain_margin": margins.get(label, {}).get("gain", {}).get("margin"),
+        "ate_after_mm": r.get("ate_after_mm"), "mte_after_mm": r.get("mte_after_mm"),
+        "source": source, "failure": r["failure"]}
+        for label, (c, i, o, source), r in zip(labels, found, rows)])
+    table["on_front"] = front(table)
+    return table
 
 
 def _front_check(table, labels, configs, search, progress) -> dict:
