@@ -87,9 +87,9 @@ def test_reference_run_executes_every_job(reference):
 
 
 def test_expected_probe_failure_stays_in_its_log(reference):
-    """The literal-layout probe's runs fail (as the audit expects): Exudyn's banner is in
-    the job's log, and the console has one line about it (issue 12). It runs the paper's
-    controllers, not the PID baseline."""
+    """The literal-layout probe's runs fail (as the audit expects): each failure is in the
+    probe's record, Exudyn's banners in the job's log, and the console has one line
+    about it (issue 12). It runs the paper's controllers, not the PID baseline."""
     config = reference.config
     controllers = [c for c in config["scenarios"]["paper"]["controllers"]
                    if config["controllers"][c]["type"] != "pid"]
@@ -98,8 +98,13 @@ def test_expected_probe_failure_stays_in_its_log(reference):
     assert lines == [f"literal-layout probe: {', '.join(controllers)} failed, as the audit "
                      "expects (UNSTATED-joint-layout); the solver's messages are in "
                      "logs/audit/literal_layout_probe.log"]
+    probe = json.loads((reference.repo / "results/audit/literal_layout_probe.json").read_text())
+    assert sorted(probe) == sorted(controllers)
+    assert all(o["status"] == "failed" and o["detail"] for o in probe.values())
+    # a run can end in Exudyn's failure or in our own limit check (which may follow the
+    # solver's banner: a leg far outside its stroke): at most one banner a run, all here
     log = (reference.repo / "logs/audit/literal_layout_probe.log").read_text()
-    assert log.count("DYNAMIC SOLVER FAILED") == len(controllers)
+    assert 1 <= log.count("DYNAMIC SOLVER FAILED") <= len(controllers)
 
 
 def test_time_series_and_metadata(reference):
