@@ -417,6 +417,12 @@ comparison:
   # is the delay margin's own question (a margin >= 1.5 ms is that member passed), so
   # that the fronts reach below 1.5 ms and the margins stay an axis, not a filter.
   skip_members: [actuator_lag]
+  # The verdicts at matched delay margins (results/comparison/matched.md): the first
+  # families' best against the other's, in mean and maximum error, before and after the
+  # payload.
+  verdicts:
+    "DASCS against SMRAC": {first: [DASCS], other: [SMRAC]}
+    "adaptation against the fixed-gain baselines": {first: [SMRAC, DASCS], other: [PID, PID_FF]}
   by_hand:                         # measured beside the samples, the same way
     - controller: PID
       note: "the PID tuned by hand in three tries when the issue was filed: kp, kd about 10x the config's"

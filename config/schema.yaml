@@ -425,6 +425,16 @@ properties:
         description: "a family's own number of samples, instead of `samples`"
         type: object
         additionalProperties: {type: integer, minimum: 1, maximum: 1000}
+      verdicts:
+        description: "name -> {first, other}: families compared at each matched delay margin"
+        type: object
+        additionalProperties:
+          type: object
+          additionalProperties: false
+          required: [first, other]
+          properties:
+            first: {type: array, minItems: 1, items: {type: string}}
+            other: {type: array, minItems: 1, items: {type: string}}
       skip_members:
         description: "members of tuning.robustness a candidate need not pass (the margin that takes their place)"
         type: array

@@ -123,7 +123,7 @@ def _margins(args) -> None:
 
 def _compare(args) -> None:
     from dascs_repro.atomic import atomic_output
-    from dascs_repro.outputs.comparison_figure import matched_markdown
+    from dascs_repro.outputs.comparison_figure import matched_markdown, verdicts_markdown
     from dascs_repro.analysis.fronts import matched
     from dascs_repro.search.comparison import check_comparison, compare
 
@@ -138,6 +138,7 @@ def _compare(args) -> None:
         table.to_csv(tmp, index=False)
     margins = config["comparison"]["matched_delay_margins"]
     print(matched_markdown(matched(table, margins), margins))
+    print(verdicts_markdown(table, margins, config["comparison"].get("verdicts", {})))
     print(f"wrote {out} and {out.with_suffix('.json')}; copy {out.name} to docs/ and run "
           "`make reproduce` to render its fronts (results/comparison/) and put them in the "
           "report")

@@ -68,6 +68,8 @@ def test_points_by_hand_follow_their_family_samples(config):
     (lambda c: c.update(by_hand=[{"controller": "PID", "overrides": {"controllers.PID.kx": 1.0},
                                   "note": ""}]),
      "`comparison.by_hand[0].overrides`: 'controllers.PID.kx' is not a key"),
+    (lambda c: c.update(verdicts={"x": {"first": ["DASCS"], "other": ["LQR"]}}),
+     "`comparison.verdicts.x.other`: 'LQR' is not a family"),
     (lambda c: c.update(skip_members=["lag"]),
      "`comparison.skip_members`: 'lag' is not a member of `tuning.robustness`"),
     (lambda c: c.update(by_hand=[{"controller": "Nobody", "overrides": {}, "note": ""}]),
@@ -152,8 +154,26 @@ def test_the_outputs_render_from_the_table_alone(tmp_path):
                     ("PID", 0, True, 1.1, 3.9, 3e-3), ("PID", 1, False, 0.05, 0.2, None)])
     table["on_front"] = front(table)
     table.to_csv(tmp_path / "front.csv", index=False)
-    write_comparison_outputs(pd.read_csv(tmp_path / "front.csv"), [1e-3, 2.5e-3], tmp_path)
+    table["ate_after_mm"] = table["ate_mm"]
+    table.to_csv(tmp_path / "front.csv", index=False)
+    write_comparison_outputs(pd.read_csv(tmp_path / "front.csv"), [1e-3, 2.5e-3], tmp_path,
+                             {"adaptation": {"first": ["SMRAC"], "other": ["PID"]}})
     assert (tmp_path / "fronts.png").stat().st_size > 0 and (tmp_path / "fronts.pdf").exists()
     text = (tmp_path / "matched.md").read_text()
     assert "| SMRAC | 0.1 (0.6), #0 | – |" in text
     assert "| PID (not in the paper) | 1.1 (3.9), #0 | 1.1 (3.9), #0 |" in text
+    assert "| 1 ms | better: 0.1 (SMRAC) against 1.1 (PID), ×11.00 |" in text
+    assert "| 2.5 ms | untested | untested | untested |" in text
+
+
+def test_verdicts_compare_each_side_s_best_at_each_margin():
+    from dascs_repro.analysis.fronts import verdicts
+    table = _table([("A", 0, True, 0.10, 0.5, 1e-3), ("A", 1, True, 0.30, 0.4, 3e-3),
+                    ("B", 0, True, 0.20, 0.3, 2e-3), ("C", 0, False, 0.01, 0.01, None)])
+    table["ate_after_mm"] = table["ate_mm"]
+    v = verdicts(table, [1e-3, 2.5e-3, 5e-3], ["A"], ["B", "C"]).set_index(
+        ["delay_margin_s", "measure"])
+    assert v.loc[(1e-3, "ATE"), "verdict"] == "better" and v.loc[(1e-3, "ATE"), "ratio"] == 2.0
+    assert v.loc[(1e-3, "MTE"), "verdict"] == "worse"         # B's 0.3 below A's best 0.4
+    assert v.loc[(2.5e-3, "ATE"), "verdict"] == "untested"    # B has no margin of 2.5 ms
+    assert pd.isna(v.loc[(5e-3, "ATE"), "first_best_mm"])

@@ -11,4 +11,4 @@ import pandas as pd
 from dascs_repro.outputs.comparison_figure import write_comparison_outputs
 
 write_comparison_outputs(pd.read_csv(snakemake.input[0]), snakemake.params.delay_margins,
-                         Path(snakemake.output.png).parent)
+                         Path(snakemake.output.png).parent, snakemake.params.verdicts)

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import pandas as pd
 
-__all__ = ["front", "matched"]
+__all__ = ["VERDICT_MEASURES", "front", "matched", "best_at", "verdicts"]
 
 
 def front(table: pd.DataFrame) -> pd.Series:
@@ -41,4 +41,38 @@ def matched(table: pd.DataFrame, delay_margins) -> pd.DataFrame:
             row[f"mte_mm@{d * 1e3:g}ms"] = None if best is None else best["mte_mm"]
             row[f"candidate@{d * 1e3:g}ms"] = None if best is None else int(best["candidate"])
         rows.append(row)
+    return pd.DataFrame(rows)
+
+
+#: What the verdicts compare: (name, measure column, what it is).
+VERDICT_MEASURES = (("ATE", "ate_mm", "mean error"), ("MTE", "mte_mm", "maximum error"),
+                    ("ATE after the payload", "ate_after_mm", "mean error after the payload"))
+
+
+def best_at(table: pd.DataFrame, families, column: str, delay_margin: float):
+    """The least ``column`` over the robust candidates of ``families`` whose delay margin
+    is at least ``delay_margin`` (s), and that candidate's family; ``(None, None)`` if
+    none has it."""
+    ok = table[table["robust"] & table["controller"].isin(list(families))
+               & (table["delay_margin_s"] >= delay_margin)]
+    if not len(ok):
+        return None, None
+    best = ok.loc[ok[column].idxmin()]
+    return float(best[column]), best["controller"]
+
+
+def verdicts(table: pd.DataFrame, delay_margins, first, other) -> pd.DataFrame:
+    """Families ``first`` against families ``other``, at each delay margin and for each
+    measure of :data:`VERDICT_MEASURES`: both sides' best, the ratio other / first (above
+    1: ``first`` is better) and the verdict "better", "worse" or "untested" (a side has
+    no robust candidate with that margin)."""
+    rows = []
+    for d in delay_margins:
+        for name, column, _ in VERDICT_MEASURES:
+            a, a_family = best_at(table, first, column, d)
+            b, b_family = best_at(table, other, column, d)
+            verdict = "untested" if a is None or b is None else "better" if a < b else "worse"
+            rows.append({"delay_margin_s": d, "measure": name, "first_best_mm": a,
+                         "first_family": a_family, "other_best_mm": b, "other_family": b_family,
+                         "ratio": None if verdict == "untested" else b / a, "verdict": verdict})
     return pd.DataFrame(rows)

@@ -13,9 +13,9 @@ import pandas as pd
 from dascs_repro.atomic import atomic_output
 from dascs_repro.outputs.plotstyle import (controller_colors, legend_label, new_figure, save,
                                            style_context)
-from dascs_repro.analysis.fronts import matched
+from dascs_repro.analysis.fronts import VERDICT_MEASURES, matched, verdicts
 
-__all__ = ["fronts_figure", "matched_markdown", "write_comparison_outputs"]
+__all__ = ["fronts_figure", "matched_markdown", "verdicts_markdown", "write_comparison_outputs"]
 
 #: The families that are not in the paper, as the legends and the table say.
 NOT_IN_PAPER = ("PID", "PID_FF")
@@ -66,8 +66,30 @@ def matched_markdown(best: pd.DataFrame, delay_margins) -> str:
             "#: the candidate in comparison_front.csv.\n\n" + "\n".join(lines) + "\n")
 
 
-def write_comparison_outputs(table: pd.DataFrame, delay_margins, out_dir) -> None:
-    """fronts.png/.pdf, matched.csv and matched.md in ``out_dir``."""
+def verdicts_markdown(table: pd.DataFrame, delay_margins, pairs: dict) -> str:
+    """Each verdict pair (name -> {first, other} families) at each margin and measure."""
+    lines = []
+    for name, pair in pairs.items():
+        found = verdicts(table, delay_margins, pair["first"], pair["other"])
+        lines += [f"**{name}** ({', '.join(pair['first'])} against {', '.join(pair['other'])}; "
+                  "each side's best robust candidate with at least that delay margin; "
+                  "ratio: the other's / the first's, above 1 the first is better)", "",
+                  "| delay margin ≥ | " + " | ".join(m for m, _, _ in VERDICT_MEASURES) + " |",
+                  "|---" * (len(VERDICT_MEASURES) + 1) + "|"]
+        for d, rows in found.groupby("delay_margin_s", sort=False):
+            cells = [("untested" if r["verdict"] == "untested" else
+                      f"{r['verdict']}: {r['first_best_mm']:.3g} ({r['first_family']}) against "
+                      f"{r['other_best_mm']:.3g} ({r['other_family']}), ×{r['ratio']:.2f}")
+                     for _, r in rows.iterrows()]
+            lines.append(f"| {d * 1e3:g} ms | " + " | ".join(cells) + " |")
+        lines.append("")
+    return "\n".join(lines)
+
+
+def write_comparison_outputs(table: pd.DataFrame, delay_margins, out_dir,
+                             pairs: dict | None = None) -> None:
+    """fronts.png/.pdf, matched.csv and matched.md (with the verdicts of ``pairs``) in
+    ``out_dir``."""
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     save(fronts_figure(table), out_dir / "fronts")
@@ -75,4 +97,5 @@ def write_comparison_outputs(table: pd.DataFrame, delay_margins, out_dir) -> Non
     with atomic_output(out_dir / "matched.csv") as tmp:
         best.to_csv(tmp, index=False)
     with atomic_output(out_dir / "matched.md") as tmp:
-        tmp.write_text(matched_markdown(best, delay_margins))
+        tmp.write_text(matched_markdown(best, delay_margins) + "\n"
+                       + verdicts_markdown(table, delay_margins, pairs or {}))

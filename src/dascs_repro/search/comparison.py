@@ -76,6 +76,12 @@ def check_comparison(config: dict) -> None:
         if controller not in config["comparison"]["families"]:
             raise ConfigError(f"config key `comparison.samples_by_family.{controller}`: "
                               f"{controller!r} is not a family of `comparison.families`")
+    for name, pair in config["comparison"].get("verdicts", {}).items():
+        for side in ("first", "other"):
+            for family in pair[side]:
+                if family not in config["comparison"]["families"]:
+                    raise ConfigError(f"config key `comparison.verdicts.{name}.{side}`: "
+                                      f"{family!r} is not a family of `comparison.families`")
     members = config["tuning"]["robustness"]
     for name in config["comparison"]["skip_members"]:
         if name not in members:
