@@ -433,8 +433,8 @@ properties:
           additionalProperties: false
           required: [first, other]
           properties:
-            first: {type: array, minItems: 1, items: {type: string}}
-            other: {type: array, minItems: 1, items: {type: string}}
+            first: {type: array, minItems: 1, items: {type: string}, description: "the families whose best is compared"}
+            other: {type: array, minItems: 1, items: {type: string}, description: "the families it is compared against"}
       skip_members:
         description: "members of tuning.robustness a candidate need not pass (the margin that takes their place)"
         type: array
@@ -447,9 +447,9 @@ properties:
           additionalProperties: false
           required: [controller, overrides, note]
           properties:
-            controller: {type: string}
-            overrides: {type: object, minProperties: 1, additionalProperties: {type: number}}
-            note: {type: string}
+            controller: {type: string, description: "its family"}
+            overrides: {type: object, minProperties: 1, additionalProperties: {type: number}, description: "dotted config keys and their values"}
+            note: {type: string, description: "where the point comes from"}
       families:
         description: "controller of the config -> its parameters searched: name -> {keys: dotted config keys set to the value, range: [low, high], searched on a log scale}"
         type: object
@@ -462,8 +462,8 @@ properties:
             additionalProperties: false
             required: [keys, range]
             properties:
-              keys: {type: array, minItems: 1, items: {type: string}}
-              range: {type: array, minItems: 2, maxItems: 2, items: {$ref: "#/$defs/positive"}}
+              keys: {type: array, minItems: 1, items: {type: string}, description: "dotted config keys set to the parameter's value"}
+              range: {type: array, minItems: 2, maxItems: 2, items: {$ref: "#/$defs/positive"}, description: "[low, high], searched on a log scale"}
   studies:
     description: "optional: studies of where the paper's claims hold (`snakemake studies`, not part of `all`); a key is a dotted path into the config (under plant, solver, controllers) or into the base scenario"
     type: object
