@@ -16,7 +16,7 @@ $defs:
     description: "letters, digits, _ and -: it becomes a file name and a Snakemake wildcard"
     pattern: "^[A-Za-z0-9_-]+$"
   built_in_controller:
-    description: "The keys of a built-in controller type (smrac, dascs, dascs_ablation, pid)."
+    description: "The keys of a built-in controller type (smrac, dascs, dascs_ablation, pid, pid_feedforward)."
     type: object
     additionalProperties: false
     properties:
@@ -27,9 +27,9 @@ $defs:
              description: "DASCS beta, m/s; required for dascs (> 0) and dascs_ablation (>= 0)"}
       coupling_reading: {enum: [consistent, literal],
                          description: "optional, DASCS: reading of eq. (13); see config.yaml"}
-      kp: {$ref: "#/$defs/nonnegative", description: "PID proportional gain, N/m; required for pid"}
-      ki: {$ref: "#/$defs/nonnegative", description: "PID integral gain, N/(m s); required for pid"}
-      kd: {$ref: "#/$defs/nonnegative", description: "PID derivative gain, N s/m; required for pid"}
+      kp: {$ref: "#/$defs/nonnegative", description: "PID proportional gain, N/m; required for pid and pid_feedforward"}
+      ki: {$ref: "#/$defs/nonnegative", description: "PID integral gain, N/(m s); required for pid and pid_feedforward"}
+      kd: {$ref: "#/$defs/nonnegative", description: "PID derivative gain, N s/m; required for pid and pid_feedforward"}
   vector3:
     type: array
     items: {type: number}
@@ -160,6 +160,12 @@ properties:
       actuator_time_constant:
         description: "first-order lag from the commanded to the applied leg force, s; null or 0 = ideal actuators (the paper)"
         anyOf: [{type: "null"}, {$ref: "#/$defs/nonnegative"}]
+      actuator_gain:
+        description: >
+          Optional. The force each drive applies over the force commanded (eq. 15): an
+          actuator gain error, and the factor a gain margin is measured by. Absent or
+          null: 1 (exact drives, the paper).
+        anyOf: [{type: "null"}, {$ref: "#/$defs/positive"}]
       friction:
         description: >
           Optional. Friction of each leg between cylinder and piston, opposing its
@@ -252,9 +258,9 @@ properties:
       required: [type]
       properties:
         type:
-          description: "controller family; dascs_ablation is DASCS admitting alpha = 0 or beta = 0; pid is a fixed-gain baseline, not in the paper; python:<module>:<Class> a class of one's own (docs/controllers.md)"
+          description: "controller family; dascs_ablation is DASCS admitting alpha = 0 or beta = 0; pid is a fixed-gain baseline, not in the paper; pid_feedforward the pid plus the nominal inverse dynamics along the desired motion, not in the paper; python:<module>:<Class> a class of one's own (docs/controllers.md)"
           anyOf:
-            - {enum: [smrac, dascs, dascs_ablation, pid]}
+            - {enum: [smrac, dascs, dascs_ablation, pid, pid_feedforward]}
             - {type: string, pattern: "^python:[A-Za-z_][A-Za-z0-9_.]*:[A-Za-z_][A-Za-z0-9_]*$"}
       if: {properties: {type: {type: string, pattern: "^python:"}}}
       else: {$ref: "#/$defs/built_in_controller"}
@@ -378,6 +384,86 @@ properties:
             uniqueItems: true
             items: {enum: [f, k0, k1, a, b, c]}
           max_gain_drift: {$ref: "#/$defs/nonnegative", description: "largest allowed change of a drift gain's mean (over the legs and a window) from one window to the next, relative to its value"}
+  margins:
+    description: "optional: the stability margins of `dascs-repro margins` (dascs_repro.search.stability_margins)"
+    type: object
+    additionalProperties: false
+    required: [scenario, duration, tolerance, delay, gain]
+    properties:
+      scenario: {type: string, description: "the scenario each margin's runs vary"}
+      duration: {$ref: "#/$defs/positive", description: "s, every margin run (the growth check of tuning.growth_check judges it)"}
+      tolerance: {type: number, exclusiveMinimum: 0, maximum: 1,
+                  description: "the bisection stops when the failing value is within this fraction above the surviving one"}
+      delay:
+        description: "the delay margin: plant.actuator_time_constant"
+        type: object
+        additionalProperties: false
+        required: [start]
+        properties:
+          start: {$ref: "#/$defs/positive", description: "first actuator time constant tried, s"}
+      gain:
+        description: "the gain margin: plant.actuator_gain"
+        type: object
+        additionalProperties: false
+        required: [start]
+        properties:
+          start: {$ref: "#/$defs/positive", description: "first factor on the commanded force tried"}
+  comparison:
+    description: "optional: the fair comparison of `dascs-repro compare` (dascs_repro.search.comparison)"
+    type: object
+    additionalProperties: false
+    required: [seed, samples, matched_delay_margins, skip_members, families]
+    properties:
+      seed: {type: integer, minimum: 0, description: "seed of the Latin-hypercube samples (family k: seed + k)"}
+      samples: {type: integer, minimum: 1, maximum: 1000, description: "candidates per family besides the config's own point"}
+      matched_delay_margins:
+        description: "s, the delay margins at which the families' best ATEs are set side by side"
+        type: array
+        minItems: 1
+        items: {$ref: "#/$defs/positive"}
+      samples_by_family:
+        description: "a family's own number of samples, instead of `samples`"
+        type: object
+        additionalProperties: {type: integer, minimum: 1, maximum: 1000}
+      verdicts:
+        description: "name -> {first, other}: families compared at each matched delay margin"
+        type: object
+        additionalProperties:
+          type: object
+          additionalProperties: false
+          required: [first, other]
+          properties:
+            first: {type: array, minItems: 1, items: {type: string}, description: "the families whose best is compared"}
+            other: {type: array, minItems: 1, items: {type: string}, description: "the families it is compared against"}
+      skip_members:
+        description: "members of tuning.robustness a candidate need not pass (the margin that takes their place)"
+        type: array
+        items: {type: string}
+      by_hand:
+        description: "points measured beside the samples, e.g. a PID tuned by hand: the family, the dotted config keys that define it, and a note"
+        type: array
+        items:
+          type: object
+          additionalProperties: false
+          required: [controller, overrides, note]
+          properties:
+            controller: {type: string, description: "its family"}
+            overrides: {type: object, minProperties: 1, additionalProperties: {type: number}, description: "dotted config keys and their values"}
+            note: {type: string, description: "where the point comes from"}
+      families:
+        description: "controller of the config -> its parameters searched: name -> {keys: dotted config keys set to the value, range: [low, high], searched on a log scale}"
+        type: object
+        minProperties: 1
+        additionalProperties:
+          type: object
+          minProperties: 1
+          additionalProperties:
+            type: object
+            additionalProperties: false
+            required: [keys, range]
+            properties:
+              keys: {type: array, minItems: 1, items: {type: string}, description: "dotted config keys set to the parameter's value"}
+              range: {type: array, minItems: 2, maxItems: 2, items: {$ref: "#/$defs/positive"}, description: "[low, high], searched on a log scale"}
   studies:
     description: "optional: studies of where the paper's claims hold (`snakemake studies`, not part of `all`); a key is a dotted path into the config (under plant, solver, controllers) or into the base scenario"
     type: object

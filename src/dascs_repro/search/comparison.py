@@ -1,0 +1,242 @@
+"""The fair comparison (issue 24): every controller family at its best for the same
+robustness, searched alike (config ``comparison``; `make compare`).
+
+For each family (a controller of the config and the parameters of its own that the
+config lists, each on a log range) the candidates are the config's own point and
+``comparison.samples`` seeded Latin-hypercube points of those ranges. Every candidate is
+measured the same way, in three phases through the search harness (parallel,
+checkpointed, with a progress line):
+
+1. the nominal scenario (``tuning.scenario``): ATE = mean over the legs of mean |q_e|,
+   MTE = max over the legs of max |q_e| (mm; also after the payload), and whether it
+   passes the robustness set of the tuning (``tuning.robustness`` judged by
+   ``tuning.growth_check``) but ``comparison.skip_members`` (the actuator-lag member,
+   whose place the delay margin takes);
+2. the delay margin of each robust candidate, 3. its gain margin
+   (:func:`~dascs_repro.search.stability_margins.bisect_margins`, config ``margins``).
+
+The fronts and the matched-margin table are :mod:`dascs_repro.analysis.fronts`.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import sys
+
+import numpy as np
+import pandas as pd
+from scipy.stats import qmc
+
+from dascs_repro.analysis.fronts import front
+from dascs_repro.config.overrides import apply_overrides
+from dascs_repro.config.resolve import run_config
+from dascs_repro.search.executors import open_executor
+from dascs_repro.search.harness import Checkpoint, Progress, Search
+from dascs_repro.search.objective import judged_run, member_scenarios, run_member
+from dascs_repro.search.stability_margins import (MARGINS, bisect_margins, margin_settings,
+                                                  survives)
+
+__all__ = ["COLUMNS", "check_comparison", "candidates", "candidate_config",
+           "nominal_and_robust", "compare"]
+
+#: The columns of comparison_front.csv (docs/data-contracts.md).
+COLUMNS = ["controller", "candidate", "overrides", "robust", "ate_mm", "mte_mm",
+           "delay_margin_s", "gain_margin", "on_front", "ate_after_mm", "mte_after_mm",
+           "source", "failure"]
+#: The front check: each front candidate rerun at these factors on its delay margin
+#: should survive (below 1) and fail (above 1), if the margin is an edge and not a gap.
+FRONT_CHECK_FACTORS = (0.8, 1.25)
+_QE = [f"qe{i}" for i in range(1, 7)]
+
+
+def check_comparison(config: dict) -> None:
+    """Refuse, before any run, a comparison whose family is not a controller of the
+    config, or whose key does not lead to a value of the config, or whose range is not
+    low < high."""
+    from dascs_repro.errors import ConfigError
+    for section in ("comparison", "margins", "tuning"):
+        if section not in config:
+            raise ConfigError(f"the config has no `{section}` section (config/config.yaml "
+                              "shows one)")
+    known = [c for c in config["controllers"] if c != "common"]
+    for controller, params in config["comparison"]["families"].items():
+        where = f"comparison.families.{controller}"
+        if controller not in known:
+            raise ConfigError(f"config key `{where}`: {controller!r} is not a controller of "
+                              f"`controllers` (known: {', '.join(known)})")
+        for name, param in params.items():
+            low, high = param["range"]
+            if not low < high:
+                raise ConfigError(f"config key `{where}.{name}.range`: low {low} must be "
+                                  f"below high {high}")
+            for key in param["keys"]:
+                _check_key(config, key, f"{where}.{name}.keys")
+    for controller in config["comparison"].get("samples_by_family", {}):
+        if controller not in config["comparison"]["families"]:
+            raise ConfigError(f"config key `comparison.samples_by_family.{controller}`: "
+                              f"{controller!r} is not a family of `comparison.families`")
+    for name, pair in config["comparison"].get("verdicts", {}).items():
+        for side in ("first", "other"):
+            for family in pair[side]:
+                if family not in config["comparison"]["families"]:
+                    raise ConfigError(f"config key `comparison.verdicts.{name}.{side}`: "
+                                      f"{family!r} is not a family of `comparison.families`")
+    members = config["tuning"]["robustness"]
+    for name in config["comparison"]["skip_members"]:
+        if name not in members:
+            raise ConfigError(f"config key `comparison.skip_members`: {name!r} is not a member "
+                              f"of `tuning.robustness` (members: {', '.join(members)})")
+    for k, point in enumerate(config["comparison"].get("by_hand", [])):
+        where = f"comparison.by_hand[{k}]"
+        if point["controller"] not in config["comparison"]["families"]:
+            raise ConfigError(f"config key `{where}.controller`: {point['controller']!r} is "
+                              "not a family of `comparison.families`")
+        for key in point["overrides"]:
+            _check_key(config, key, f"{where}.overrides")
+
+
+def _check_key(config: dict, key: str, where: str) -> None:
+    from dascs_repro.errors import ConfigError
+    node = config
+    for part in key.split("."):
+        if not isinstance(node, dict) or part not in node:
+            raise ConfigError(f"config key `{where}`: {key!r} is not a key of the config")
+        node = node[part]
+
+
+def candidates(config: dict) -> list[tuple[str, int, dict, str]]:
+    """``(controller, index, overrides, source)`` of every candidate: per family, index 0
+    is the config's own point (no override, source "config"), then
+    ``comparison.samples`` (or the family's ``samples_by_family``) Latin-hypercube points
+    on the log ranges (seeded by
+    ``comparison.seed`` and the family's order; "sample"), then the family's points of
+    ``comparison.by_hand`` ("by hand": e.g. a PID tuned by hand, measured the same way)."""
+    spec = config["comparison"]
+    found = []
+    for k, (controller, params) in enumerate(spec["families"].items()):
+        found.append((controller, 0, {}, "config"))
+        names = list(params)
+        n = spec.get("samples_by_family", {}).get(controller, spec["samples"])
+        unit = qmc.LatinHypercube(d=len(names), seed=spec["seed"] + k).random(n)
+        for i, row in enumerate(unit, start=1):
+            overrides = {}
+            for name, u in zip(names, row):
+                low, high = params[name]["range"]
+                value = float(math.exp(math.log(low) + u * (math.log(high) - math.log(low))))
+                overrides.update({key: value for key in params[name]["keys"]})
+            found.append((controller, i, overrides, "sample"))
+        own = [p for p in spec.get("by_hand", []) if p["controller"] == controller]
+        for i, point in enumerate(own, start=n + 1):
+            found.append((controller, i, dict(point["overrides"]), "by hand"))
+    return found
+
+
+#: Config sections a candidate's runs never read: left out of its jobs, so that editing
+#: them (a study, the comparison's own sample count) keeps the checkpoint valid.
+UNUSED_SECTIONS = ("studies", "comparison", "study_batch_size")
+
+
+def candidate_config(config: dict, overrides: dict) -> dict:
+    """The config a candidate runs with: ``config`` with its overrides, and of the
+    scenarios only those its runs vary (``tuning.scenario``, ``margins.scenario``)."""
+    used = {config["tuning"]["scenario"], config["margins"]["scenario"]}
+    lean = {k: v for k, v in config.items() if k not in UNUSED_SECTIONS}
+    lean["scenarios"] = {name: config["scenarios"][name] for name in sorted(used)}
+    return apply_overrides(lean, overrides, "comparison.candidate")
+
+
+def nominal_and_robust(args) -> dict:
+    """Phase 1 of one candidate: its errors on the nominal scenario and its verdict on
+    the rest of the robustness set but the members ``skipped`` (stopping at the first
+    member that fails)."""
+    config, controller, skipped = args
+    tuning, growth = config["tuning"], config["tuning"]["growth_check"]
+    rc = run_config(config, tuning["scenario"], controller)
+    run = judged_run(rc, growth["window"], growth, config["metrics"]["effort_cutoff_hz"])
+    if run.series is None:
+        return {"robust": False, "failure": f"nominal: {run.failure}"}
+    qe = np.abs(run.series[_QE].to_numpy()) * 1000.0
+    after = run.series["t"].to_numpy() >= (rc["payload"] or {}).get("time", math.inf)
+    errors = {"ate_mm": float(qe.mean(axis=0).mean()), "mte_mm": float(qe.max()),
+              "ate_after_mm": float(qe[after].mean(axis=0).mean()) if after.any() else None,
+              "mte_after_mm": float(qe[after].max()) if after.any() else None}
+    failure = f"nominal: {run.failure}" if run.failure else ""
+    for name, scenario in member_scenarios(config).items():
+        if failure:
+            break
+        if name != "nominal" and name not in skipped:
+            result = run_member(config, name, scenario, controller)
+            failure = f"{name}: {result.failure}" if result.failure else ""
+    return {**errors, "robust": not failure, "failure": failure}
+
+
+def compare(config: dict, workers: int = 2, executor: str = "local", checkpoint=None,
+            stream=sys.stderr) -> tuple[pd.DataFrame, dict]:
+    """Every candidate measured; the table of :data:`COLUMNS` and the record (settings and
+    every margin bisection's runs)."""
+    found = candidates(config)
+    labels = [f"{c}/{i}" for c, i, _, _ in found]
+    configs = {label: candidate_config(config, o) for label, (_, _, o, _) in zip(labels, found)}
+    progress = Progress(stream)
+    rows = []
+    with open_executor(executor, workers) as pool:
+        search = Search(pool, Checkpoint(checkpoint))
+
+        def show(i, result):
+            rows.append(result)
+            robust = [r["ate_mm"] for r in rows if r["robust"]]
+            progress("candidates on the robustness set", len(rows), len(found),
+                     f"{len(robust)} robust" + (f", least ATE {min(robust):.4g} mm"
+                                                if robust else ""))
+
+        skipped = tuple(config["comparison"]["skip_members"])
+        search.map(nominal_and_robust, [(configs[label], c, skipped) for label, (c, _, _, _)
+                                        in zip(labels, found)], on_result=show)
+        robust = {label: (configs[label], c)
+                  for label, (c, _, _, _), r in zip(labels, found, rows) if r["robust"]}
+        margins = {label: {} for label in robust}
+
+        def measure(margin):
+            done = bisect_margins(robust, (margin,), config["margins"], search, progress,
+                                  f"{margin} margins of the robust candidates")
+            for label, result in done.items():
+                margins[label][margin] = result[margin]
+
+        measure("delay")
+        table = _table(found, labels, rows, margins)
+        checked = _front_check(table, labels, configs, search, progress)
+        measure("gain")
+    table = _table(found, labels, rows, margins)
+    record = {"settings": {"comparison": config["comparison"],
+                           "margins": margin_settings(config["margins"], ("delay", "gain")),
+                           "robustness": config["tuning"]["robustness"]},
+              "margins": margins, "front_check": checked}
+    return table[COLUMNS], record
+
+
+def _table(found, labels, rows, margins) -> pd.DataFrame:
+    """The rows of comparison_front.csv, with the fronts (by the delay margin)."""
+    table = pd.DataFrame([{
+        "controller": c, "candidate": i, "overrides": json.dumps(o, sort_keys=True),
+        "robust": r["robust"], "ate_mm": r.get("ate_mm"), "mte_mm": r.get("mte_mm"),
+        "delay_margin_s": margins.get(label, {}).get("delay", {}).get("margin"),
+        "gain_margin": margins.get(label, {}).get("gain", {}).get("margin"),
+        "ate_after_mm": r.get("ate_after_mm"), "mte_after_mm": r.get("mte_after_mm"),
+        "source": source, "failure": r["failure"]}
+        for label, (c, i, o, source), r in zip(labels, found, rows)])
+    table["on_front"] = front(table)
+    return table
+
+
+def _front_check(table, labels, configs, search, progress) -> dict:
+    """Every front candidate rerun at :data:`FRONT_CHECK_FACTORS` times its delay margin:
+    ``{label: {factor: failure or ""}}``."""
+    on = [(label, row) for label, (_, row) in zip(labels, table.iterrows()) if row["on_front"]]
+    jobs = [(configs[label], row["controller"], MARGINS["delay"], f * row["delay_margin_s"])
+            for label, row in on for f in FRONT_CHECK_FACTORS]
+    verdicts = search.map(survives, jobs)
+    progress("front check", len(on), len(on))
+    n = len(FRONT_CHECK_FACTORS)
+    return {label: {f"{f:g}": verdicts[k * n + j] for j, f in enumerate(FRONT_CHECK_FACTORS)}
+            for k, (label, _) in enumerate(on)}

@@ -1,0 +1,179 @@
+"""The fair comparison (issue 24): candidates, fronts, matched margins, a tiny run."""
+
+from __future__ import annotations
+
+import copy
+import json
+import math
+import re
+
+import pandas as pd
+import pytest
+
+from dascs_repro.errors import ConfigError
+from dascs_repro.analysis.fronts import front, matched
+from dascs_repro.search.comparison import (COLUMNS, candidate_config, candidates,
+                                           check_comparison, compare)
+
+
+def test_candidates_are_the_config_point_then_seeded_samples_inside_the_log_ranges(config):
+    found = candidates(config)
+    families = config["comparison"]["families"]
+    spec = config["comparison"]
+    sizes = {f: spec.get("samples_by_family", {}).get(f, spec["samples"]) for f in families}
+    assert len(found) == sum(n + 1 for n in sizes.values()) + len(spec.get("by_hand", []))
+    assert found == candidates(copy.deepcopy(config))          # seeded
+    for controller, params in families.items():
+        n = sizes[controller]
+        own = [(i, o) for c, i, o, _ in found if c == controller]
+        assert own[0] == (0, {}) and [i for i, _ in own][:n + 1] == list(range(n + 1))
+        for _, overrides in own[1:n + 1]:
+            for param in params.values():
+                values = {overrides[k] for k in param["keys"]}
+                assert len(values) == 1                        # one value for all its keys
+                low, high = param["range"]
+                assert low <= values.pop() <= high
+    # a candidate's config has its values, and nothing else moved
+    controller, _, overrides, source = found[1]
+    assert source == "sample"
+    cfg = candidate_config(config, overrides)
+    key = next(iter(overrides))
+    node = cfg
+    for part in key.split("."):
+        node = node[part]
+    assert node == overrides[key] and cfg["plant"] == config["plant"]
+
+
+def test_points_by_hand_follow_their_family_samples(config):
+    cfg = copy.deepcopy(config)
+    point = {"controllers.PID.kp": 1.0e6, "controllers.PID.kd": 3.5e3}
+    cfg["comparison"]["by_hand"] = [{"controller": "PID", "overrides": point, "note": "x"}]
+    check_comparison(cfg)
+    pid = [(i, o, s) for c, i, o, s in candidates(cfg) if c == "PID"]
+    n = cfg["comparison"]["samples_by_family"]["PID"]
+    assert pid[-1] == (n + 1, point, "by hand") and len(pid) == n + 2
+    plain = copy.deepcopy(config)
+    plain["comparison"]["by_hand"] = []
+    assert [x for x in candidates(cfg) if x[3] != "by hand"] == candidates(plain)
+
+
+@pytest.mark.parametrize("change, message", [
+    (lambda c: c["families"].update(Nobody={"kp": {"keys": ["controllers.PID.kp"],
+                                                    "range": [1.0, 2.0]}}),
+     "`comparison.families.Nobody`: 'Nobody' is not a controller"),
+    (lambda c: c["families"]["PID"]["kp"].update(keys=["controllers.PID.kq"]),
+     "'controllers.PID.kq' is not a key of the config"),
+    (lambda c: c["families"]["PID"]["kp"].update(range=[5.0, 1.0]),
+     "`comparison.families.PID.kp.range`: low 5.0 must be below high 1.0"),
+    (lambda c: c.update(by_hand=[{"controller": "PID", "overrides": {"controllers.PID.kx": 1.0},
+                                  "note": ""}]),
+     "`comparison.by_hand[0].overrides`: 'controllers.PID.kx' is not a key"),
+    (lambda c: c.update(verdicts={"x": {"first": ["DASCS"], "other": ["LQR"]}}),
+     "`comparison.verdicts.x.other`: 'LQR' is not a family"),
+    (lambda c: c.update(skip_members=["lag"]),
+     "`comparison.skip_members`: 'lag' is not a member of `tuning.robustness`"),
+    (lambda c: c.update(by_hand=[{"controller": "Nobody", "overrides": {}, "note": ""}]),
+     "`comparison.by_hand[0].controller`: 'Nobody' is not a family"),
+])
+def test_a_bad_family_is_refused_before_any_run(config, change, message):
+    cfg = copy.deepcopy(config)
+    change(cfg["comparison"])
+    with pytest.raises(ConfigError, match=re.escape(message)):
+        check_comparison(cfg)
+
+
+def _table(rows):
+    return pd.DataFrame(rows, columns=["controller", "candidate", "robust", "ate_mm",
+                                       "mte_mm", "delay_margin_s"])
+
+
+def test_the_front_keeps_the_candidates_no_other_beats_in_both_ate_and_margin():
+    table = _table([
+        ("A", 0, True, 0.10, 1.0, 1e-3),    # front: least ATE
+        ("A", 1, True, 0.20, 1.0, 2e-3),    # front: largest margin
+        ("A", 2, True, 0.25, 1.0, 1.5e-3),  # beaten by 1 in both
+        ("A", 3, False, 0.01, 1.0, None),   # not robust
+        ("A", 4, True, 0.10, 1.0, 1e-3),    # a tie with 0: neither beats the other
+        ("B", 0, True, 0.30, 1.0, 0.5e-3),  # its own family's front
+    ])
+    assert front(table).tolist() == [True, True, False, False, True, True]
+
+
+def test_matched_margins_take_the_least_ate_at_or_above_each_margin():
+    table = _table([("A", 0, True, 0.10, 0.5, 1e-3), ("A", 1, True, 0.20, 0.7, 2e-3),
+                    ("A", 2, False, 0.01, 0.1, 3e-3), ("B", 0, True, 0.30, 0.9, 0.5e-3)])
+    best = matched(table, [0.5e-3, 1.5e-3]).set_index("controller")
+    assert best.loc["A", "ate_mm@0.5ms"] == 0.10 and best.loc["A", "ate_mm@1.5ms"] == 0.20
+    assert best.loc["A", "mte_mm@1.5ms"] == 0.7 and best.loc["A", "candidate@1.5ms"] == 1
+    assert best.loc["B", "ate_mm@0.5ms"] == 0.30 and pd.isna(best.loc["B", "ate_mm@1.5ms"])
+
+
+@pytest.mark.slow
+def test_a_tiny_comparison_measures_every_candidate_and_the_margins_of_the_robust(config,
+                                                                                tmp_path):
+    """Two PID candidates and two of a controller from outside the package (the
+    sliding-mode example of issue 28, a family by config alone) on 0.4 s runs: the table
+    has every column, a robust candidate has both margins and errors from its nominal
+    run, and a rerun over the checkpoint gives the same table."""
+    cfg = copy.deepcopy(config)
+    cfg["scenarios"]["paper"].update(duration=0.4)
+    cfg["tuning"]["robustness"] = {"nominal": {}, "rest_start": {"initial_condition": "rest"}}
+    cfg["margins"].update(duration=0.4, tolerance=0.5)
+    sliding = {"k": {"keys": ["controllers.SlidingMode.k"], "range": [300.0, 3000.0]}}
+    families = {"PID": cfg["comparison"]["families"]["PID"], "SlidingMode": sliding}
+    cfg["comparison"].update(samples=1, samples_by_family={}, families=families,
+                             skip_members=["rest_start"], by_hand=[])
+    check_comparison(cfg)
+    table, record = compare(cfg, workers=1, checkpoint=tmp_path / "c.jsonl")
+    assert list(table.columns) == COLUMNS and len(table) == 4
+    assert table["controller"].tolist() == ["PID", "PID", "SlidingMode", "SlidingMode"]
+    robust = table[table["robust"]]
+    assert len(robust) >= 1
+    for _, row in robust.iterrows():
+        assert row["delay_margin_s"] > 0 and row["gain_margin"] > 0
+        assert 0 < row["ate_mm"] <= row["mte_mm"]
+        runs = record["margins"][f"{row['controller']}/{row['candidate']}"]["delay"]["runs"]
+        assert any(not r["failure"] for r in runs) and any(r["failure"] for r in runs)
+    assert json.loads(table.loc[0, "overrides"]) == {}
+    assert table["source"].tolist() == ["config", "sample"] * 2
+    on = table[table["on_front"]]
+    assert len(on) >= 1 and set(record["front_check"]) == {
+        f"{c}/{i}" for c, i in zip(on["controller"], on["candidate"])}
+    for verdicts in record["front_check"].values():
+        assert set(verdicts) == {"0.8", "1.25"}
+    again, _ = compare(cfg, workers=1, checkpoint=tmp_path / "c.jsonl")
+    pd.testing.assert_frame_equal(table, again)
+    assert not math.isnan(table.loc[0, "ate_mm"])
+
+
+def test_the_outputs_render_from_the_table_alone(tmp_path):
+    """fronts.png/.pdf and the matched table from a comparison_front.csv, read back as
+    the pipeline reads the committed one; the baselines say they are not in the paper."""
+    from dascs_repro.outputs.comparison_figure import write_comparison_outputs
+    table = _table([("SMRAC", 0, True, 0.10, 0.6, 1e-3), ("SMRAC", 1, True, 0.2, 0.7, 2e-3),
+                    ("PID", 0, True, 1.1, 3.9, 3e-3), ("PID", 1, False, 0.05, 0.2, None)])
+    table["on_front"] = front(table)
+    table.to_csv(tmp_path / "front.csv", index=False)
+    table["ate_after_mm"] = table["ate_mm"]
+    table.to_csv(tmp_path / "front.csv", index=False)
+    write_comparison_outputs(pd.read_csv(tmp_path / "front.csv"), [1e-3, 2.5e-3], tmp_path,
+                             {"adaptation": {"first": ["SMRAC"], "other": ["PID"]}})
+    assert (tmp_path / "fronts.png").stat().st_size > 0 and (tmp_path / "fronts.pdf").exists()
+    text = (tmp_path / "matched.md").read_text()
+    assert "| SMRAC | 0.1 (0.6), #0 | – |" in text
+    assert "| PID (not in the paper) | 1.1 (3.9), #0 | 1.1 (3.9), #0 |" in text
+    assert "| 1 ms | better: 0.1 (SMRAC) against 1.1 (PID), ×11.00 |" in text
+    assert "| 2.5 ms | untested | untested | untested |" in text
+
+
+def test_verdicts_compare_each_side_s_best_at_each_margin():
+    from dascs_repro.analysis.fronts import verdicts
+    table = _table([("A", 0, True, 0.10, 0.5, 1e-3), ("A", 1, True, 0.30, 0.4, 3e-3),
+                    ("B", 0, True, 0.20, 0.3, 2e-3), ("C", 0, False, 0.01, 0.01, None)])
+    table["ate_after_mm"] = table["ate_mm"]
+    v = verdicts(table, [1e-3, 2.5e-3, 5e-3], ["A"], ["B", "C"]).set_index(
+        ["delay_margin_s", "measure"])
+    assert v.loc[(1e-3, "ATE"), "verdict"] == "better" and v.loc[(1e-3, "ATE"), "ratio"] == 2.0
+    assert v.loc[(1e-3, "MTE"), "verdict"] == "worse"         # B's 0.3 below A's best 0.4
+    assert v.loc[(2.5e-3, "ATE"), "verdict"] == "untested"    # B has no margin of 2.5 ms
+    assert pd.isna(v.loc[(5e-3, "ATE"), "first_best_mm"])
