@@ -11,12 +11,17 @@ import shutil
 import subprocess
 import sys
 
+import pandas as pd
 import pytest
 import yaml
 
 from dascs_repro.pipeline.resources import (JOB_STARTUP_S, MIN_RUNTIME_MIN, RUNTIME_MARGIN,
                                             SECONDS_PER_STEP, simulation_runtime)
+from dascs_repro.search.comparison import COLUMNS
 from workflow_helpers import ROOT, make_repo, parse_jobs, short_config, snakemake
+
+#: The committed comparison run the pipeline renders (workflow/rules/common.smk).
+COMPARISON_FRONT = "docs/comparison_front.csv"
 
 PROFILES = ROOT / "profiles"
 #: The resources every job that runs something must declare (docs/cluster.md).
@@ -50,6 +55,12 @@ def _every_rule_repo(dest):
                                    "values": {"duration": [0.25, 0.5]}}}
     repo = make_repo(dest, config)
     shutil.copytree(ROOT / "tests" / "baselines", repo / "tests" / "baselines")
+    # a committed comparison run, which the rule comparison_fronts renders
+    row = {"controller": "PID", "candidate": 0, "overrides": "{}", "robust": True,
+           "ate_mm": 1.0, "mte_mm": 3.0, "delay_margin_s": 0.002, "gain_margin": 10.0,
+           "on_front": True, "ate_after_mm": 1.2, "mte_after_mm": 3.0, "source": "config",
+           "failure": ""}
+    pd.DataFrame([row], columns=COLUMNS).to_csv(repo / COMPARISON_FRONT, index=False)
     return repo
 
 

@@ -122,7 +122,7 @@ def test_a_tiny_comparison_measures_every_candidate_and_the_margins_of_the_robus
     sliding = {"k": {"keys": ["controllers.SlidingMode.k"], "range": [300.0, 3000.0]}}
     families = {"PID": cfg["comparison"]["families"]["PID"], "SlidingMode": sliding}
     cfg["comparison"].update(samples=1, samples_by_family={}, families=families,
-                             skip_members=["rest_start"], by_hand=[])
+                             skip_members=["rest_start"], by_hand=[], verdicts={})
     check_comparison(cfg)
     table, record = compare(cfg, workers=1, checkpoint=tmp_path / "c.jsonl")
     assert list(table.columns) == COLUMNS and len(table) == 4
@@ -170,10 +170,11 @@ def test_verdicts_compare_each_side_s_best_at_each_margin():
     from dascs_repro.analysis.fronts import verdicts
     table = _table([("A", 0, True, 0.10, 0.5, 1e-3), ("A", 1, True, 0.30, 0.4, 3e-3),
                     ("B", 0, True, 0.20, 0.3, 2e-3), ("C", 0, False, 0.01, 0.01, None)])
-    table["ate_after_mm"] = table["ate_mm"]
+    table["ate_after_mm"] = [0.2, 0.3, 0.21, 0.01]
     v = verdicts(table, [1e-3, 2.5e-3, 5e-3], ["A"], ["B", "C"]).set_index(
         ["delay_margin_s", "measure"])
     assert v.loc[(1e-3, "ATE"), "verdict"] == "better" and v.loc[(1e-3, "ATE"), "ratio"] == 2.0
     assert v.loc[(1e-3, "MTE"), "verdict"] == "worse"         # B's 0.3 below A's best 0.4
+    assert v.loc[(1e-3, "ATE after the payload"), "verdict"] == "on a par"  # 0.21 / 0.2
     assert v.loc[(2.5e-3, "ATE"), "verdict"] == "untested"    # B has no margin of 2.5 ms
     assert pd.isna(v.loc[(5e-3, "ATE"), "first_best_mm"])

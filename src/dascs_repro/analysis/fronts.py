@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import pandas as pd
 
-__all__ = ["VERDICT_MEASURES", "front", "matched", "best_at", "verdicts"]
+__all__ = ["PAR_BAND", "VERDICT_MEASURES", "front", "matched", "best_at", "verdicts"]
 
 
 def front(table: pd.DataFrame) -> pd.Series:
@@ -44,6 +44,9 @@ def matched(table: pd.DataFrame, delay_margins) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+#: Two bests within this fraction of each other are "on a par": the fronts are samples
+#: of each family, and a closer call would flip with the next sample.
+PAR_BAND = 0.10
 #: What the verdicts compare: (name, measure column, what it is).
 VERDICT_MEASURES = (("ATE", "ate_mm", "mean error"), ("MTE", "mte_mm", "maximum error"),
                     ("ATE after the payload", "ate_after_mm", "mean error after the payload"))
@@ -64,14 +67,16 @@ def best_at(table: pd.DataFrame, families, column: str, delay_margin: float):
 def verdicts(table: pd.DataFrame, delay_margins, first, other) -> pd.DataFrame:
     """Families ``first`` against families ``other``, at each delay margin and for each
     measure of :data:`VERDICT_MEASURES`: both sides' best, the ratio other / first (above
-    1: ``first`` is better) and the verdict "better", "worse" or "untested" (a side has
-    no robust candidate with that margin)."""
+    1: ``first`` is better) and the verdict "better", "worse", "on a par" (within
+    :data:`PAR_BAND`) or "untested" (a side has no robust candidate with that margin)."""
     rows = []
     for d in delay_margins:
         for name, column, _ in VERDICT_MEASURES:
             a, a_family = best_at(table, first, column, d)
             b, b_family = best_at(table, other, column, d)
-            verdict = "untested" if a is None or b is None else "better" if a < b else "worse"
+            verdict = ("untested" if a is None or b is None else
+                       "on a par" if abs(b / a - 1.0) <= PAR_BAND else
+                       "better" if a < b else "worse")
             rows.append({"delay_margin_s": d, "measure": name, "first_best_mm": a,
                          "first_family": a_family, "other_best_mm": b, "other_family": b_family,
                          "ratio": None if verdict == "untested" else b / a, "verdict": verdict})
