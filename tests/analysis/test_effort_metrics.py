@@ -81,3 +81,11 @@ def test_the_table_round_trips_exactly_and_a_failed_run_has_every_row(tmp_path):
     pd.DataFrame({"quantity": ["x"]}).to_csv(tmp_path / "bad.csv", index=False)
     with pytest.raises(ValueError, match="not an effort table"):
         read_effort(tmp_path / "bad.csv")
+
+
+def test_the_dominant_frequency_of_a_sine_and_too_few_samples_refused():
+    from dascs_repro.run.effort import dominant_frequency
+    t = np.arange(200) * 1e-3
+    assert dominant_frequency(np.sin(2 * np.pi * 125.0 * t), 1e-3) == pytest.approx(125.0)
+    with pytest.raises(ValueError, match="at least 3 samples, got 1"):
+        dominant_frequency(np.ones(1), 1e-3)

@@ -80,3 +80,15 @@ def test_a_gain_adapting_from_zero_and_slowing_down_did_not_run_away():
     t = np.arange(len(force)) * TS
     gains[:, 5] = 20.0 * (1 - np.exp(-t / 0.7))[:, None]
     assert diagnose(force, gains, TS, NAMES).startswith("numerical failure with the loop calm")
+
+
+def test_a_short_stop_at_a_long_sample_period_is_still_judged():
+    """At 5 ms sampling a stop just after MIN_RECORD leaves a tenth of one sample: the
+    frequency is read from more (a calibration point at 5 ms failed this way in the
+    cluster test's search)."""
+    ts = 5e-3
+    t = np.arange(16) * ts
+    force = 200.0 * np.sin(2 * np.pi * t)[:, None] + 5.0 * np.exp(30.0 * t)[:, None] * \
+        np.sin(2 * np.pi * 90.0 * t[:, None] + np.arange(6))
+    why = diagnose(force, None, ts, ())
+    assert not why.startswith("too little record") and "Hz" in why

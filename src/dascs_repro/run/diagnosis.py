@@ -57,6 +57,9 @@ GROWTH_FACTOR = 2.0
 RUNAWAY_PACE = 0.8
 #: Seconds at the end of the record left out of the judgement.
 SKIP = 0.01
+#: The fewest samples the oscillation's frequency is read from (a tenth of a short
+#: look-back at a long sample period can be a single sample, which has no spectrum).
+MIN_SPECTRUM_SAMPLES = 8
 #: The least record (s) the judgement needs; a shorter look-back is used when the run
 #: stopped within its first second. The RMS of its first and last tenths are compared.
 MIN_RECORD = 0.05
@@ -80,7 +83,7 @@ def _oscillation(segment: np.ndarray, sample_period: float, cutoff_hz: float, su
     first = float(np.sqrt(np.mean(part[:sub] ** 2, axis=0)).max())
     last = float(np.sqrt(np.mean(part[-sub:] ** 2, axis=0)).max())
     growth = last / first if first > 0 else np.inf
-    frequency = dominant_frequency(part[-sub:], sample_period)
+    frequency = dominant_frequency(part[-max(sub, MIN_SPECTRUM_SAMPLES):], sample_period)
     return _Oscillation(last, growth, frequency, (
         f"forces oscillate at {frequency:.0f} Hz, {first:.3g} N -> {last:.3g} N RMS above "
         f"{cutoff_hz:g} Hz over the last {seconds:.3g} s (x{growth:.2g})"))

@@ -62,8 +62,10 @@ def window_means(t: np.ndarray, values: np.ndarray, window: float) -> np.ndarray
 
 def dominant_frequency(values: np.ndarray, sample_period: float) -> float:
     """The frequency (Hz) of the largest peak of the summed amplitude spectra of
-    ``values`` (Hann window, mean removed), 0 Hz excluded."""
+    ``values`` (Hann window, mean removed), 0 Hz excluded; at least 3 samples."""
     values = np.asarray(values, dtype=float)
+    if len(values) < 3:
+        raise ValueError(f"a dominant frequency needs at least 3 samples, got {len(values)}")
     values = values - values.mean(axis=0)
     window = np.hanning(len(values)).reshape(-1, *([1] * (values.ndim - 1)))
     spectrum = np.abs(np.fft.rfft(values * window, axis=0))
