@@ -191,6 +191,12 @@ def _dascs(params: dict, sample_period: float) -> DASCS:
                  params["beta"], params.get("coupling_reading", "consistent"))
 
 
+def _pid_feedforward(params: dict, sample_period: float):
+    from dascs_repro.control.feedforward import PIDFeedforward  # it builds on PID
+
+    return PIDFeedforward(params["kp"], params["ki"], params["kd"], sample_period)
+
+
 #: The built-in controller types, each built as ``build(params, sample_period)`` as the
 #: contract builds a class of one's own: the paper's two schemes, DASCS's ablation, which
 #: admits alpha = 0 or beta = 0 (outside the paper's "positive" constants), and a
@@ -203,14 +209,10 @@ BUILT_IN = {
     "dascs": _dascs,
     "dascs_ablation": _dascs,
     "pid": lambda params, ts: PID(params["kp"], params["ki"], params["kd"], ts),
-    "pid_feedforward": lambda params, ts: _pid_feedforward(params, ts),
+    "pid_feedforward": _pid_feedforward,
 }
 
 
-def _pid_feedforward(params: dict, sample_period: float):
-    from dascs_repro.control.feedforward import PIDFeedforward  # it builds on PID
-
-    return PIDFeedforward(params["kp"], params["ki"], params["kd"], sample_period)
 #: Controller types of the config besides ``python:<module>:<Class>``.
 CONTROLLER_TYPES = tuple(BUILT_IN)
 

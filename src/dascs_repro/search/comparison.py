@@ -31,6 +31,7 @@ from scipy.stats import qmc
 from dascs_repro.analysis.fronts import front
 from dascs_repro.config.overrides import apply_overrides
 from dascs_repro.config.resolve import run_config
+from dascs_repro.errors import ConfigError
 from dascs_repro.search.executors import open_executor
 from dascs_repro.search.harness import Checkpoint, Progress, Search
 from dascs_repro.search.objective import judged_run, member_scenarios, run_member
@@ -52,15 +53,16 @@ _QE = [f"qe{i}" for i in range(1, 7)]
 
 def check_comparison(config: dict) -> None:
     """Refuse, before any run, a comparison whose family is not a controller of the
-    config, or whose key does not lead to a value of the config, or whose range is not
-    low < high."""
-    from dascs_repro.errors import ConfigError
+    config, whose key does not lead to a value of the config, whose range is not
+    low < high, or whose sample counts, verdicts or points by hand name no family, or whose
+    skipped member is not one of the robustness set."""
     for section in ("comparison", "margins", "tuning"):
         if section not in config:
             raise ConfigError(f"the config has no `{section}` section (config/config.yaml "
                               "shows one)")
+    spec = config["comparison"]
     known = [c for c in config["controllers"] if c != "common"]
-    for controller, params in config["comparison"]["families"].items():
+    for controller, params in spec["families"].items():
         where = f"comparison.families.{controller}"
         if controller not in known:
             raise ConfigError(f"config key `{where}`: {controller!r} is not a controller of "
@@ -72,32 +74,31 @@ def check_comparison(config: dict) -> None:
                                   f"below high {high}")
             for key in param["keys"]:
                 _check_key(config, key, f"{where}.{name}.keys")
-    for controller in config["comparison"].get("samples_by_family", {}):
-        if controller not in config["comparison"]["families"]:
-            raise ConfigError(f"config key `comparison.samples_by_family.{controller}`: "
-                              f"{controller!r} is not a family of `comparison.families`")
-    for name, pair in config["comparison"].get("verdicts", {}).items():
+    for controller in spec.get("samples_by_family", {}):
+        _check_family(spec, controller, f"comparison.samples_by_family.{controller}")
+    for name, pair in spec.get("verdicts", {}).items():
         for side in ("first", "other"):
             for family in pair[side]:
-                if family not in config["comparison"]["families"]:
-                    raise ConfigError(f"config key `comparison.verdicts.{name}.{side}`: "
-                                      f"{family!r} is not a family of `comparison.families`")
+                _check_family(spec, family, f"comparison.verdicts.{name}.{side}")
     members = config["tuning"]["robustness"]
-    for name in config["comparison"]["skip_members"]:
+    for name in spec["skip_members"]:
         if name not in members:
             raise ConfigError(f"config key `comparison.skip_members`: {name!r} is not a member "
                               f"of `tuning.robustness` (members: {', '.join(members)})")
-    for k, point in enumerate(config["comparison"].get("by_hand", [])):
+    for k, point in enumerate(spec.get("by_hand", [])):
         where = f"comparison.by_hand[{k}]"
-        if point["controller"] not in config["comparison"]["families"]:
-            raise ConfigError(f"config key `{where}.controller`: {point['controller']!r} is "
-                              "not a family of `comparison.families`")
+        _check_family(spec, point["controller"], f"{where}.controller")
         for key in point["overrides"]:
             _check_key(config, key, f"{where}.overrides")
 
 
+def _check_family(spec: dict, family: str, where: str) -> None:
+    if family not in spec["families"]:
+        raise ConfigError(f"config key `{where}`: {family!r} is not a family of "
+                          "`comparison.families`")
+
+
 def _check_key(config: dict, key: str, where: str) -> None:
-    from dascs_repro.errors import ConfigError
     node = config
     for part in key.split("."):
         if not isinstance(node, dict) or part not in node:
