@@ -269,14 +269,16 @@ def _stopped(rc) -> str:
 
 
 @pytest.mark.slow
-def test_a_diverging_loop_is_named_unstable_with_its_frequency_and_growth(config):
+def test_a_diverging_loop_is_named_unstable_with_its_frequency_and_growth(config, capfd):
     """DASCS's ablation with beta = 100 m/s on the paper scenario diverges within 2 s: the
     message names the loop's instability, the oscillation's frequency (above the 50 Hz
-    cut-off) and its growth, and keeps the solver's own words as the cause."""
+    cut-off) and its growth, and keeps the solver's own words as the cause; Exudyn's own
+    failure banner is not printed (it would bury a search's progress)."""
     cfg = copy.deepcopy(config)
     cfg["controllers"]["DASCS"].update(type="dascs_ablation", beta=100.0)
     cfg["scenarios"]["paper"]["duration"] = 2.5
     why = _stopped(run_config(cfg, "paper", "DASCS"))
+    assert "SOLVER FAILED" not in capfd.readouterr().out
     found = re.search(r"control loop unstable: forces oscillate at (\d+) Hz, .* "
                       r"\(x([0-9.e+]+)\) \(solver failure", why)
     assert found, why

@@ -47,7 +47,15 @@ def solve(plant, settings: exu.SimulationSettings, pre_step=None) -> bool:
     """
     if pre_step is not None:
         plant.mbs.SetPreStepUserFunction(pre_step)
-    return bool(plant.mbs.SolveDynamic(settings, solverType=exu.DynamicSolverType.GeneralizedAlpha))
+    # On a failed step Exudyn prints a "DYNAMIC SOLVER FAILED" banner to the console; the
+    # run's diagnosis (run/diagnosis.py) says what failed instead, so the banner would only
+    # bury a search's progress lines.
+    printing = exu.config.printToConsole
+    exu.config.printToConsole = False
+    try:
+        return bool(plant.mbs.SolveDynamic(settings, solverType=exu.DynamicSolverType.GeneralizedAlpha))
+    finally:
+        exu.config.printToConsole = printing
 
 
 def newton_statistics(plant) -> dict:
