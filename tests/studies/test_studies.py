@@ -185,3 +185,24 @@ def test_a_study_of_a_controller_of_ones_own(config, monkeypatch, tmp_path):
     labels = [t.get_text() for t in built["fig"].legends[0].get_texts()] \
         if built["fig"].legends else [ln.get_label() for ln in built["fig"].axes[0].get_lines()]
     assert "SlidingMode (not in the paper)" in labels and "DASCS" in labels
+
+
+def test_metric_panels_go_log_together_and_a_lag_axis_starts_at_zero(config, monkeypatch,
+                                                                      tmp_path):
+    """The actuator-lag study (0 ... 20 ms: a symlog x axis) with the PID's ATE ten times
+    the adaptive controllers': every metric panel gets a log y axis, not only the ATE's
+    (their curves are not squashed onto a linear panel's floor); the x axis starts just
+    below 0, not at -1 ms; log ticks read as plain numbers (0.2, not 2e-01 or 2x10^-1)."""
+    plan, spec = plan_study(config, "actuator_lag"), config["studies"]["actuator_lag"]
+    points = _synthetic_points(plan, failed_point=None)
+    points.loc[points["controller"] == "PID", "ate_mm"] *= 10
+    built = {}
+    monkeypatch.setattr(plotstyle, "save", lambda fig, stem: built.setdefault("fig", fig) and [])
+    make_study_figures(plan, spec, points, tmp_path)
+    fig = built["fig"]
+    fig.canvas.draw()
+    panels = [ax for ax in fig.axes if ax.get_ylabel()]
+    assert len(panels) == 4 and all(ax.get_yscale() == "log" for ax in panels)
+    assert panels[0].get_xscale() == "symlog" and -1.0 < panels[0].get_xlim()[0] < 0
+    labels = [t.get_text() for ax in panels for t in ax.get_yticklabels(which="both")]
+    assert any(labels) and not any(("e" in s or "times" in s) for s in labels), labels

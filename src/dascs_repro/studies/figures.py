@@ -16,7 +16,7 @@ import numpy as np
 import pandas as pd
 from matplotlib.colors import LogNorm
 from matplotlib.patches import Rectangle
-from matplotlib.ticker import FuncFormatter, NullFormatter, NullLocator
+from matplotlib.ticker import FuncFormatter, LogFormatter, NullFormatter, NullLocator
 
 from dascs_repro.control.contract import is_paper_type
 from dascs_repro.outputs import plotstyle
@@ -30,8 +30,12 @@ __all__ = ["METRICS", "figure_layout", "figure_stems", "make_study_figures"]
 METRICS = {"ate_mm": "ATE: mean |q_e| (mm)", "mte_mm": "MTE: max |q_e| (mm)",
            "ase": r"ASE: mean $|\varepsilon|$ ($\times 10^{-3}$)",
            "mse": r"MSE: max $|\varepsilon|$ ($\times 10^{-3}$)"}
-#: A range this wide (max/min of the positive values) gets a log axis.
+#: A range of varied values this wide (max/min of the positive values) gets a log axis.
 LOG_RANGE = 20.0
+#: Where one metric panel's values span this ratio or more, every metric panel gets a log
+#: y axis: a controller several times above the others (the config's PID) would otherwise
+#: squash their curves onto the panels' floor.
+METRIC_LOG_RANGE = 5.0
 #: Keys shown in other units than the config's SI: key -> (factor, unit).
 DISPLAY_UNITS = {"sensor_noise.position_std": (1e6, "µm"), "sensor_noise.velocity_std": (1e3, "mm/s"),
                  "sample_period": (1e3, "ms"), "solver.step": (1e3, "ms"),
@@ -99,8 +103,11 @@ def _positions(values: list, factor: float = 1.0) -> tuple[np.ndarray, list[str]
     return np.array([labels.index(str(v)) for v in values], dtype=float), labels
 
 
-def _scale_axis(ax, values: np.ndarray, axis: str, even_steps: bool = False) -> None:
-    """Log (symlog if 0 is a value) where the positive values span LOG_RANGE or more.
+def _scale_axis(ax, values: np.ndarray, axis: str, even_steps: bool = False,
+                log_range: float = LOG_RANGE) -> None:
+    """Log (symlog if 0 is a value) where the positive values span ``log_range`` or more,
+    ticks labelled as plain numbers (0.2, 1, 10); a symlog axis of values >= 0 starts just
+    below 0 (not at -10^0, where matplotlib's margins put it).
 
     ``even_steps`` (the varied values of a heat map): the symlog's linear part, from 0 to
     the smallest positive value, is as long as the median step between the positive
@@ -109,7 +116,7 @@ def _scale_axis(ax, values: np.ndarray, axis: str, even_steps: bool = False) -> 
     """
     finite = values[np.isfinite(values)]
     positive = finite[finite > 0]
-    if len(positive) < 2 or positive.max() / positive.min() < LOG_RANGE:
+    if len(positive) < 2 or _span(values) < log_range:
         return
     setter = ax.set_xscale if axis == "x" else ax.set_yscale
     if np.any(finite <= 0):
@@ -118,8 +125,28 @@ def _scale_axis(ax, values: np.ndarray, axis: str, even_steps: bool = False) -> 
             step = float(np.median(np.diff(np.log10(np.unique(positive)))))
             options["linscale"] = step * (1 - 1 / 10)   # matplotlib's linscale_adj = step
         setter("symlog", **options)
+        if finite.min() >= 0:
+            (ax.set_xlim if axis == "x" else ax.set_ylim)(-0.25 * options["linthresh"], None)
     else:
         setter("log")
+    ticks = ax.xaxis if axis == "x" else ax.yaxis
+    ticks.set_major_formatter(_PlainLogFormatter())
+    ticks.set_minor_formatter(_PlainLogFormatter(labelOnlyBase=False))
+
+
+class _PlainLogFormatter(LogFormatter):
+    """matplotlib's choice of which log ticks get a label, each written as a plain number
+    (0.06, 1, 20) where matplotlib writes 6e-01 (it overrides LogFormatter's one
+    number-spelling method)."""
+
+    def _num_to_string(self, x, vmin, vmax):
+        return f"{x:g}"
+
+
+def _span(values: np.ndarray) -> float:
+    """max/min of the finite positive values (1 with fewer than two)."""
+    positive = values[np.isfinite(values) & (values > 0)]
+    return float(positive.max() / positive.min()) if len(positive) >= 2 else 1.0
 
 
 def _base_value(plan: StudyPlan, key: str):
@@ -148,6 +175,7 @@ def _metric_panels(plan: StudyPlan, spec: dict, points: pd.DataFrame, layout: st
         fig = plotstyle.new_figure(4.4, width=2 * plotstyle.COLUMN_WIDTH)
         axes = fig.subplots(2, 2, sharex=True)
         x_all, labels = _positions(points[column].tolist(), factor)
+        log_y = max(_span(points[metric].to_numpy(float)) for metric in METRICS) >= METRIC_LOG_RANGE
         for ax, (metric, label) in zip(axes.flat, METRICS.items()):
             for k, controller in enumerate(plan.controllers):
                 rows = points[points["controller"] == controller]
@@ -171,7 +199,8 @@ def _metric_panels(plan: StudyPlan, spec: dict, points: pd.DataFrame, layout: st
                             color=colors[controller], transform=ax.get_xaxis_transform(),
                             label=f"{controller} failed", **_FAILED_STYLE)
             ax.set_ylabel(label)
-            _scale_axis(ax, points[metric].to_numpy(float), "y")
+            if log_y:
+                _scale_axis(ax, points[metric].to_numpy(float), "y", log_range=1.0)
             base = _base_value(plan, key)
             shown = base if labels is not None or base is None else base * factor
             _mark_base(ax, shown, labels, _base_label(spec))
