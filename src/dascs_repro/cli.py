@@ -192,12 +192,13 @@ def _docs(args) -> None:
     if args.from_baselines:
         import tempfile
 
+        from dascs_repro.audit.comparison_claims import COMMITTED_RUN
         from dascs_repro.pipeline.summary import SUMMARY, summary_of_baselines
 
         with tempfile.TemporaryDirectory() as tmp:
             contents = {SUMMARY: summary_of_baselines(
                 load_config(root / "config" / "config.yaml"), root / "tests" / "baselines",
-                root / "config" / "paper", tmp)}
+                root / "config" / "paper", tmp, root / COMMITTED_RUN)}
     stale = []
     for path in _quoting_files(root):
         text = path.read_text(encoding="utf-8")

@@ -20,6 +20,7 @@ import pandas as pd
 import pytest
 
 from conftest import PAPER_DIR, ROOT
+from dascs_repro.audit.comparison_claims import COMMITTED_RUN
 from dascs_repro.pipeline.summary import (BEGIN, END, STUDIES_SUMMARY, SUMMARY,
                                           build_studies_summary, cited_verdicts, digest, fmt,
                                           quoted_blocks, stale_quotes, studies_fingerprint,
@@ -35,7 +36,8 @@ _STAMP = re.compile(r"<!-- prose checked against: (?P<path>\S+) (?P<digest>sha25
 def baseline_dir(config, tmp_path_factory):
     """summary.md, the Table 2 CSVs and the audit files, written from the baselines."""
     workdir = tmp_path_factory.mktemp("summary")
-    summary_of_baselines(config, ROOT / "tests" / "baselines", PAPER_DIR, workdir)
+    summary_of_baselines(config, ROOT / "tests" / "baselines", PAPER_DIR, workdir,
+                         ROOT / COMMITTED_RUN)
     return workdir
 
 

@@ -153,8 +153,8 @@ def test_the_outputs_render_from_the_table_alone(tmp_path):
     table = _table([("SMRAC", 0, True, 0.10, 0.6, 1e-3), ("SMRAC", 1, True, 0.2, 0.7, 2e-3),
                     ("PID", 0, True, 1.1, 3.9, 3e-3), ("PID", 1, False, 0.05, 0.2, None)])
     table["on_front"] = front(table)
-    table.to_csv(tmp_path / "front.csv", index=False)
     table["ate_after_mm"] = table["ate_mm"]
+    table["mte_after_mm"] = table["mte_mm"]
     table.to_csv(tmp_path / "front.csv", index=False)
     write_comparison_outputs(pd.read_csv(tmp_path / "front.csv"), [1e-3, 2.5e-3], tmp_path,
                              {"adaptation": {"first": ["SMRAC"], "other": ["PID"]}})
@@ -163,7 +163,7 @@ def test_the_outputs_render_from_the_table_alone(tmp_path):
     assert "| SMRAC | 0.1 (0.6), #0 | – |" in text
     assert "| PID (not in the paper) | 1.1 (3.9), #0 | 1.1 (3.9), #0 |" in text
     assert "| 1 ms | better: 0.1 (SMRAC) against 1.1 (PID), ×11.00 |" in text
-    assert "| 2.5 ms | untested | untested | untested |" in text
+    assert "| 2.5 ms | untested | untested | untested | untested |" in text
 
 
 def test_verdicts_compare_each_side_s_best_at_each_margin():
@@ -171,6 +171,7 @@ def test_verdicts_compare_each_side_s_best_at_each_margin():
     table = _table([("A", 0, True, 0.10, 0.5, 1e-3), ("A", 1, True, 0.30, 0.4, 3e-3),
                     ("B", 0, True, 0.20, 0.3, 2e-3), ("C", 0, False, 0.01, 0.01, None)])
     table["ate_after_mm"] = [0.2, 0.3, 0.21, 0.01]
+    table["mte_after_mm"] = [0.5, 0.4, 0.3, 0.01]
     v = verdicts(table, [1e-3, 2.5e-3, 5e-3], ["A"], ["B", "C"]).set_index(
         ["delay_margin_s", "measure"])
     assert v.loc[(1e-3, "ATE"), "verdict"] == "better" and v.loc[(1e-3, "ATE"), "ratio"] == 2.0

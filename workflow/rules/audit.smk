@@ -32,6 +32,7 @@ rule audit:
         meta=[f"results/sim/{s}/{c}.json" for s, c in claim_runs()],
         probe="results/audit/literal_layout_probe.json",
         calibration="docs/calibration_record.json",
+        comparison=comparison_inputs(),
         paper=sorted(str(p) for p in Path("config/paper").glob("*") if p.is_file()),
     output:
         json="results/audit/paper_audit.json",
@@ -42,6 +43,7 @@ rule audit:
         code=CODE["audit"],
         runs=claim_runs(),
         metrics=config["metrics"],
+        config=comparison_verdict_settings(),
     resources:
         **LIGHT_JOB,
     log:

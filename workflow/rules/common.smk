@@ -5,6 +5,7 @@ from pathlib import Path
 
 from snakemake.utils import validate
 
+from dascs_repro.audit.comparison_claims import COMMITTED_RUN
 from dascs_repro.config.resolve import (compares_with_paper, context_controllers, run_config,
                                        with_joint_layout)
 from dascs_repro.outputs.paper_figures import (FIGURE_STEMS, caption_name, figure_stems,
@@ -105,12 +106,25 @@ def figure_files(scenario):
 
 
 #: The committed run of the fair comparison (make compare; docs/comparison.md).
-COMPARISON_FRONT = "docs/comparison_front.csv"
+COMPARISON_FRONT = COMMITTED_RUN
+
+
+def comparison_inputs():
+    """The committed comparison run, once there is one (and a `comparison` section)."""
+    if "comparison" not in config or not Path(COMPARISON_FRONT).is_file():
+        return []
+    return [COMPARISON_FRONT]
+
+
+def comparison_verdict_settings():
+    """What the comparison's verdicts depend on: its matched margins and verdict pairs."""
+    spec = config.get("comparison", {})
+    return {"comparison": {k: spec[k] for k in ("matched_delay_margins", "verdicts") if k in spec}}
 
 
 def comparison_outputs():
     """The comparison's figure and table, once a run of it is committed."""
-    if "comparison" not in config or not Path(COMPARISON_FRONT).is_file():
+    if not comparison_inputs():
         return []
     return [f"results/comparison/{f}" for f in ("fronts.png", "fronts.pdf", "matched.md",
                                                  "matched.csv")]

@@ -49,7 +49,8 @@ def matched(table: pd.DataFrame, delay_margins) -> pd.DataFrame:
 PAR_BAND = 0.10
 #: What the verdicts compare: (name, measure column, what it is).
 VERDICT_MEASURES = (("ATE", "ate_mm", "mean error"), ("MTE", "mte_mm", "maximum error"),
-                    ("ATE after the payload", "ate_after_mm", "mean error after the payload"))
+                    ("ATE after the payload", "ate_after_mm", "mean error after the payload"),
+                    ("MTE after the payload", "mte_after_mm", "maximum error after the payload"))
 
 
 def best_at(table: pd.DataFrame, families, column: str, delay_margin: float):

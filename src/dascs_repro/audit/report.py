@@ -30,7 +30,8 @@ __all__ = ["JSON_DIGITS", "CLAIMS_KEYS", "audit_json", "audit_markdown", "write_
 #: Significant digits of floats in the JSON file.
 JSON_DIGITS = 6
 #: Keys of the audit result written to the claims file.
-CLAIMS_KEYS = ("claims", "conditions", "settling_rules", "maxima", "passed_checks", "unchecked")
+CLAIMS_KEYS = ("claims", "conditions", "settling_rules", "maxima", "passed_checks", "unchecked",
+               "comparison")
 #: Claim-row values shown without the row's unit.
 _UNITLESS = ("ratio", "settled", "converging", "tail_ratio")
 
@@ -63,10 +64,13 @@ def audit_json(result) -> str:
 
 def audit_markdown(result: dict) -> str:
     """The audit for people: part 1 the paper's inconsistencies, part 2 our verdicts,
-    part 3 (with a calibration record) how close the paper's magnitudes can be brought."""
+    part 3 (with a calibration record) how close the paper's magnitudes can be brought,
+    part 4 (with a committed comparison run) this reproduction's own claims."""
     lines = _paper_part(result) + _claims_part(result)
     if result.get("calibration"):
         lines += _calibration_part(result["calibration"])
+    if result.get("comparison"):
+        lines += _comparison_part(result["comparison"])
     return "\n".join(lines).rstrip("\n") + "\n"
 
 
@@ -214,6 +218,30 @@ def _calibration_part(record: dict) -> list[str]:
                     [(c, m["member"], format_value(m["rms_mm"]), m["failure"] or "")
                      for c, members in sorted(record["robustness"].items()) for m in members])
     return lines
+
+
+def _comparison_part(claims: dict) -> list[str]:
+    """Part 4: the fair comparison's verdicts (:mod:`dascs_repro.audit.comparison_claims`),
+    claims of this reproduction about the controllers, not findings about the paper."""
+    lines = ["## Part 4: this reproduction's claims: the fair comparison", "",
+             f"From the committed run {claims['source']} (docs/comparison.md). "
+             + claims["conditions"] + " Robust candidates per family: "
+             + ", ".join(f"{c} {n}" for c, n in claims["robust_candidates"].items()) + ".", ""]
+    for name, pair in claims["pairs"].items():
+        lines += [f"**{name}** ({', '.join(pair['first'])} against {', '.join(pair['other'])}; "
+                  "ratio: the other's best / the first's, above 1 the first is better):", ""]
+        lines += _table(("delay margin ≥", "measure", "verdict", "first's best (mm)",
+                         "other's best (mm)", "ratio"),
+                        [(f"{v['delay_margin_s'] * 1e3:g} ms", v["measure"], v["verdict"],
+                          _best_text(v["first_best_mm"], v["first_family"]),
+                          _best_text(v["other_best_mm"], v["other_family"]),
+                          "–" if v["ratio"] is None else f"{v['ratio']:.3g}")
+                         for v in pair["verdicts"]])
+    return lines
+
+
+def _best_text(value, family) -> str:
+    return "–" if value is None else f"{value:.3g} ({family})"
 
 
 def _conditions_lines(scenario: str, measured: dict) -> list[str]:

@@ -27,8 +27,10 @@ __all__ = ["EXTRA_KEYS", "PAPER_SCENARIO", "run_audit"]
 #: Keys ``extra`` may hold: ``literal_layout`` maps controller name to the metrics of the
 #: paper scenario run with the literal joint layout of eqs. (28)-(29); ``calibration`` is
 #: the calibration record (docs/calibration_record.json, :mod:`dascs_repro.search.calibration`),
-#: reported as it is in part 3.
-EXTRA_KEYS = ("literal_layout", "calibration")
+#: reported as it is in part 3; ``comparison`` the fair comparison's verdicts
+#: (:func:`dascs_repro.audit.comparison_claims.comparison_claims`), reported in part 4 and
+#: the claims file as claims of this reproduction.
+EXTRA_KEYS = ("literal_layout", "calibration", "comparison")
 #: The scenario that reproduces Section 4.2 (docs/data-contracts.md); the literal-layout
 #: probe runs it.
 PAPER_SCENARIO = "paper"
@@ -59,6 +61,7 @@ def run_audit(paper_dir: Path, runs: Mapping[str, Mapping[str, pd.DataFrame]] | 
         failed. ``{"calibration": record}``: part 3 of the report, and the evidence its
         scans and choices give for the unstated parameters that name them
         (:func:`~dascs_repro.audit.paper.statements.calibration_evidence`).
+        ``{"comparison": claims}``: the fair comparison's verdicts, part 4.
 
     Returns
     -------
@@ -70,7 +73,8 @@ def run_audit(paper_dir: Path, runs: Mapping[str, Mapping[str, pd.DataFrame]] | 
         (:func:`~dascs_repro.audit.paper.figures.unchecked_statements`); ``claims``
         (claims.yaml order); ``conditions``
         (per scenario), ``settling_rules`` and ``maxima`` (per scenario, where each
-        Table 2 maximum occurs); ``calibration`` (``extra``'s, or None).
+        Table 2 maximum occurs); ``calibration`` and ``comparison`` (``extra``'s, or
+        None).
 
     Raises
     ------
@@ -123,7 +127,8 @@ def run_audit(paper_dir: Path, runs: Mapping[str, Mapping[str, pd.DataFrame]] | 
             "conditions": conditions,
             "settling_rules": rules,
             "maxima": {s: where_maxima_occur(metrics) for s, metrics in runs.items()},
-            "calibration": extra.get("calibration")}
+            "calibration": extra.get("calibration"),
+            "comparison": extra.get("comparison")}
 
 
 def _literal_layout_text(literal_runs, paper_runs) -> str | None:

@@ -237,8 +237,29 @@ def build_summary(tables: Mapping[str, pd.DataFrame], claims: Mapping,
     lines += ["The paper's claims in our runs (Part 2 of `results/audit/paper_audit.md`; a "
               "settling claim has one verdict per settling rule):", ""]
     lines += _claims_table(claims["claims"], scenarios) + [""]
+    if claims.get("comparison"):
+        lines += _comparison_lines(claims["comparison"])
     lines.append(_audit_sentence(findings, len(claims.get("passed_checks", []))))
     return "\n".join(lines) + "\n"
+
+
+def _comparison_lines(comparison: Mapping) -> list[str]:
+    """The fair comparison's verdicts (Part 4 of the audit): per pair, one row per matched
+    delay margin, one column per measure, each cell the verdict and the ratio of the
+    other side's best to the first's (above 1: the first is better)."""
+    lines = ["This reproduction's claims at equal robustness (Part 4 of "
+             "`results/audit/paper_audit.md`, from the committed run "
+             f"`{comparison['source']}`; ×: the other side's best / the first's):", ""]
+    for name, pair in comparison["pairs"].items():
+        measures = list(dict.fromkeys(v["measure"] for v in pair["verdicts"]))
+        lines += [f"| {name}: delay margin ≥ | " + " | ".join(measures) + " |",
+                  "|---" * (len(measures) + 1) + "|"]
+        for margin in dict.fromkeys(v["delay_margin_s"] for v in pair["verdicts"]):
+            cells = [v["verdict"] if v["ratio"] is None else f"{v['verdict']} ×{fmt(v['ratio'])}"
+                     for v in pair["verdicts"] if v["delay_margin_s"] == margin]
+            lines.append(f"| {margin * 1e3:g} ms | " + " | ".join(cells) + " |")
+        lines.append("")
+    return lines
 
 
 def write_summary(table_paths: Mapping[str, str | os.PathLike], audit_json: str | os.PathLike,
@@ -252,12 +273,16 @@ def write_summary(table_paths: Mapping[str, str | os.PathLike], audit_json: str 
 
 
 def summary_of_baselines(config: Mapping, baselines_dir: str | os.PathLike,
-                         paper_dir: str | os.PathLike, workdir: str | os.PathLike) -> str:
+                         paper_dir: str | os.PathLike, workdir: str | os.PathLike,
+                         comparison_run: str | os.PathLike | None = None) -> str:
     """The ``results/summary.md`` the pipeline writes when its metrics are the stored
-    baselines (``tests/baselines``): the same Table 2 and audit code, the same files
-    (written under ``workdir``), the same :func:`write_summary`. The tests compare the
-    README with it; ``dascs-repro docs sync --from-baselines`` writes it without a run."""
+    baselines (``tests/baselines``) and its comparison run is ``comparison_run`` (the
+    committed ``docs/comparison_front.csv``, if any): the same Table 2 and audit code, the
+    same files (written under ``workdir``), the same :func:`write_summary`. The tests
+    compare the README with it; ``dascs-repro docs sync --from-baselines`` writes it
+    without a run."""
     from dascs_repro.analysis.metrics import read_metrics
+    from dascs_repro.audit.comparison_claims import committed_comparison
     from dascs_repro.audit.report import write_audit
     from dascs_repro.audit.runner import run_audit
     from dascs_repro.config.resolve import compares_with_paper
@@ -274,7 +299,9 @@ def summary_of_baselines(config: Mapping, baselines_dir: str | os.PathLike,
         run_configs[s] = {c: manifest["runs"][f"{s}/{c}"]["run_config"] for c in controllers}
         table = build_table2(runs[s], paper, True)
         tables[s] = write_table2(table, workdir / f"table2_{s}")[0]
-    result = run_audit(Path(paper_dir), runs, run_configs, manifest["metrics_settings"])
+    comparison = committed_comparison(config, comparison_run) if comparison_run else None
+    result = run_audit(Path(paper_dir), runs, run_configs, manifest["metrics_settings"],
+                       {"comparison": comparison} if comparison else None)
     audit_json, _, claims_json = write_audit(result, workdir / "paper_audit.json",
                                              workdir / "paper_audit.md",
                                              workdir / "paper_audit_claims.json")

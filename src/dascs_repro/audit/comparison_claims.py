@@ -1,0 +1,53 @@
+"""The fair comparison's verdicts as claims of this reproduction (issue 24): read from
+its committed table (``docs/comparison_front.csv``, :mod:`dascs_repro.search.comparison`)
+by :func:`dascs_repro.analysis.fronts.verdicts`, for the audit's claims file and the
+front page. They are claims about the controllers in our plant, not findings about the
+paper."""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Mapping
+from pathlib import Path
+
+import pandas as pd
+
+from dascs_repro.analysis.fronts import PAR_BAND, verdicts
+
+__all__ = ["COMMITTED_RUN", "comparison_claims", "committed_comparison"]
+
+#: The comparison's run behind the README, relative to the repository (make compare
+#: writes results/comparison/comparison_front.csv; docs/comparison.md says how to commit it).
+COMMITTED_RUN = "docs/comparison_front.csv"
+
+
+def comparison_claims(table: pd.DataFrame, comparison: Mapping, source: str) -> dict:
+    """Per verdict pair of ``comparison.verdicts`` (name -> {first, other} families), its
+    verdict at each of ``comparison.matched_delay_margins`` for each measure, with both
+    sides' best robust candidate and the ratio; ``conditions`` says what "robust",
+    "best" and "on a par" mean, ``source`` names the table."""
+    margins = comparison["matched_delay_margins"]
+    pairs = {}
+    for name, pair in comparison.get("verdicts", {}).items():
+        rows = verdicts(table, margins, pair["first"], pair["other"])
+        pairs[name] = {"first": list(pair["first"]), "other": list(pair["other"]),
+                       "verdicts": rows.astype(object).where(rows.notna(), None)
+                       .to_dict("records")}
+    robust = table[table["robust"]].groupby("controller").size()
+    return {"source": source, "pairs": pairs,
+            "robust_candidates": {c: int(n) for c, n in robust.items()},
+            "conditions": (
+                "On the paper scenario; each side's best is its least value among the "
+                "candidates that pass the robustness set (comparison.skip_members left out) "
+                "and survive at least the delay margin (the largest first-order actuator lag, "
+                f"60 s, bisected to 5 %); within {PAR_BAND:.0%} of each other the two are "
+                "'on a par'. The candidates are seeded samples of each family: a front is "
+                "what the family reached, not its optimum.")}
+
+
+def committed_comparison(config: Mapping, path: str | os.PathLike) -> dict | None:
+    """:func:`comparison_claims` of the table at ``path``, or None without one (or without
+    a ``comparison`` section in ``config``)."""
+    if "comparison" not in config or not Path(path).is_file():
+        return None
+    return comparison_claims(pd.read_csv(path), config["comparison"], COMMITTED_RUN)
