@@ -179,3 +179,18 @@ def test_verdicts_compare_each_side_s_best_at_each_margin():
     assert v.loc[(1e-3, "ATE after the payload"), "verdict"] == "on a par"  # 0.21 / 0.2
     assert v.loc[(2.5e-3, "ATE"), "verdict"] == "untested"    # B has no margin of 2.5 ms
     assert pd.isna(v.loc[(5e-3, "ATE"), "first_best_mm"])
+
+
+def test_the_equal_margin_pick_is_the_least_ate_with_both_margins_of_the_weaker_reference():
+    from dascs_repro.analysis.fronts import equal_margin_pick
+    table = _table([("SMRAC", 0, True, 0.07, 0.5, 2e-3), ("DASCS", 0, True, 0.05, 0.5, 1.5e-3),
+                    ("PID", 0, True, 1.1, 3.9, 3e-3), ("PID", 1, True, 0.06, 0.3, 1.4e-3),
+                    ("PID", 2, True, 0.09, 0.3, 1.6e-3), ("PID", 3, True, 0.08, 0.3, 1.6e-3),
+                    ("PID", 4, False, 0.01, 0.3, None)])
+    table["gain_margin"] = [3.0, 2.0, 5.0, 9.0, 2.5, 1.5, None]
+    # weaker reference: 1.5 ms (DASCS), gain x2 (DASCS); #1 lacks the delay, #3 the gain
+    assert equal_margin_pick(table, "PID", ["SMRAC", "DASCS"])["candidate"] == 2
+    assert equal_margin_pick(table[table["candidate"] != 2], "PID", ["SMRAC", "DASCS"])[
+        "candidate"] == 0
+    with pytest.raises(ValueError, match="need both margins"):
+        equal_margin_pick(table, "PID", ["SMRAC", "SlidingMode"])

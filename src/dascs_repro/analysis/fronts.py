@@ -7,7 +7,8 @@ from __future__ import annotations
 
 import pandas as pd
 
-__all__ = ["PAR_BAND", "VERDICT_MEASURES", "front", "matched", "best_at", "verdicts"]
+__all__ = ["PAR_BAND", "VERDICT_MEASURES", "front", "matched", "best_at", "verdicts",
+           "equal_margin_pick"]
 
 
 def front(table: pd.DataFrame) -> pd.Series:
@@ -82,3 +83,19 @@ def verdicts(table: pd.DataFrame, delay_margins, first, other) -> pd.DataFrame:
                          "first_family": a_family, "other_best_mm": b, "other_family": b_family,
                          "ratio": None if verdict == "untested" else b / a, "verdict": verdict})
     return pd.DataFrame(rows)
+
+
+def equal_margin_pick(table: pd.DataFrame, family: str, references) -> pd.Series | None:
+    """The candidate of ``family`` a scenario shows beside the paper's controllers: the
+    least ATE among its robust candidates whose delay margin and gain margin are both at
+    least those of the weaker of the ``references``' config points (candidate 0: the
+    gains the scenario runs them with), so that it is compared at their robustness.
+    None if no candidate of ``family`` has both margins."""
+    refs = table[table["controller"].isin(list(references)) & (table["candidate"] == 0)]
+    if len(refs) != len(set(references)) or refs[["delay_margin_s", "gain_margin"]].isna().any(axis=None):
+        raise ValueError(f"the config points of {', '.join(references)} need both margins "
+                         "in the table (robust candidates 0)")
+    ok = table[(table["controller"] == family) & table["robust"]
+               & (table["delay_margin_s"] >= refs["delay_margin_s"].min())
+               & (table["gain_margin"] >= refs["gain_margin"].min())]
+    return ok.loc[ok["ate_mm"].idxmin()] if len(ok) else None
