@@ -423,10 +423,24 @@ comparison:
   verdicts:
     "DASCS against SMRAC": {first: [DASCS], other: [SMRAC]}
     "adaptation against the fixed-gain baselines": {first: [SMRAC, DASCS], other: [PID, PID_FF]}
+  # Each states all of its family's gains, so that a change of the config's own point
+  # leaves them (and their checkpointed runs) as they are.
   by_hand:                         # measured beside the samples, the same way
     - controller: PID
       note: "the PID tuned by hand in three tries when the issue was filed: kp, kd about 10x the config's"
-      overrides: {controllers.PID.kp: 1113300.0, controllers.PID.kd: 3540.0}
+      overrides: {controllers.PID.kp: 1113300.0, controllers.PID.ki: 111330.0, controllers.PID.kd: 3540.0}
+    # Tried after the first run, to test its best PID (the one above) the way an engineer
+    # would go on by hand: more integral action (the mean error of a stiff PD is the
+    # payload's and gravity's static deflection), and the same gains with the feedforward.
+    - controller: PID
+      note: "the hand PID with 10x its integral gain"
+      overrides: {controllers.PID.kp: 1113300.0, controllers.PID.ki: 1113300.0, controllers.PID.kd: 3540.0}
+    - controller: PID
+      note: "the hand PID with 30x its integral gain"
+      overrides: {controllers.PID.kp: 1113300.0, controllers.PID.ki: 3339900.0, controllers.PID.kd: 3540.0}
+    - controller: PID_FF
+      note: "the hand PID's gains with the nominal feedforward"
+      overrides: {controllers.PID_FF.kp: 1113300.0, controllers.PID_FF.ki: 111330.0, controllers.PID_FF.kd: 3540.0}
   families:
     SMRAC:
       rate_scale: {keys: [controllers.common.adaptation_rate_scale], range: [0.1, 10.0]}
