@@ -441,6 +441,15 @@ comparison:
     - controller: PID_FF
       note: "the hand PID's gains with the nominal feedforward"
       overrides: {controllers.PID_FF.kp: 1113300.0, controllers.PID_FF.ki: 111330.0, controllers.PID_FF.kd: 3540.0}
+    # The first run's fixed-gain fronts stop near 1.5 ms of delay margin where the adaptive
+    # controllers' config points have 2 ms: the same loops at half their bandwidth (kp/4,
+    # ki/8, kd/2: the same damping, half the natural frequency) trade error for margin.
+    - controller: PID
+      note: "the hand PID at half its bandwidth (kp/4, ki/8, kd/2)"
+      overrides: {controllers.PID.kp: 278325.0, controllers.PID.ki: 13916.25, controllers.PID.kd: 1770.0}
+    - controller: PID_FF
+      note: "the hand PID's gains at half their bandwidth (kp/4, ki/8, kd/2), with the feedforward"
+      overrides: {controllers.PID_FF.kp: 278325.0, controllers.PID_FF.ki: 13916.25, controllers.PID_FF.kd: 1770.0}
   families:
     SMRAC:
       rate_scale: {keys: [controllers.common.adaptation_rate_scale], range: [0.1, 10.0]}
