@@ -413,6 +413,11 @@ comparison:
   # unstable (of 11 samples, 3 PIDs and 1 PID_FF passed the set): more samples there.
   samples_by_family: {PID: 31, PID_FF: 31}
   matched_delay_margins: [0.0005, 0.001, 0.0015, 0.002]   # s
+  # ... each with a gain margin of at least 1 (none asked: every robust candidate survives
+  # its nominal drive) and 2 (the textbook 6 dB): the first run found the stiff
+  # fixed-gain loops with the least errors at gain margins of 1.5-1.7, the adaptive
+  # config points at 5.
+  matched_gain_margins: [1.0, 2.0]
   # Members of tuning.robustness a candidate need not pass: the 60 s run at a 1.5 ms lag
   # is the delay margin's own question (a margin >= 1.5 ms is that member passed), so
   # that the fronts reach below 1.5 ms and the margins stay an axis, not a filter.

@@ -412,7 +412,7 @@ properties:
     description: "optional: the fair comparison of `dascs-repro compare` (dascs_repro.search.comparison)"
     type: object
     additionalProperties: false
-    required: [seed, samples, matched_delay_margins, skip_members, families]
+    required: [seed, samples, matched_delay_margins, matched_gain_margins, skip_members, families]
     properties:
       seed: {type: integer, minimum: 0, description: "seed of the Latin-hypercube samples (family k: seed + k)"}
       samples: {type: integer, minimum: 1, maximum: 1000, description: "candidates per family besides the config's own point"}
@@ -421,6 +421,11 @@ properties:
         type: array
         minItems: 1
         items: {$ref: "#/$defs/positive"}
+      matched_gain_margins:
+        description: "the gain margins (factors on the commanded force, >= 1; 1 asks nothing) at which the matched tables and verdicts are given, each with every delay margin"
+        type: array
+        minItems: 1
+        items: {type: number, minimum: 1}
       samples_by_family:
         description: "a family's own number of samples, instead of `samples`"
         type: object

@@ -124,7 +124,6 @@ def _margins(args) -> None:
 def _compare(args) -> None:
     from dascs_repro.atomic import atomic_output
     from dascs_repro.outputs.comparison_figure import matched_markdown, verdicts_markdown
-    from dascs_repro.analysis.fronts import matched
     from dascs_repro.search.comparison import check_comparison, compare
 
     config = load_config(args.config)
@@ -136,9 +135,10 @@ def _compare(args) -> None:
         tmp.write_text(json.dumps(record, indent=2, sort_keys=True) + "\n")
     with atomic_output(out) as tmp:
         table.to_csv(tmp, index=False)
-    margins = config["comparison"]["matched_delay_margins"]
-    print(matched_markdown(matched(table, margins), margins))
-    print(verdicts_markdown(table, margins, config["comparison"].get("verdicts", {})))
+    spec = config["comparison"]
+    margins, gains = spec["matched_delay_margins"], spec["matched_gain_margins"]
+    print(matched_markdown(table, margins, gains))
+    print(verdicts_markdown(table, margins, spec.get("verdicts", {}), gains))
     print(f"wrote {out} and {out.with_suffix('.json')}; copy {out.name} to docs/ and run "
           "`make reproduce` to render its fronts (results/comparison/) and put them in the "
           "report")

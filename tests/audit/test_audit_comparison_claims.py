@@ -13,7 +13,7 @@ from dascs_repro.audit.report import audit_markdown, write_audit
 from dascs_repro.audit.runner import run_audit
 from dascs_repro.pipeline.summary import _comparison_lines
 
-SETTINGS = {"matched_delay_margins": [1e-3, 2e-3],
+SETTINGS = {"matched_delay_margins": [1e-3, 2e-3], "matched_gain_margins": [1.0, 3.0],
             "verdicts": {"DASCS against SMRAC": {"first": ["DASCS"], "other": ["SMRAC"]}}}
 
 
@@ -24,19 +24,24 @@ def _table():
                                         "mte_mm", "delay_margin_s"])
     table["ate_after_mm"] = [0.06, 0.01, 0.061]
     table["mte_after_mm"] = [0.5, 0.1, 0.45]
+    table["gain_margin"] = [4.0, None, 2.0]
     return table
 
 
 def test_the_claims_compare_each_side_s_best_robust_candidate_at_each_margin():
     claims = comparison_claims(_table(), SETTINGS, "docs/comparison_front.csv")
-    rows = {(v["delay_margin_s"], v["measure"]): v
+    rows = {(v["gain_margin"], v["delay_margin_s"], v["measure"]): v
             for v in claims["pairs"]["DASCS against SMRAC"]["verdicts"]}
-    ate = rows[(1e-3, "ATE")]
+    ate = rows[(1.0, 1e-3, "ATE")]
     assert ate["verdict"] == "better" and abs(ate["ratio"] - 1.6) < 1e-12   # 0.08 / 0.05
-    assert rows[(1e-3, "MTE")]["verdict"] == "on a par"                     # 0.45 / 0.50
-    assert rows[(1e-3, "ATE after the payload")]["verdict"] == "on a par"
+    assert rows[(1.0, 1e-3, "MTE")]["verdict"] == "on a par"                # 0.45 / 0.50
+    assert rows[(1.0, 1e-3, "ATE after the payload")]["verdict"] == "on a par"
     # DASCS's one robust candidate survives 1.2 ms only; the unrobust one never counts
-    assert rows[(2e-3, "ATE")]["verdict"] == "untested" and rows[(2e-3, "ATE")]["ratio"] is None
+    assert rows[(1.0, 2e-3, "ATE")]["verdict"] == "untested"
+    assert rows[(1.0, 2e-3, "ATE")]["ratio"] is None
+    # SMRAC's gain margin of 2 is below 3: nothing to compare DASCS with there
+    assert rows[(3.0, 1e-3, "ATE")]["verdict"] == "untested"
+    assert rows[(3.0, 1e-3, "ATE")]["first_best_mm"] == 0.05
     assert claims["robust_candidates"] == {"DASCS": 1, "SMRAC": 1}
 
 
@@ -45,7 +50,7 @@ def test_the_audit_reports_them_in_part_4_and_its_claims_file(tmp_path):
     result = run_audit(PAPER_DIR, extra={"comparison": claims})
     text = audit_markdown(result)
     assert "## Part 4: this reproduction's claims: the fair comparison" in text
-    assert "| 1 ms | ATE | better | 0.05 (DASCS) | 0.08 (SMRAC) | 1.6 |" in text
+    assert "| 1 | 1 ms | ATE | better | 0.05 (DASCS) | 0.08 (SMRAC) | 1.6 |" in text
     _, _, claims_path = write_audit(result, tmp_path / "a.json", tmp_path / "a.md",
                                     tmp_path / "c.json")
     written = json.loads(claims_path.read_text())["comparison"]
@@ -56,8 +61,9 @@ def test_the_audit_reports_them_in_part_4_and_its_claims_file(tmp_path):
 def test_the_summary_gives_each_pair_a_row_per_margin(tmp_path):
     claims = comparison_claims(_table(), SETTINGS, "docs/comparison_front.csv")
     lines = _comparison_lines(claims)
-    assert "| 1 ms | better ×1.60 | on a par ×0.900 | on a par ×1.02 | on a par ×0.900 |" in lines
-    assert "| 2 ms | untested | untested | untested | untested |" in lines
+    assert "| 1, 1 ms | better ×1.60 | on a par ×0.900 | on a par ×1.02 | on a par ×0.900 |" in lines
+    assert "| 1, 2 ms | untested | untested | untested | untested |" in lines
+    assert "| 3, 1 ms | untested | untested | untested | untested |" in lines
 
 
 def test_without_a_committed_run_or_section_there_are_no_claims(tmp_path):

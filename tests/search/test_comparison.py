@@ -82,9 +82,13 @@ def test_a_bad_family_is_refused_before_any_run(config, change, message):
         check_comparison(cfg)
 
 
-def _table(rows):
-    return pd.DataFrame(rows, columns=["controller", "candidate", "robust", "ate_mm",
-                                       "mte_mm", "delay_margin_s"])
+def _table(rows, gain_margin=2.0):
+    """A comparison table; every candidate with a delay margin has ``gain_margin``."""
+    table = pd.DataFrame(rows, columns=["controller", "candidate", "robust", "ate_mm",
+                                        "mte_mm", "delay_margin_s"])
+    table["gain_margin"] = table["delay_margin_s"].notna() * gain_margin
+    table.loc[table["delay_margin_s"].isna(), "gain_margin"] = None
+    return table
 
 
 def test_the_front_keeps_the_candidates_no_other_beats_in_both_ate_and_margin():
@@ -106,6 +110,10 @@ def test_matched_margins_take_the_least_ate_at_or_above_each_margin():
     assert best.loc["A", "ate_mm@0.5ms"] == 0.10 and best.loc["A", "ate_mm@1.5ms"] == 0.20
     assert best.loc["A", "mte_mm@1.5ms"] == 0.7 and best.loc["A", "candidate@1.5ms"] == 1
     assert best.loc["B", "ate_mm@0.5ms"] == 0.30 and pd.isna(best.loc["B", "ate_mm@1.5ms"])
+    # asking a gain margin of 3: A's candidate 0 (gain margin 2) drops out, #1 (4) stays
+    table.loc[1, "gain_margin"] = 4.0
+    best = matched(table, [0.5e-3], gain_margin=3.0).set_index("controller")
+    assert best.loc["A", "candidate@0.5ms"] == 1 and pd.isna(best.loc["B", "ate_mm@0.5ms"])
 
 
 @pytest.mark.slow
@@ -161,9 +169,9 @@ def test_the_outputs_render_from_the_table_alone(tmp_path):
     assert (tmp_path / "fronts.png").stat().st_size > 0 and (tmp_path / "fronts.pdf").exists()
     text = (tmp_path / "matched.md").read_text()
     assert "| SMRAC | 0.1 (0.6), #0 | – |" in text
-    assert "| PID (not in the paper) | 1.1 (3.9), #0 | 1.1 (3.9), #0 |" in text
-    assert "| 1 ms | better: 0.1 (SMRAC) against 1.1 (PID), ×11.00 |" in text
-    assert "| 2.5 ms | untested | untested | untested | untested |" in text
+    assert "| PID (baseline, not in the paper) | 1.1 (3.9), #0 | 1.1 (3.9), #0 |" in text
+    assert "| 1, 1 ms | better: 0.1 (SMRAC) against 1.1 (PID), ×11.00 |" in text
+    assert "| 1, 2.5 ms | untested | untested | untested | untested |" in text
 
 
 def test_verdicts_compare_each_side_s_best_at_each_margin():

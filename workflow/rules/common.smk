@@ -119,7 +119,8 @@ def comparison_inputs():
 def comparison_verdict_settings():
     """What the comparison's verdicts depend on: its matched margins and verdict pairs."""
     spec = config.get("comparison", {})
-    return {"comparison": {k: spec[k] for k in ("matched_delay_margins", "verdicts") if k in spec}}
+    keys = ("matched_delay_margins", "matched_gain_margins", "verdicts")
+    return {"comparison": {k: spec[k] for k in keys if k in spec}}
 
 
 def comparison_outputs():

@@ -14,6 +14,7 @@ rule comparison_fronts:
     params:
         code=CODE["outputs"],
         delay_margins=config.get("comparison", {}).get("matched_delay_margins", []),
+        gain_margins=config.get("comparison", {}).get("matched_gain_margins", [1.0]),
         verdicts=config.get("comparison", {}).get("verdicts", {}),
     resources:
         **LIGHT_JOB,

@@ -10,5 +10,6 @@ import pandas as pd
 
 from dascs_repro.outputs.comparison_figure import write_comparison_outputs
 
-write_comparison_outputs(pd.read_csv(snakemake.input[0]), snakemake.params.delay_margins,
-                         Path(snakemake.output.png).parent, snakemake.params.verdicts)
+p = snakemake.params
+write_comparison_outputs(pd.read_csv(snakemake.input[0]), p.delay_margins,
+                         Path(snakemake.output.png).parent, p.verdicts, p.gain_margins)

@@ -1,7 +1,9 @@
 """The fair comparison's fronts (issue 24), from its table
 (:mod:`dascs_repro.search.comparison`): per family, the robust candidates no other robust
 candidate of the family beats in both ATE and delay margin (a Pareto front), and each
-family's least ATE among robust candidates with at least a given delay margin."""
+family's least ATE among robust candidates with at least a given delay margin and gain
+margin (a gain margin of 1 asks nothing: every robust candidate survives its nominal
+drive)."""
 
 from __future__ import annotations
 
@@ -28,15 +30,21 @@ def front(table: pd.DataFrame) -> pd.Series:
     return on
 
 
-def matched(table: pd.DataFrame, delay_margins) -> pd.DataFrame:
+def _with_margins(table: pd.DataFrame, delay_margin: float, gain_margin: float) -> pd.DataFrame:
+    """The robust candidates with at least both margins."""
+    return table[table["robust"] & (table["delay_margin_s"] >= delay_margin)
+                 & (table["gain_margin"] >= gain_margin)]
+
+
+def matched(table: pd.DataFrame, delay_margins, gain_margin: float = 1.0) -> pd.DataFrame:
     """Each controller's least ATE (and that candidate's MTE, and its index) among robust
-    candidates whose delay margin is at least each of ``delay_margins`` (s); NaN where
-    none has it."""
+    candidates whose delay margin is at least each of ``delay_margins`` (s) and whose
+    gain margin is at least ``gain_margin``; NaN where none has it."""
     rows = []
     for controller, family in table[table["robust"]].groupby("controller", sort=False):
-        row = {"controller": controller}
+        row = {"controller": controller, "gain_margin_at_least": gain_margin}
         for d in delay_margins:
-            ok = family[family["delay_margin_s"] >= d]
+            ok = _with_margins(family, d, gain_margin)
             best = ok.loc[ok["ate_mm"].idxmin()] if len(ok) else None
             row[f"ate_mm@{d * 1e3:g}ms"] = None if best is None else best["ate_mm"]
             row[f"mte_mm@{d * 1e3:g}ms"] = None if best is None else best["mte_mm"]
@@ -54,35 +62,46 @@ VERDICT_MEASURES = (("ATE", "ate_mm", "mean error"), ("MTE", "mte_mm", "maximum 
                     ("MTE after the payload", "mte_after_mm", "maximum error after the payload"))
 
 
-def best_at(table: pd.DataFrame, families, column: str, delay_margin: float):
-    """The least ``column`` over the robust candidates of ``families`` whose delay margin
-    is at least ``delay_margin`` (s), and that candidate's family; ``(None, None)`` if
-    none has it."""
-    ok = table[table["robust"] & table["controller"].isin(list(families))
-               & (table["delay_margin_s"] >= delay_margin)]
+def best_at(table: pd.DataFrame, families, column: str, delay_margin: float,
+            gain_margin: float = 1.0):
+    """The least ``column`` over the robust candidates of ``families`` with a delay margin
+    of at least ``delay_margin`` (s) and a gain margin of at least ``gain_margin``, and
+    that candidate's family; ``(None, None)`` if none has them."""
+    ok = _with_margins(table[table["controller"].isin(list(families))], delay_margin,
+                       gain_margin)
     if not len(ok):
         return None, None
     best = ok.loc[ok[column].idxmin()]
     return float(best[column]), best["controller"]
 
 
-def verdicts(table: pd.DataFrame, delay_margins, first, other) -> pd.DataFrame:
-    """Families ``first`` against families ``other``, at each delay margin and for each
-    measure of :data:`VERDICT_MEASURES`: both sides' best, the ratio other / first (above
-    1: ``first`` is better) and the verdict "better", "worse", "on a par" (within
-    :data:`PAR_BAND`) or "untested" (a side has no robust candidate with that margin)."""
+def verdicts(table: pd.DataFrame, delay_margins, first, other,
+             gain_margins=(1.0,)) -> pd.DataFrame:
+    """Families ``first`` against families ``other``, at each gain margin and delay margin
+    and for each measure of :data:`VERDICT_MEASURES`: both sides' best, the ratio other /
+    first (above 1: ``first`` is better) and the verdict "better", "worse", "on a par"
+    (within :data:`PAR_BAND`) or "untested" (a side has no robust candidate with those
+    margins)."""
     rows = []
-    for d in delay_margins:
-        for name, column, _ in VERDICT_MEASURES:
-            a, a_family = best_at(table, first, column, d)
-            b, b_family = best_at(table, other, column, d)
-            verdict = ("untested" if a is None or b is None else
-                       "on a par" if abs(b / a - 1.0) <= PAR_BAND else
-                       "better" if a < b else "worse")
-            rows.append({"delay_margin_s": d, "measure": name, "first_best_mm": a,
-                         "first_family": a_family, "other_best_mm": b, "other_family": b_family,
-                         "ratio": None if verdict == "untested" else b / a, "verdict": verdict})
+    for g in gain_margins:
+        for d in delay_margins:
+            rows += _verdict_rows(table, first, other, d, g)
     return pd.DataFrame(rows)
+
+
+def _verdict_rows(table, first, other, d: float, g: float) -> list[dict]:
+    rows = []
+    for name, column, _ in VERDICT_MEASURES:
+        a, a_family = best_at(table, first, column, d, g)
+        b, b_family = best_at(table, other, column, d, g)
+        verdict = ("untested" if a is None or b is None else
+                   "on a par" if abs(b / a - 1.0) <= PAR_BAND else
+                   "better" if a < b else "worse")
+        rows.append({"gain_margin": g, "delay_margin_s": d, "measure": name,
+                     "first_best_mm": a, "first_family": a_family, "other_best_mm": b,
+                     "other_family": b_family, "ratio": None if verdict == "untested" else b / a,
+                     "verdict": verdict})
+    return rows
 
 
 def equal_margin_pick(table: pd.DataFrame, family: str, references) -> pd.Series | None:
@@ -95,7 +114,6 @@ def equal_margin_pick(table: pd.DataFrame, family: str, references) -> pd.Series
     if len(refs) != len(set(references)) or refs[["delay_margin_s", "gain_margin"]].isna().any(axis=None):
         raise ValueError(f"the config points of {', '.join(references)} need both margins "
                          "in the table (robust candidates 0)")
-    ok = table[(table["controller"] == family) & table["robust"]
-               & (table["delay_margin_s"] >= refs["delay_margin_s"].min())
-               & (table["gain_margin"] >= refs["gain_margin"].min())]
+    ok = _with_margins(table[table["controller"] == family], refs["delay_margin_s"].min(),
+                       refs["gain_margin"].min())
     return ok.loc[ok["ate_mm"].idxmin()] if len(ok) else None

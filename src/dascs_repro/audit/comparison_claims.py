@@ -23,13 +23,14 @@ COMMITTED_RUN = "docs/comparison_front.csv"
 
 def comparison_claims(table: pd.DataFrame, comparison: Mapping, source: str) -> dict:
     """Per verdict pair of ``comparison.verdicts`` (name -> {first, other} families), its
-    verdict at each of ``comparison.matched_delay_margins`` for each measure, with both
-    sides' best robust candidate and the ratio; ``conditions`` says what "robust",
-    "best" and "on a par" mean, ``source`` names the table."""
-    margins = comparison["matched_delay_margins"]
+    verdict at each of ``comparison.matched_gain_margins`` and
+    ``comparison.matched_delay_margins`` for each measure, with both sides' best robust
+    candidate and the ratio; ``conditions`` says what "robust", "best" and "on a par"
+    mean, ``source`` names the table."""
+    margins, gains = comparison["matched_delay_margins"], comparison["matched_gain_margins"]
     pairs = {}
     for name, pair in comparison.get("verdicts", {}).items():
-        rows = verdicts(table, margins, pair["first"], pair["other"])
+        rows = verdicts(table, margins, pair["first"], pair["other"], gains)
         pairs[name] = {"first": list(pair["first"]), "other": list(pair["other"]),
                        "verdicts": rows.astype(object).where(rows.notna(), None)
                        .to_dict("records")}
@@ -39,8 +40,10 @@ def comparison_claims(table: pd.DataFrame, comparison: Mapping, source: str) -> 
             "conditions": (
                 "On the paper scenario; each side's best is its least value among the "
                 "candidates that pass the robustness set (comparison.skip_members left out) "
-                "and survive at least the delay margin (the largest first-order actuator lag, "
-                f"60 s, bisected to 5 %); within {PAR_BAND:.0%} of each other the two are "
+                "and have at least the delay margin (the largest first-order actuator lag "
+                "survived for 60 s) and the gain margin (the largest factor on the commanded "
+                "force survived; 1 asks nothing, 2 is the textbook 6 dB), each bisected to "
+                f"5 %; within {PAR_BAND:.0%} of each other the two are "
                 "'on a par'. The candidates are seeded samples of each family: a front is "
                 "what the family reached, not its optimum.")}
 

@@ -230,9 +230,10 @@ def _comparison_part(claims: dict) -> list[str]:
     for name, pair in claims["pairs"].items():
         lines += [f"**{name}** ({', '.join(pair['first'])} against {', '.join(pair['other'])}; "
                   "ratio: the other's best / the first's, above 1 the first is better):", ""]
-        lines += _table(("delay margin ≥", "measure", "verdict", "first's best (mm)",
-                         "other's best (mm)", "ratio"),
-                        [(f"{v['delay_margin_s'] * 1e3:g} ms", v["measure"], v["verdict"],
+        lines += _table(("gain margin ≥", "delay margin ≥", "measure", "verdict",
+                         "first's best (mm)", "other's best (mm)", "ratio"),
+                        [(f"{v['gain_margin']:g}", f"{v['delay_margin_s'] * 1e3:g} ms",
+                          v["measure"], v["verdict"],
                           _best_text(v["first_best_mm"], v["first_family"]),
                           _best_text(v["other_best_mm"], v["other_family"]),
                           "–" if v["ratio"] is None else f"{v['ratio']:.3g}")

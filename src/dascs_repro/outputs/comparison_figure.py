@@ -1,7 +1,7 @@
 """The fair comparison's outputs (issue 24), rendered from its table
 (``comparison_front.csv``, :mod:`dascs_repro.search.comparison`): the fronts of ATE
 against delay margin per family (``fronts.png``/``.pdf``) and each family's best ATE at
-matched delay margins (``matched.md``, ``matched.csv``).
+matched delay and gain margins, with the verdicts (``matched.md``, ``matched.csv``).
 """
 
 from __future__ import annotations
@@ -9,29 +9,34 @@ from __future__ import annotations
 from pathlib import Path
 
 import pandas as pd
+from matplotlib.ticker import FuncFormatter, NullFormatter
 
 from dascs_repro.atomic import atomic_output
-from dascs_repro.outputs.plotstyle import (controller_colors, legend_label, new_figure, save,
-                                           style_context)
+from dascs_repro.outputs.plotstyle import (COLUMN_WIDTH, controller_colors, legend_label,
+                                           new_figure, save, style_context)
 from dascs_repro.analysis.fronts import VERDICT_MEASURES, matched, verdicts
 
 __all__ = ["fronts_figure", "matched_markdown", "verdicts_markdown", "write_comparison_outputs"]
 
 #: The families that are not in the paper, as the legends and the table say.
 NOT_IN_PAPER = ("PID", "PID_FF")
+#: Labelled delay margins of the figure, ms.
+_DELAY_TICKS_MS = (0.5, 1, 1.5, 2, 3, 5, 10, 20, 30, 50)
 
 
-def fronts_figure(table: pd.DataFrame):
+def fronts_figure(table: pd.DataFrame, gain_margin: float = 1.0):
     """ATE (mm, log) against delay margin (ms) of every robust candidate with a margin,
-    per family; the front joined by a line, the others as open markers."""
+    per family; the front joined by a line, the others as open markers; a black square
+    around the config's own point, a black cross on those whose gain margin is below
+    ``gain_margin``."""
     with style_context():
-        fig = new_figure(2.8)
+        fig = new_figure(3.6, width=1.5 * COLUMN_WIDTH)
         ax = fig.add_subplot()
         families = list(dict.fromkeys(table["controller"]))
         colors = controller_colors(families)
+        shown = table[table["robust"] & table["delay_margin_s"].notna()]
         for family in families:
-            rows = table[(table["controller"] == family) & table["robust"]
-                         & table["delay_margin_s"].notna()]
+            rows = shown[shown["controller"] == family]
             on = rows[rows["on_front"]].sort_values("delay_margin_s")
             off = rows[~rows["on_front"]]
             label = legend_label(family, NOT_IN_PAPER)
@@ -39,63 +44,83 @@ def fronts_figure(table: pd.DataFrame):
                     label=label, markersize=4)
             ax.plot(off["delay_margin_s"] * 1e3, off["ate_mm"], "o", color=colors[family],
                     markerfacecolor="none", markersize=4)
-        ax.set_yscale("log")
-        ax.set_xlabel("delay margin: largest actuator lag survived, ms")
+        own = shown[shown["candidate"] == 0]
+        ax.plot(own["delay_margin_s"] * 1e3, own["ate_mm"], "s", markersize=8,
+                markerfacecolor="none", markeredgecolor="black", linestyle="none",
+                label="the config's point (candidate 0)")
+        weak = shown[shown["gain_margin"] < gain_margin]
+        if gain_margin > 1.0 and len(weak):
+            ax.plot(weak["delay_margin_s"] * 1e3, weak["ate_mm"], "x", color="black",
+                    markersize=4, linestyle="none", label=f"gain margin below {gain_margin:g}")
+        for axis, name in ((ax.xaxis, "x"), (ax.yaxis, "y")):
+            getattr(ax, f"set_{name}scale")("log")
+            axis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
+            axis.set_minor_formatter(NullFormatter())
+        ax.set_xticks([t for t in _DELAY_TICKS_MS if t <= 1.1 * shown["delay_margin_s"].max() * 1e3])
+        ax.set_xlabel("delay margin: largest actuator lag survived for 60 s, ms")
         ax.set_ylabel("ATE on the paper scenario, mm")
-        ax.legend(fontsize="small")
         ax.grid(True, which="both", alpha=0.3)
+        fig.legend(loc="outside lower center", ncols=2, fontsize="small")
     return fig
 
 
-def matched_markdown(best: pd.DataFrame, delay_margins) -> str:
-    """The matched-margin table as Markdown: ATE (MTE) in mm per family and margin."""
-    head = "| family | " + " | ".join(f"delay margin ≥ {d * 1e3:g} ms" for d in delay_margins)
-    lines = [head + " |", "|---" * (len(delay_margins) + 1) + "|"]
-    for _, row in best.iterrows():
-        name = row["controller"] + (" (not in the paper)" if row["controller"] in NOT_IN_PAPER
-                                    else "")
-        cells = []
-        for d in delay_margins:
-            ate = row[f"ate_mm@{d * 1e3:g}ms"]
-            cells.append("–" if pd.isna(ate) else
-                         f"{ate:.3g} ({row[f'mte_mm@{d * 1e3:g}ms']:.3g}), "
-                         f"#{int(row[f'candidate@{d * 1e3:g}ms'])}")
-        lines.append(f"| {name} | " + " | ".join(cells) + " |")
-    return ("Each family's least ATE (its MTE in brackets), mm, on the paper scenario, among "
-            "candidates that pass the robustness set with at least that delay margin; "
-            "#: the candidate in comparison_front.csv.\n\n" + "\n".join(lines) + "\n")
+def matched_markdown(table: pd.DataFrame, delay_margins, gain_margins=(1.0,)) -> str:
+    """The matched-margin tables as Markdown, one per gain margin: ATE (MTE) in mm per
+    family and delay margin."""
+    lines = ["Each family's least ATE (its MTE in brackets), mm, on the paper scenario, among "
+             "candidates that pass the robustness set with at least that delay margin and "
+             "gain margin (1: none asked); #: the candidate in comparison_front.csv.", ""]
+    for g in gain_margins:
+        lines += [f"| family, gain margin ≥ {g:g} | "
+                  + " | ".join(f"delay margin ≥ {d * 1e3:g} ms" for d in delay_margins) + " |",
+                  "|---" * (len(delay_margins) + 1) + "|"]
+        for _, row in matched(table, delay_margins, g).iterrows():
+            cells = []
+            for d in delay_margins:
+                ate = row[f"ate_mm@{d * 1e3:g}ms"]
+                cells.append("–" if pd.isna(ate) else
+                             f"{ate:.3g} ({row[f'mte_mm@{d * 1e3:g}ms']:.3g}), "
+                             f"#{int(row[f'candidate@{d * 1e3:g}ms'])}")
+            lines.append(f"| {legend_label(row['controller'], NOT_IN_PAPER)} | "
+                         + " | ".join(cells) + " |")
+        lines.append("")
+    return "\n".join(lines)
 
 
-def verdicts_markdown(table: pd.DataFrame, delay_margins, pairs: dict) -> str:
-    """Each verdict pair (name -> {first, other} families) at each margin and measure."""
+def verdicts_markdown(table: pd.DataFrame, delay_margins, pairs: dict,
+                      gain_margins=(1.0,)) -> str:
+    """Each verdict pair (name -> {first, other} families) at each pair of margins and
+    for each measure."""
     lines = []
     for name, pair in pairs.items():
-        found = verdicts(table, delay_margins, pair["first"], pair["other"])
+        found = verdicts(table, delay_margins, pair["first"], pair["other"], gain_margins)
         lines += [f"**{name}** ({', '.join(pair['first'])} against {', '.join(pair['other'])}; "
-                  "each side's best robust candidate with at least that delay margin; "
+                  "each side's best robust candidate with at least those margins; "
                   "ratio: the other's / the first's, above 1 the first is better)", "",
-                  "| delay margin ≥ | " + " | ".join(m for m, _, _ in VERDICT_MEASURES) + " |",
+                  "| gain margin ≥, delay margin ≥ | "
+                  + " | ".join(m for m, _, _ in VERDICT_MEASURES) + " |",
                   "|---" * (len(VERDICT_MEASURES) + 1) + "|"]
-        for d, rows in found.groupby("delay_margin_s", sort=False):
+        for (g, d), rows in found.groupby(["gain_margin", "delay_margin_s"], sort=False):
             cells = [("untested" if r["verdict"] == "untested" else
                       f"{r['verdict']}: {r['first_best_mm']:.3g} ({r['first_family']}) against "
                       f"{r['other_best_mm']:.3g} ({r['other_family']}), ×{r['ratio']:.2f}")
                      for _, r in rows.iterrows()]
-            lines.append(f"| {d * 1e3:g} ms | " + " | ".join(cells) + " |")
+            lines.append(f"| {g:g}, {d * 1e3:g} ms | " + " | ".join(cells) + " |")
         lines.append("")
     return "\n".join(lines)
 
 
 def write_comparison_outputs(table: pd.DataFrame, delay_margins, out_dir,
-                             pairs: dict | None = None) -> None:
-    """fronts.png/.pdf, matched.csv and matched.md (with the verdicts of ``pairs``) in
-    ``out_dir``."""
+                             pairs: dict | None = None, gain_margins=(1.0,)) -> None:
+    """fronts.png/.pdf, matched.csv (one row per family and gain margin) and matched.md
+    (with the verdicts of ``pairs``) in ``out_dir``."""
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
-    save(fronts_figure(table), out_dir / "fronts")
-    best = matched(table, delay_margins)
+    save(fronts_figure(table, max(gain_margins)), out_dir / "fronts")
+    best = pd.concat([matched(table, delay_margins, g) for g in gain_margins],
+                     ignore_index=True)
     with atomic_output(out_dir / "matched.csv") as tmp:
         best.to_csv(tmp, index=False)
     with atomic_output(out_dir / "matched.md") as tmp:
-        tmp.write_text(matched_markdown(best, delay_margins) + "\n"
-                       + verdicts_markdown(table, delay_margins, pairs or {}))
+        tmp.write_text(matched_markdown(table, delay_margins, gain_margins) + "\n"
+                       + verdicts_markdown(table, delay_margins, pairs or {}, gain_margins))

@@ -245,19 +245,19 @@ def build_summary(tables: Mapping[str, pd.DataFrame], claims: Mapping,
 
 def _comparison_lines(comparison: Mapping) -> list[str]:
     """The fair comparison's verdicts (Part 4 of the audit): per pair, one row per matched
-    delay margin, one column per measure, each cell the verdict and the ratio of the
-    other side's best to the first's (above 1: the first is better)."""
+    gain and delay margin, one column per measure, each cell the verdict and the ratio of
+    the other side's best to the first's (above 1: the first is better)."""
     lines = ["This reproduction's claims at equal robustness (Part 4 of "
              "`results/audit/paper_audit.md`, from the committed run "
              f"`{comparison['source']}`; ×: the other side's best / the first's):", ""]
     for name, pair in comparison["pairs"].items():
         measures = list(dict.fromkeys(v["measure"] for v in pair["verdicts"]))
-        lines += [f"| {name}: delay margin ≥ | " + " | ".join(measures) + " |",
+        lines += [f"| {name}: gain margin ≥, delay margin ≥ | " + " | ".join(measures) + " |",
                   "|---" * (len(measures) + 1) + "|"]
-        for margin in dict.fromkeys(v["delay_margin_s"] for v in pair["verdicts"]):
+        for g, d in dict.fromkeys((v["gain_margin"], v["delay_margin_s"]) for v in pair["verdicts"]):
             cells = [v["verdict"] if v["ratio"] is None else f"{v['verdict']} ×{fmt(v['ratio'])}"
-                     for v in pair["verdicts"] if v["delay_margin_s"] == margin]
-            lines.append(f"| {margin * 1e3:g} ms | " + " | ".join(cells) + " |")
+                     for v in pair["verdicts"] if (v["gain_margin"], v["delay_margin_s"]) == (g, d)]
+            lines.append(f"| {g:g}, {d * 1e3:g} ms | " + " | ".join(cells) + " |")
         lines.append("")
     return lines
 
