@@ -144,11 +144,16 @@ controllers:
   # Not in the paper: a decentralized PID on q_e with fixed gains, the baseline that shows
   # what adaptation itself adds. Gains: stage 3 of `dascs-repro tune`, the same robust
   # objective as the adaptive controllers' (J = 1.53 mm; docs/tuning.md).
+  # The PID `paper` shows and PID_FF: the fair comparison's picks (comparison.baseline_pick
+  # below; docs/comparison.md): the PID is its hand point #35 (the hand-tuned PID at half
+  # its bandwidth), PID_FF its sample #17, each to the digit so that its config point is
+  # that candidate's run. The tuning's PID before (kp = ki = 111330, kd = 354) had the
+  # same delay margin as the adaptive points but ATE 1.17 mm.
   PID:
     type: pid
-    kp: 111330.0                   # N/m
-    ki: 111330.0                   # N/(m s)
-    kd: 354.0                      # N s/m
+    kp: 278325.0                   # N/m
+    ki: 13916.25                   # N/(m s)
+    kd: 1770.0                     # N s/m
   # Not in the paper: a controller of one's own, from a file outside the package (the
   # contract and this example: docs/controllers.md). A boundary-layer sliding-mode law,
   # F = m (q_d'' + lambda e') + f0 + k s + K sat(s / phi), s = e' + lambda e. No scenario
@@ -156,9 +161,9 @@ controllers:
   # a scenario and a study that do (`snakemake --configfile examples/sliding_mode.yaml`).
   PID_FF:                          # not in the paper: the PID plus the nominal inverse dynamics (docs/controllers.md)
     type: pid_feedforward
-    kp: 111330.0                   # N/m, the PID's
-    ki: 111330.0                   # N/(m s)
-    kd: 354.0                      # N s/m
+    kp: 290280.00643405155         # N/m
+    ki: 227874.047710468           # N/(m s)
+    kd: 1754.9672056039972         # N s/m
   SlidingMode:
     type: "python:examples.sliding_mode:SlidingMode"
     lambda: 200.0                  # 1/s, slope of the sliding surface
@@ -414,10 +419,16 @@ comparison:
   samples_by_family: {PID: 31, PID_FF: 31}
   matched_delay_margins: [0.0005, 0.001, 0.0015, 0.002]   # s
   # ... each with a gain margin of at least 1 (none asked: every robust candidate survives
-  # its nominal drive) and 2 (the textbook 6 dB): the first run found the stiff
-  # fixed-gain loops with the least errors at gain margins of 1.5-1.7, the adaptive
-  # config points at 5.
-  matched_gain_margins: [1.0, 2.0]
+  # its nominal drive), 2 (the textbook 6 dB) and 4 (12 dB): the first run found the
+  # stiff fixed-gain loops with the least errors at gain margins of 1.5-1.7, the
+  # adaptive config points at 5.
+  matched_gain_margins: [1.0, 2.0, 4.0]
+  # How the config's PID (the one `paper` shows) and PID_FF are chosen from the committed
+  # run: the least ATE among robust candidates with at least the delay margin of the
+  # weaker of the paper's controllers as configured and the textbook 6 dB gain margin
+  # (the adaptive points have about 5, which only soft fixed-gain loops reach: the config's
+  # old PID, ATE 1.17 mm). tests/search/test_committed_comparison.py checks it.
+  baseline_pick: {families: [PID, PID_FF], references: [SMRAC, DASCS], gain_margin: 2.0}
   # Members of tuning.robustness a candidate need not pass: the 60 s run at a 1.5 ms lag
   # is the delay margin's own question (a margin >= 1.5 ms is that member passed), so
   # that the fronts reach below 1.5 ms and the margins stay an axis, not a filter.

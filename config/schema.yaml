@@ -426,6 +426,15 @@ properties:
         type: array
         minItems: 1
         items: {type: number, minimum: 1}
+      baseline_pick:
+        description: "the rule that picks the config's point of each fixed-gain family from the committed run (docs/comparison.md; a test checks it)"
+        type: object
+        additionalProperties: false
+        required: [families, references, gain_margin]
+        properties:
+          families: {type: array, minItems: 1, items: {type: string}, description: "the families whose config point is picked"}
+          references: {type: array, minItems: 1, items: {type: string}, description: "the families whose config points' weakest delay margin the pick must have"}
+          gain_margin: {type: number, minimum: 1, description: "the gain margin the pick must have"}
       samples_by_family:
         description: "a family's own number of samples, instead of `samples`"
         type: object

@@ -189,16 +189,17 @@ def test_verdicts_compare_each_side_s_best_at_each_margin():
     assert pd.isna(v.loc[(5e-3, "ATE"), "first_best_mm"])
 
 
-def test_the_equal_margin_pick_is_the_least_ate_with_both_margins_of_the_weaker_reference():
+def test_the_equal_margin_pick_has_the_weaker_reference_s_delay_margin_and_the_gain_margin():
     from dascs_repro.analysis.fronts import equal_margin_pick
     table = _table([("SMRAC", 0, True, 0.07, 0.5, 2e-3), ("DASCS", 0, True, 0.05, 0.5, 1.5e-3),
                     ("PID", 0, True, 1.1, 3.9, 3e-3), ("PID", 1, True, 0.06, 0.3, 1.4e-3),
                     ("PID", 2, True, 0.09, 0.3, 1.6e-3), ("PID", 3, True, 0.08, 0.3, 1.6e-3),
                     ("PID", 4, False, 0.01, 0.3, None)])
     table["gain_margin"] = [3.0, 2.0, 5.0, 9.0, 2.5, 1.5, None]
-    # weaker reference: 1.5 ms (DASCS), gain x2 (DASCS); #1 lacks the delay, #3 the gain
-    assert equal_margin_pick(table, "PID", ["SMRAC", "DASCS"])["candidate"] == 2
-    assert equal_margin_pick(table[table["candidate"] != 2], "PID", ["SMRAC", "DASCS"])[
-        "candidate"] == 0
-    with pytest.raises(ValueError, match="need both margins"):
-        equal_margin_pick(table, "PID", ["SMRAC", "SlidingMode"])
+    # weaker reference: 1.5 ms (DASCS); #1 lacks the delay margin, #3 the gain margin of 2
+    assert equal_margin_pick(table, "PID", ["SMRAC", "DASCS"], 2.0)["candidate"] == 2
+    assert equal_margin_pick(table, "PID", ["SMRAC", "DASCS"], 1.0)["candidate"] == 3
+    assert equal_margin_pick(table, "PID", ["SMRAC", "DASCS"], 4.0)["candidate"] == 0
+    assert equal_margin_pick(table, "PID", ["SMRAC", "DASCS"], 10.0) is None
+    with pytest.raises(ValueError, match="need a delay margin"):
+        equal_margin_pick(table, "PID", ["SMRAC", "SlidingMode"], 2.0)

@@ -104,16 +104,17 @@ def _verdict_rows(table, first, other, d: float, g: float) -> list[dict]:
     return rows
 
 
-def equal_margin_pick(table: pd.DataFrame, family: str, references) -> pd.Series | None:
-    """The candidate of ``family`` a scenario shows beside the paper's controllers: the
-    least ATE among its robust candidates whose delay margin and gain margin are both at
-    least those of the weaker of the ``references``' config points (candidate 0: the
-    gains the scenario runs them with), so that it is compared at their robustness.
+def equal_margin_pick(table: pd.DataFrame, family: str, references,
+                      gain_margin: float) -> pd.Series | None:
+    """The candidate of ``family`` a scenario shows beside the paper's controllers
+    (config ``comparison.baseline_pick``): the least ATE among its robust candidates with
+    at least the delay margin of the weaker of the ``references``' config points
+    (candidate 0: the gains the scenario runs them with) and at least ``gain_margin``.
     None if no candidate of ``family`` has both margins."""
     refs = table[table["controller"].isin(list(references)) & (table["candidate"] == 0)]
-    if len(refs) != len(set(references)) or refs[["delay_margin_s", "gain_margin"]].isna().any(axis=None):
-        raise ValueError(f"the config points of {', '.join(references)} need both margins "
+    if len(refs) != len(set(references)) or refs["delay_margin_s"].isna().any():
+        raise ValueError(f"the config points of {', '.join(references)} need a delay margin "
                          "in the table (robust candidates 0)")
     ok = _with_margins(table[table["controller"] == family], refs["delay_margin_s"].min(),
-                       refs["gain_margin"].min())
+                       gain_margin)
     return ok.loc[ok["ate_mm"].idxmin()] if len(ok) else None

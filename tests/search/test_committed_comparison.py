@@ -1,0 +1,65 @@
+"""The comparison's committed run (docs/comparison_front.csv and .json, the run behind
+the README; issue 24's bar) and the config's points that it picks."""
+
+from __future__ import annotations
+
+import json
+
+import pandas as pd
+import pytest
+
+from conftest import ROOT
+from dascs_repro.analysis.fronts import equal_margin_pick, front
+from dascs_repro.audit.comparison_claims import COMMITTED_RUN
+from dascs_repro.search.comparison import COLUMNS, FRONT_CHECK_FACTORS
+
+
+
+@pytest.fixture(scope="module")
+def table():
+    return pd.read_csv(ROOT / COMMITTED_RUN)
+
+
+@pytest.fixture(scope="module")
+def record():
+    return json.loads((ROOT / COMMITTED_RUN).with_suffix(".json").read_text())
+
+
+def test_it_has_the_contract_s_columns_four_families_and_five_robust_each(table):
+    assert list(table.columns) == list(COLUMNS)
+    robust = table[table["robust"]].groupby("controller").size()
+    assert set(robust.index) >= {"SMRAC", "DASCS", "PID", "PID_FF"}
+    assert (robust >= 5).all(), robust.to_dict()
+    assert table["on_front"].tolist() == front(table).tolist()
+
+
+def test_every_front_candidate_survives_0p8x_its_margin_and_fails_1p25x_unless_beyond(table,
+                                                                                      record):
+    """The issue's check that the bisection found one edge: rerun at 0.8x the recorded
+    delay margin, the loop holds; at 1.25x, it fails; except where the margin is only a
+    lower bound (the bracket never failed up to its last step), which 1.25x then cannot
+    contradict."""
+    on = table[table["on_front"]]
+    assert len(on) and set(record["front_check"]) == {f"{c}/{i}" for c, i in
+                                                     zip(on["controller"], on["candidate"])}
+    low, high = (f"{f:g}" for f in FRONT_CHECK_FACTORS)
+    for label, check in record["front_check"].items():
+        beyond = record["margins"][label]["delay"]["beyond_range"]
+        assert check[low] == "", (label, check[low])
+        assert check[high] != "" or beyond, label
+
+
+def test_the_config_s_fixed_gain_points_are_the_equal_margin_picks(config, table):
+    """docs/comparison.md's rule (config comparison.baseline_pick): the config's PID (the
+    one `paper` shows) and PID_FF are their families' least-ATE robust candidates with
+    the delay margin of the weaker of the paper's controllers' config points and the
+    textbook gain margin."""
+    rule = config["comparison"]["baseline_pick"]
+    for family in rule["families"]:
+        _is_the_pick(table, family, rule["references"], rule["gain_margin"])
+
+
+def _is_the_pick(table, family, references, gain_margin):
+    pick = equal_margin_pick(table, family, references, gain_margin)
+    own = table[(table["controller"] == family) & (table["candidate"] == 0)].iloc[0]
+    assert pick is not None and own["ate_mm"] == pick["ate_mm"], (own.to_dict(), pick.to_dict())
