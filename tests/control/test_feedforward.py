@@ -11,10 +11,13 @@ from dascs_repro.control.controllers import make_controller
 from dascs_repro.run.closed_loop import run_closed_loop
 
 
+#: A soft PID (the tuning's stage 3), where what the feedforward adds shows most.
+SOFT_PID = {"kp": 111330.0, "ki": 111330.0, "kd": 354.0}
+
+
 def _rms_mm(config, kind: str) -> float:
     cfg = copy.deepcopy(config)
-    gains = {k: cfg["controllers"]["PID"][k] for k in ("kp", "ki", "kd")}
-    cfg["controllers"]["Probe"] = {"type": kind, **gains}
+    cfg["controllers"]["Probe"] = {"type": kind, **SOFT_PID}
     cfg["scenarios"]["paper"]["duration"] = 1.0   # before the payload (3 s)
     series, _ = run_closed_loop(run_config(cfg, "paper", "Probe"))
     qe = series[[f"qe{i}" for i in range(1, 7)]].to_numpy() * 1e3
