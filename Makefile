@@ -19,7 +19,7 @@ EXECUTOR ?= local
 WORKERS  ?= 2
 SEARCH  = --executor $(EXECUTOR) --workers $(WORKERS)
 
-.PHONY: reproduce test lint baselines-check baselines-update benchmark report tune calibrate calibration-margin compare margins studies study studies-list docs docs-check clean cluster-test mutation
+.PHONY: reproduce test lint baselines-check baselines-update benchmark report tune calibrate calibrate-drives calibration-margin compare margins studies study studies-list docs docs-check clean cluster-test mutation
 
 # Measured on fresh clones (2 shared cores, pip's cache warm): 33 s idle, 62 s busy.
 $(STAMP): requirements.lock pyproject.toml
@@ -125,6 +125,11 @@ tune: $(STAMP)
 # the terminal. `snakemake calibration` runs the same.
 calibrate: $(STAMP)
 	$(BIN)/dascs-repro calibrate --config config/config.yaml $(SEARCH) --out results/calibration/calibration.json
+
+# The same search with the leg drive's friction and reflected mass among its parameters
+# (issue 25; the result is the scenario paper_drives_calibrated; hours on 2 cores).
+calibrate-drives: $(STAMP)
+	$(BIN)/dascs-repro calibrate --drives --config config/config.yaml $(SEARCH) --out results/calibration/calibration_drives.json
 
 # How far the config's paper_calibrated lies from divergence, and the best point of the
 # calibration record that passes the same check (minutes; progress on the terminal).

@@ -54,17 +54,18 @@ def _calibrate(args) -> None:
 
     from dascs_repro.outputs.table2 import read_paper_table2
     from dascs_repro.search.calibration import calibrate, write_calibration
-    from dascs_repro.search.calibration_space import RESULT, calibrated_scenario
+    from dascs_repro.search.calibration_space import calibrated_scenario
 
     config = load_config(args.config)
     result = calibrate(config, read_paper_table2(args.paper), workers=args.workers,
-                       executor=args.executor, budget=args.budget,
+                       executor=args.executor, budget=args.budget, drives=args.drives,
                        checkpoint=Path(args.out).with_suffix(".evaluations.jsonl"))
     write_calibration(result, args.out)
+    name = result["result"]
     print(f"best residual R = {result['best_residual']:.4f}, {result['within_goal']} of 60 "
-          f"values within the goal; the scenario `{RESULT}` (docs/calibration.md), to copy "
+          f"values within the goal; the scenario `{name}` (docs/calibration.md), to copy "
           "into config/config.yaml under `scenarios:`:")
-    print(yaml.safe_dump({RESULT: calibrated_scenario(config, result)}, sort_keys=False))
+    print(yaml.safe_dump({name: calibrated_scenario(config, result)}, sort_keys=False))
 
 
 def _calibration_margin(args) -> None:
@@ -310,6 +311,9 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--budget", type=_budget, default=_budget(""), metavar="KEY=N,...",
                    help="evaluations per stage, e.g. coarse=8,local=4,scan_per_direction=0 "
                         "for a quick look (default: the procedure's, docs/calibration.md)")
+    p.add_argument("--drives", action="store_true",
+                   help="search the leg drive's friction and reflected mass too (issue 25; "
+                        "the result is paper_drives_calibrated)")
     _executor_arguments(p)
     p.add_argument("--out", default="results/calibration/calibration.json")
     p.set_defaults(func=_calibrate)

@@ -151,3 +151,30 @@ def test_an_evaluation_measures_the_scenario_within_a_longer_run(config):
     direct = run_closed_loop(run_config({**short, "scenarios": {"x": scenario}}, "x", "DASCS"))
     expected = run_metrics(*direct, short["metrics"])[["quantity", *STATISTICS.values()]]
     assert ours.equals(expected)
+
+
+def test_a_drive_point_sets_the_friction_and_the_reflected_mass_of_every_leg(config):
+    """`calibrate --drives` (issue 25): a point with the drive's parameters is a valid
+    variant whose plant has that friction and a rotor inertia reflecting that mass on the
+    paper_drives lead; a point without them keeps today's keys (its checkpoint stays
+    valid) and ideal legs."""
+    import math
+
+    from dascs_repro.config.resolve import run_config
+    from dascs_repro.search.calibration_space import (DRIVE_FIXED, DRIVE_PARAMETERS,
+                                                      calibrated_scenario, space)
+    point = _coarse_points(1, 11, space(True))[0]
+    assert {p.name for p in DRIVE_PARAMETERS} <= set(point)
+    values = variant_values(config, point)
+    assert variant_errors(config, "paper", values, "calibration") == []
+    scenario = calibrated_scenario(config, {"scenario_values": values})
+    full = {**config, "scenarios": {**config["scenarios"], "paper_drives_calibrated": scenario}}
+    plant = run_config(full, "paper_drives_calibrated", "SMRAC")["plant"]
+    assert plant["friction"] == {"coulomb": point["coulomb"], "viscous": point["viscous"],
+                                 "velocity_scale": DRIVE_FIXED["velocity_scale"]}
+    lead = plant["actuator"]["screw_lead"]
+    assert lead == DRIVE_FIXED["screw_lead"]
+    reflected = plant["actuator"]["rotor_inertia"] * (2 * math.pi / lead) ** 2
+    assert reflected == pytest.approx(point["reflected_mass"], rel=1e-12)
+    ideal = variant_values(config, _coarse_points(1, 11)[0])
+    assert not any(k.startswith(("plant.friction", "plant.actuator.")) for k in ideal)

@@ -45,11 +45,12 @@ from dascs_repro.search.calibration_space import (
     BUDGET,
     CHOICES,
     CONTROLLERS,
-    PARAMETERS,
     RESULT,
+    RESULT_DRIVES,
     SCAN_FACTORS,
     STABILITY_FACTOR,
     evaluation_count,
+    space,
     variant_values,
 )
 from dascs_repro.search.executors import open_executor
@@ -132,29 +133,34 @@ class _Evaluator:
         return values
 
 
-def _coarse_points(n: int, seed: int) -> list[dict]:
+def _coarse_points(n: int, seed: int, parameters=space(False)) -> list[dict]:
     rng = np.random.default_rng(seed)
     points = []
     for _ in range(n):
         point = {p.name: float(math.exp(rng.uniform(math.log(p.low), math.log(p.high))))
-                 for p in PARAMETERS}
+                 for p in parameters}
         point.update({k: values[int(rng.integers(len(values)))] for k, values in CHOICES.items()})
         points.append(point)
     return points
 
 
-def _to_log(point: dict) -> np.ndarray:
-    return np.array([math.log(point[p.name]) for p in PARAMETERS])
+def _to_log(point: dict, parameters) -> np.ndarray:
+    return np.array([math.log(point[p.name]) for p in parameters])
 
 
-def _from_log(x: np.ndarray, choices: dict) -> dict:
-    clipped = [min(max(v, math.log(p.low)), math.log(p.high)) for v, p in zip(x, PARAMETERS)]
-    return {**{p.name: float(math.exp(v)) for v, p in zip(clipped, PARAMETERS)}, **choices}
+def _from_log(x: np.ndarray, choices: dict, parameters) -> dict:
+    clipped = [min(max(v, math.log(p.low)), math.log(p.high)) for v, p in zip(x, parameters)]
+    return {**{p.name: float(math.exp(v)) for v, p in zip(clipped, parameters)}, **choices}
 
 
 def calibrate(config: dict, paper: pd.DataFrame, workers: int = 2, budget: dict = BUDGET,
-              stream=sys.stderr, checkpoint=None, executor: str = "local") -> dict:
+              stream=sys.stderr, checkpoint=None, executor: str = "local",
+              drives: bool = False) -> dict:
     """Run the four stages; return the best point, its ratios, the scans and the record.
+
+    ``drives``: search the drive's friction and reflected mass as well
+    (:data:`~dascs_repro.search.calibration_space.DRIVE_PARAMETERS`; the result is the
+    scenario ``paper_drives_calibrated``).
 
     ``checkpoint``: a file of finished evaluations (:class:`~dascs_repro.search.harness.
     Checkpoint`); an interrupted calibration rerun with it continues where it stopped.
@@ -165,19 +171,21 @@ def calibrate(config: dict, paper: pd.DataFrame, workers: int = 2, budget: dict 
     start = time.perf_counter()
     with open_executor(executor, workers) as pool:
         search = Search(pool, Checkpoint(checkpoint))
-        ev = _Evaluator(config, paper, search, Progress(stream), evaluation_count(budget))
-        coarse = _coarse_points(budget["coarse"], SEED)
+        parameters = space(drives)
+        ev = _Evaluator(config, paper, search, Progress(stream), evaluation_count(budget, drives))
+        coarse = _coarse_points(budget["coarse"], SEED, parameters)
         coarse_r = [r for k in range(0, len(coarse), PROGRESS_EVERY)
                     for r in ev.many(coarse[k:k + PROGRESS_EVERY], "coarse")]
         best = coarse[int(np.argmin(coarse_r))]
         choices = {k: best[k] for k in CHOICES}
-        local = minimize(lambda x: ev.many([_from_log(x, choices)], "local")[0], _to_log(best),
+        local = minimize(lambda x: ev.many([_from_log(x, choices, parameters)], "local")[0],
+                         _to_log(best, parameters),
                          method="Nelder-Mead",
                          options={"maxfev": budget["local"], "xatol": 0.02, "fatol": 1e-3,
-                                  "initial_simplex": _simplex(_to_log(best))})
-        best = _from_log(local.x, choices)
+                                  "initial_simplex": _simplex(_to_log(best, parameters))})
+        best = _from_log(local.x, choices, parameters)
         best_r = ev.many([best], "best")[0]
-        scans = _scans(ev, best, best_r, budget["scan_per_direction"])
+        scans = _scans(ev, best, best_r, budget["scan_per_direction"], parameters)
     final = variant_values(config, best)
     robust_cfg = {**config, "scenarios": {**config["scenarios"], BASE: variant_scenario(
         config["scenarios"][BASE], final, "calibration")}}
@@ -186,7 +194,8 @@ def calibrate(config: dict, paper: pd.DataFrame, workers: int = 2, budget: dict 
     return {"objective": "RMS over the 60 Table 2 values of log(ours / paper), eps as 1000 eps",
             "stability_factor": STABILITY_FACTOR,
             "budget": budget, "seed": SEED,
-            "parameters": {p.name: [p.low, p.high, p.description] for p in PARAMETERS},
+            "result": RESULT_DRIVES if drives else RESULT,
+            "parameters": {p.name: [p.low, p.high, p.description] for p in parameters},
             "choices": {k: list(v) for k, v in CHOICES.items()},
             "best": best, "best_residual": best_r, "ratios": best_entry["ratios"],
             "goal": GOAL_FACTORS,
@@ -206,11 +215,11 @@ def _simplex(x0: np.ndarray) -> np.ndarray:
     return np.vstack([x0] + [x0 + math.log(2.0) * np.eye(len(x0))[k] for k in range(len(x0))])
 
 
-def _scans(ev: _Evaluator, best: dict, best_r: float, per_direction: int) -> dict:
+def _scans(ev: _Evaluator, best: dict, best_r: float, per_direction: int, parameters) -> dict:
     """For each continuous parameter: the factors it can move by, down and up, while R
     stays within 10 % of the best (``None``: even the first step leaves that band)."""
     scans = {}
-    for p in PARAMETERS:
+    for p in parameters:
         reach = {}
         for direction in ("down", "up"):
             last_ok = 1.0

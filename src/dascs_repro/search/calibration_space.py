@@ -8,14 +8,16 @@ its budget (for the calibration rule's wall time) when it builds the DAG.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 from dascs_repro.config.overrides import variant_scenario
 from dascs_repro.control.adaptive_law import GAIN_NAMES
 
-__all__ = ["BASE", "RESULT", "CONTROLLERS", "Parameter", "PARAMETERS", "NOISE_RATE", "CHOICES",
-           "BUDGET", "SCAN_FACTORS", "STABILITY_FACTOR", "variant_values", "evaluation_count",
-           "calibrated_scenario"]
+__all__ = ["BASE", "RESULT", "RESULT_DRIVES", "CONTROLLERS", "Parameter", "PARAMETERS",
+           "DRIVE_PARAMETERS", "DRIVE_FIXED", "ALL_PARAMETERS", "NOISE_RATE", "CHOICES",
+           "BUDGET", "SCAN_FACTORS", "STABILITY_FACTOR", "space", "variant_values",
+           "evaluation_count", "calibrated_scenario"]
 
 #: The scenario calibrated, and the name of the result.
 BASE, RESULT = "paper", "paper_calibrated"
@@ -65,6 +67,12 @@ class Parameter:
                                      "seed": 1}}
         if self.name == "lag":
             return {"plant.actuator_time_constant": value}
+        if self.name in ("coulomb", "viscous"):
+            return {f"plant.friction.{self.name}": value}
+        if self.name == "reflected_mass":
+            # m = J (2 pi / lead)^2 along the leg (docs/model.md, Leg drives)
+            lead = DRIVE_FIXED["screw_lead"]
+            return {"plant.actuator.rotor_inertia": value * (lead / (2.0 * math.pi)) ** 2}
         raise ValueError(f"unknown calibration parameter {self.name!r}")
 
 
@@ -91,6 +99,31 @@ PARAMETERS = (
     Parameter("noise", 1e-8, 1e-5, "leg-length noise, m (rates: 1e3 x, m/s)"),
     Parameter("lag", 1e-4, 1e-2, "actuator time constant, s"),
 )
+#: The drive's parameters (issue 25), searched with `dascs-repro calibrate --drives`:
+#: Coulomb and viscous friction of every leg and the rotor's mass reflected along it, over
+#: ranges that hold the catalog drive of scenario `paper_drives` (28 N, 20 N s/m,
+#: 13.6 kg) and reach well past it (the friction studies: every run stable up to 100 N
+#: and 500 N s/m; the reflected-mass study up to 50 kg). The lag above is the drive's
+#: electrical time constant.
+DRIVE_PARAMETERS = (
+    Parameter("coulomb", 1.0, 200.0, "Coulomb friction of every leg, N"),
+    Parameter("viscous", 1.0, 1000.0, "viscous friction of every leg, N s/m"),
+    Parameter("reflected_mass", 0.5, 60.0, "the rotor's mass reflected along every leg, kg"),
+)
+#: What the drive calibration does not search: the friction's tanh velocity scale and the
+#: screw's lead, those of `paper_drives` (the reflected mass sets the rotor inertia).
+DRIVE_FIXED = {"velocity_scale": 0.01, "screw_lead": 0.01}   # m/s, m
+#: The scenario a drive calibration becomes.
+RESULT_DRIVES = "paper_drives_calibrated"
+#: Every parameter a point may carry.
+ALL_PARAMETERS = PARAMETERS + DRIVE_PARAMETERS
+
+
+def space(drives: bool) -> tuple[Parameter, ...]:
+    """The continuous parameters of a calibration, with the drive's or without."""
+    return ALL_PARAMETERS if drives else PARAMETERS
+
+
 #: The discrete choices: scenario key -> values.
 CHOICES = {"initial_condition": ("desired", "rest"),
            "sample_period": (0.001, 0.002, 0.004, 0.005)}
@@ -100,15 +133,21 @@ def variant_values(config: dict, point: dict) -> dict:
     """The dotted keys of a calibration point (parameter name -> value, and choices)."""
     values = {k: point[k] for k in CHOICES if k in point}
     values["controllers.DASCS.type"] = "dascs"
-    for p in PARAMETERS:
-        values.update(p.keys(point[p.name], config))
+    if any(p.name in point for p in DRIVE_PARAMETERS):
+        values["plant.friction"] = {"coulomb": 0.0, "viscous": 0.0,
+                                    "velocity_scale": DRIVE_FIXED["velocity_scale"]}
+        values["plant.actuator"] = {"rotor_inertia": 0.0,
+                                    "screw_lead": DRIVE_FIXED["screw_lead"]}
+    for p in ALL_PARAMETERS:
+        if p.name in point:
+            values.update(p.keys(point[p.name], config))
     return values
 
 
-def evaluation_count(budget: dict = BUDGET) -> int:
+def evaluation_count(budget: dict = BUDGET, drives: bool = False) -> int:
     """The most evaluations :func:`calibrate` makes (each: both controllers on the paper
     scenario): the coarse and local budgets, the best point again and the full scans."""
-    scans = 2 * len(PARAMETERS) * budget["scan_per_direction"]
+    scans = 2 * len(space(drives)) * budget["scan_per_direction"]
     return budget["coarse"] + budget["local"] + 1 + scans
 
 
