@@ -466,6 +466,14 @@ comparison:
     - controller: PID_FF
       note: "the hand PID's gains at half their bandwidth (kp/4, ki/8, kd/2), with the feedforward"
       overrides: {controllers.PID_FF.kp: 278325.0, controllers.PID_FF.ki: 13916.25, controllers.PID_FF.kd: 1770.0}
+    # After the second run, where the hand PID with x30 integral gain was the PID front's
+    # best: does more integral action still buy more (the done-when's check of hand tuning)?
+    - controller: PID
+      note: "the hand PID with 100x its integral gain"
+      overrides: {controllers.PID.kp: 1113300.0, controllers.PID.ki: 11133000.0, controllers.PID.kd: 3540.0}
+    - controller: PID_FF
+      note: "the hand PID's gains with 30x its integral gain, with the feedforward"
+      overrides: {controllers.PID_FF.kp: 1113300.0, controllers.PID_FF.ki: 3339900.0, controllers.PID_FF.kd: 3540.0}
   families:
     SMRAC:
       rate_scale: {keys: [controllers.common.adaptation_rate_scale], range: [0.1, 10.0]}
