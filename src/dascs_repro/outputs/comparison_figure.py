@@ -112,11 +112,13 @@ def verdicts_markdown(table: pd.DataFrame, delay_margins, pairs: dict,
 
 def write_comparison_outputs(table: pd.DataFrame, delay_margins, out_dir,
                              pairs: dict | None = None, gain_margins=(1.0,)) -> None:
-    """fronts.png/.pdf, matched.csv (one row per family and gain margin) and matched.md
+    """fronts.png/.pdf (crossing the candidates below the least gain margin that asks
+    something, above 1), matched.csv (one row per family and gain margin) and matched.md
     (with the verdicts of ``pairs``) in ``out_dir``."""
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
-    save(fronts_figure(table, max(gain_margins)), out_dir / "fronts")
+    marked = min((g for g in gain_margins if g > 1.0), default=1.0)
+    save(fronts_figure(table, marked), out_dir / "fronts")
     best = pd.concat([matched(table, delay_margins, g) for g in gain_margins],
                      ignore_index=True)
     with atomic_output(out_dir / "matched.csv") as tmp:
