@@ -63,7 +63,8 @@ def test_the_summary_gives_each_pair_a_row_per_margin(tmp_path):
     lines = _comparison_lines(claims)
     assert "| 1, 1 ms | better ×1.60 | on a par ×0.900 | on a par ×1.02 | on a par ×0.900 |" in lines
     assert "| 1, 2 ms | untested | untested | untested | untested |" in lines
-    assert "| 3, 1 ms | untested | untested | untested | untested |" in lines
+    # the same cells at successive delay margins share a row
+    assert "| 3, 1–2 ms | untested | untested | untested | untested |" in lines
 
 
 def test_without_a_committed_run_or_section_there_are_no_claims(tmp_path):

@@ -42,10 +42,12 @@ def test_a_range_that_never_fails_or_never_survives_is_reported_as_such():
 
 @pytest.mark.exudyn
 def test_the_pid_has_a_gain_margin_and_fails_above_it_by_instability(config):
-    """On 1 s of the paper scenario the config's PID survives 17.4 x its force and fails
-    at 18.2 x, its forces oscillating at 250 Hz (measured): a finite gain margin, found to
-    5 %, and the run above it fails as a sampled loop with too much gain does."""
+    """On 1 s of the paper scenario a soft PID (the tuning's stage 3: kp = ki = 111330,
+    kd = 354) survives 17.4 x its force and fails at 18.2 x, its forces oscillating at
+    250 Hz (measured): a finite gain margin, found to 5 %, and the run above it fails as a
+    sampled loop with too much gain does."""
     cfg = copy.deepcopy(config)
+    cfg["controllers"]["PID"].update(kp=111330.0, ki=111330.0, kd=354.0)
     cfg["margins"]["duration"] = 1.0
     result = stability_margins(cfg, ["PID"], ["gain"], workers=2, stream=io.StringIO())
     found = result["margins"]["PID"]["gain"]

@@ -245,8 +245,9 @@ def build_summary(tables: Mapping[str, pd.DataFrame], claims: Mapping,
 
 def _comparison_lines(comparison: Mapping) -> list[str]:
     """The fair comparison's verdicts (Part 4 of the audit): per pair, one row per matched
-    gain and delay margin, one column per measure, each cell the verdict and the ratio of
-    the other side's best to the first's (above 1: the first is better)."""
+    gain margin and run of delay margins with the same cells, one column per measure,
+    each cell the verdict and the ratio of the other side's best to the first's (above 1:
+    the first is better)."""
     lines = ["This reproduction's claims at equal robustness (Part 4 of "
              "`results/audit/paper_audit.md`, from the committed run "
              f"`{comparison['source']}`; ×: the other side's best / the first's):", ""]
@@ -254,10 +255,17 @@ def _comparison_lines(comparison: Mapping) -> list[str]:
         measures = list(dict.fromkeys(v["measure"] for v in pair["verdicts"]))
         lines += [f"| {name}: gain margin ≥, delay margin ≥ | " + " | ".join(measures) + " |",
                   "|---" * (len(measures) + 1) + "|"]
+        rows = []   # [gain margin, first and last delay margin, cells]
         for g, d in dict.fromkeys((v["gain_margin"], v["delay_margin_s"]) for v in pair["verdicts"]):
             cells = [v["verdict"] if v["ratio"] is None else f"{v['verdict']} ×{fmt(v['ratio'])}"
                      for v in pair["verdicts"] if (v["gain_margin"], v["delay_margin_s"]) == (g, d)]
-            lines.append(f"| {g:g}, {d * 1e3:g} ms | " + " | ".join(cells) + " |")
+            if rows and rows[-1][0] == g and rows[-1][3] == cells:
+                rows[-1][2] = d
+            else:
+                rows.append([g, d, d, cells])
+        for g, first, last, cells in rows:
+            delays = f"{first * 1e3:g}" + (f"–{last * 1e3:g}" if last != first else "")
+            lines.append(f"| {g:g}, {delays} ms | " + " | ".join(cells) + " |")
         lines.append("")
     return lines
 
