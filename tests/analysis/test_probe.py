@@ -13,7 +13,7 @@ def test_probe_summary_is_one_line_naming_the_outcome():
               "DASCS": {"status": "failed", "detail": "solver failure"}}
     line = probe_summary(failed, "logs/audit/literal_layout_probe.log")
     assert line == ("literal-layout probe: SMRAC, DASCS failed, as the audit expects "
-                    "(UNSTATED-joint-layout); the solver's messages are in "
+                    "(UNSTATED-joint-layout); the runs' console output is in "
                     "logs/audit/literal_layout_probe.log")
     mixed = {"SMRAC": {"status": "completed", "metrics": []}, **{"DASCS": failed["DASCS"]}}
     line = probe_summary(mixed, "x.log")

@@ -88,23 +88,24 @@ def test_reference_run_executes_every_job(reference):
 
 def test_expected_probe_failure_stays_in_its_log(reference):
     """The literal-layout probe's runs fail (as the audit expects): each failure is in the
-    probe's record, Exudyn's banners in the job's log, and the console has one line
-    about it (issue 12). It runs the paper's controllers, not the PID baseline."""
+    probe's record, whatever the runs print in the job's log (Exudyn's failure banner is
+    silenced: the record names the failure), and the console has one line about it
+    (issue 12). It runs the paper's controllers, not the PID baseline."""
     config = reference.config
     controllers = [c for c in config["scenarios"]["paper"]["controllers"]
                    if config["controllers"][c]["type"] != "pid"]
     assert "SOLVER FAILED" not in reference.console
     lines = [ln for ln in reference.console.splitlines() if "literal-layout probe" in ln]
     assert lines == [f"literal-layout probe: {', '.join(controllers)} failed, as the audit "
-                     "expects (UNSTATED-joint-layout); the solver's messages are in "
+                     "expects (UNSTATED-joint-layout); the runs' console output is in "
                      "logs/audit/literal_layout_probe.log"]
     probe = json.loads((reference.repo / "results/audit/literal_layout_probe.json").read_text())
     assert sorted(probe) == sorted(controllers)
     assert all(o["status"] == "failed" and o["detail"] for o in probe.values())
-    # a run can end in Exudyn's failure or in our own limit check (which may follow the
-    # solver's banner: a leg far outside its stroke): at most one banner a run, all here
+    # a run can end in Exudyn's failure or in our own limit check: the record says which,
+    # and no banner of the solver reaches the log or the console
     log = (reference.repo / "logs/audit/literal_layout_probe.log").read_text()
-    assert 1 <= log.count("DYNAMIC SOLVER FAILED") <= len(controllers)
+    assert "SOLVER FAILED" not in log
 
 
 def test_time_series_and_metadata(reference):

@@ -1,8 +1,9 @@
 """Adapter: the paper scenario on the literal reading of eqs. (28)-(29)
 (dascs_repro.analysis.probe).
 
-The runs are expected to fail: Exudyn's "DYNAMIC SOLVER FAILED" output goes to the job's
-log, and the console gets one line saying what happened.
+The runs are expected to fail: what they print goes to the job's log (Exudyn's failure
+banner is silenced; the record names each failure), and the console gets one line saying
+what happened.
 """
 import sys
 

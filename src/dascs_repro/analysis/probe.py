@@ -39,17 +39,17 @@ def probe_run(rc: dict, metrics_settings: dict) -> dict:
 
 
 def run_probes(run_configs: dict, metrics_settings: dict, log) -> dict:
-    """:func:`probe_run` of each ``{controller: run config}``; the solver's messages of a
-    failing run go to ``log`` (a text stream with a file descriptor), not the console."""
+    """:func:`probe_run` of each ``{controller: run config}``; what a failing run prints
+    goes to ``log`` (a text stream with a file descriptor), not the console."""
     with output_to(log):
         return {c: probe_run(rc, metrics_settings) for c, rc in run_configs.items()}
 
 
 def probe_summary(outcomes: dict, log) -> str:
     """One console line on the literal-layout probe: which runs failed (as the audit
-    expects of the printed joint layout) or completed, and where the solver's messages
+    expects of the printed joint layout) or completed, and where the runs' console output
     went, e.g. ``literal-layout probe: SMRAC, DASCS failed, as the audit expects
-    (UNSTATED-joint-layout); the solver's messages are in logs/...``."""
+    (UNSTATED-joint-layout); the runs' console output is in logs/...``."""
     failed = [c for c, o in outcomes.items() if o["status"] == "failed"]
     completed = [c for c, o in outcomes.items() if o["status"] == "completed"]
     parts = [] if outcomes else ["no run (the config has no scenario `paper`)"]
@@ -57,7 +57,7 @@ def probe_summary(outcomes: dict, log) -> str:
         parts.append(f"{', '.join(failed)} failed, as the audit expects ({LITERAL_LAYOUT_FINDING})")
     if completed:
         parts.append(f"{', '.join(completed)} completed (the audit reports its metrics)")
-    return f"literal-layout probe: {'; '.join(parts)}; the solver's messages are in {log}"
+    return f"literal-layout probe: {'; '.join(parts)}; the runs' console output is in {log}"
 
 
 def write_probe(outcomes: dict, path) -> None:

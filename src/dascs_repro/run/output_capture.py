@@ -1,9 +1,10 @@
 """Send a block's console output, Python's and compiled code's alike, to a log file.
 
-Exudyn prints its solver messages ("DYNAMIC SOLVER FAILED") from C++ and through
-Python's ``sys.stdout``. A job whose failure is expected (the literal-layout probe of
-:mod:`dascs_repro.analysis.probe`) keeps them in its log with :func:`output_to`, which moves both
-the Python streams and the process's file descriptors 1 and 2.
+Exudyn prints its messages from C++ and through Python's ``sys.stdout`` (its failure
+banner is silenced during a run, :func:`dascs_repro.model.solver.solve`). A job whose
+failure is expected (the literal-layout probe of :mod:`dascs_repro.analysis.probe`) keeps
+whatever is printed in its log with :func:`output_to`, which moves both the Python
+streams and the process's file descriptors 1 and 2.
 """
 
 from __future__ import annotations
