@@ -474,6 +474,25 @@ comparison:
     - controller: PID_FF
       note: "the hand PID's gains with 30x its integral gain, with the feedforward"
       overrides: {controllers.PID_FF.kp: 1113300.0, controllers.PID_FF.ki: 3339900.0, controllers.PID_FF.kd: 3540.0}
+  # Phase 4, the check of hand tuning: the samples leave a family's best at a margin
+  # unconverged (hand steps from the best PID of the first runs lowered its ATE by 6, 15,
+  # 41 %). Each family below is refined at each level [delay margin (s), gain margin]
+  # from its best robust candidate there by a pattern search on the logarithms of its
+  # parameters (dascs_repro.search.refinement): each parameter and all together times
+  # and divided by the step factor; a move is taken if it lowers the ATE by more than
+  # min_gain and passes the robustness set and both margins of the level; when none
+  # does the factor goes to its square root, and the search ends below last_step (so
+  # the last factor tried is sqrt(2)) or after max_moves moves. The levels run in this
+  # order: the hand PIDs' corner first (delay margin 1.2-1.3 ms, gain margin 1.7), then
+  # the textbook 6 dB and the baseline pick's.
+  refine:
+    families: [PID, PID_FF]
+    levels: [[0.001, 1.0], [0.002, 2.0], [0.001, 2.0], [0.002, 1.0], [0.002, 4.0]]
+    first_step: 2.0
+    last_step: 1.4
+    min_gain: 0.02       # a move must lower the ATE by 2 %
+    max_moves: 20
+    check_batch: 2       # moves checked at once (one per worker)
   families:
     SMRAC:
       rate_scale: {keys: [controllers.common.adaptation_rate_scale], range: [0.1, 10.0]}

@@ -435,6 +435,27 @@ properties:
           families: {type: array, minItems: 1, items: {type: string}, description: "the families whose config point is picked"}
           references: {type: array, minItems: 1, items: {type: string}, description: "the families whose config points' weakest delay margin the pick must have"}
           gain_margin: {type: number, minimum: 1, description: "the gain margin the pick must have"}
+      refine:
+        description: "phase 4: families refined by a pattern search at each level (dascs_repro.search.refinement)"
+        type: object
+        additionalProperties: false
+        required: [families, levels, first_step, last_step, min_gain, max_moves, check_batch]
+        properties:
+          families: {type: array, minItems: 1, items: {type: string}, description: "the families refined"}
+          levels:
+            description: "[delay margin (s), gain margin (>= 1)] pairs at which each family's best is refined"
+            type: array
+            minItems: 1
+            items:
+              type: array
+              minItems: 2
+              maxItems: 2
+              prefixItems: [{$ref: "#/$defs/positive"}, {type: number, minimum: 1}]
+          first_step: {type: number, exclusiveMinimum: 1, description: "the first factor of the moves"}
+          last_step: {type: number, exclusiveMinimum: 1, description: "the search ends when the factor falls below this"}
+          min_gain: {type: number, minimum: 0, exclusiveMaximum: 1, description: "the fraction of ATE a move must save"}
+          max_moves: {type: integer, minimum: 1, maximum: 1000, description: "moves taken at most per search"}
+          check_batch: {type: integer, minimum: 1, maximum: 64, description: "moves checked at once"}
       samples_by_family:
         description: "a family's own number of samples, instead of `samples`"
         type: object

@@ -129,10 +129,27 @@ def test_a_tiny_comparison_measures_every_candidate_and_the_margins_of_the_robus
     cfg["margins"].update(duration=0.4, tolerance=0.5)
     sliding = {"k": {"keys": ["controllers.SlidingMode.k"], "range": [300.0, 3000.0]}}
     families = {"PID": cfg["comparison"]["families"]["PID"], "SlidingMode": sliding}
+    refine = {"families": ["PID"], "levels": [[0.0005, 1.0]], "first_step": 2.0,
+              "last_step": 1.9, "min_gain": 0.02, "max_moves": 1, "check_batch": 2}
     cfg["comparison"].update(samples=1, samples_by_family={}, families=families,
-                             skip_members=["rest_start"], by_hand=[], verdicts={})
+                             skip_members=["rest_start"], by_hand=[], verdicts={},
+                             refine=refine)
     check_comparison(cfg)
     table, record = compare(cfg, workers=1, checkpoint=tmp_path / "c.jsonl")
+    # phase 4: the PID's best refined by one move at most, a candidate if it moved
+    [search] = record["refinement"]
+    refined = table[table["source"] == "refined"]
+    assert search["moves"] == len(refined) <= 1 and search["family"] == "PID"
+    start = table[(table["controller"] == "PID")
+                  & (table["candidate"] == int(search["start"].split("/")[1]))].iloc[0]
+    for _, row in refined.iterrows():
+        assert row["robust"] and row["delay_margin_s"] >= 0.0005 and row["gain_margin"] >= 1
+        assert row["ate_mm"] == search["ate_mm"] < 0.98 * start["ate_mm"]
+        assert f"PID/{row['candidate']}" == search["result"]
+    on = table[table["on_front"]]
+    assert len(on) >= 1 and set(record["front_check"]) == {
+        f"{c}/{i}" for c, i in zip(on["controller"], on["candidate"])}
+    table = table[table["source"] != "refined"].reset_index(drop=True)
     assert list(table.columns) == COLUMNS and len(table) == 4
     assert table["controller"].tolist() == ["PID", "PID", "SlidingMode", "SlidingMode"]
     robust = table[table["robust"]]
@@ -144,13 +161,11 @@ def test_a_tiny_comparison_measures_every_candidate_and_the_margins_of_the_robus
         assert any(not r["failure"] for r in runs) and any(r["failure"] for r in runs)
     assert json.loads(table.loc[0, "overrides"]) == {}
     assert table["source"].tolist() == ["config", "sample"] * 2
-    on = table[table["on_front"]]
-    assert len(on) >= 1 and set(record["front_check"]) == {
-        f"{c}/{i}" for c, i in zip(on["controller"], on["candidate"])}
     for verdicts in record["front_check"].values():
         assert set(verdicts) == {"0.8", "1.25"}
     again, _ = compare(cfg, workers=1, checkpoint=tmp_path / "c.jsonl")
-    pd.testing.assert_frame_equal(table, again)
+    pd.testing.assert_frame_equal(table, again[again["source"] != "refined"]
+                                  .reset_index(drop=True))
     assert not math.isnan(table.loc[0, "ate_mm"])
 
 

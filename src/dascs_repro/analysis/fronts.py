@@ -9,8 +9,8 @@ from __future__ import annotations
 
 import pandas as pd
 
-__all__ = ["PAR_BAND", "VERDICT_MEASURES", "front", "matched", "best_at", "verdicts",
-           "equal_margin_pick"]
+__all__ = ["PAR_BAND", "VERDICT_MEASURES", "front", "matched", "best_candidate", "best_at",
+           "verdicts", "equal_margin_pick"]
 
 
 def front(table: pd.DataFrame) -> pd.Series:
@@ -62,16 +62,22 @@ VERDICT_MEASURES = (("ATE", "ate_mm", "mean error"), ("MTE", "mte_mm", "maximum 
                     ("MTE after the payload", "mte_after_mm", "maximum error after the payload"))
 
 
-def best_at(table: pd.DataFrame, families, column: str, delay_margin: float,
-            gain_margin: float = 1.0):
-    """The least ``column`` over the robust candidates of ``families`` with a delay margin
-    of at least ``delay_margin`` (s) and a gain margin of at least ``gain_margin``, and
-    that candidate's family; ``(None, None)`` if none has them."""
+def best_candidate(table: pd.DataFrame, families, column: str, delay_margin: float,
+                   gain_margin: float = 1.0) -> pd.Series | None:
+    """The row of least ``column`` among the robust candidates of ``families`` with a delay
+    margin of at least ``delay_margin`` (s) and a gain margin of at least ``gain_margin``;
+    None if none has them."""
     ok = _with_margins(table[table["controller"].isin(list(families))], delay_margin,
                        gain_margin)
-    if not len(ok):
+    return ok.loc[ok[column].idxmin()] if len(ok) else None
+
+
+def best_at(table: pd.DataFrame, families, column: str, delay_margin: float,
+            gain_margin: float = 1.0):
+    """:func:`best_candidate`'s ``column`` and family; ``(None, None)`` if none."""
+    best = best_candidate(table, families, column, delay_margin, gain_margin)
+    if best is None:
         return None, None
-    best = ok.loc[ok[column].idxmin()]
     return float(best[column]), best["controller"]
 
 
@@ -115,6 +121,4 @@ def equal_margin_pick(table: pd.DataFrame, family: str, references,
     if len(refs) != len(set(references)) or refs["delay_margin_s"].isna().any():
         raise ValueError(f"the config points of {', '.join(references)} need a delay margin "
                          "in the table (robust candidates 0)")
-    ok = _with_margins(table[table["controller"] == family], refs["delay_margin_s"].min(),
-                       gain_margin)
-    return ok.loc[ok["ate_mm"].idxmin()] if len(ok) else None
+    return best_candidate(table, [family], "ate_mm", refs["delay_margin_s"].min(), gain_margin)

@@ -4,7 +4,7 @@ robustness, searched alike (config ``comparison``; `make compare`).
 For each family (a controller of the config and the parameters of its own that the
 config lists, each on a log range) the candidates are the config's own point and
 ``comparison.samples`` seeded Latin-hypercube points of those ranges. Every candidate is
-measured the same way, in three phases through the search harness (parallel,
+measured the same way, in phases through the search harness (parallel,
 checkpointed, with a progress line):
 
 1. the nominal scenario (``tuning.scenario``): ATE = mean over the legs of mean |q_e|,
@@ -13,7 +13,11 @@ checkpointed, with a progress line):
    ``tuning.growth_check``) but ``comparison.skip_members`` (the actuator-lag member,
    whose place the delay margin takes);
 2. the delay margin of each robust candidate, 3. its gain margin
-   (:func:`~dascs_repro.search.stability_margins.bisect_margins`, config ``margins``).
+   (:func:`~dascs_repro.search.stability_margins.bisect_margins`, config ``margins``);
+4. if the config has ``comparison.refine``: each of its families' best at each of its
+   levels (a delay and a gain margin) refined by a pattern search
+   (:mod:`dascs_repro.search.refinement`); each refined point is a candidate (source
+   "refined") measured as the others, 5. the front check.
 
 The fronts and the matched-margin table are :mod:`dascs_repro.analysis.fronts`.
 """
@@ -28,13 +32,14 @@ import numpy as np
 import pandas as pd
 from scipy.stats import qmc
 
-from dascs_repro.analysis.fronts import front
+from dascs_repro.analysis.fronts import best_candidate, front
 from dascs_repro.config.overrides import apply_overrides
 from dascs_repro.config.resolve import run_config
 from dascs_repro.errors import ConfigError
 from dascs_repro.search.executors import open_executor
 from dascs_repro.search.harness import Checkpoint, Progress, Search
 from dascs_repro.search.objective import judged_run, member_scenarios, run_member
+from dascs_repro.search.refinement import pattern_search
 from dascs_repro.search.stability_margins import (MARGINS, bisect_margins, margin_settings,
                                                   survives)
 
@@ -54,8 +59,8 @@ _QE = [f"qe{i}" for i in range(1, 7)]
 def check_comparison(config: dict) -> None:
     """Refuse, before any run, a comparison whose family is not a controller of the
     config, whose key does not lead to a value of the config, whose range is not
-    low < high, or whose sample counts, verdicts or points by hand name no family, or whose
-    skipped member is not one of the robustness set."""
+    low < high, or whose sample counts, verdicts, points by hand or refinement name no
+    family, or whose skipped member is not one of the robustness set."""
     for section in ("comparison", "margins", "tuning"):
         if section not in config:
             raise ConfigError(f"the config has no `{section}` section (config/config.yaml "
@@ -80,6 +85,8 @@ def check_comparison(config: dict) -> None:
         for side in ("first", "other"):
             for family in pair[side]:
                 _check_family(spec, family, f"comparison.verdicts.{name}.{side}")
+    for family in spec.get("refine", {}).get("families", []):
+        _check_family(spec, family, "comparison.refine.families")
     members = config["tuning"]["robustness"]
     for name in spec["skip_members"]:
         if name not in members:
@@ -198,22 +205,105 @@ def compare(config: dict, workers: int = 2, executor: str = "local", checkpoint=
                   for label, (c, _, _, _), r in zip(labels, found, rows) if r["robust"]}
         margins = {label: {} for label in robust}
 
-        def measure(margin):
-            done = bisect_margins(robust, (margin,), config["margins"], search, progress,
-                                  f"{margin} margins of the robust candidates")
-            for label, result in done.items():
-                margins[label][margin] = result[margin]
+        def measure(subjects):
+            for margin in ("delay", "gain"):
+                done = bisect_margins(subjects, (margin,), config["margins"], search,
+                                      progress, f"{margin} margins of the robust candidates")
+                for label, result in done.items():
+                    margins.setdefault(label, {})[margin] = result[margin]
 
-        measure("delay")
-        table = _table(found, labels, rows, margins)
-        checked = _front_check(table, labels, configs, search, progress)
-        measure("gain")
+        measure(robust)
+        refined, refinement = _refine(config, _table(found, labels, rows, margins), search,
+                                      progress)
+        new = [f"{c}/{i}" for c, i, _, _ in refined]
+        configs.update({label: candidate_config(config, o)
+                        for label, (_, _, o, _) in zip(new, refined)})
+        found, labels = found + refined, labels + new
+        rows += search.map(nominal_and_robust, [(configs[label], c, skipped) for label,
+                                                (c, _, _, _) in zip(new, refined)])
+        measure({label: (configs[label], c) for label, (c, _, _, _), r
+                 in zip(labels, found, rows) if label in new and r["robust"]})
+        checked = _front_check(_table(found, labels, rows, margins), labels, configs, search,
+                               progress)
     table = _table(found, labels, rows, margins)
     record = {"settings": {"comparison": config["comparison"],
                            "margins": margin_settings(config["margins"], ("delay", "gain")),
                            "robustness": config["tuning"]["robustness"]},
-              "margins": margins, "front_check": checked}
+              "margins": margins, "front_check": checked, "refinement": refinement}
     return table[COLUMNS], record
+
+
+def _refine(config: dict, table: pd.DataFrame, search: Search,
+            progress: Progress) -> tuple[list, list]:
+    """Phase 4: for each level ``[delay margin, gain margin]`` of ``comparison.refine``
+    and each of its families, the family's best robust candidate there refined by
+    :func:`~dascs_repro.search.refinement.pattern_search` (a move holds if it passes the
+    robustness set and survives both margins of the level). The refined points that are
+    new, as candidates, and the record of every search."""
+    spec = config["comparison"].get("refine")
+    if not spec:
+        return [], []
+    skipped = tuple(config["comparison"]["skip_members"])
+    nominal_only = tuple(m for m in config["tuning"]["robustness"] if m != "nominal")
+    next_index = table.groupby("controller")["candidate"].max().to_dict()
+    known = {(c, o): f"{c}/{i}" for c, i, o in zip(table["controller"], table["candidate"],
+                                                   table["overrides"])}
+    found, record = [], []
+    searches = [(d, g, f) for d, g in spec["levels"] for f in spec["families"]]
+    for done, (delay, gain, family) in enumerate(searches):
+        params = config["comparison"]["families"][family]
+        start = best_candidate(table, [family], "ate_mm", delay, gain)
+        if start is None:
+            record.append({"family": family, "delay_margin_s": delay, "gain_margin": gain,
+                           "start": None})
+            continue
+        given = json.loads(start["overrides"])
+        point = {name: given.get(p["keys"][0], _value(config, p["keys"][0]))
+                 for name, p in params.items()}
+
+        def overrides(point, params=params):
+            return {key: v for name, v in point.items() for key in params[name]["keys"]}
+
+        def errors(points, family=family):
+            jobs = [(candidate_config(config, overrides(p)), family, nominal_only)
+                    for p in points]
+            return [r.get("ate_mm") if r["robust"] else None
+                    for r in search.map(nominal_and_robust, jobs)]
+
+        def holds(points, family=family, delay=delay, gain=gain):
+            cfgs = [candidate_config(config, overrides(p)) for p in points]
+            lasting = search.map(survives, [(c, family, MARGINS[m], v) for c in cfgs
+                                            for m, v in (("delay", delay), ("gain", gain))])
+            robust = search.map(nominal_and_robust, [(c, family, skipped) for c in cfgs])
+            return [not lasting[2 * k] and not lasting[2 * k + 1] and r["robust"]
+                    for k, r in enumerate(robust)]
+
+        part = (f"refinement {done + 1}/{len(searches)}: {family} at delay margin >= "
+                f"{delay * 1e3:g} ms, gain margin >= {gain:g}")
+        result = pattern_search(point, float(start["ate_mm"]), {
+            name: tuple(p["range"]) for name, p in params.items()}, errors, holds, spec,
+            lambda text, part=part, done=done: progress(part, done, len(searches), text))
+        begun = f"{family}/{int(start['candidate'])}"
+        chosen = json.dumps(overrides(result["point"]), sort_keys=True)
+        if result["moves"] and (family, chosen) not in known:
+            next_index[family] += 1
+            found.append((family, next_index[family], json.loads(chosen), "refined"))
+            known[(family, chosen)] = f"{family}/{next_index[family]}"
+        label = known[(family, chosen)] if result["moves"] else begun
+        record.append({"family": family, "delay_margin_s": delay, "gain_margin": gain,
+                       "start": begun, "result": label,
+                       **{k: result[k] for k in ("ate_mm", "converged", "moves", "path")}})
+        progress("refinements", done + 1, len(searches),
+                 f"{family}: ATE {start['ate_mm']:.4g} -> {result['ate_mm']:.4g} mm")
+    return found, record
+
+
+def _value(config: dict, key: str):
+    """The config's value at dotted ``key``."""
+    node = config
+    for part in key.split("."):
+        node = node[part]
+    return node
 
 
 def _table(found, labels, rows, margins) -> pd.DataFrame:
