@@ -484,9 +484,10 @@ comparison:
   # does the factor goes to its square root, and the search ends below last_step (so
   # the last factor tried is sqrt(2)) or after max_moves moves. The levels run in this
   # order: the hand PIDs' corner first (delay margin 1.2-1.3 ms, gain margin 1.7), then
-  # the textbook 6 dB and the baseline pick's.
+  # the textbook 6 dB and the baseline pick's. The adaptive families are refined alike:
+  # refining only the baselines would compare unequal effort.
   refine:
-    families: [PID, PID_FF]
+    families: [PID, PID_FF, SMRAC, DASCS]
     levels: [[0.001, 1.0], [0.002, 2.0], [0.001, 2.0], [0.002, 1.0], [0.002, 4.0]]
     first_step: 2.0
     last_step: 1.4
