@@ -278,11 +278,11 @@ def _refine(config: dict, table: pd.DataFrame, search: Search,
             return [not lasting[2 * k] and not lasting[2 * k + 1] and r["robust"]
                     for k, r in enumerate(robust)]
 
-        part = (f"refinement {done + 1}/{len(searches)}: {family} at delay margin >= "
-                f"{delay * 1e3:g} ms, gain margin >= {gain:g}")
+        level = f"{family} at delay margin >= {delay * 1e3:g} ms, gain margin >= {gain:g}"
         result = pattern_search(point, float(start["ate_mm"]), {
             name: tuple(p["range"]) for name, p in params.items()}, errors, holds, spec,
-            lambda text, part=part, done=done: progress(part, done, len(searches), text))
+            lambda text, level=level, done=done: progress("refinements", done,
+                                                          len(searches), f"{level}: {text}"))
         begun = f"{family}/{int(start['candidate'])}"
         chosen = json.dumps(overrides(result["point"]), sort_keys=True)
         if result["moves"] and (family, chosen) not in known:
@@ -294,7 +294,7 @@ def _refine(config: dict, table: pd.DataFrame, search: Search,
                        "start": begun, "result": label,
                        **{k: result[k] for k in ("ate_mm", "converged", "moves", "path")}})
         progress("refinements", done + 1, len(searches),
-                 f"{family}: ATE {start['ate_mm']:.4g} -> {result['ate_mm']:.4g} mm")
+                 f"{level}: ATE {start['ate_mm']:.4g} -> {result['ate_mm']:.4g} mm")
     return found, record
 
 
