@@ -72,11 +72,14 @@ def _calibration_margin(args) -> None:
     import json
     from pathlib import Path
 
+    from dascs_repro.search.calibration_space import RESULT, calibrated_scenario
     from dascs_repro.search.margin import margin_check, stable_fit, write_margin
 
     config = load_config(args.config)
+    record_path = args.record or ("docs/calibration_drives_record.json" if args.drives
+                                  else "docs/calibration_record.json")
     if args.stable_fit:
-        record = json.loads(Path(args.record).read_text())
+        record = json.loads(Path(record_path).read_text())
         result = stable_fit(config, record, candidates=args.stable_fit, workers=args.workers,
                             executor=args.executor)
         write_margin(result, args.out)
@@ -86,6 +89,10 @@ def _calibration_margin(args) -> None:
             f"the best that passes: R = {passed['residual']:.4f}, {passed['within_goal']} "
             f"of 60 within the goal"))
         return
+    if args.drives:   # the drive record's point in place of the config's paper_calibrated
+        record = json.loads(Path(record_path).read_text())
+        config = {**config, "scenarios": {**config["scenarios"],
+                                          RESULT: calibrated_scenario(config, record)}}
     results = margin_check(config, workers=args.workers, executor=args.executor)
     write_margin(results, args.out)
     for r in results:
@@ -328,7 +335,12 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--stable-fit", type=int, metavar="N", default=0,
                    help="instead: the best of the record's first N points (by R) that "
                         "passes the check")
-    p.add_argument("--record", default="docs/calibration_record.json")
+    p.add_argument("--drives", action="store_true",
+                   help="check the drive calibration's point (its record, default "
+                        "docs/calibration_drives_record.json) instead of paper_calibrated")
+    p.add_argument("--record", default=None, help="the calibration record of --stable-fit "
+                   "and --drives (default: docs/calibration_record.json, or the drive "
+                   "record with --drives)")
     p.set_defaults(func=_calibration_margin)
 
     p = sub.add_parser("margins", help="the delay and gain margins of controllers, "

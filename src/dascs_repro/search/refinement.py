@@ -70,9 +70,11 @@ def pattern_search(start: dict, start_ate: float, ranges: dict,
             if taken is not None:
                 break
         if taken is None:
+            path.append({"move": "step", "factor": math.sqrt(factor),
+                         "better_but_failing": len(better)})
+            report(f"no move x{factor:.3g} holds ({len(better)} better but failing); "
+                   f"ATE {ate:.4g} mm")
             factor = math.sqrt(factor)
-            path.append({"move": "step", "factor": factor, "better_but_failing": len(better)})
-            report(f"no move holds: step x{factor:.3g}; ATE {ate:.4g} mm")
             continue
         ate, (name, point) = taken[0], tried[taken[1]]
         accepted += 1
