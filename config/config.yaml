@@ -302,6 +302,72 @@ scenarios:
         rotor_inertia: 3.44e-5     # kg m^2
         screw_lead: 0.01           # m
 
+  # The paper's experiment at the point of the drive calibration (docs/calibration.md;
+  # record docs/calibration_drives_record.json; `dascs-repro calibrate --drives`): the
+  # calibration's choices and the drive's Coulomb and viscous friction and reflected rotor
+  # mass, at the values that bring our Table 2 closest to the paper's among points that
+  # survive 1.5 x the run without growing. Copied exactly from the command's output. A
+  # fit, not a recommended tuning: beta and the viscous friction sit on their search
+  # bounds, and its DASCS fails the noise member of the robustness set at 2 T_s.
+  paper_drives_calibrated:
+    trajectory:
+      type: circle
+      radius: 0.1
+      frequency: 1.0
+      center: [0.0, 0.0, 0.5]
+    payload:
+      mass: 40.0
+      time: 3.0
+      inertia: [0.1333, 0.1333, 0.2]
+    duration: 10.0
+    sample_period: 0.002
+    initial_condition: rest
+    sensor_noise:                  # calibrated: 0.32 um, and 1e3 x that in m/s
+      position_std: 3.1548131055232557e-07
+      velocity_std: 0.00031548131055232555
+      seed: 1
+    controllers: [SMRAC, DASCS]
+    compare_with_paper: true
+    overrides:
+      controllers.DASCS.type: dascs
+      plant.friction:                # zero here, set by the dotted keys below (the tanh scale of paper_drives)
+        coulomb: 0.0
+        viscous: 0.0
+        velocity_scale: 0.01
+      plant.actuator:                # the rotor inertia is set below (the lead of paper_drives)
+        rotor_inertia: 0.0
+        screw_lead: 0.01
+      controllers.DASCS.alpha: 1.7821915116098102   # 1/s
+      controllers.DASCS.beta: 100.00000000000004   # m/s (the search's upper bound)
+      controllers.common.adaptation_rate_scale: 0.054586372705328866
+      controllers.common.initial_gains.k0: 2082.0406243052225   # N/m
+      controllers.common.initial_gains.k1: 14.579332361797706   # N s/m
+      # the config's integral rates, which the search's rate scale multiplies, 1/s
+      controllers.common.integral_rates.a: 1000000.0
+      controllers.common.integral_rates.b: 24300000.0
+      controllers.common.integral_rates.c: 300000.0
+      controllers.common.integral_rates.f: 1000000.0
+      controllers.common.integral_rates.k0: 9000000000000.0
+      controllers.common.integral_rates.k1: 30000000.0
+      # one sigma for every gain, 1/s
+      controllers.common.leakage.a: 0.013519454169894678
+      controllers.common.leakage.b: 0.013519454169894678
+      controllers.common.leakage.c: 0.013519454169894678
+      controllers.common.leakage.f: 0.013519454169894678
+      controllers.common.leakage.k0: 0.013519454169894678
+      controllers.common.leakage.k1: 0.013519454169894678
+      # the integral rates times 11.3 us
+      controllers.common.proportional_rates.a: 11.275411479001635
+      controllers.common.proportional_rates.b: 273.99249893973973
+      controllers.common.proportional_rates.c: 3.3826234437004907
+      controllers.common.proportional_rates.f: 11.275411479001635
+      controllers.common.proportional_rates.k0: 101478703.31101471
+      controllers.common.proportional_rates.k1: 338.26234437004905
+      plant.actuator.rotor_inertia: 0.00012074041369280697   # kg m^2: 47.7 kg reflected per leg on the 10 mm lead
+      plant.actuator_time_constant: 0.0003939484254431771   # s
+      plant.friction.coulomb: 27.810127790983096   # N
+      plant.friction.viscous: 1.0   # N s/m (the search's lower bound)
+
 metrics:
   # Settling after the payload: each row's |error| must return inside a band and stay
   # there for settling_hold seconds. "pre_payload": the band is settling_band times the

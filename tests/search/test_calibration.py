@@ -92,16 +92,22 @@ def test_the_calibrated_scenario_is_the_paper_experiment_with_the_record_values(
     assert smrac["common_gains"]["initial_gains"]["k1"] == point["k1_initial"]
 
 
-def test_the_config_runs_the_point_of_the_committed_calibration_record(config):
-    """config/config.yaml's paper_calibrated is docs/calibration_record.json's point,
-    exactly: a new record without the config copied (or the reverse) fails here."""
+@pytest.mark.parametrize("scenario, record", [
+    ("paper_calibrated", "calibration_record.json"),
+    ("paper_drives_calibrated", "calibration_drives_record.json")])
+def test_the_config_runs_the_point_of_the_committed_calibration_record(config, scenario,
+                                                                       record):
+    """config/config.yaml's paper_calibrated (paper_drives_calibrated) is
+    docs/calibration_record.json's (calibration_drives_record.json's) point, exactly: a
+    new record without the config copied (or the reverse) fails here."""
     import json
 
     from conftest import ROOT
-    from dascs_repro.search.calibration_space import RESULT, calibrated_scenario
+    from dascs_repro.search.calibration_space import calibrated_scenario
 
-    record = json.loads((ROOT / "docs" / "calibration_record.json").read_text())
-    assert config["scenarios"][RESULT] == calibrated_scenario(config, record)
+    record = json.loads((ROOT / "docs" / record).read_text())
+    assert record.get("result", scenario) == scenario    # older records: no key
+    assert config["scenarios"][scenario] == calibrated_scenario(config, record)
 
 
 def test_the_margin_check_changes_one_value_at_a_time(config):
