@@ -549,13 +549,14 @@ comparison:
   # min_gain and passes the robustness set and both margins of the level; when none
   # does the factor goes to its square root, and the search ends below last_step (so
   # the last factor tried is sqrt(2)) or after max_moves moves. The levels run in this
-  # order: the hand PIDs' corner (delay margin 1.2-1.3 ms, gain margin 1.7), the
+  # order: the hand PIDs' corner (delay margin 1.2-1.3 ms, gain margin 1.7) and the
   # textbook 6 dB at the adaptive config points' delay margin (about 2 ms; the baseline
-  # pick's level), and 12 dB (the adaptive points have 5). The adaptive families are
-  # refined alike: refining only the baselines would compare unequal effort.
+  # pick's level). 12 dB ([0.002, 4.0]) is not refined in the committed run (its eight
+  # searches did not fit the session's compute; docs/comparison.md). The adaptive
+  # families are refined alike: refining only the baselines would compare unequal effort.
   refine:
     families: [PID, PID_FF, SMRAC, DASCS]
-    levels: [[0.001, 1.0], [0.002, 2.0], [0.002, 4.0]]
+    levels: [[0.001, 1.0], [0.002, 2.0]]
     first_step: 2.0
     last_step: 1.4
     min_gain: 0.02       # a move must lower the ATE by 2 %
