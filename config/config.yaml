@@ -146,8 +146,8 @@ controllers:
   # objective as the adaptive controllers' (J = 1.53 mm; docs/tuning.md).
   # The PID `paper` shows and PID_FF: the fair comparison's picks (comparison.baseline_pick
   # below; docs/comparison.md): the PID is its hand point #35 (the hand-tuned PID at half
-  # its bandwidth), PID_FF its sample #17, each to the digit so that its config point is
-  # that candidate's run. The tuning's PID before (kp = ki = 111330, kd = 354) had the
+  # its bandwidth), PID_FF the end of its refinement at 2 ms and 6 dB (from sample #17 by
+  # seven moves), each to the digit so that its config point is that candidate's run. The tuning's PID before (kp = ki = 111330, kd = 354) had the
   # same delay margin as the adaptive points but ATE 1.17 mm.
   PID:
     type: pid
@@ -161,9 +161,9 @@ controllers:
   # a scenario and a study that do (`snakemake --configfile examples/sliding_mode.yaml`).
   PID_FF:                          # not in the paper: the PID plus the nominal inverse dynamics (docs/controllers.md)
     type: pid_feedforward
-    kp: 290280.00643405155         # N/m
-    ki: 227874.047710468           # N/(m s)
-    kd: 1754.9672056039972         # N s/m
+    kp: 580560.0128681031          # N/m
+    ki: 5156201.100559963          # N/(m s)
+    kd: 2481.8984236851848         # N s/m
   SlidingMode:
     type: "python:examples.sliding_mode:SlidingMode"
     lambda: 200.0                  # 1/s, slope of the sliding surface

@@ -63,3 +63,26 @@ def _is_the_pick(table, family, references, gain_margin):
     pick = equal_margin_pick(table, family, references, gain_margin)
     own = table[(table["controller"] == family) & (table["candidate"] == 0)].iloc[0]
     assert pick is not None and own["ate_mm"] == pick["ate_mm"], (own.to_dict(), pick.to_dict())
+
+
+def test_each_refinement_converged_on_its_family_s_best_at_its_level(config, table, record):
+    """The check of hand tuning (comparison.refine): every search of the committed run
+    ended because no move by sqrt(2) (each parameter, or all together) lowered the ATE by
+    more than min_gain while passing the level, and the point it ended on, bisected like
+    every candidate, has the level's margins and is its family's least ATE there."""
+    spec = config["comparison"]["refine"]
+    searches = record["refinement"]
+    assert {(s["family"], s["delay_margin_s"], s["gain_margin"]) for s in searches} == {
+        (f, d, g) for d, g in spec["levels"] for f in spec["families"]}
+    for search in searches:
+        level = (search["family"], search["delay_margin_s"], search["gain_margin"])
+        assert search["converged"], level
+        family, index = search["result"].split("/")
+        end = table[(table["controller"] == family) & (table["candidate"] == int(index))].iloc[0]
+        assert end["robust"] and end["ate_mm"] == search["ate_mm"], level
+        assert end["delay_margin_s"] >= search["delay_margin_s"], level
+        assert end["gain_margin"] >= search["gain_margin"], level
+        peers = table[(table["controller"] == family) & table["robust"]
+                      & (table["delay_margin_s"] >= search["delay_margin_s"])
+                      & (table["gain_margin"] >= search["gain_margin"])]
+        assert end["ate_mm"] == peers["ate_mm"].min(), level

@@ -44,8 +44,10 @@ def comparison_claims(table: pd.DataFrame, comparison: Mapping, source: str) -> 
                 "survived for 60 s) and the gain margin (the largest factor on the commanded "
                 "force survived; 1 asks nothing, 2 is the textbook 6 dB), each bisected to "
                 f"5 %; within {PAR_BAND:.0%} of each other the two are "
-                "'on a par'. The candidates are seeded samples of each family: a front is "
-                "what the family reached, not its optimum.")}
+                "'on a par'. The candidates are seeded samples of each family, points by "
+                "hand and, at the levels of comparison.refine, the ends of a pattern search "
+                "from each family's best there (converged at a factor sqrt(2) on its "
+                "parameters): a front is what the family reached, not a proven optimum.")}
 
 
 def committed_comparison(config: Mapping, path: str | os.PathLike) -> dict | None:
