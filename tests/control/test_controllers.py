@@ -12,7 +12,8 @@ import numpy as np
 import pytest
 
 from dascs_repro.control.adaptive_law import GAIN_NAMES, AdaptiveLaw
-from dascs_repro.control.controllers import DASCS, PID, SMRAC, make_controller
+from dascs_repro.control.controllers import DASCS, PID, SMRAC
+from dascs_repro.control.registry import make_controller
 from dascs_repro.control.reference_model import omega_weights
 from dascs_repro.control.synchronization import (coupling_difference, synchronization_errors,
                                                  synchronization_errors_rate)

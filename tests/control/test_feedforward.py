@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from dascs_repro.config.resolve import run_config
-from dascs_repro.control.controllers import make_controller
+from dascs_repro.control.registry import make_controller
 from dascs_repro.run.closed_loop import run_closed_loop
 
 

@@ -28,7 +28,8 @@ import numpy as np
 import pytest
 
 from dascs_repro.config.resolve import run_config
-from dascs_repro.control.controllers import make_controller
+from dascs_repro.config.plugins import load_class
+from dascs_repro.control.registry import make_controller
 from dascs_repro.errors import SimulationError
 from dascs_repro.model.geometry import geometry_from_config, leg_lengths
 from dascs_repro.model.plant import StewartPlant
@@ -212,7 +213,8 @@ def test_a_controller_of_ones_own_closes_the_loop(config):
     t = series["t"].to_numpy()
     geometry = geometry_from_config(rc["plant"]["geometry"])
     qd, qd_dot, qd_ddot = desired_leg_motion(geometry, *desired_pose(rc["trajectory"], t))
-    replay = make_controller(rc["controller_config"], None, rc["sample_period"])
+    replay = make_controller(rc["controller_config"], None, rc["sample_period"],
+                             load=load_class)
     expected = [replay.step(t[k], s.q, s.q_dot, qd[k], qd_dot[k], qd_ddot[k])
                 for k, s in enumerate(states)]
     np.testing.assert_array_equal(series[[f"force{i}" for i in LEGS]].to_numpy(), expected)

@@ -25,7 +25,7 @@ from dascs_repro.studies.plan import plan_studies
 # Reject a bad config before the DAG is built, naming the key, the value and what is
 # allowed (docs/bad_inputs.md); a repeated key in any config file is caught too, which
 # YAML (and so Snakemake's config) silently resolves to the last one.
-refuse_invalid_config(workflow.configfiles, config)
+refuse_invalid_config(workflow.configfiles, config, step_controllers=workflow.is_main_process)
 validate(config, schema="../../config/schema.yaml")
 
 SCENARIOS = list(config["scenarios"])

@@ -11,7 +11,8 @@ import copy
 import json
 
 from dascs_repro.config.overrides import config_for
-from dascs_repro.control.contract import controller_source, is_external, is_paper_type
+from dascs_repro.config.plugins import controller_source
+from dascs_repro.control.contract import is_external, is_paper_type
 
 __all__ = ["run_config", "compares_with_paper", "context_controllers", "with_joint_layout"]
 

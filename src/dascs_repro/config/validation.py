@@ -10,9 +10,11 @@ scenario that declares ``compare_with_paper``, trajectories the manipulator can 
 pre-payload window for the settling band when it is relative to it, every scenario a
 study or the tuning's robustness set generates, and every controller of one's own
 (``type: python:<module>:<Class>``) against the contract of
-:mod:`dascs_repro.control.contract`: its module and class, their signatures, its
-parameters against its ``schema()``, and six finite forces from its first step in each
-scenario that runs it. Every error is a :class:`ConfigError`
+:mod:`dascs_repro.control.contract` (:mod:`dascs_repro.config.plugins`): its module and
+class, their signatures, its parameters against its ``schema()``, and six finite forces
+from its first step, after ``prepare`` as the run calls it, in each scenario that runs it
+(unless ``step_controllers`` is false: a Snakemake job's re-parse steps no user code).
+Every error is a :class:`ConfigError`
 whose message names the key, the value and what is allowed; ``docs/bad_inputs.md`` lists
 the cases.
 """
@@ -26,14 +28,15 @@ import math
 import numpy as np
 
 from dascs_repro.config.overrides import config_for, variant_scenario
+from dascs_repro.config.plugins import contract_problems, output_problems
 from dascs_repro.config.resolve import compares_with_paper
 from dascs_repro.config.schema_check import check_schema, config_key, did_you_mean, schema, shown
 from dascs_repro.config.study_points import point_values
-from dascs_repro.control.contract import contract_problems, is_external, output_problems
+from dascs_repro.control.contract import is_external
 from dascs_repro.control.reference_model import lyapunov_matrix, reference_matrix
 from dascs_repro.errors import ConfigError
 from dascs_repro.model.geometry import condition_number, geometry_from_config, leg_vectors
-from dascs_repro.model.trajectories import desired_leg_motion, desired_pose
+from dascs_repro.model.trajectories import desired_pose
 
 __all__ = ["TRAJECTORY_KEYS", "TRAJECTORY_OPTIONAL_KEYS", "MAX_CONDITION_NUMBER",
            "PAPER_EXPERIMENT", "validate_config", "variant_errors"]
@@ -77,11 +80,13 @@ MULTIPLE_TOLERANCE = 1e-9
 _VARIANT = "__variant__"
 
 
-def validate_config(config) -> None:
+def validate_config(config, step_controllers: bool = True) -> None:
     """Raise :class:`ConfigError` naming every offending key; return None if valid.
 
     Schema errors are reported first (all of them); the checks that need a schema-valid
-    config run only then, and report every error they find.
+    config run only then, and report every error they find. Without ``step_controllers``
+    no controller of one's own is built and stepped (its module is still imported and
+    its entry checked against its class).
     """
     check_schema(config)
     errors = list(_non_finite(config, ()))
@@ -89,19 +94,18 @@ def validate_config(config) -> None:
         errors += [*_leg_errors(config["plant"]["leg"]), *_controller_errors(config),
                    *_external_errors(config, _external(config), ""),
                    *_metrics_errors(config["metrics"])]
-        scenario_errors = {name: list(_scenario_errors(config, name, sc))
+        scenario_errors = {name: list(_scenario_errors(config, name, sc,
+                                                       step_controllers=step_controllers))
                            for name, sc in config["scenarios"].items()}
         errors += [e for found in scenario_errors.values() for e in found]
         # the variants of a bad scenario would repeat its errors: judge them once it is valid
         if "tuning" in config and not scenario_errors.get(config["tuning"]["scenario"]):
-            errors += _tuning_errors(config, config["tuning"])
+            errors += _tuning_errors(config, config["tuning"], step_controllers)
         for name, spec in config.get("studies", {}).items():
             if not scenario_errors.get(spec["base"]):
-                errors += _study_errors(config, name, spec)
+                errors += _study_errors(config, name, spec, step_controllers)
     if errors:
         raise ConfigError("\n".join(errors))
-
-
 
 
 def _non_finite(value, path):
@@ -186,18 +190,24 @@ def _external_errors(config, names, prefix: str):
 
 
 def _first_step_errors(config, where: str, sc: dict, names):
-    """Build each controller of one's own that ``sc`` runs and step it once, on the
-    desired motion of t = 0 (measured = desired): six finite forces, or the reason."""
-    if not names:
-        return
-    geometry = geometry_from_config(config["plant"]["geometry"])
-    pose, rate, acc = desired_pose(sc["trajectory"], np.zeros(1))
-    qd, qd_dot, qd_ddot = (x[0] for x in desired_leg_motion(geometry, pose, rate, acc))
+    """Build each controller of one's own that ``sc`` runs, prepare it as the run does
+    and step it once, on the desired motion of t = 0 (measured = desired): six finite
+    forces, or the reason (:func:`~dascs_repro.config.plugins.output_problems`)."""
+    run = {"plant": _plant(config, sc), **{k: sc[k] for k in ("trajectory", "duration",
+                                                              "sample_period")}}
     for name in names:
-        for problem in output_problems(*_entry(config, name), sc["sample_period"],
-                                       (0.0, qd, qd_dot, qd, qd_dot, qd_ddot)):
+        for problem in output_problems(*_entry(config, name), run):
             yield (f"config key `controllers.{name}` (run by `{where}`): controller {name}: "
                    f"{problem}")
+
+
+def _plant(config, sc: dict) -> dict:
+    """The plant a scenario's runs simulate: its own ``joint_layout``, if it has one
+    (as :func:`~dascs_repro.config.resolve.run_config` resolves it)."""
+    geometry = dict(config["plant"]["geometry"])
+    if "joint_layout" in sc:
+        geometry["joint_layout"] = sc["joint_layout"]
+    return {**config["plant"], "geometry": geometry}
 
 
 def _metrics_errors(metrics: dict):
@@ -212,7 +222,11 @@ def _is_multiple(value: float, unit: float) -> bool:
     return abs(ratio - round(ratio)) <= MULTIPLE_TOLERANCE * max(1.0, ratio)
 
 
-def _scenario_errors(config, name: str, sc: dict, where: str | None = None):
+def _scenario_errors(config, name: str, sc: dict, where: str | None = None,
+                     step_controllers: bool = True):
+    """Every check of one scenario (named ``where`` in the messages, by default
+    ``scenarios.<name>``) on the config its ``overrides`` make; the controllers of one's
+    own it runs are stepped only with ``step_controllers``."""
     where = where or f"scenarios.{name}"
     base = config
     if sc.get("overrides"):
@@ -220,55 +234,89 @@ def _scenario_errors(config, name: str, sc: dict, where: str | None = None):
         if errors:
             yield from errors
             return
-    step = config["solver"]["step"]
-    ts, duration = sc["sample_period"], sc["duration"]
-    if step > ts or not _is_multiple(ts, step):
-        yield (f"config keys `{where}.sample_period` = {ts} and `solver.step` = {step}: the "
-               "sample period must be a whole multiple >= 1 of the solver step (s); change "
-               "one of them")
-    timing_ok = duration >= ts and _is_multiple(duration, ts)
-    if not timing_ok:
-        yield (f"config keys `{where}.duration` = {duration} and `{where}.sample_period` = "
-               f"{ts}: the duration must be a whole multiple >= 1 of the sample period (s); "
-               "change one of them")
-    known = [c for c in config["controllers"] if c != "common"]
-    for c in sc["controllers"]:
-        if c not in known:
-            yield (f"config key `{where}.controllers` names {c!r}{did_you_mean(c, known)}: "
-                   f"must name controllers of `controllers` (known: {', '.join(known)})")
-    payload = sc["payload"]
-    if payload is not None and timing_ok:
-        t_p, last = payload["time"], duration - ts
-        if not (t_p <= last + MULTIPLE_TOLERANCE * ts and _is_multiple(t_p, ts)):
-            yield (f"config key `{where}.payload.time` = {t_p}: must be a control sample time "
-                   f"k * sample_period in [0, {last:g}] s (duration = {duration} s, "
-                   f"sample_period = {ts} s)")
-        metrics = config["metrics"]
-        if metrics["settling_reference"] == "pre_payload" and t_p < metrics["settling_hold"]:
-            yield (f"config key `{where}.payload.time` = {t_p}: must be >= metrics.settling_hold "
-                   f"= {metrics['settling_hold']} s when metrics.settling_reference is "
-                   "pre_payload (the settling band is measured over that long before the "
-                   "payload); or set metrics.settling_reference: absolute")
+    timing_ok = _timing_fits(sc)
+    trajectory_ok = not _missing_trajectory_keys(sc["trajectory"])
+    yield from _sample_period_errors(config["solver"]["step"], where, sc)
+    yield from _duration_errors(where, sc)
+    yield from _scenario_controller_errors(config, where, sc)
+    if sc["payload"] is not None and timing_ok:
+        yield from _payload_errors(config["metrics"], where, sc)
     if compares_with_paper(sc):
         yield from _paper_experiment_errors(where, sc)
-    trajectory = sc["trajectory"]
-    kind = trajectory["type"]
-    missing = [k for k in TRAJECTORY_KEYS[kind] if k not in trajectory]
-    for k in missing:
-        yield f"config key `{where}.trajectory.{k}` is missing: required for a {kind} trajectory"
-    takes = {"type", "center", *TRAJECTORY_KEYS[kind], *TRAJECTORY_OPTIONAL_KEYS[kind]}
-    for k in sorted(set(trajectory) - takes):
-        yield (f"config key `{where}.trajectory.{k}`: not used by a {kind} trajectory (it "
-               f"takes: {', '.join(sorted(takes))}); delete it or change `type`")
-    if not missing:
+    yield from _trajectory_errors(where, sc["trajectory"])
+    if trajectory_ok:
         yield from _reach_errors(config, where, sc)
     own = [c for c in _external(config) if c in sc["controllers"]]
     # an entry the overrides change is checked again; an unchanged one was, at the top
     changed = [c for c in own if config["controllers"][c] != base["controllers"].get(c)]
     yield from _external_errors(config, changed, f"{where}.overrides: ")
-    if not missing and timing_ok:
+    if step_controllers and trajectory_ok and timing_ok:
         yield from _first_step_errors(config, where, sc, [
             c for c in own if not contract_problems(*_entry(config, c))])
+
+
+def _timing_fits(sc: dict) -> bool:
+    """Whether the duration is a whole multiple >= 1 of the sample period."""
+    duration, ts = sc["duration"], sc["sample_period"]
+    return duration >= ts and _is_multiple(duration, ts)
+
+
+def _sample_period_errors(step: float, where: str, sc: dict):
+    """The sample period must be a whole multiple >= 1 of the solver step."""
+    ts = sc["sample_period"]
+    if step > ts or not _is_multiple(ts, step):
+        yield (f"config keys `{where}.sample_period` = {ts} and `solver.step` = {step}: the "
+               "sample period must be a whole multiple >= 1 of the solver step (s); change "
+               "one of them")
+
+
+def _duration_errors(where: str, sc: dict):
+    """The duration must be a whole multiple >= 1 of the sample period."""
+    if not _timing_fits(sc):
+        yield (f"config keys `{where}.duration` = {sc['duration']} and `{where}.sample_period` "
+               f"= {sc['sample_period']}: the duration must be a whole multiple >= 1 of the "
+               "sample period (s); change one of them")
+
+
+def _scenario_controller_errors(config, where: str, sc: dict):
+    """The scenario's controllers must be entries of ``controllers``."""
+    known = [c for c in config["controllers"] if c != "common"]
+    for c in sc["controllers"]:
+        if c not in known:
+            yield (f"config key `{where}.controllers` names {c!r}{did_you_mean(c, known)}: "
+                   f"must name controllers of `controllers` (known: {', '.join(known)})")
+
+
+def _payload_errors(metrics: dict, where: str, sc: dict):
+    """The payload falls on a control sample inside the run, and after the settling hold
+    when the settling band is measured before it."""
+    t_p, duration, ts = sc["payload"]["time"], sc["duration"], sc["sample_period"]
+    last = duration - ts
+    if not (t_p <= last + MULTIPLE_TOLERANCE * ts and _is_multiple(t_p, ts)):
+        yield (f"config key `{where}.payload.time` = {t_p}: must be a control sample time "
+               f"k * sample_period in [0, {last:g}] s (duration = {duration} s, "
+               f"sample_period = {ts} s)")
+    if metrics["settling_reference"] == "pre_payload" and t_p < metrics["settling_hold"]:
+        yield (f"config key `{where}.payload.time` = {t_p}: must be >= metrics.settling_hold "
+               f"= {metrics['settling_hold']} s when metrics.settling_reference is "
+               "pre_payload (the settling band is measured over that long before the "
+               "payload); or set metrics.settling_reference: absolute")
+
+
+def _missing_trajectory_keys(trajectory: dict) -> list[str]:
+    """The keys its type needs (:data:`TRAJECTORY_KEYS`) that a trajectory lacks."""
+    return [k for k in TRAJECTORY_KEYS[trajectory["type"]] if k not in trajectory]
+
+
+def _trajectory_errors(where: str, trajectory: dict):
+    """Every key its type needs, and none it does not take."""
+    kind = trajectory["type"]
+    for k in _missing_trajectory_keys(trajectory):
+        yield f"config key `{where}.trajectory.{k}` is missing: required for a {kind} trajectory"
+    takes = {"type", "center", *TRAJECTORY_KEYS[kind], *TRAJECTORY_OPTIONAL_KEYS[kind]}
+    for k in sorted(set(trajectory) - takes):
+        yield (f"config key `{where}.trajectory.{k}`: not used by a {kind} trajectory (it "
+               f"takes: {', '.join(sorted(takes))}); delete it or change `type`")
 
 
 def _overridden_config(config, sc: dict, where: str) -> tuple[dict, list[str]]:
@@ -292,7 +340,7 @@ def _probe(config, scenario: dict) -> dict:
             "scenarios": {_VARIANT: scenario}}
 
 
-def _tuning_errors(config, tuning: dict):
+def _tuning_errors(config, tuning: dict, step_controllers: bool):
     """Every robustness member must turn the tuning scenario into a valid scenario."""
     base = tuning["scenario"]
     if base not in config["scenarios"]:
@@ -301,10 +349,11 @@ def _tuning_errors(config, tuning: dict):
                f"name a scenario of `scenarios` (known: {', '.join(known)})")
         return
     for member, overrides in tuning["robustness"].items():
-        yield from variant_errors(config, base, overrides, f"tuning.robustness.{member}")
+        yield from variant_errors(config, base, overrides, f"tuning.robustness.{member}",
+                                  step_controllers)
 
 
-def _study_errors(config, name: str, spec: dict):
+def _study_errors(config, name: str, spec: dict, step_controllers: bool):
     """A study's base, controllers and way of varying, then every point as a scenario."""
     where = f"studies.{name}"
     known = list(config["scenarios"])
@@ -342,13 +391,16 @@ def _study_errors(config, name: str, spec: dict):
     fixed = spec.get("fixed", {})
     errors = []
     for point in point_values(spec):
-        errors += variant_errors(config, spec["base"], {**fixed, **point}, where)
+        errors += variant_errors(config, spec["base"], {**fixed, **point}, where,
+                                 step_controllers)
     yield from dict.fromkeys(errors)  # one message for a defect every point shares
 
 
-def variant_errors(config, base: str, overrides: dict, where: str) -> list[str]:
+def variant_errors(config, base: str, overrides: dict, where: str,
+                   step_controllers: bool = True) -> list[str]:
     """Errors of scenario ``base`` with ``overrides`` applied
-    (:func:`~dascs_repro.config.overrides.variant_scenario`), each naming ``where``."""
+    (:func:`~dascs_repro.config.overrides.variant_scenario`), each naming ``where``
+    (``step_controllers``: as :func:`validate_config`)."""
     try:
         scenario = variant_scenario(config["scenarios"][base], overrides, where)
     except ConfigError as err:
@@ -357,7 +409,7 @@ def variant_errors(config, base: str, overrides: dict, where: str) -> list[str]:
         check_schema(_probe(config, scenario), schema())
     except ConfigError as err:
         return [line.replace(f"scenarios.{_VARIANT}", where) for line in str(err).splitlines()]
-    return list(_scenario_errors(config, _VARIANT, scenario, where))
+    return list(_scenario_errors(config, _VARIANT, scenario, where, step_controllers))
 
 
 def _paper_experiment_errors(where: str, sc: dict):
@@ -381,9 +433,7 @@ def _paper_experiment_errors(where: str, sc: dict):
 
 def _reach_errors(config, where: str, sc: dict):
     """Desired poses at every control sample: legs in stroke, above the base, not singular."""
-    geometry_cfg = dict(config["plant"]["geometry"])
-    if "joint_layout" in sc:
-        geometry_cfg["joint_layout"] = sc["joint_layout"]
+    geometry_cfg = _plant(config, sc)["geometry"]
     leg = config["plant"]["leg"]
     inputs = {key: sc[key] for key in ("trajectory", "duration", "sample_period")}
     found = _reach_problems(json.dumps([geometry_cfg, leg["min_length"], leg["max_length"], inputs],

@@ -20,7 +20,8 @@ measured, and r', u', u'' follow by differentiating eqs. (8), (13), (14) -- noth
 finite-differenced.
 
 Every controller, built-in or one's own, enters the pipeline by the contract of
-:mod:`dascs_repro.control.contract`: :func:`make_controller` builds it from its type and
+:mod:`dascs_repro.control.contract`:
+:func:`~dascs_repro.control.registry.make_controller` builds it from its type and
 parameters, and its ``step(t, q, q_dot, q_d, q_d_dot, q_d_ddot)`` returns the six leg
 forces. A built-in law's one sample with what it computed on the way (r, gains) is its
 ``update``.
@@ -33,8 +34,6 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from dascs_repro.control.adaptive_law import GAIN_NAMES, N_LEGS, AdaptiveLaw, Trapezoid
-from dascs_repro.control.contract import is_external, load_class
-from dascs_repro.control.reference_model import omega_weights
 from dascs_repro.control.synchronization import (
     COUPLING_READINGS,
     coupling_difference,
@@ -43,8 +42,7 @@ from dascs_repro.control.synchronization import (
     synchronization_errors_rate,
 )
 
-__all__ = ["CONTROLLER_TYPES", "BUILT_IN", "ControllerStep", "SMRAC", "DASCS", "PID",
-           "adaptive_law", "controller_params", "make_controller"]
+__all__ = ["ControllerStep", "SMRAC", "DASCS", "PID"]
 
 
 @dataclass
@@ -172,68 +170,3 @@ class PID(_BuiltIn):
         qe, qe_dot = qd - q, qd_dot - q_dot  # eq. (6)
         force = (self.gain_matrix * np.array([qe, self.int_error.add(qe), qe_dot])).sum(axis=0)
         return ControllerStep(force, qe, self.gain_matrix.copy())
-
-
-def adaptive_law(common: dict, sample_period: float) -> AdaptiveLaw:
-    """The law of eqs. (15)/(25) from the gains common to the adaptive controllers: their
-    rates times ``adaptation_rate_scale`` (1 when absent)."""
-    scale = float(common.get("adaptation_rate_scale", 1.0))
-    rates = {key: {g: scale * float(v) for g, v in common[key].items()}
-             for key in ("integral_rates", "proportional_rates")}
-    rm = common["reference_model"]
-    P2, P3 = omega_weights(rm["omega"], rm["zeta"], common["lyapunov_Q"])
-    return AdaptiveLaw(P2, P3, common["initial_gains"], rates["integral_rates"],
-                       rates["proportional_rates"], sample_period, common.get("leakage"))
-
-
-def _dascs(params: dict, sample_period: float) -> DASCS:
-    return DASCS(adaptive_law(params["common"], sample_period), params["alpha"],
-                 params["beta"], params.get("coupling_reading", "consistent"))
-
-
-def _pid_feedforward(params: dict, sample_period: float):
-    from dascs_repro.control.feedforward import PIDFeedforward  # it builds on PID
-
-    return PIDFeedforward(params["kp"], params["ki"], params["kd"], sample_period)
-
-
-#: The built-in controller types, each built as ``build(params, sample_period)`` as the
-#: contract builds a class of one's own: the paper's two schemes, DASCS's ablation, which
-#: admits alpha = 0 or beta = 0 (outside the paper's "positive" constants), and a
-#: fixed-gain PID (not in the paper: the baseline that shows what adaptation adds), and
-#: the PID plus the nominal inverse dynamics fed forward (not in the paper: the
-#: model-based baseline, dascs_repro.control.feedforward). The
-#: adaptive ones read the common gains from ``params["common"]``.
-BUILT_IN = {
-    "smrac": lambda params, ts: SMRAC(adaptive_law(params["common"], ts)),
-    "dascs": _dascs,
-    "dascs_ablation": _dascs,
-    "pid": lambda params, ts: PID(params["kp"], params["ki"], params["kd"], ts),
-    "pid_feedforward": _pid_feedforward,
-}
-
-
-#: Controller types of the config besides ``python:<module>:<Class>``.
-CONTROLLER_TYPES = tuple(BUILT_IN)
-
-
-def controller_params(controller_cfg: dict, common_cfg: dict | None) -> dict:
-    """The ``params`` a controller is built with: its entry's keys but ``type``, and the
-    common gains as ``common`` when it uses them."""
-    params = {k: v for k, v in controller_cfg.items() if k != "type"}
-    return params if common_cfg is None else {**params, "common": common_cfg}
-
-
-def make_controller(controller_cfg: dict, common_cfg: dict | None, sample_period: float):
-    """Build a controller from its config entry and, for the adaptive ones, the gains
-    common to them (``controllers.common``): ``BUILT_IN[type]`` or the class of a
-    ``python:`` type, called as ``(params, sample_period)`` (:func:`controller_params`)."""
-    kind = controller_cfg["type"]
-    if is_external(kind):
-        build = load_class(kind)
-    elif kind in BUILT_IN:
-        build = BUILT_IN[kind]
-    else:
-        raise ValueError(f"controller type {kind!r} is not one of {CONTROLLER_TYPES} or "
-                         "python:<module>:<Class>")
-    return build(controller_params(controller_cfg, common_cfg), sample_period)

@@ -1,33 +1,20 @@
 """The model-based baseline a robotics engineer builds first (not in the paper): the PID
 of eq. (6) on the leg errors plus a feedforward of the nominal inverse dynamics along the
-desired motion, computed before the run
-(:func:`~dascs_repro.model.nominal_dynamics.nominal_leg_forces`: the unloaded plant of
-Table 1, the legs' inertia left out). The payload is left to the PID part.
+desired motion, computed before the run and given to :meth:`PIDFeedforward.prepare` in
+the :class:`~dascs_repro.control.contract.MotionPlan`
+(:func:`~dascs_repro.model.nominal_dynamics.nominal_leg_forces`: the config's plant
+without the payload, the platform and the legs' swing and slide, and the drives if it
+has them). The payload is left to the PID part.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 
+from dascs_repro.control.contract import MotionPlan
 from dascs_repro.control.controllers import PID, ControllerStep
 
-__all__ = ["MotionPlan", "PIDFeedforward"]
-
-
-@dataclass(frozen=True)
-class MotionPlan:
-    """What the closed loop gives a controller's optional ``prepare`` before the first
-    sample: the sample times (s, shape (n,)), the desired pose and its first two
-    derivatives (each (n, 6): x, y, z in m, roll, pitch, yaw in rad) and the nominal
-    inverse dynamics along it (``nominal_forces``, (n, 6), N)."""
-
-    t: np.ndarray
-    pose: np.ndarray
-    rate: np.ndarray
-    acceleration: np.ndarray
-    nominal_forces: np.ndarray
+__all__ = ["PIDFeedforward"]
 
 
 class PIDFeedforward(PID):

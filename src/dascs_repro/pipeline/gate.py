@@ -36,17 +36,21 @@ def refuse_unreadable_yaml(path: str | os.PathLike) -> None:
         _refuse_on_error(read_yaml, path)
 
 
-def refuse_invalid_config(configfiles: Iterable[str | os.PathLike], config: dict) -> None:
+def refuse_invalid_config(configfiles: Iterable[str | os.PathLike], config: dict,
+                          step_controllers: bool = True) -> None:
     """Stop if a config file repeats a key or the merged ``config`` is invalid.
 
     ``configfiles`` are the files Snakemake merged into ``config`` (the directive's and
     any ``--configfile``); YAML keeps the last of two equal keys silently, so each file is
     read again by :func:`~dascs_repro.config.loading.read_yaml`. ``config`` is then checked by
-    :func:`~dascs_repro.config.validation.validate_config`.
+    :func:`~dascs_repro.config.validation.validate_config`, which steps the controllers of
+    one's own only with ``step_controllers`` (the Snakefile passes
+    ``workflow.is_main_process``: a job's re-parse, on a cluster node or in a remote job,
+    steps no user code; the main process checked it before any job ran).
     """
     for path in configfiles:
         _refuse_on_error(read_yaml, path)
-    _refuse_on_error(validate_config, config)
+    _refuse_on_error(validate_config, config, step_controllers)
 
 
 def _refuse_on_error(check, *args) -> None:

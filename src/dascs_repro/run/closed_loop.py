@@ -17,13 +17,13 @@ from importlib import metadata as _metadata
 import numpy as np
 import pandas as pd
 
+from dascs_repro.config.motion_plan import prepared
+from dascs_repro.config.plugins import load_class
 from dascs_repro.control.contract import ContractError, checked_forces
-from dascs_repro.control.controllers import make_controller
-from dascs_repro.control.feedforward import MotionPlan
+from dascs_repro.control.registry import make_controller
 from dascs_repro.control.synchronization import synchronization_errors
 from dascs_repro.errors import SimulationError
 from dascs_repro.model.actuators import ActuatorLag
-from dascs_repro.model.nominal_dynamics import nominal_leg_forces
 from dascs_repro.model.geometry import euler_zyx_from_rotation, geometry_from_config
 from dascs_repro.model.plant import build_plant
 from dascs_repro.model.sensors import LegSensors
@@ -104,10 +104,8 @@ def run_closed_loop(rc: dict) -> tuple[pd.DataFrame, dict]:
     qd, qd_dot, qd_ddot = desired_leg_motion(geometry, pose_d, rate_d, acc_d)
 
     plant = initial_plant(rc, geometry)
-    controller = make_controller(rc["controller_config"], rc["common_gains"], ts)
-    if hasattr(controller, "prepare"):   # a model-based controller: the motion ahead
-        controller.prepare(MotionPlan(t, pose_d, rate_d, acc_d, nominal_leg_forces(
-            geometry, rc["plant"], t, pose_d, rate_d, acc_d)))
+    controller = prepared(make_controller(rc["controller_config"], rc["common_gains"], ts,
+                                          load=load_class), rc)
     sensors = LegSensors(rc.get("sensor_noise"), n)
     actuators = ActuatorLag(rc["plant"].get("actuator_time_constant"), h,
                             rc["plant"].get("actuator_gain") or 1.0)

@@ -1,0 +1,44 @@
+"""The motion ahead of a run, as a controller's optional ``prepare`` receives it
+(:class:`~dascs_repro.control.contract.MotionPlan`): one builder for the run
+(:mod:`dascs_repro.run.closed_loop`) and for the pre-run check
+(:func:`dascs_repro.config.plugins.output_problems`), so that the two cannot differ.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from dascs_repro.control.contract import MotionPlan
+from dascs_repro.model.geometry import geometry_from_config
+from dascs_repro.model.trajectories import desired_pose
+
+__all__ = ["motion_plan", "prepared"]
+
+
+def motion_plan(rc: dict) -> MotionPlan:
+    """The plan of a run: its sample times t_k = k * sample_period, k = 0 ..
+    duration / sample_period - 1, the desired pose, rate and acceleration there, and the
+    nominal inverse dynamics of its plant along them
+    (:func:`~dascs_repro.model.nominal_dynamics.nominal_leg_forces`).
+
+    ``rc`` is a resolved run config (:func:`~dascs_repro.config.resolve.run_config`); its
+    ``plant``, ``trajectory``, ``duration`` and ``sample_period`` are read.
+    """
+    # the inverse dynamics need the plant model, which imports the simulator: imported
+    # here, so that validating a config whose controllers have no prepare imports none
+    from dascs_repro.model.nominal_dynamics import nominal_leg_forces
+
+    ts = float(rc["sample_period"])
+    t = np.arange(int(round(rc["duration"] / ts))) * ts
+    pose, rate, acceleration = desired_pose(rc["trajectory"], t)
+    geometry = geometry_from_config(rc["plant"]["geometry"])
+    return MotionPlan(t, pose, rate, acceleration, nominal_leg_forces(
+        geometry, rc["plant"], t, pose, rate, acceleration))
+
+
+def prepared(controller, rc: dict):
+    """``controller`` after ``controller.prepare(motion_plan(rc))`` if it has ``prepare``
+    (the contract's optional step before the first sample), else as it is."""
+    if hasattr(controller, "prepare"):
+        controller.prepare(motion_plan(rc))
+    return controller
