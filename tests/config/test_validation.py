@@ -597,3 +597,21 @@ def test_gate_prints_the_message_and_exits_1(tmp_path, capsys):
         refuse_invalid_config([], config)
     assert capsys.readouterr().err == (f"{HEADER}\nconfig key `plant.platform.mass` = 0: must "
                                        "be a finite number > 0 (kg)\n")
+
+
+def test_a_jobs_reparse_checks_a_controller_of_ones_own_without_stepping_it(capsys):
+    """The Snakefile passes workflow.is_main_process: a job's re-parse (a cluster node, a
+    remote job) imports and checks the entry but does not build or step it."""
+    config = short_config()
+    config["controllers"]["SlidingMode"]["type"] = f"{BROKEN}:NaNForces"
+    config["scenarios"]["paper"]["controllers"] = ["SMRAC", "SlidingMode"]
+    refuse_invalid_config([], config, step_controllers=False)      # not stepped: returns
+    validate_config(config, step_controllers=False)
+    with pytest.raises(ConfigError, match="step returned non-finite forces"):
+        validate_config(config)
+    config["controllers"]["SlidingMode"]["type"] = f"{BROKEN}:ShortStep"
+    with pytest.raises(ConfigError, match=r"ShortStep.step\(self, q, q_dot\) cannot be called"):
+        validate_config(config, step_controllers=False)             # still checked
+    with pytest.raises(SystemExit):
+        refuse_invalid_config([], config, step_controllers=False)
+    assert "ShortStep.step(self, q, q_dot) cannot be called" in capsys.readouterr().err
