@@ -46,7 +46,7 @@ import numpy as np
 from dascs_repro.analysis.measure import run_metrics
 from dascs_repro.config.loading import load_config
 from dascs_repro.config.resolve import run_config
-from dascs_repro.control.controllers import make_controller
+from dascs_repro.control.registry import make_controller
 from dascs_repro.model.geometry import geometry_from_config
 from dascs_repro.model.solver import simulation_settings, solve
 from dascs_repro.model.trajectories import desired_leg_motion, desired_pose

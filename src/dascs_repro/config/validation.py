@@ -34,6 +34,7 @@ from dascs_repro.config.schema_check import check_schema, config_key, did_you_me
 from dascs_repro.config.study_points import point_values
 from dascs_repro.control.contract import is_external
 from dascs_repro.control.reference_model import lyapunov_matrix, reference_matrix
+from dascs_repro.control.registry import controller_params
 from dascs_repro.errors import ConfigError
 from dascs_repro.model.geometry import condition_number, geometry_from_config, leg_vectors
 from dascs_repro.model.trajectories import desired_pose
@@ -174,7 +175,7 @@ def _external(config) -> list[str]:
 def _entry(config, name: str) -> tuple[str, dict]:
     """A controller's type and parameters (its entry's other keys)."""
     block = config["controllers"][name]
-    return block["type"], {k: v for k, v in block.items() if k != "type"}
+    return block["type"], controller_params(block, None)
 
 
 def _external_errors(config, names, prefix: str):
