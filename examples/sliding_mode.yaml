@@ -1,8 +1,9 @@
 # Runs the controller of examples/sliding_mode.py (registered as `SlidingMode` in
 # config/config.yaml) in a scenario and a study of its own, merged into the config:
 #
-#   .venv/bin/snakemake --cores 2 --configfile examples/sliding_mode.yaml    # + its Table 2, figures
-#   .venv/bin/snakemake --cores 2 study_sliding_mode_payload_summary --configfile examples/sliding_mode.yaml
+#   .venv/bin/snakemake --cores 2 --configfile examples/sliding_mode.yaml   # + its Table 2, figures
+#   .venv/bin/snakemake --cores 2 study_sliding_mode_payload_summary \
+#       --configfile examples/sliding_mode.yaml
 #
 # (`--configfile` takes every word after it, so targets come first.)
 #
