@@ -5,7 +5,7 @@
 # (`bound`). A verdict on our runs says "holds here" / "does not reproduce here" /
 # "cannot be tested": it speaks of our runs and their conditions, never of the paper.
 #
-# Tests (dascs_repro.audit.claims.claim_tests):
+# Tests (dascs_repro.audit.claims.claim_checks):
 #   compare          every quantity: `lower` controller < `higher` controller, each metric
 #   compare_rss      the root-sum-square over `quantities` of each RMS metric (for X, Y, Z
 #                    the RMS of the 3-D distance from the desired point): lower < higher

@@ -73,7 +73,7 @@ def _calibration_margin(args) -> None:
     from pathlib import Path
 
     from dascs_repro.search.calibration_space import RESULT, calibrated_scenario
-    from dascs_repro.search.margin import margin_check, stable_fit, write_margin
+    from dascs_repro.search.calibration_margin import margin_check, stable_fit, write_margin
 
     config = load_config(args.config)
     record_path = args.record or ("docs/calibration_drives_record.json" if args.drives
@@ -328,7 +328,7 @@ def _parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("calibration-margin", help="how far paper_calibrated lies from "
                        "divergence: longer runs, values changed by 0.1 %% "
-                       "(dascs_repro.search.margin)")
+                       "(dascs_repro.search.calibration_margin)")
     p.add_argument("--config", default="config/config.yaml")
     _executor_arguments(p)
     p.add_argument("--out", default="results/calibration/margin.json")

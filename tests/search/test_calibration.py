@@ -113,7 +113,7 @@ def test_the_config_runs_the_point_of_the_committed_calibration_record(config, s
 def test_the_margin_check_changes_one_value_at_a_time(config):
     """Two long runs, then each perturbed value alone, for the controllers it acts on;
     the config it was given is left as it was."""
-    from dascs_repro.search.margin import LONG_FACTOR, PERTURBATIONS, PERTURBED, margin_cases
+    from dascs_repro.search.calibration_margin import LONG_FACTOR, PERTURBATIONS, PERTURBED, margin_cases
 
     before = repr(config["scenarios"]["paper_calibrated"])
     cases = margin_cases(config)

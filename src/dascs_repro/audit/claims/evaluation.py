@@ -13,7 +13,7 @@ from collections.abc import Mapping
 
 import pandas as pd
 
-from dascs_repro.audit.claims.claim_tests import TESTS, ratio_bounds
+from dascs_repro.audit.claims.claim_checks import TESTS, ratio_bounds
 from dascs_repro.audit.claims.conditions import scenario_settings
 from dascs_repro.audit.claims.runs import indexed_runs
 from dascs_repro.audit.paper_data import PaperData
