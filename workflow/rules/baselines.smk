@@ -11,6 +11,7 @@ rule baselines_check:
     output:
         "results/baselines/comparison.md",
     params:
+        code=CODE["pipeline"],
         # results/metrics/{scenario}/{controller}.csv -> results/metrics, and so on
         metrics_dir=lambda w, input: str(Path(input.metrics[0]).parents[1]),
         sim_dir=lambda w, input: str(Path(input.meta[0]).parents[1]),

@@ -1,5 +1,7 @@
-"""Numbers from runs: the Table 2 metrics of a time series, a run measured from its files,
-study batches simulated and measured, and probe runs whose failure is the finding.
+"""Numbers from runs: the Table 2 metrics of a time series (``metrics``) and its control
+effort (``effort_metrics``), a run measured from its files and study batches simulated
+and measured (``measure``), probe runs whose failure is the finding (``probe``), and the
+fair comparison's fronts and matched margins (``fronts``).
 
 May import: run (and what it imports).
 """

@@ -1,5 +1,9 @@
 """The audit of the paper: its numbers and equations checked against each other
-(``paper``), its claims tested on our runs (``claims``), and the report.
+(``paper``), its claims tested on our runs (``claims``), and the report (``report``), run
+by ``runner``; beside them the paper as data (``paper_data``, its schemas ``schema``), the
+records the audit produces (``records``), the calibration record as quoted
+(``calibration_record``) and the fair comparison's verdicts as claims
+(``comparison_claims``).
 
 May import: model, control, analysis, outputs.
 """

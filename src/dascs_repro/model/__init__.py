@@ -1,5 +1,8 @@
-"""The plant and its kinematics: geometry and trajectories (eqs. 26-43, numpy), statics,
-the Exudyn multibody model and solver, and the sensors and actuators at its boundary.
+"""The plant and its kinematics: geometry and trajectories (``geometry``, ``trajectories``:
+eqs. 26-43, numpy), statics (``statics``), inverse dynamics by hand (``inverse_dynamics``)
+and the nominal one a controller feeds forward (``nominal_dynamics``), the Exudyn
+multibody model (``plant``, its drives ``drives``) and solver (``solver``), and the
+sensors and actuators at its boundary (``sensors``, ``actuators``).
 
 May import: nothing else of the package (the shared errors and atomic modules only).
 """

@@ -1,5 +1,8 @@
-"""Searches over the config: the robust objective, one search harness (executor,
-progress, checkpoint), the gain tuning, the calibration and its margin check.
+"""Searches over the config: the robust objective (``objective``), one search harness
+(``harness``: progress and checkpoint; ``executors``), the gain tuning (``tuning``), the
+calibration (``calibration``, what it varies ``calibration_space``) and its margin check
+(``calibration_margin``), the stability margins (``stability_margins``) and the fair
+comparison (``comparison``, its local refinement ``refinement``).
 
 May import: config, run, analysis, outputs.
 """
