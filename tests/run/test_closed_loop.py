@@ -234,6 +234,31 @@ def test_a_step_that_goes_wrong_during_the_run_fails_it_naming_the_step(config):
         run_closed_loop(run_config(cfg, "paper", "Late"))
 
 
+def test_a_controller_that_raises_stops_the_run_naming_its_exception(config, monkeypatch):
+    """Any exception of a controller's step is a stop that names itself (no diagnosis):
+    its type and words, and the sample's time."""
+    import dascs_repro.run.closed_loop as closed_loop
+    make = closed_loop.make_controller
+
+    def raising_on_the_third_step(*args):
+        controller, calls = make(*args), []
+
+        def step(*step_args):
+            calls.append(1)
+            if len(calls) == 3:
+                raise ZeroDivisionError("no room left")
+            return controller.update(*step_args[1:]).force
+        return type("Raising", (), {"step": staticmethod(step)})()
+
+    monkeypatch.setattr(closed_loop, "make_controller", raising_on_the_third_step)
+    cfg = copy.deepcopy(config)
+    cfg["scenarios"]["paper"]["duration"] = 0.01
+    with pytest.raises(SimulationError) as failure:
+        run_closed_loop(run_config(cfg, "paper", "SMRAC"))
+    assert str(failure.value) == ("scenario 'paper', controller 'SMRAC': controller step "
+                                  "raised ZeroDivisionError: no room left at t = 0.0020 s")
+
+
 @pytest.fixture(scope="module")
 def short_paper(config):
     cfg = copy.deepcopy(config)

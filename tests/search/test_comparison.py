@@ -12,7 +12,7 @@ import pytest
 
 from dascs_repro.errors import ConfigError
 from dascs_repro.analysis.fronts import front, matched
-from dascs_repro.search.comparison import (COLUMNS, candidate_config, candidates,
+from dascs_repro.search.comparison import (COLUMNS, Candidate, candidate_config, candidates,
                                            check_comparison, compare)
 
 
@@ -25,7 +25,7 @@ def test_candidates_are_the_config_point_then_seeded_samples_inside_the_log_rang
     assert found == candidates(copy.deepcopy(config))          # seeded
     for controller, params in families.items():
         n = sizes[controller]
-        own = [(i, o) for c, i, o, _ in found if c == controller]
+        own = [(c.index, c.overrides) for c in found if c.controller == controller]
         assert own[0] == (0, {}) and [i for i, _ in own][:n + 1] == list(range(n + 1))
         for _, overrides in own[1:n + 1]:
             for param in params.values():
@@ -34,8 +34,8 @@ def test_candidates_are_the_config_point_then_seeded_samples_inside_the_log_rang
                 low, high = param["range"]
                 assert low <= values.pop() <= high
     # a candidate's config has its values, and nothing else moved
-    controller, _, overrides, source = found[1]
-    assert source == "sample"
+    assert found[1].source == "sample" and found[1].label == f"{found[1].controller}/1"
+    overrides = found[1].overrides
     cfg = candidate_config(config, overrides)
     key = next(iter(overrides))
     node = cfg
@@ -49,12 +49,12 @@ def test_points_by_hand_follow_their_family_samples(config):
     point = {"controllers.PID.kp": 1.0e6, "controllers.PID.kd": 3.5e3}
     cfg["comparison"]["by_hand"] = [{"controller": "PID", "overrides": point, "note": "x"}]
     check_comparison(cfg)
-    pid = [(i, o, s) for c, i, o, s in candidates(cfg) if c == "PID"]
+    pid = [c for c in candidates(cfg) if c.controller == "PID"]
     n = cfg["comparison"]["samples_by_family"]["PID"]
-    assert pid[-1] == (n + 1, point, "by hand") and len(pid) == n + 2
+    assert pid[-1] == Candidate("PID", n + 1, point, "by hand") and len(pid) == n + 2
     plain = copy.deepcopy(config)
     plain["comparison"]["by_hand"] = []
-    assert [x for x in candidates(cfg) if x[3] != "by hand"] == candidates(plain)
+    assert [c for c in candidates(cfg) if c.source != "by hand"] == candidates(plain)
 
 
 @pytest.mark.parametrize("change, message", [

@@ -13,6 +13,7 @@ import math
 import platform as _platform
 import time
 from importlib import metadata as _metadata
+from typing import NamedTuple
 
 import numpy as np
 import pandas as pd
@@ -32,9 +33,8 @@ from dascs_repro.model.trajectories import angular_velocity, desired_leg_motion,
 from dascs_repro.run.diagnosis import diagnose
 from dascs_repro.run.series import LEGS, POSE_NAMES, TIME_SERIES_COLUMNS
 
-__all__ = ["RECORDED_PACKAGES", "GAIN_RECORD_PERIOD", "GainTrace", "package_versions",
-           "initial_plant", "apply_payload_if_due",
-           "run_closed_loop"]
+__all__ = ["RECORDED_PACKAGES", "GAIN_RECORD_PERIOD", "GainTrace", "SampleLoop",
+           "package_versions", "initial_plant", "apply_payload_if_due", "run_closed_loop"]
 
 #: Packages whose versions are recorded with every run (they can move the numbers).
 RECORDED_PACKAGES = ("exudyn", "numpy", "scipy", "pandas")
@@ -93,136 +93,128 @@ def run_closed_loop(rc: dict) -> tuple[pd.DataFrame, dict]:
         (:func:`~dascs_repro.run.diagnosis.diagnose`: the loop went unstable, a gain ran
         away, or a numerical failure with the loop calm).
     """
-    label = f"scenario {rc['scenario']!r}, controller {rc['controller']!r}"
-    geometry = geometry_from_config(rc["plant"]["geometry"])
-    h = float(rc["solver"]["step"])
-    ts = float(rc["sample_period"])
-    steps_per_sample = int(round(ts / h))
-    n = int(round(rc["duration"] / ts))
-    t = np.arange(n) * ts
-    pose_d, rate_d, acc_d = desired_pose(rc["trajectory"], t)
-    qd, qd_dot, qd_ddot = desired_leg_motion(geometry, pose_d, rate_d, acc_d)
+    loop = SampleLoop(rc)
+    settings = simulation_settings(rc["solver"], rc["duration"])
+    wall = time.perf_counter()
+    try:
+        finished = solve(loop.plant, settings, loop.pre_step)
+    except Exception as err:  # Exudyn raises on Newton failure ("SolveDynamic terminated")
+        finished = False
+        loop.stop(f"solver failure ({type(err).__name__}: {err}) after t = "
+                  f"{loop.t[max(loop.k_done, 0)]:.4f} s")
+    wall = time.perf_counter() - wall
+    loop.raise_if_stopped(finished)
+    return _series(loop), _meta(loop, wall)
 
-    plant = initial_plant(rc, geometry)
-    controller = make_controller(rc["controller_config"], rc["common_gains"], ts)
-    if hasattr(controller, "prepare"):   # a model-based controller: the motion ahead
-        controller.prepare(MotionPlan(t, pose_d, rate_d, acc_d, nominal_leg_forces(
-            geometry, rc["plant"], t, pose_d, rate_d, acc_d)))
-    sensors = LegSensors(rc.get("sensor_noise"), n)
-    actuators = ActuatorLag(rc["plant"].get("actuator_time_constant"), h,
-                            rc["plant"].get("actuator_gain") or 1.0)
-    payload = rc.get("payload") or None
-    force_limit = rc["plant"].get("actuator_force_limit")
-    stroke = (rc["plant"]["leg"]["min_length"], rc["plant"]["leg"]["max_length"])
 
-    position = np.full((n, 3), np.nan)
-    rotation = np.full((n, 3, 3), np.nan)
-    q = np.full((n, 6), np.nan)
-    q_dot = np.full((n, 6), np.nan)
-    force = np.full((n, 6), np.nan)
-    trace = GainTrace(controller, n)
-    failure, named = [], []  # named: a stop that names its own cause (limit, contract)
-    k_done = [-1]
+class SampleLoop:
+    """One run's closed loop, sample by sample: what it needs (the desired motion, the
+    plant, the controller, the sensors and actuators at their boundary, the limits), what
+    it logs (one row per control sample), and how it stopped.
 
-    def pre_step(mbs, t_end):
+    :meth:`pre_step` is Exudyn's pre-step hook (:func:`~dascs_repro.model.solver.solve`).
+    A stop records its cause (:meth:`stop`, the first one counts) and whether the cause
+    names itself (a stroke or force limit, the controller's contract), which
+    :meth:`raise_if_stopped` then turns into the run's :class:`SimulationError`.
+    """
+
+    def __init__(self, rc: dict):
+        self.label = f"scenario {rc['scenario']!r}, controller {rc['controller']!r}"
+        self.rc = rc
+        self.geometry = geometry_from_config(rc["plant"]["geometry"])
+        self.h = float(rc["solver"]["step"])
+        self.ts = float(rc["sample_period"])
+        self.steps_per_sample = int(round(self.ts / self.h))
+        self.n = n = int(round(rc["duration"] / self.ts))
+        self.desired = _desired_motion(rc, self.geometry, np.arange(n) * self.ts)
+        self.t, self.qd = self.desired.t, self.desired.q
+        self.qd_dot, self.qd_ddot = self.desired.q_dot, self.desired.q_ddot
+
+        self.plant = initial_plant(rc, self.geometry)
+        self.controller = make_controller(rc["controller_config"], rc["common_gains"], self.ts)
+        _prepare(self.controller, rc, self.geometry, self.desired)
+        self.sensors = LegSensors(rc.get("sensor_noise"), n)
+        self.actuators = ActuatorLag(rc["plant"].get("actuator_time_constant"), self.h,
+                                     rc["plant"].get("actuator_gain") or 1.0)
+        self.payload = rc.get("payload") or None
+        self.force_limit = rc["plant"].get("actuator_force_limit")
+        self.stroke = (rc["plant"]["leg"]["min_length"], rc["plant"]["leg"]["max_length"])
+
+        self.position = np.full((n, 3), np.nan)
+        self.rotation = np.full((n, 3, 3), np.nan)
+        self.q = np.full((n, 6), np.nan)
+        self.q_dot = np.full((n, 6), np.nan)
+        self.force = np.full((n, 6), np.nan)
+        self.trace = GainTrace(self.controller, n)
+        self.failure: str | None = None  # the first stop's cause
+        self.named = False               # a stop that names its own cause (limit, contract)
+        self.k_done = -1                 # the last sample logged
+
+    def pre_step(self, mbs, t_end) -> bool:
         """Read the state, run the controller, apply and log its force (every sample);
-        between samples, advance the actuator lag (if any) on the held command.
+        between samples, advance the actuator lag (if any) on the held command. False
+        stops the solver (the cause in :attr:`failure`).
 
         This is the per-sample cost outside the solver: the checks sum ``tolist()`` in
         Python (~0.2 us against ~0.7 us for ``ndarray.sum``), and eps is not logged but
         recomputed from q and q_d after the run (same operations, same values).
         """
-        step = int(round(t_end / h)) - 1  # Exudyn passes the time at the end of the step
-        k, offset = divmod(step, steps_per_sample)
-        if offset or k >= n:
-            if not actuators.ideal and k_done[0] >= 0:
-                plant.set_leg_forces(actuators.apply(force[k_done[0]]))
+        step = int(round(t_end / self.h)) - 1  # Exudyn passes the time at the end of the step
+        k, offset = divmod(step, self.steps_per_sample)
+        if offset or k >= self.n:
+            if not self.actuators.ideal and self.k_done >= 0:
+                self.plant.set_leg_forces(self.actuators.apply(self.force[self.k_done]))
             return True
         try:
-            state = plant.read_state()
-            # NaN/inf propagate; q' is computed from every other state variable
-            if not math.isfinite(sum(state.q_dot.tolist())):
-                raise SimulationError("non-finite plant state")
-            lengths = state.q.tolist()
-            if min(lengths) < stroke[0] or max(lengths) > stroke[1]:
-                leg = int(np.argmax(np.maximum(stroke[0] - state.q, state.q - stroke[1]))) + 1
-                named.append(f"leg stroke limit: leg {leg} is {lengths[leg - 1]:.4f} m long, "
-                             f"outside [plant.leg.min_length, plant.leg.max_length] = "
-                             f"[{stroke[0]}, {stroke[1]}] m")
-                raise SimulationError(named[-1])
-            apply_payload_if_due(plant, payload, t[k], h)
-            q_measured, q_dot_measured = sensors.measure(k, state.q, state.q_dot)
-            try:
-                out = checked_forces(controller.step(t[k], q_measured, q_dot_measured, qd[k],
-                                                     qd_dot[k], qd_ddot[k]))
-                trace.take(k)
-            except ContractError as err:
-                named.append(f"controller: {err}")
-                raise SimulationError(named[-1]) from None
-            except Exception as err:  # a controller of one's own may raise anything
-                named.append(f"controller step raised {type(err).__name__}: {err}")
-                raise SimulationError(named[-1]) from err
-            forces = out.tolist()
-            if not math.isfinite(sum(forces)):
-                raise SimulationError("non-finite actuator force")
-            if force_limit is not None and max(map(abs, forces)) > force_limit:
-                leg = int(np.argmax(np.abs(out))) + 1
-                named.append(f"actuator force {out[leg - 1]:.1f} N on leg {leg} "
-                             f"exceeds plant.actuator_force_limit = {force_limit} N")
-                raise SimulationError(named[-1])
-            plant.set_leg_forces(actuators.apply(out))
+            state = self.plant.read_state()
+            _check_state(state, self.stroke)
+            apply_payload_if_due(self.plant, self.payload, self.t[k], self.h)
+            out = self._control(k, state)
+            _check_forces(out, self.force_limit)
+            self.plant.set_leg_forces(self.actuators.apply(out))
         except SimulationError as err:
-            failure.append(f"{err} at t = {t[k]:.4f} s")
+            self.stop(f"{err} at t = {self.t[k]:.4f} s", isinstance(err, _NamedStop))
             return False
-        position[k], rotation[k] = state.position, state.rotation
-        q[k], q_dot[k], force[k] = state.q, state.q_dot, out
-        k_done[0] = k
+        self.position[k], self.rotation[k] = state.position, state.rotation
+        self.q[k], self.q_dot[k], self.force[k] = state.q, state.q_dot, out
+        self.k_done = k
         return True
 
-    settings = simulation_settings(rc["solver"], rc["duration"])
-    wall = time.perf_counter()
-    try:
-        finished = solve(plant, settings, pre_step)
-    except Exception as err:  # Exudyn raises on Newton failure ("SolveDynamic terminated")
-        finished = False
-        failure.append(f"solver failure ({type(err).__name__}: {err}) after t = {t[max(k_done[0], 0)]:.4f} s")
-    wall = time.perf_counter() - wall
-    if failure or not finished or k_done[0] != n - 1:
-        cause = failure[0] if failure else (
-            f"solver stopped after t = {t[max(k_done[0], 0)]:.4f} s (Newton did not converge)")
-        if named:  # a stroke or force limit, or the controller's contract
-            raise SimulationError(f"{label}: {cause}")
-        done = k_done[0] + 1
-        why = diagnose(force[:done], trace.values[:done], ts, trace.names)
-        raise SimulationError(f"{label}: {why} ({cause})")
+    def stop(self, cause: str, named: bool = False) -> None:
+        """Record a stop: its cause (the first one stays) and whether it names itself."""
+        if self.failure is None:
+            self.failure = cause
+        self.named = self.named or named
 
-    pose = np.concatenate([position, euler_zyx_from_rotation(rotation)], axis=1)
-    data = {"t": t}
-    for j, name in enumerate(POSE_NAMES):
-        data[f"{name}_d"] = pose_d[:, j]
-    for j, name in enumerate(POSE_NAMES):
-        data[name] = pose[:, j]
-    qe = qd - q
-    for prefix, values in (("qd", qd), ("q", q), ("qdot", q_dot), ("qe", qe),
-                           ("eps", synchronization_errors(qe, qd)), ("force", force)):
-        for i in LEGS:
-            data[f"{prefix}{i}"] = values[:, i - 1]
-    series = pd.DataFrame(data, columns=TIME_SERIES_COLUMNS)
+    def raise_if_stopped(self, finished: bool) -> None:
+        """The run's :class:`SimulationError` unless the solver ``finished`` with every
+        sample logged: the cause, and for a stop that does not name itself, the
+        diagnosis of the record up to it (:func:`~dascs_repro.run.diagnosis.diagnose`)."""
+        if self.failure is None and finished and self.k_done == self.n - 1:
+            return
+        cause = self.failure if self.failure is not None else (
+            f"solver stopped after t = {self.t[max(self.k_done, 0)]:.4f} s "
+            "(Newton did not converge)")
+        if self.named:  # a stroke or force limit, or the controller's contract
+            raise SimulationError(f"{self.label}: {cause}")
+        done = self.k_done + 1
+        why = diagnose(self.force[:done], self.trace.values[:done], self.ts, self.trace.names)
+        raise SimulationError(f"{self.label}: {why} ({cause})")
 
-    meta = {
-        "status": "ok",
-        "run_config": rc,
-        "versions": package_versions(),
-        "wall_time_s": wall,
-        "solver_statistics": newton_statistics(plant) | {"dof": plant.degrees_of_freedom()["degreeOfFreedom"]},
-        "base_joints": geometry.base_joints.tolist(),
-        "platform_joints": geometry.platform_joints.tolist(),
-        "legs": rc["plant"]["leg"],
-        "payload": payload,
-        "sensor_noise": rc.get("sensor_noise"),
-        "gains": trace.record(t),
-    }
-    return series, meta
+    def _control(self, k: int, state):
+        """The controller's forces at sample ``k`` on the measured ``state`` (its gains
+        traced); a controller that breaks its contract or raises is a named stop."""
+        q_measured, q_dot_measured = self.sensors.measure(k, state.q, state.q_dot)
+        try:
+            out = checked_forces(self.controller.step(self.t[k], q_measured, q_dot_measured,
+                                                      self.qd[k], self.qd_dot[k],
+                                                      self.qd_ddot[k]))
+            self.trace.take(k)
+        except ContractError as err:
+            raise _NamedStop(f"controller: {err}") from None
+        except Exception as err:  # a controller of one's own may raise anything
+            raise _NamedStop(f"controller step raised {type(err).__name__}: {err}") from err
+        return out
 
 
 class GainTrace:
@@ -258,3 +250,94 @@ class GainTrace:
         every = max(1, int(round(GAIN_RECORD_PERIOD / (t[1] - t[0])))) if len(t) > 1 else 1
         return {"names": self.names, "t": t[::every].tolist(),
                 "values": self.values[::every].tolist()}
+
+
+class _Desired(NamedTuple):
+    """The desired motion at the control samples: pose (rows of x, y, z, roll, pitch,
+    yaw), its rates and accelerations, and the legs' (eq. 41 and its derivatives)."""
+
+    t: np.ndarray
+    pose: np.ndarray
+    rate: np.ndarray
+    acc: np.ndarray
+    q: np.ndarray
+    q_dot: np.ndarray
+    q_ddot: np.ndarray
+
+
+def _desired_motion(rc: dict, geometry, t: np.ndarray) -> _Desired:
+    """The run's desired motion at the sample times ``t`` (eqs. 41-43)."""
+    pose, rate, acc = desired_pose(rc["trajectory"], t)
+    return _Desired(t, pose, rate, acc, *desired_leg_motion(geometry, pose, rate, acc))
+
+
+def _prepare(controller, rc: dict, geometry, desired: _Desired) -> None:
+    """Give a model-based controller (one with ``prepare``) the motion ahead."""
+    if hasattr(controller, "prepare"):
+        motion = desired[:4]  # t, pose, rate, acc
+        controller.prepare(MotionPlan(*motion, nominal_leg_forces(geometry, rc["plant"], *motion)))
+
+
+class _NamedStop(SimulationError):
+    """A stop whose message names its own cause (a limit, the controller's contract):
+    the run's error then gives no diagnosis."""
+
+
+def _check_state(state, stroke: tuple[float, float]) -> None:
+    """A finite plant state with every leg inside its stroke ``(min, max)`` length, m."""
+    # NaN/inf propagate; q' is computed from every other state variable
+    if not math.isfinite(sum(state.q_dot.tolist())):
+        raise SimulationError("non-finite plant state")
+    lengths = state.q.tolist()
+    if min(lengths) < stroke[0] or max(lengths) > stroke[1]:
+        leg = int(np.argmax(np.maximum(stroke[0] - state.q, state.q - stroke[1]))) + 1
+        raise _NamedStop(f"leg stroke limit: leg {leg} is {lengths[leg - 1]:.4f} m long, "
+                         f"outside [plant.leg.min_length, plant.leg.max_length] = "
+                         f"[{stroke[0]}, {stroke[1]}] m")
+
+
+def _check_forces(out: np.ndarray, force_limit: float | None) -> None:
+    """Finite forces ``out`` (shape (6,), N), none above ``force_limit`` in magnitude."""
+    forces = out.tolist()
+    if not math.isfinite(sum(forces)):
+        raise SimulationError("non-finite actuator force")
+    if force_limit is not None and max(map(abs, forces)) > force_limit:
+        leg = int(np.argmax(np.abs(out))) + 1
+        raise _NamedStop(f"actuator force {out[leg - 1]:.1f} N on leg {leg} "
+                         f"exceeds plant.actuator_force_limit = {force_limit} N")
+
+
+def _series(loop: SampleLoop) -> pd.DataFrame:
+    """The time series of a finished loop (:data:`TIME_SERIES_COLUMNS`); eps is eq. (7)
+    of the logged errors."""
+    pose = np.concatenate([loop.position, euler_zyx_from_rotation(loop.rotation)], axis=1)
+    data = {"t": loop.t}
+    for j, name in enumerate(POSE_NAMES):
+        data[f"{name}_d"] = loop.desired.pose[:, j]
+    for j, name in enumerate(POSE_NAMES):
+        data[name] = pose[:, j]
+    qe = loop.qd - loop.q
+    for prefix, values in (("qd", loop.qd), ("q", loop.q), ("qdot", loop.q_dot), ("qe", qe),
+                           ("eps", synchronization_errors(qe, loop.qd)),
+                           ("force", loop.force)):
+        for i in LEGS:
+            data[f"{prefix}{i}"] = values[:, i - 1]
+    return pd.DataFrame(data, columns=TIME_SERIES_COLUMNS)
+
+
+def _meta(loop: SampleLoop, wall: float) -> dict:
+    """The metadata of a finished loop that took ``wall`` s (``docs/data-contracts.md``)."""
+    rc, plant = loop.rc, loop.plant
+    return {
+        "status": "ok",
+        "run_config": rc,
+        "versions": package_versions(),
+        "wall_time_s": wall,
+        "solver_statistics": newton_statistics(plant) | {"dof": plant.degrees_of_freedom()["degreeOfFreedom"]},
+        "base_joints": loop.geometry.base_joints.tolist(),
+        "platform_joints": loop.geometry.platform_joints.tolist(),
+        "legs": rc["plant"]["leg"],
+        "payload": loop.payload,
+        "sensor_noise": rc.get("sensor_noise"),
+        "gains": loop.trace.record(loop.t),
+    }

@@ -27,6 +27,7 @@ from __future__ import annotations
 import json
 import math
 import sys
+from typing import NamedTuple
 
 import numpy as np
 import pandas as pd
@@ -43,7 +44,7 @@ from dascs_repro.search.refinement import pattern_search
 from dascs_repro.search.stability_margins import (MARGINS, bisect_margins, margin_settings,
                                                   survives)
 
-__all__ = ["COLUMNS", "check_comparison", "candidates", "candidate_config",
+__all__ = ["COLUMNS", "Candidate", "check_comparison", "candidates", "candidate_config",
            "nominal_and_robust", "compare"]
 
 #: The columns of comparison_front.csv (docs/data-contracts.md).
@@ -54,6 +55,23 @@ COLUMNS = ["controller", "candidate", "overrides", "robust", "ate_mm", "mte_mm",
 #: should survive (below 1) and fail (above 1), if the margin is an edge and not a gap.
 FRONT_CHECK_FACTORS = (0.8, 1.25)
 _QE = [f"qe{i}" for i in range(1, 7)]
+
+
+class Candidate(NamedTuple):
+    """One candidate of the comparison: a point of a family (a controller of the config),
+    ``index`` its number in the family, ``overrides`` the config values it sets (dotted
+    key -> value), ``source`` where it comes from ("config", "sample", "by hand",
+    "refined")."""
+
+    controller: str
+    index: int
+    overrides: dict
+    source: str
+
+    @property
+    def label(self) -> str:
+        """``controller/index``: the candidate's name in the record and the front check."""
+        return f"{self.controller}/{self.index}"
 
 
 def check_comparison(config: dict) -> None:
@@ -113,8 +131,8 @@ def _check_key(config: dict, key: str, where: str) -> None:
         node = node[part]
 
 
-def candidates(config: dict) -> list[tuple[str, int, dict, str]]:
-    """``(controller, index, overrides, source)`` of every candidate: per family, index 0
+def candidates(config: dict) -> list[Candidate]:
+    """Every :class:`Candidate` of the comparison: per family, index 0
     is the config's own point (no override, source "config"), then
     ``comparison.samples`` (or the family's ``samples_by_family``) Latin-hypercube points
     on the log ranges (seeded by
@@ -123,7 +141,7 @@ def candidates(config: dict) -> list[tuple[str, int, dict, str]]:
     spec = config["comparison"]
     found = []
     for k, (controller, params) in enumerate(spec["families"].items()):
-        found.append((controller, 0, {}, "config"))
+        found.append(Candidate(controller, 0, {}, "config"))
         names = list(params)
         n = spec.get("samples_by_family", {}).get(controller, spec["samples"])
         unit = qmc.LatinHypercube(d=len(names), seed=spec["seed"] + k).random(n)
@@ -133,10 +151,10 @@ def candidates(config: dict) -> list[tuple[str, int, dict, str]]:
                 low, high = params[name]["range"]
                 value = float(math.exp(math.log(low) + u * (math.log(high) - math.log(low))))
                 overrides.update({key: value for key in params[name]["keys"]})
-            found.append((controller, i, overrides, "sample"))
+            found.append(Candidate(controller, i, overrides, "sample"))
         own = [p for p in spec.get("by_hand", []) if p["controller"] == controller]
         for i, point in enumerate(own, start=n + 1):
-            found.append((controller, i, dict(point["overrides"]), "by hand"))
+            found.append(Candidate(controller, i, dict(point["overrides"]), "by hand"))
     return found
 
 
@@ -184,8 +202,7 @@ def compare(config: dict, workers: int = 2, executor: str = "local", checkpoint=
     """Every candidate measured; the table of :data:`COLUMNS` and the record (settings and
     every margin bisection's runs)."""
     found = candidates(config)
-    labels = [f"{c}/{i}" for c, i, _, _ in found]
-    configs = {label: candidate_config(config, o) for label, (_, _, o, _) in zip(labels, found)}
+    configs = {c.label: candidate_config(config, c.overrides) for c in found}
     progress = Progress(stream)
     rows = []
     with open_executor(executor, workers) as pool:
@@ -199,10 +216,10 @@ def compare(config: dict, workers: int = 2, executor: str = "local", checkpoint=
                                                 if robust else ""))
 
         skipped = tuple(config["comparison"]["skip_members"])
-        search.map(nominal_and_robust, [(configs[label], c, skipped) for label, (c, _, _, _)
-                                        in zip(labels, found)], on_result=show)
-        robust = {label: (configs[label], c)
-                  for label, (c, _, _, _), r in zip(labels, found, rows) if r["robust"]}
+        search.map(nominal_and_robust, [(configs[c.label], c.controller, skipped)
+                                        for c in found], on_result=show)
+        robust = {c.label: (configs[c.label], c.controller)
+                  for c, r in zip(found, rows) if r["robust"]}
         margins = {label: {} for label in robust}
 
         def measure(subjects):
@@ -213,19 +230,18 @@ def compare(config: dict, workers: int = 2, executor: str = "local", checkpoint=
                     margins.setdefault(label, {})[margin] = result[margin]
 
         measure(robust)
-        refined, refinement = _refine(config, _table(found, labels, rows, margins), search,
+        refined, refinement = _refine(config, _table(found, rows, margins), search,
                                       progress)
-        new = [f"{c}/{i}" for c, i, _, _ in refined]
-        configs.update({label: candidate_config(config, o)
-                        for label, (_, _, o, _) in zip(new, refined)})
-        found, labels = found + refined, labels + new
-        rows += search.map(nominal_and_robust, [(configs[label], c, skipped) for label,
-                                                (c, _, _, _) in zip(new, refined)])
-        measure({label: (configs[label], c) for label, (c, _, _, _), r
-                 in zip(labels, found, rows) if label in new and r["robust"]})
-        checked = _front_check(_table(found, labels, rows, margins), labels, configs, search,
-                               progress)
-    table = _table(found, labels, rows, margins)
+        new = [c.label for c in refined]
+        configs.update({c.label: candidate_config(config, c.overrides) for c in refined})
+        found = found + refined
+        rows += search.map(nominal_and_robust, [(configs[c.label], c.controller, skipped)
+                                                for c in refined])
+        measure({c.label: (configs[c.label], c.controller) for c, r in zip(found, rows)
+                 if c.label in new and r["robust"]})
+        checked = _front_check(_table(found, rows, margins), [c.label for c in found],
+                               configs, search, progress)
+    table = _table(found, rows, margins)
     record = {"settings": {"comparison": config["comparison"],
                            "margins": margin_settings(config["margins"], ("delay", "gain")),
                            "robustness": config["tuning"]["robustness"]},
@@ -234,68 +250,99 @@ def compare(config: dict, workers: int = 2, executor: str = "local", checkpoint=
 
 
 def _refine(config: dict, table: pd.DataFrame, search: Search,
-            progress: Progress) -> tuple[list, list]:
+            progress: Progress) -> tuple[list[Candidate], list]:
     """Phase 4: for each level ``[delay margin, gain margin]`` of ``comparison.refine``
     and each of its families, the family's best robust candidate there refined by
-    :func:`~dascs_repro.search.refinement.pattern_search` (a move holds if it passes the
-    robustness set and survives both margins of the level). The refined points that are
-    new, as candidates, and the record of every search."""
+    :func:`~dascs_repro.search.refinement.pattern_search` (:class:`_Refinement`). The
+    refined points that are new, as candidates, and the record of every search."""
     spec = config["comparison"].get("refine")
     if not spec:
         return [], []
-    skipped = tuple(config["comparison"]["skip_members"])
-    nominal_only = tuple(m for m in config["tuning"]["robustness"] if m != "nominal")
     next_index = table.groupby("controller")["candidate"].max().to_dict()
     known = {(c, o): f"{c}/{i}" for c, i, o in zip(table["controller"], table["candidate"],
                                                    table["overrides"])}
     found, record = [], []
-    searches = [(d, g, f) for d, g in spec["levels"] for f in spec["families"]]
-    for done, (delay, gain, family) in enumerate(searches):
-        params = config["comparison"]["families"][family]
+    levels = [(d, g, f) for d, g in spec["levels"] for f in spec["families"]]
+    for done, (delay, gain, family) in enumerate(levels):
+        entry = {"family": family, "delay_margin_s": delay, "gain_margin": gain}
         start = best_candidate(table, [family], "ate_mm", delay, gain)
         if start is None:
-            record.append({"family": family, "delay_margin_s": delay, "gain_margin": gain,
-                           "start": None})
+            record.append({**entry, "start": None})
             continue
-        given = json.loads(start["overrides"])
-        point = {name: given.get(p["keys"][0], _value(config, p["keys"][0]))
-                 for name, p in params.items()}
-
-        def overrides(point, params=params):
-            return {key: v for name, v in point.items() for key in params[name]["keys"]}
-
-        def errors(points, family=family):
-            jobs = [(candidate_config(config, overrides(p)), family, nominal_only)
-                    for p in points]
-            return [r.get("ate_mm") if r["robust"] else None
-                    for r in search.map(nominal_and_robust, jobs)]
-
-        def holds(points, family=family, delay=delay, gain=gain):
-            cfgs = [candidate_config(config, overrides(p)) for p in points]
-            lasting = search.map(survives, [(c, family, MARGINS[m], v) for c in cfgs
-                                            for m, v in (("delay", delay), ("gain", gain))])
-            robust = search.map(nominal_and_robust, [(c, family, skipped) for c in cfgs])
-            return [not lasting[2 * k] and not lasting[2 * k + 1] and r["robust"]
-                    for k, r in enumerate(robust)]
-
-        level = f"{family} at delay margin >= {delay * 1e3:g} ms, gain margin >= {gain:g}"
-        result = pattern_search(point, float(start["ate_mm"]), {
-            name: tuple(p["range"]) for name, p in params.items()}, errors, holds, spec,
-            lambda text, level=level, done=done: progress("refinements", done,
-                                                          len(searches), f"{level}: {text}"))
+        refinement = _Refinement(config, search, family, delay, gain, progress,
+                                 (done, len(levels)))
+        result = refinement.run(start, spec)
         begun = f"{family}/{int(start['candidate'])}"
-        chosen = json.dumps(overrides(result["point"]), sort_keys=True)
+        chosen = json.dumps(refinement.overrides(result["point"]), sort_keys=True)
         if result["moves"] and (family, chosen) not in known:
             next_index[family] += 1
-            found.append((family, next_index[family], json.loads(chosen), "refined"))
-            known[(family, chosen)] = f"{family}/{next_index[family]}"
+            found.append(Candidate(family, next_index[family], json.loads(chosen), "refined"))
+            known[(family, chosen)] = found[-1].label
         label = known[(family, chosen)] if result["moves"] else begun
-        record.append({"family": family, "delay_margin_s": delay, "gain_margin": gain,
-                       "start": begun, "result": label,
+        record.append({**entry, "start": begun, "result": label,
                        **{k: result[k] for k in ("ate_mm", "converged", "moves", "path")}})
-        progress("refinements", done + 1, len(searches),
-                 f"{level}: ATE {start['ate_mm']:.4g} -> {result['ate_mm']:.4g} mm")
+        progress("refinements", done + 1, len(levels),
+                 f"{refinement.level}: ATE {start['ate_mm']:.4g} -> {result['ate_mm']:.4g} mm")
     return found, record
+
+
+class _Refinement:
+    """One search of phase 4: ``family``'s best candidate at the level (``delay`` s,
+    ``gain``) refined, its two measurements through ``search`` (parallel, checkpointed).
+
+    A move's ATE is its nominal run (the rest of the robustness set skipped); a move holds
+    if it passes the robustness set (but ``comparison.skip_members``) and survives both
+    margins of the level. ``step`` is (this search's number, the number of searches), for
+    the progress line.
+    """
+
+    def __init__(self, config: dict, search: Search, family: str, delay: float, gain: float,
+                 progress: Progress, step: tuple[int, int]):
+        self.config, self.search, self.family = config, search, family
+        self.delay, self.gain = delay, gain
+        self.params = config["comparison"]["families"][family]
+        self.progress, self.step = progress, step
+        self.level = f"{family} at delay margin >= {delay * 1e3:g} ms, gain margin >= {gain:g}"
+
+    def run(self, start: pd.Series, spec: dict) -> dict:
+        """:func:`~dascs_repro.search.refinement.pattern_search` from the table row
+        ``start`` (its overrides, the config's values for the parameters it leaves)."""
+        given = json.loads(start["overrides"])
+        point = {name: given.get(p["keys"][0], _value(self.config, p["keys"][0]))
+                 for name, p in self.params.items()}
+        ranges = {name: tuple(p["range"]) for name, p in self.params.items()}
+        return pattern_search(point, float(start["ate_mm"]), ranges, self.errors, self.holds,
+                              spec, self.report)
+
+    def overrides(self, point: dict) -> dict:
+        """The config values of ``point`` (parameter name -> value): each of its keys."""
+        return {key: v for name, v in point.items() for key in self.params[name]["keys"]}
+
+    def errors(self, points: list[dict]) -> list:
+        """Each point's nominal ATE, mm (None: the nominal run failed)."""
+        nominal_only = tuple(m for m in self.config["tuning"]["robustness"] if m != "nominal")
+        jobs = [(self._config(p), self.family, nominal_only) for p in points]
+        return [r.get("ate_mm") if r["robust"] else None
+                for r in self.search.map(nominal_and_robust, jobs)]
+
+    def holds(self, points: list[dict]) -> list[bool]:
+        """Whether each point passes the robustness set and survives both margins."""
+        cfgs = [self._config(p) for p in points]
+        lasting = self.search.map(survives, [
+            (c, self.family, MARGINS[m], v) for c in cfgs
+            for m, v in (("delay", self.delay), ("gain", self.gain))])
+        skipped = tuple(self.config["comparison"]["skip_members"])
+        robust = self.search.map(nominal_and_robust, [(c, self.family, skipped) for c in cfgs])
+        return [not lasting[2 * k] and not lasting[2 * k + 1] and r["robust"]
+                for k, r in enumerate(robust)]
+
+    def report(self, text: str) -> None:
+        """The progress line of a step of this search."""
+        done, total = self.step
+        self.progress("refinements", done, total, f"{self.level}: {text}")
+
+    def _config(self, point: dict) -> dict:
+        return candidate_config(self.config, self.overrides(point))
 
 
 def _value(config: dict, key: str):
@@ -306,16 +353,17 @@ def _value(config: dict, key: str):
     return node
 
 
-def _table(found, labels, rows, margins) -> pd.DataFrame:
+def _table(found, rows, margins) -> pd.DataFrame:
     """The rows of comparison_front.csv, with the fronts (by the delay margin)."""
     table = pd.DataFrame([{
-        "controller": c, "candidate": i, "overrides": json.dumps(o, sort_keys=True),
+        "controller": c.controller, "candidate": c.index,
+        "overrides": json.dumps(c.overrides, sort_keys=True),
         "robust": r["robust"], "ate_mm": r.get("ate_mm"), "mte_mm": r.get("mte_mm"),
-        "delay_margin_s": margins.get(label, {}).get("delay", {}).get("margin"),
-        "gain_margin": margins.get(label, {}).get("gain", {}).get("margin"),
+        "delay_margin_s": margins.get(c.label, {}).get("delay", {}).get("margin"),
+        "gain_margin": margins.get(c.label, {}).get("gain", {}).get("margin"),
         "ate_after_mm": r.get("ate_after_mm"), "mte_after_mm": r.get("mte_after_mm"),
-        "source": source, "failure": r["failure"]}
-        for label, (c, i, o, source), r in zip(labels, found, rows)])
+        "source": c.source, "failure": r["failure"]}
+        for c, r in zip(found, rows)])
     table["on_front"] = front(table)
     return table
 
