@@ -179,25 +179,25 @@ def _tree_violations(root: Path) -> list[str]:
     return [v for path in index.values() for v in module_violations(path, root, index)]
 
 
-@pytest.mark.parametrize("source", [
-    "from dascs_repro import search\n",                   # a layer by the package
-    "from dascs_repro import errors, search\n",
-    "import dascs_repro.search.tuning\n",
-    "from dascs_repro.search.tuning import tune\n",
-    "from ..search import tuning\n",                       # relative, upward
-    "from .. import search\n",
-    "def later():\n    from ..search.tuning import tune\n",  # inside a function
+@pytest.mark.parametrize("source, target", [
+    ("from dascs_repro import search\n", "search"),              # a layer by the package
+    ("from dascs_repro import errors, search\n", "search"),
+    ("import dascs_repro.search.tuning\n", "search.tuning"),
+    ("from dascs_repro.search.tuning import tune\n", "search.tuning"),
+    ("from ..search import tuning\n", "search.tuning"),           # relative, upward
+    ("from .. import search\n", "search"),
+    ("def later():\n    from ..search.tuning import tune\n", "search.tuning"),  # in a function
 ])
-def test_the_checker_catches_every_form_of_an_upward_import(tmp_path, source):
+def test_the_checker_catches_every_form_of_an_upward_import(tmp_path, source, target):
     root = _tree(tmp_path, {"model/plant.py": source, "search/tuning.py": "def tune(): pass\n"})
-    assert _tree_violations(root) == [f"model/plant.py (layer model) imports "
-                                      f"{'dascs_repro.search.tuning' if 'tun' in source else 'dascs_repro.search'}"]
+    assert _tree_violations(root) == [f"model/plant.py (layer model) imports dascs_repro.{target}"]
 
 
 def test_the_checker_passes_imports_of_the_own_layer_below_and_the_foundation(tmp_path):
     root = _tree(tmp_path, {
         "model/geometry.py": "from . import plant\nfrom .plant import X\nimport dascs_repro\n",
-        "model/plant.py": "from dascs_repro import errors\nfrom dascs_repro.errors import E\nX = 1\n",
+        "model/plant.py": "from dascs_repro import errors\nfrom dascs_repro.errors import E\n"
+                          "X = 1\n",
         "run/closed_loop.py": "from ..model import geometry\nfrom dascs_repro import model\n"
                               "import dascs_repro.model.plant\n",
         "cli.py": "from dascs_repro import search\n"})

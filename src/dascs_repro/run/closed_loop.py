@@ -101,7 +101,7 @@ def run_closed_loop(rc: dict) -> tuple[pd.DataFrame, dict]:
     except Exception as err:  # Exudyn raises on Newton failure ("SolveDynamic terminated")
         finished = False
         loop.stop(f"solver failure ({type(err).__name__}: {err}) after t = "
-                  f"{loop.t[max(loop.k_done, 0)]:.4f} s")
+                  f"{loop.desired.t[max(loop.k_done, 0)]:.4f} s")
     wall = time.perf_counter() - wall
     loop.raise_if_stopped(finished)
     return _series(loop), _meta(loop, wall)
@@ -127,8 +127,6 @@ class SampleLoop:
         self.steps_per_sample = int(round(self.ts / self.h))
         self.n = n = int(round(rc["duration"] / self.ts))
         self.desired = _desired_motion(rc, self.geometry, np.arange(n) * self.ts)
-        self.t, self.qd = self.desired.t, self.desired.q
-        self.qd_dot, self.qd_ddot = self.desired.q_dot, self.desired.q_ddot
 
         self.plant = initial_plant(rc, self.geometry)
         self.controller = make_controller(rc["controller_config"], rc["common_gains"], self.ts)
@@ -165,15 +163,16 @@ class SampleLoop:
             if not self.actuators.ideal and self.k_done >= 0:
                 self.plant.set_leg_forces(self.actuators.apply(self.force[self.k_done]))
             return True
+        t_k = self.desired.t[k]
         try:
             state = self.plant.read_state()
             _check_state(state, self.stroke)
-            apply_payload_if_due(self.plant, self.payload, self.t[k], self.h)
-            out = self._control(k, state)
+            apply_payload_if_due(self.plant, self.payload, t_k, self.h)
+            out = self._control(k, t_k, state)
             _check_forces(out, self.force_limit)
             self.plant.set_leg_forces(self.actuators.apply(out))
         except SimulationError as err:
-            self.stop(f"{err} at t = {self.t[k]:.4f} s", isinstance(err, _NamedStop))
+            self.stop(f"{err} at t = {t_k:.4f} s", isinstance(err, _NamedStop))
             return False
         self.position[k], self.rotation[k] = state.position, state.rotation
         self.q[k], self.q_dot[k], self.force[k] = state.q, state.q_dot, out
@@ -193,7 +192,7 @@ class SampleLoop:
         if self.failure is None and finished and self.k_done == self.n - 1:
             return
         cause = self.failure if self.failure is not None else (
-            f"solver stopped after t = {self.t[max(self.k_done, 0)]:.4f} s "
+            f"solver stopped after t = {self.desired.t[max(self.k_done, 0)]:.4f} s "
             "(Newton did not converge)")
         if self.named:  # a stroke or force limit, or the controller's contract
             raise SimulationError(f"{self.label}: {cause}")
@@ -201,14 +200,15 @@ class SampleLoop:
         why = diagnose(self.force[:done], self.trace.values[:done], self.ts, self.trace.names)
         raise SimulationError(f"{self.label}: {why} ({cause})")
 
-    def _control(self, k: int, state):
-        """The controller's forces at sample ``k`` on the measured ``state`` (its gains
-        traced); a controller that breaks its contract or raises is a named stop."""
+    def _control(self, k: int, t_k: float, state):
+        """The controller's forces at sample ``k`` (time ``t_k``) on the measured ``state``
+        (its gains traced); a controller that breaks its contract or raises is a named
+        stop."""
         q_measured, q_dot_measured = self.sensors.measure(k, state.q, state.q_dot)
+        d = self.desired
         try:
-            out = checked_forces(self.controller.step(self.t[k], q_measured, q_dot_measured,
-                                                      self.qd[k], self.qd_dot[k],
-                                                      self.qd_ddot[k]))
+            out = checked_forces(self.controller.step(t_k, q_measured, q_dot_measured,
+                                                      d.q[k], d.q_dot[k], d.q_ddot[k]))
             self.trace.take(k)
         except ContractError as err:
             raise _NamedStop(f"controller: {err}") from None
@@ -311,15 +311,15 @@ def _series(loop: SampleLoop) -> pd.DataFrame:
     """The time series of a finished loop (:data:`TIME_SERIES_COLUMNS`); eps is eq. (7)
     of the logged errors."""
     pose = np.concatenate([loop.position, euler_zyx_from_rotation(loop.rotation)], axis=1)
-    data = {"t": loop.t}
+    d = loop.desired
+    data = {"t": d.t}
     for j, name in enumerate(POSE_NAMES):
-        data[f"{name}_d"] = loop.desired.pose[:, j]
+        data[f"{name}_d"] = d.pose[:, j]
     for j, name in enumerate(POSE_NAMES):
         data[name] = pose[:, j]
-    qe = loop.qd - loop.q
-    for prefix, values in (("qd", loop.qd), ("q", loop.q), ("qdot", loop.q_dot), ("qe", qe),
-                           ("eps", synchronization_errors(qe, loop.qd)),
-                           ("force", loop.force)):
+    qe = d.q - loop.q
+    for prefix, values in (("qd", d.q), ("q", loop.q), ("qdot", loop.q_dot), ("qe", qe),
+                           ("eps", synchronization_errors(qe, d.q)), ("force", loop.force)):
         for i in LEGS:
             data[f"{prefix}{i}"] = values[:, i - 1]
     return pd.DataFrame(data, columns=TIME_SERIES_COLUMNS)
@@ -339,5 +339,5 @@ def _meta(loop: SampleLoop, wall: float) -> dict:
         "legs": rc["plant"]["leg"],
         "payload": loop.payload,
         "sensor_noise": rc.get("sensor_noise"),
-        "gains": loop.trace.record(loop.t),
+        "gains": loop.trace.record(loop.desired.t),
     }
