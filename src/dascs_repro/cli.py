@@ -14,13 +14,13 @@ __all__ = ["main"]
 
 
 def _simulate(args) -> None:
-    from dascs_repro.config.resolve import run_config
+    from dascs_repro.config.resolve import controller_names, run_config
     from dascs_repro.run.closed_loop import run_closed_loop
     from dascs_repro.run.files import write_run
 
     config = load_config(args.config)
-    for key, name in (("scenarios", args.scenario), ("controllers", args.controller)):
-        known = [k for k in config[key] if k != "common"]
+    for key, name, known in (("scenarios", args.scenario, list(config["scenarios"])),
+                             ("controllers", args.controller, controller_names(config))):
         if name not in known:
             raise ConfigError(f"{key[:-1]} {name!r} is not in `{key}` of {args.config} "
                               f"(known: {', '.join(known)})")
@@ -103,6 +103,7 @@ def _calibration_margin(args) -> None:
 
 def _margins(args) -> None:
     from dascs_repro.atomic import atomic_output
+    from dascs_repro.config.resolve import controller_names
     from dascs_repro.search.stability_margins import stability_margins
 
     config = load_config(args.config)
@@ -110,7 +111,7 @@ def _margins(args) -> None:
         if section not in config:
             raise ConfigError(f"{args.config} has no `{section}` section (config/config.yaml "
                               "shows one)")
-    known = [c for c in config["controllers"] if c != "common"]
+    known = controller_names(config)
     for name in args.controllers:
         if name not in known:
             raise ConfigError(f"controller {name!r} is not in `controllers` of {args.config} "
@@ -183,53 +184,22 @@ def _baselines(args) -> None:
         raise SystemExit(1)
 
 
-#: The files that quote generated ones (dascs_repro.pipeline.summary): the front page and
-#: the docs/ pages.
-QUOTING = ("README.md", "docs/*.md")
-
-
-def _quoting_files(root: Path) -> list[Path]:
-    return sorted({p for pattern in QUOTING for p in root.glob(pattern)})
-
-
 def _docs(args) -> None:
-    from dascs_repro.pipeline.summary import quoted_blocks, stale_quotes, sync_quotes
+    from dascs_repro.pipeline.quotes import baseline_contents, check_docs, sync_docs
 
-    root = Path(args.root)
-    contents = None
-    if args.from_baselines:
-        import tempfile
-
-        from dascs_repro.audit.comparison_claims import COMMITTED_RUN
-        from dascs_repro.pipeline.summary import SUMMARY, summary_of_baselines
-
-        with tempfile.TemporaryDirectory() as tmp:
-            contents = {SUMMARY: summary_of_baselines(
-                load_config(root / "config" / "config.yaml"), root / "tests" / "baselines",
-                root / "config" / "paper", tmp, root / COMMITTED_RUN)}
-    stale = []
-    for path in _quoting_files(root):
-        text = path.read_text(encoding="utf-8")
-        if args.action == "sync":
-            new = sync_quotes(text, root, contents)
-            if new != text:
-                path.write_text(new, encoding="utf-8")
-                print(f"{path.relative_to(root)}: updated from "
-                      + ", ".join(sorted(quoted_blocks(text))))
-        else:
-            stale += [f"{path.relative_to(root)} quotes {p}, which has changed"
-                      for p in stale_quotes(text, root, contents)]
-    if args.action == "check":
-        missing = sorted({p for f in _quoting_files(root)
-                          for p in quoted_blocks(f.read_text(encoding="utf-8"))
-                          if not (root / p).is_file() and p not in (contents or {})})
-        for p in missing:
-            print(f"{p}: not generated here, its quotes not checked")
-        print("\n".join(stale) if stale else "every quote of a generated file is current")
-        if stale:
-            print("run `make docs` to copy the generated files in, and review the prose "
-                  "around them", file=sys.stderr)
-            raise SystemExit(1)
+    contents = baseline_contents(args.root) if args.from_baselines else None
+    if args.action == "sync":
+        for line in sync_docs(args.root, contents):
+            print(line)
+        return
+    missing, stale = check_docs(args.root, contents)
+    for p in missing:
+        print(f"{p}: not generated here, its quotes not checked")
+    print("\n".join(stale) if stale else "every quote of a generated file is current")
+    if stale:
+        print("run `make docs` to copy the generated files in, and review the prose "
+              "around them", file=sys.stderr)
+        raise SystemExit(1)
 
 
 def _studies(args) -> None:

@@ -219,13 +219,6 @@ def test_markdown_digits_are_consistent(table):
     assert by_quantity["q_e4"]["SMRAC max paper"] == "5"         # printed 5
 
 
-@pytest.mark.parametrize("value, shown", [
-    (0.08257, "0.0826"), (0.09, "0.0900"), (111.4, "111"), (1234.0, "1230"), (9.996, "10.0"),
-    (-0.5, "-0.500"), (0.0, "0"), (2.5e-5, "2.50e-05"), (6.068, "6.07")])
-def test_significant(value, shown):
-    assert table2.significant(value) == shown
-
-
 def test_other_scenario_labels_the_controllers_not_in_the_paper(controllers_table):
     """A scenario not set against the paper has no paper column to tell a baseline from
     the paper's controllers: the controllers named in ``context`` get a note."""

@@ -1,11 +1,11 @@
-"""The generated summaries (dascs_repro.pipeline.summary) and their quotes.
+"""The generated summaries (dascs_repro.pipeline.front_page and studies_overview) as
+the README and docs/ quote them.
 
 The README quotes results/summary.md: its quote must be what the pipeline writes from the
 stored baselines' metrics (tests/baselines, which CI compares every fresh run with), so a
 number on the front page cannot go stale. docs/studies.md quotes results/studies/summary.md,
-which names the study plans it was made from: they must be the config's. A page's prose
-that says which summary it was checked against must name the current one, and every
-verdict prose cites must be the audit's.
+which names the study plans it was made from: they must be the config's. Every verdict
+prose cites must be the audit's. The quoting itself: tests/pipeline/test_quotes.py.
 """
 
 from __future__ import annotations
@@ -13,31 +13,29 @@ from __future__ import annotations
 import json
 import math
 import re
-import subprocess
-import sys
 
 import pandas as pd
 import pytest
 
-from conftest import PAPER_DIR, ROOT
-from dascs_repro.audit.comparison_claims import COMMITTED_RUN
-from dascs_repro.pipeline.summary import (BEGIN, END, STUDIES_SUMMARY, SUMMARY,
-                                          build_studies_summary, cited_verdicts, digest, fmt,
-                                          quoted_blocks, stale_quotes, studies_fingerprint,
-                                          summary_of_baselines, sync_quotes, value_range)
+from conftest import ROOT
+from dascs_repro.pipeline.front_page import SUMMARY
+from dascs_repro.pipeline.quotes import baseline_contents, cited_verdicts, quoted_blocks
+from dascs_repro.pipeline.studies_overview import (STUDIES_SUMMARY, build_studies_summary,
+                                                   studies_fingerprint)
 from dascs_repro.studies.plan import plan_studies
+from dascs_repro.text import value_range
 
 #: Files that may quote a generated summary or cite a verdict.
 PAGES = sorted([ROOT / "README.md", ROOT / "config" / "README.md", *(ROOT / "docs").glob("*.md")])
-_STAMP = re.compile(r"<!-- prose checked against: (?P<path>\S+) (?P<digest>sha256:[0-9a-f]{12}) -->")
 
 
 @pytest.fixture(scope="module")
-def baseline_dir(config, tmp_path_factory):
-    """summary.md, the Table 2 CSVs and the audit files, written from the baselines."""
+def baseline_dir(tmp_path_factory):
+    """summary.md, the Table 2 CSVs and the audit files, written from the baselines as
+    `dascs-repro docs sync --from-baselines` writes them."""
     workdir = tmp_path_factory.mktemp("summary")
-    summary_of_baselines(config, ROOT / "tests" / "baselines", PAPER_DIR, workdir,
-                         ROOT / COMMITTED_RUN)
+    assert baseline_contents(ROOT, workdir) == {
+        SUMMARY: (workdir / "summary.md").read_text(encoding="utf-8")}
     return workdir
 
 
@@ -49,15 +47,6 @@ def baseline_summary(baseline_dir):
 @pytest.fixture(scope="module")
 def baseline_claims(baseline_dir):
     return json.loads((baseline_dir / "paper_audit_claims.json").read_text(encoding="utf-8"))
-
-
-def test_fmt_keeps_significant_digits():
-    assert [fmt(v) for v in (0.0560, 1.351, 243.3, 4.8, 0.09996, 1234.0, 0.0)] == \
-        ["0.0560", "1.35", "243", "4.80", "0.100", "1234", "0"]
-    assert fmt(math.nan) == "–" and fmt(math.inf) == "–"
-    assert value_range([0.2, 0.1, math.nan]) == "0.100–0.200"
-    assert value_range([1.0001, 1.0002]) == "1.00"
-    assert value_range([]) == "–"
 
 
 def test_readme_quotes_the_summary_of_the_baselines(baseline_summary):
@@ -102,24 +91,6 @@ def test_cited_verdicts_are_the_audits(baseline_claims):
             f"{page.name} says {key}: {c['verdict']!r}; the audit: {verdicts[key]!r}")
 
 
-def test_prose_was_checked_against_the_current_summaries():
-    """A page whose prose reads a generated summary says which one it read
-    (<!-- prose checked against: {path} sha256:... -->): when the numbers change, the
-    test fails until someone has read the prose against the new ones and updated it."""
-    quotes = {}
-    for page in PAGES:
-        quotes.update(quoted_blocks(page.read_text(encoding="utf-8")))
-    stamps = [(page, m) for page in PAGES for m in _STAMP.finditer(page.read_text(encoding="utf-8"))]
-    assert {m["path"] for _, m in stamps} >= {SUMMARY}, "no page's prose names its summary"
-    for page, m in stamps:
-        assert m["path"] in quotes, f"{page.name}: {m['path']} is quoted nowhere"
-        now = digest(quotes[m["path"]])
-        assert m["digest"] == now, (
-            f"{page.relative_to(ROOT)}: its prose was checked against {m['path']} "
-            f"{m['digest']}, which is now {now}: read the prose against the new numbers, "
-            "correct it, then set the stamp to the new digest")
-
-
 def test_the_studies_quote_was_made_from_the_config_s_plans(config):
     """docs/studies.md quotes results/studies/summary.md, which names the study plans it
     was made from: after a change of gains or studies, `make studies` and `make docs`."""
@@ -147,31 +118,3 @@ def test_studies_summary_from_points():
     assert "| `s`: a test | `x` | 2 | at 1 of 1 | 2.00 | 0.833 | DASCS 1 |" in text
     assert "| `mean-errors-lower` | – | 100% |" in text
     assert "| `dascs-legs-settle` | relative | – |" in text
-
-
-def test_sync_and_check_quotes(tmp_path):
-    (tmp_path / "results").mkdir()
-    (tmp_path / "results" / "summary.md").write_text("new\n")
-    quote = BEGIN.format(path=SUMMARY) + "\nold\n" + END.format(path=SUMMARY)
-    text = f"before\n{quote}\nafter\n" + BEGIN.format(path="results/none.md") + "\nx\n" \
-        + END.format(path="results/none.md") + "\n"
-    assert stale_quotes(text, tmp_path) == [SUMMARY]
-    synced = sync_quotes(text, tmp_path)
-    assert quoted_blocks(synced) == {SUMMARY: "new\n", "results/none.md": "x\n"}
-    assert synced.startswith("before\n") and "\nafter\n" in synced
-    assert stale_quotes(synced, tmp_path) == []
-    assert sync_quotes(text, tmp_path, {SUMMARY: "given\n"}).count("given\n") == 1
-
-
-def test_docs_check_exits_1_on_a_stale_quote(tmp_path):
-    (tmp_path / "docs").mkdir()
-    (tmp_path / "results").mkdir()
-    (tmp_path / "results" / "summary.md").write_text("new\n")
-    (tmp_path / "README.md").write_text(BEGIN.format(path=SUMMARY) + "\nold\n"
-                                        + END.format(path=SUMMARY) + "\n")
-    command = [sys.executable, "-m", "dascs_repro", "docs"]
-    check = subprocess.run([*command, "check", "--root", str(tmp_path)], capture_output=True,
-                           text=True)
-    assert check.returncode == 1 and "README.md quotes results/summary.md" in check.stdout
-    subprocess.run([*command, "sync", "--root", str(tmp_path)], check=True, capture_output=True)
-    assert subprocess.run([*command, "check", "--root", str(tmp_path)]).returncode == 0

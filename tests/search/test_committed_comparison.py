@@ -10,7 +10,7 @@ import pytest
 
 from conftest import ROOT
 from dascs_repro.analysis.fronts import equal_margin_pick, front
-from dascs_repro.audit.comparison_claims import COMMITTED_RUN
+from dascs_repro.analysis.comparison_claims import COMMITTED_RUN
 from dascs_repro.search.comparison import COLUMNS, FRONT_CHECK_FACTORS
 
 

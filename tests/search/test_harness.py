@@ -1,6 +1,7 @@
 """The search harness (dascs_repro.search.harness): results in job order whatever order
 the workers finish in, a checkpoint that replays an interrupted search to the same end,
 and a progress line that says what is done, the best so far and the time left."""
+import hashlib
 import io
 import json
 import math
@@ -76,6 +77,15 @@ def test_a_key_names_the_function_and_the_whole_job():
     assert Checkpoint.key(_bowl, (1.0, 2.0, 3.0)) == Checkpoint.key(_bowl, (1.0, 2.0, 3.0))
     assert Checkpoint.key(_bowl, (1.0, 2.0, 3.0)) != Checkpoint.key(_bowl, (1.0, 2.0, 3.5))
     assert Checkpoint.key(_bowl, (1.0,)) != Checkpoint.key(_slow_square, (1.0,))
+
+
+def test_a_key_keeps_its_form_so_that_old_checkpoints_replay():
+    """The sha256 (64 hex digits, no prefix) of the sorted-keys JSON of [function, job]:
+    a changed form would lose every user's checkpoints."""
+    job = {"b": (1.0, 2), "a": None}
+    text = json.dumps([f"{_bowl.__module__}.{_bowl.__qualname__}", job], sort_keys=True,
+                      default=str)
+    assert Checkpoint.key(_bowl, job) == hashlib.sha256(text.encode()).hexdigest()
 
 
 def test_an_interrupted_search_resumed_from_its_checkpoint_ends_as_an_uninterrupted_one(tmp_path):

@@ -5,16 +5,16 @@ from pathlib import Path
 
 from snakemake.utils import validate
 
-from dascs_repro.audit.comparison_claims import COMMITTED_RUN
-from dascs_repro.config.resolve import (compares_with_paper, context_controllers, run_config,
-                                       with_joint_layout)
+from dascs_repro.analysis.comparison_claims import COMMITTED_RUN
+from dascs_repro.config.resolve import (compares_with_paper, context_controllers,
+                                       controller_names, run_config, with_joint_layout)
 from dascs_repro.outputs.paper_figures import (FIGURE_STEMS, caption_name, figure_stems,
                                               paper_controllers)
 from dascs_repro.pipeline.fingerprints import LAYERS, layer_fingerprint
 from dascs_repro.pipeline.gate import refuse_invalid_config
 from dascs_repro.pipeline.resources import (CPUS_PER_TASK, LIGHT_MEM_MB, MIN_RUNTIME_MIN,
                                             SIMULATION_MEM_MB, simulation_runtime)
-from dascs_repro.pipeline.summary import studies_fingerprint
+from dascs_repro.pipeline.studies_overview import studies_fingerprint
 from dascs_repro.search.calibration_space import BASE as CALIBRATED_SCENARIO
 from dascs_repro.search.calibration_space import CONTROLLERS as CALIBRATED_CONTROLLERS
 from dascs_repro.search.calibration_space import STABILITY_FACTOR as CALIBRATION_STABILITY_FACTOR
@@ -33,7 +33,7 @@ SCENARIOS = list(config["scenarios"])
 # (dascs_repro.pipeline.fingerprints), so that editing the code reruns what it computed
 # and nothing else: a figure fix reruns the figures, a plant change every simulation.
 CODE = {layer: layer_fingerprint(layer) for layer in LAYERS}
-CONTROLLERS = [c for c in config["controllers"] if c != "common"]
+CONTROLLERS = controller_names(config)
 # Studies expand into generated scenarios before the DAG is built (dascs_repro.studies);
 # their runs are made in batches by the rules of studies.smk, not by simulate/metrics.
 STUDY_PLANS = plan_studies(config)
@@ -91,7 +91,7 @@ def metrics_of(scenario):
 def claim_scenarios():
     """Scenarios whose runs the audit tests the paper's claims on (the audit's only list):
     those that reproduce the paper's experiment (`compare_with_paper: true`)."""
-    return [s for s in SCENARIOS if config["scenarios"][s].get("compare_with_paper", False)]
+    return [s for s in SCENARIOS if compares_with_paper(config["scenarios"][s])]
 
 
 def claim_runs():
@@ -117,10 +117,12 @@ def comparison_inputs():
 
 
 def comparison_verdict_settings():
-    """What the comparison's verdicts depend on: its matched margins and verdict pairs."""
-    spec = config.get("comparison", {})
+    """What the comparison's verdicts depend on: its matched margins and verdict pairs,
+    and the margins' run length and bisection tolerance that their conditions state."""
+    spec, margins = config.get("comparison", {}), config.get("margins", {})
     keys = ("matched_delay_margins", "matched_gain_margins", "verdicts")
-    return {"comparison": {k: spec[k] for k in keys if k in spec}}
+    return {"comparison": {k: spec[k] for k in keys if k in spec},
+            "margins": {k: margins[k] for k in ("duration", "tolerance") if k in margins}}
 
 
 def comparison_outputs():

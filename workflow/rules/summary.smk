@@ -1,7 +1,9 @@
-# The front page's numbers (dascs_repro.pipeline.summary): results/summary.md from the
+# The front page's numbers: results/summary.md (dascs_repro.pipeline.front_page) from the
 # Table 2 and the audit of every scenario that reproduces the paper's experiment (part of
-# `all` when there is one), and results/studies/summary.md from every study's points and
-# claims (part of `studies`). The README and docs/ quote them; `make docs` copies them in.
+# `all` when there is one), and results/studies/summary.md
+# (dascs_repro.pipeline.studies_overview) from every study's points and claims (part of
+# `studies`). The README and docs/ quote them; `make docs` copies them in
+# (dascs_repro.pipeline.quotes).
 
 
 rule summary:

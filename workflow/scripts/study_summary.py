@@ -7,4 +7,6 @@ sys.stderr = open(snakemake.log[0], "w")  # noqa: F821 - injected by Snakemake
 from dascs_repro.studies.report import write_study_report
 
 p = snakemake.params
-write_study_report(snakemake.config, p.study, Path("config/paper"), snakemake.output)
+# config/paper: the folder of the declared paper files
+write_study_report(snakemake.config, p.study, Path(snakemake.input.paper[0]).parent,
+                   snakemake.output)

@@ -1,5 +1,6 @@
 """Numbers from runs: the Table 2 metrics of a time series, a run measured from its files,
-study batches simulated and measured, and probe runs whose failure is the finding.
+study batches simulated and measured, probe runs whose failure is the finding, and the
+fair comparison's fronts and its verdicts as claims.
 
 May import: run (and what it imports).
 """

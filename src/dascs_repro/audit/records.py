@@ -10,8 +10,9 @@ claim that does not reproduce here is not evidence against the paper.
 
 from __future__ import annotations
 
-import math
 from dataclasses import asdict, dataclass, field
+
+from dascs_repro.text import significant
 
 __all__ = [
     "KINDS", "SEVERITIES", "VERDICTS", "PAPER_VERDICTS", "AuditError", "Finding",
@@ -124,11 +125,10 @@ class ClaimResult:
 
 
 def format_number(value: float, digits: int = TEXT_DIGITS) -> str:
-    """``value`` with ``digits`` significant digits for texts; ``nan``/``inf`` spelled out."""
-    value = float(value)
-    if not math.isfinite(value):
-        return str(value)
-    return f"{value:.{digits}g}"
+    """``value`` with ``digits`` significant digits for texts, in Python's general format
+    (trailing zeros dropped, scientific notation from ``digits`` integer digits on);
+    ``nan``/``inf`` spelled out."""
+    return significant(float(value), digits, scientific=(-4, digits), trailing_zeros=False)
 
 
 def format_value(value) -> str:

@@ -24,6 +24,7 @@ from dascs_repro.atomic import atomic_output
 from dascs_repro.audit.calibration_record import scan_steps
 from dascs_repro.audit.records import KINDS, SEVERITIES, VERDICTS, format_value
 from dascs_repro.outputs.table2 import within_goal
+from dascs_repro.text import markdown_table
 
 __all__ = ["JSON_DIGITS", "CLAIMS_KEYS", "audit_json", "audit_markdown", "write_audit"]
 
@@ -87,15 +88,15 @@ def _paper_part(result: dict) -> list[str]:
              "check (it has no images). Part 2 gives the verdicts of the paper's claims in our",
              "runs; they describe this reproduction, under the conditions stated there, and",
              "are not findings about the paper.", "",
-             "## Part 1: the paper's inconsistencies", "",
-             "| kind | " + " | ".join(SEVERITIES) + " | total |",
-             "|---|" + "---|" * (len(SEVERITIES) + 1)]
+             "## Part 1: the paper's inconsistencies", ""]
+    rows = []
     for kind in KINDS:
         row = [counts[(kind, s)] for s in SEVERITIES]
-        lines.append(f"| {kind} | " + " | ".join(map(str, row)) + f" | {sum(row)} |")
+        rows.append([kind, *map(str, row), str(sum(row))])
     totals = [sum(counts[(k, s)] for k in KINDS) for s in SEVERITIES]
-    lines += ["| **total** | " + " | ".join(f"**{n}**" for n in totals)
-              + f" | **{len(findings)}** |", "", f"Passed checks: {len(passed)}.", ""]
+    rows.append([f"**{n}**" for n in ("total", *totals, len(findings))])
+    lines += markdown_table(["kind", *SEVERITIES, "total"], rows)
+    lines += ["", f"Passed checks: {len(passed)}.", ""]
     lines += _unchecked_lines(result.get("unchecked"))
     for kind in KINDS:
         of_kind = [f for f in findings if f["kind"] == kind]
@@ -221,7 +222,7 @@ def _calibration_part(record: dict) -> list[str]:
 
 
 def _comparison_part(claims: dict) -> list[str]:
-    """Part 4: the fair comparison's verdicts (:mod:`dascs_repro.audit.comparison_claims`),
+    """Part 4: the fair comparison's verdicts (:mod:`dascs_repro.analysis.comparison_claims`),
     claims of this reproduction about the controllers, not findings about the paper."""
     lines = ["## Part 4: this reproduction's claims: the fair comparison", "",
              f"From the committed run {claims['source']} (docs/comparison.md). "
@@ -340,9 +341,7 @@ def _canonical(value):
 def _table(header: tuple[str, ...], rows: list[tuple]) -> list[str]:
     if not rows:
         return ["None.", ""]
-    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
-    lines += ["| " + " | ".join(_cell(c) for c in row) + " |" for row in rows]
-    return lines + [""]
+    return markdown_table(header, ([_cell(c) for c in row] for row in rows)) + [""]
 
 
 def _cell(value) -> str:

@@ -2,11 +2,15 @@
 
 from __future__ import annotations
 
+import json
+import os
 from collections.abc import Mapping
 from pathlib import Path
 
 import pandas as pd
 
+from dascs_repro.analysis.comparison_claims import committed_comparison
+from dascs_repro.analysis.probe import read_probe
 from dascs_repro.audit.claims.conditions import run_conditions, settling_rules
 from dascs_repro.audit.claims.evaluation import evaluate_claims
 from dascs_repro.audit.claims.runs import summarize_runs, where_maxima_occur
@@ -21,19 +25,22 @@ from dascs_repro.audit.paper import (
 )
 from dascs_repro.audit.paper_data import load_paper
 from dascs_repro.audit.records import KINDS, AuditError, Finding, PassedCheck
+from dascs_repro.audit.report import write_audit
 
-__all__ = ["EXTRA_KEYS", "PAPER_SCENARIO", "run_audit"]
+__all__ = ["EXTRA_KEYS", "PAPER_SCENARIO", "CALIBRATION_RECORD", "run_audit", "audit_files"]
 
 #: Keys ``extra`` may hold: ``literal_layout`` maps controller name to the metrics of the
 #: paper scenario run with the literal joint layout of eqs. (28)-(29); ``calibration`` is
 #: the calibration record (docs/calibration_record.json, :mod:`dascs_repro.search.calibration`),
 #: reported as it is in part 3; ``comparison`` the fair comparison's verdicts
-#: (:func:`dascs_repro.audit.comparison_claims.comparison_claims`), reported in part 4 and
+#: (:func:`dascs_repro.analysis.comparison_claims.comparison_claims`), reported in part 4 and
 #: the claims file as claims of this reproduction.
 EXTRA_KEYS = ("literal_layout", "calibration", "comparison")
 #: The scenario that reproduces Section 4.2 (docs/data-contracts.md); the literal-layout
 #: probe runs it.
 PAPER_SCENARIO = "paper"
+#: The calibration record the audit reports, relative to the repository.
+CALIBRATION_RECORD = "docs/calibration_record.json"
 
 
 def run_audit(paper_dir: Path, runs: Mapping[str, Mapping[str, pd.DataFrame]] | None = None,
@@ -129,6 +136,44 @@ def run_audit(paper_dir: Path, runs: Mapping[str, Mapping[str, pd.DataFrame]] | 
             "maxima": {s: where_maxima_occur(metrics) for s, metrics in runs.items()},
             "calibration": extra.get("calibration"),
             "comparison": extra.get("comparison")}
+
+
+def audit_files(paper_dir: str | os.PathLike, runs: Mapping, run_configs: Mapping,
+                metrics_settings: Mapping | None, outputs, *, probe=None, calibration=None,
+                comparison=None, settings: Mapping | None = None) -> tuple[Path, Path, Path]:
+    """The audit of the pipeline's files, written: what rule ``audit`` runs, and
+    :func:`dascs_repro.pipeline.front_page.summary_of_baselines` with the baselines.
+
+    Parameters
+    ----------
+    paper_dir : path-like
+        ``config/paper``.
+    runs, run_configs, metrics_settings
+        As :func:`run_audit` takes them.
+    outputs : (path-like, path-like, path-like)
+        ``paper_audit.json``, ``paper_audit.md`` and ``paper_audit_claims.json``
+        (:func:`~dascs_repro.audit.report.write_audit`).
+    probe : path-like, optional
+        ``results/audit/literal_layout_probe.json``
+        (:func:`~dascs_repro.analysis.probe.read_probe`): ``extra["literal_layout"]``.
+    calibration : path-like, optional
+        The calibration record (:data:`CALIBRATION_RECORD`): ``extra["calibration"]``.
+    comparison : path-like, optional
+        The comparison's committed table, read under ``settings`` (the config's
+        ``comparison`` and ``margins``,
+        :func:`~dascs_repro.analysis.comparison_claims.committed_comparison`):
+        ``extra["comparison"]``.
+    """
+    extra = {}
+    if probe is not None:
+        extra["literal_layout"] = read_probe(probe)
+    if calibration is not None:
+        extra["calibration"] = json.loads(Path(calibration).read_text())
+    found = committed_comparison(settings, comparison) if comparison is not None else None
+    if found:
+        extra["comparison"] = found
+    result = run_audit(Path(paper_dir), runs, run_configs, metrics_settings, extra)
+    return write_audit(result, *outputs)
 
 
 def _literal_layout_text(literal_runs, paper_runs) -> str | None:

@@ -13,7 +13,8 @@ import json
 from dascs_repro.config.overrides import config_for
 from dascs_repro.control.contract import controller_source, is_external, is_paper_type
 
-__all__ = ["run_config", "compares_with_paper", "context_controllers", "with_joint_layout"]
+__all__ = ["run_config", "controller_names", "compares_with_paper", "context_controllers",
+           "with_joint_layout"]
 
 
 def run_config(config: dict, scenario: str, controller: str) -> dict:
@@ -51,6 +52,12 @@ def run_config(config: dict, scenario: str, controller: str) -> dict:
         "record_failure": sc.get("record_failure", False),
         **source,
     }
+
+
+def controller_names(config: dict) -> list[str]:
+    """The controllers of ``config``, in config order: every key of ``controllers`` but
+    ``common``, the settings the paper's controllers share."""
+    return [c for c in config["controllers"] if c != "common"]
 
 
 def compares_with_paper(scenario: dict) -> bool:

@@ -15,6 +15,7 @@ from dascs_repro.atomic import atomic_output
 from dascs_repro.outputs.plotstyle import (COLUMN_WIDTH, controller_colors, legend_label,
                                            new_figure, save, style_context)
 from dascs_repro.analysis.fronts import VERDICT_MEASURES, matched, verdicts
+from dascs_repro.text import markdown_table
 
 __all__ = ["fronts_figure", "matched_markdown", "verdicts_markdown", "write_comparison_outputs"]
 
@@ -71,9 +72,7 @@ def matched_markdown(table: pd.DataFrame, delay_margins, gain_margins=(1.0,)) ->
              "candidates that pass the robustness set with at least that delay margin and "
              "gain margin (1: none asked); #: the candidate in comparison_front.csv.", ""]
     for g in gain_margins:
-        lines += [f"| family, gain margin ≥ {g:g} | "
-                  + " | ".join(f"delay margin ≥ {d * 1e3:g} ms" for d in delay_margins) + " |",
-                  "|---" * (len(delay_margins) + 1) + "|"]
+        rows = []
         for _, row in matched(table, delay_margins, g).iterrows():
             cells = []
             for d in delay_margins:
@@ -81,9 +80,10 @@ def matched_markdown(table: pd.DataFrame, delay_margins, gain_margins=(1.0,)) ->
                 cells.append("–" if pd.isna(ate) else
                              f"{ate:.3g} ({row[f'mte_mm@{d * 1e3:g}ms']:.3g}), "
                              f"#{int(row[f'candidate@{d * 1e3:g}ms'])}")
-            lines.append(f"| {legend_label(row['controller'], NOT_IN_PAPER)} | "
-                         + " | ".join(cells) + " |")
-        lines.append("")
+            rows.append([legend_label(row["controller"], NOT_IN_PAPER), *cells])
+        lines += markdown_table([f"family, gain margin ≥ {g:g}",
+                                 *(f"delay margin ≥ {d * 1e3:g} ms" for d in delay_margins)],
+                                rows) + [""]
     return "\n".join(lines)
 
 
@@ -96,17 +96,16 @@ def verdicts_markdown(table: pd.DataFrame, delay_margins, pairs: dict,
         found = verdicts(table, delay_margins, pair["first"], pair["other"], gain_margins)
         lines += [f"**{name}** ({', '.join(pair['first'])} against {', '.join(pair['other'])}; "
                   "each side's best robust candidate with at least those margins; "
-                  "ratio: the other's / the first's, above 1 the first is better)", "",
-                  "| gain margin ≥, delay margin ≥ | "
-                  + " | ".join(m for m, _, _ in VERDICT_MEASURES) + " |",
-                  "|---" * (len(VERDICT_MEASURES) + 1) + "|"]
+                  "ratio: the other's / the first's, above 1 the first is better)", ""]
+        table_rows = []
         for (g, d), rows in found.groupby(["gain_margin", "delay_margin_s"], sort=False):
             cells = [("untested" if r["verdict"] == "untested" else
                       f"{r['verdict']}: {r['first_best_mm']:.3g} ({r['first_family']}) against "
                       f"{r['other_best_mm']:.3g} ({r['other_family']}), ×{r['ratio']:.2f}")
                      for _, r in rows.iterrows()]
-            lines.append(f"| {g:g}, {d * 1e3:g} ms | " + " | ".join(cells) + " |")
-        lines.append("")
+            table_rows.append([f"{g:g}, {d * 1e3:g} ms", *cells])
+        lines += markdown_table(["gain margin ≥, delay margin ≥",
+                                 *(m for m, _, _ in VERDICT_MEASURES)], table_rows) + [""]
     return "\n".join(lines)
 
 

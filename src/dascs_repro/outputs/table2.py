@@ -11,7 +11,6 @@ errors eps (eq. 7), where the paper prints "mm".
 
 from __future__ import annotations
 
-import math
 import os
 import re
 from collections.abc import Mapping
@@ -22,9 +21,11 @@ import pandas as pd
 
 from dascs_repro.analysis.metrics import require_columns
 from dascs_repro.atomic import atomic_output
+from dascs_repro.text import markdown_table, significant
 
-__all__ = ["STATISTICS", "GOAL_FACTORS", "DIGITS", "significant", "within_goal", "read_paper_table2", "paper_controllers", "build_table2",
-           "write_table2", "table2_markdown", "table2_latex"]
+__all__ = ["STATISTICS", "GOAL_FACTORS", "DIGITS", "within_goal", "read_paper_table2",
+           "paper_controllers", "build_table2", "write_table2", "table2_markdown",
+           "table2_latex"]
 
 #: Table 2 statistic -> column of our metrics table.
 STATISTICS = {"max": "max_abs", "mean": "mean_abs"}
@@ -182,12 +183,10 @@ def table2_markdown(table: pd.DataFrame, context=()) -> str:
     """
     columns = _value_columns(table)
     header = ["Quantity", "Unit", *(" ".join(_column_parts(c)) for c in columns)]
-    lines = ["| " + " | ".join(header) + " |",
-             "|" + "|".join([":---", ":---"] + ["---:"] * len(columns)) + "|"]
-    for _, r in table.iterrows():
-        cells = [_plain_label(r["quantity"]), _plain_unit(r["unit"]),
-                 *(_cell(r[c], c) for c in columns)]
-        lines.append("| " + " | ".join(cell.replace("|", r"\|") for cell in cells) + " |")
+    rows = ([cell.replace("|", r"\|") for cell in
+             [_plain_label(r["quantity"]), _plain_unit(r["unit"]),
+              *(_cell(r[c], c) for c in columns)]] for _, r in table.iterrows())
+    lines = markdown_table(header, rows, ["left", "left", *["right"] * len(columns)])
     return "\n".join(lines) + "\n" + "".join(f"\n{note}\n" for note in _notes(table, context))
 
 
@@ -266,25 +265,12 @@ def _cell(value, column: str) -> str:
     no more than that."""
     if column.endswith("_paper"):
         printed = str(value).strip()
-        return printed if _significant_digits(printed) <= DIGITS else significant(float(printed))
+        return (printed if _significant_digits(printed) <= DIGITS
+                else significant(float(printed), DIGITS))
     value = float(value)
     if not np.isfinite(value):
         return _MISSING if np.isnan(value) else str(value)
-    return significant(value)
-
-
-def significant(value: float, digits: int = DIGITS) -> str:
-    """``value`` to ``digits`` significant digits, trailing zeros kept: 0.08257 ->
-    ``0.0826``, 0.09 -> ``0.0900``, 111.4 -> ``111``, 1234 -> ``1230``; 0 -> ``0``.
-    Below 1e-4 or from 1e6 on, in scientific notation (``1.23e-05``)."""
-    if value == 0:
-        return "0"
-    rounded = float(f"{value:.{digits}g}")          # 9.996 -> 10.0: count from the result
-    exponent = math.floor(math.log10(abs(rounded)))
-    if exponent < -4 or exponent >= 6:
-        return f"{rounded:.{digits - 1}e}"
-    decimals = digits - 1 - exponent
-    return f"{rounded:.{max(decimals, 0)}f}"
+    return significant(value, DIGITS)
 
 
 def _significant_digits(printed: str) -> int:

@@ -15,7 +15,6 @@ reported beside the values, because it explains why numbers moved.
 
 from __future__ import annotations
 
-import hashlib
 import json
 import math
 import os
@@ -31,6 +30,7 @@ from dascs_repro.analysis.metrics import EXACT_COLUMNS, read_metrics, write_metr
 from dascs_repro.atomic import atomic_output
 from dascs_repro.config.resolve import run_config
 from dascs_repro.errors import ConfigError
+from dascs_repro.text import markdown_table, sha256_digest
 
 __all__ = [
     "BaselineError", "EXACT_STATISTICS", "MANIFEST", "TOLERANCES", "RunProvenance",
@@ -108,8 +108,8 @@ def run_keys(config: dict) -> list[str]:
 
 def config_hash(value) -> str:
     """``"sha256:<hex>"`` of the canonical JSON of ``value`` (sorted keys, no spaces)."""
-    text = json.dumps(value, sort_keys=True, separators=(",", ":"), allow_nan=False)
-    return "sha256:" + hashlib.sha256(text.encode()).hexdigest()
+    return sha256_digest(value, json_options={"sort_keys": True, "separators": (",", ":"),
+                                              "allow_nan": False})
 
 
 def read_tolerances(path: str | os.PathLike) -> pd.DataFrame:
@@ -473,9 +473,8 @@ def _markdown(frame: pd.DataFrame, columns: list[str], digits: int = 12) -> list
             return "" if np.isnan(value) else f"{value:.{digits}g}"
         return str(value)
 
-    rows = [[cell(v) for v in row] for row in frame[columns].itertuples(index=False)]
-    return ["| " + " | ".join(columns) + " |", "|" + "---|" * len(columns),
-            *("| " + " | ".join(r) + " |" for r in rows)]
+    return markdown_table(columns, ([cell(v) for v in row]
+                                    for row in frame[columns].itertuples(index=False)))
 
 
 def _read_table(path: Path) -> pd.DataFrame:

@@ -18,7 +18,7 @@ __all__ = ["PACKAGE_DIR", "FOUNDATION", "LAYERS", "layer_closure", "layer_files"
 
 PACKAGE_DIR = Path(__file__).resolve().parents[1]
 #: Modules at the package's top level that every layer may import.
-FOUNDATION = ("__init__.py", "errors.py", "atomic.py")
+FOUNDATION = ("__init__.py", "errors.py", "atomic.py", "text.py")
 #: Each layer (a subpackage) -> the layers it may import, bottom to top.
 LAYERS = {
     "model": (),

@@ -34,7 +34,7 @@ from scipy.stats import qmc
 
 from dascs_repro.analysis.fronts import best_candidate, front
 from dascs_repro.config.overrides import apply_overrides
-from dascs_repro.config.resolve import run_config
+from dascs_repro.config.resolve import controller_names, run_config
 from dascs_repro.errors import ConfigError
 from dascs_repro.search.executors import open_executor
 from dascs_repro.search.harness import Checkpoint, Progress, Search
@@ -66,7 +66,7 @@ def check_comparison(config: dict) -> None:
             raise ConfigError(f"the config has no `{section}` section (config/config.yaml "
                               "shows one)")
     spec = config["comparison"]
-    known = [c for c in config["controllers"] if c != "common"]
+    known = controller_names(config)
     for controller, params in spec["families"].items():
         where = f"comparison.families.{controller}"
         if controller not in known:

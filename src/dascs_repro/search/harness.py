@@ -17,13 +17,14 @@ margin checks submit their evaluations through it.
 
 from __future__ import annotations
 
-import hashlib
 import json
 import os
 import sys
 import time
 from collections.abc import Callable, Iterable
 from pathlib import Path
+
+from dascs_repro.text import sha256_digest
 
 __all__ = ["Checkpoint", "Progress", "Search"]
 
@@ -54,9 +55,8 @@ class Checkpoint:
     @staticmethod
     def key(fn: Callable, job) -> str:
         """What identifies an evaluation: the function and its whole job."""
-        text = json.dumps([f"{fn.__module__}.{fn.__qualname__}", job], sort_keys=True,
-                          default=str)
-        return hashlib.sha256(text.encode()).hexdigest()
+        return sha256_digest([f"{fn.__module__}.{fn.__qualname__}", job], prefix="",
+                             json_options={"sort_keys": True, "default": str})
 
     def get(self, key: str) -> tuple[bool, object]:
         return (True, self._done[key]) if key in self._done else (False, None)

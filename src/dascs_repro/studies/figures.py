@@ -20,7 +20,7 @@ from matplotlib.ticker import FuncFormatter, LogFormatter, NullFormatter, NullLo
 
 from dascs_repro.control.contract import is_paper_type
 from dascs_repro.outputs import plotstyle
-from dascs_repro.outputs.table2 import significant
+from dascs_repro.text import significant
 from dascs_repro.studies.plan import StudyPlan
 from dascs_repro.studies.summary import RATIO, param_column
 

@@ -19,6 +19,7 @@ from dascs_repro.audit.claims.evaluation import evaluate_claims
 from dascs_repro.audit.paper_data import PaperData
 from dascs_repro.audit.records import VERDICTS
 from dascs_repro.studies.plan import StudyPlan
+from dascs_repro.text import markdown_table
 
 __all__ = ["POINT_COLUMNS", "RATIO", "param_column", "point_table", "ate_ratios", "claim_shares",
            "summary_markdown"]
@@ -118,20 +119,18 @@ def summary_markdown(plan: StudyPlan, description: str, points: pd.DataFrame,
     lines += _headline(points) + [""]
     failed = points[points["status"] == "failed"]
     if len(failed):
-        lines += ["## Failed runs", "", "| point | controller | parameters | failure |",
-                  "|---|---|---|---|"]
-        for _, r in failed.iterrows():
-            lines.append(f"| {r['point']} | {r['controller']} | {_params_text(r, plan)} | "
-                         f"{str(r['failure'])[-160:]} |")
-        lines.append("")
+        lines += ["## Failed runs", "", *markdown_table(
+            ["point", "controller", "parameters", "failure"],
+            ([str(r["point"]), str(r["controller"]), _params_text(r, plan),
+              str(r["failure"])[-160:]] for _, r in failed.iterrows())), ""]
     lines += ["## Per point", "", _points_markdown(points, plan), "",
-              "## Claims of Section 4.2 over the points", "",
-              "| claim | settling rule | holds | fails | cannot be tested | share holds |",
-              "|---|---|---:|---:|---:|---:|"]
-    for _, c in claims.iterrows():
-        share = "–" if math.isnan(c["share_holds"]) else f"{c['share_holds']:.0%}"
-        lines.append(f"| {c['claim']} | {c['settling_rule'] or '–'} | {c['holds']} | "
-                     f"{c['fails']} | {c['untested']} | {share} |")
+              "## Claims of Section 4.2 over the points", ""]
+    lines += markdown_table(
+        ["claim", "settling rule", "holds", "fails", "cannot be tested", "share holds"],
+        ([str(c["claim"]), str(c["settling_rule"] or "–"), str(c["holds"]), str(c["fails"]),
+          str(c["untested"]), "–" if math.isnan(c["share_holds"]) else f"{c['share_holds']:.0%}"]
+         for _, c in claims.iterrows()),
+        [None, None, "right", "right", "right", "right"])
     return "\n".join(lines) + "\n"
 
 
@@ -169,11 +168,10 @@ def _params_text(row, plan: StudyPlan) -> str:
 def _points_markdown(points: pd.DataFrame, plan: StudyPlan) -> str:
     header = ["point", *plan.keys, "controller", "status", "ATE (mm)", "MTE (mm)", "ASE",
               "MSE", "settled"]
-    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    rows = []
     for _, r in points.iterrows():
         numbers = [("–" if not np.isfinite(r[c]) else f"{r[c]:.4g}")
                    for c in ("ate_mm", "mte_mm", "ase", "mse")]
-        lines.append("| " + " | ".join([r["point"], *(str(r[param_column(k)]) for k in plan.keys),
-                                        r["controller"], r["status"], *numbers,
-                                        str(r["settled"])]) + " |")
-    return "\n".join(lines)
+        rows.append([r["point"], *(str(r[param_column(k)]) for k in plan.keys),
+                     r["controller"], r["status"], *numbers, str(r["settled"])])
+    return "\n".join(markdown_table(header, rows))

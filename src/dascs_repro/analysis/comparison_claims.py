@@ -1,8 +1,8 @@
-"""The fair comparison's verdicts as claims of this reproduction (issue 24): read from
-its committed table (``docs/comparison_front.csv``, :mod:`dascs_repro.search.comparison`)
-by :func:`dascs_repro.analysis.fronts.verdicts`, for the audit's claims file and the
-front page. They are claims about the controllers in our plant, not findings about the
-paper."""
+"""The fair comparison's verdicts as claims of this reproduction (issue 24), beside the
+fronts they are read by (:func:`dascs_repro.analysis.fronts.verdicts`): from its committed
+table (``docs/comparison_front.csv``, :mod:`dascs_repro.search.comparison`), for the
+audit's claims file and the front page. They are claims about the controllers in our
+plant, and their conditions are the config's (``comparison`` and ``margins``)."""
 
 from __future__ import annotations
 
@@ -21,16 +21,18 @@ __all__ = ["COMMITTED_RUN", "comparison_claims", "committed_comparison"]
 COMMITTED_RUN = "docs/comparison_front.csv"
 
 
-def comparison_claims(table: pd.DataFrame, comparison: Mapping, source: str) -> dict:
+def comparison_claims(table: pd.DataFrame, comparison: Mapping, margins: Mapping,
+                      source: str) -> dict:
     """Per verdict pair of ``comparison.verdicts`` (name -> {first, other} families), its
     verdict at each of ``comparison.matched_gain_margins`` and
     ``comparison.matched_delay_margins`` for each measure, with both sides' best robust
     candidate and the ratio; ``conditions`` says what "robust", "best" and "on a par"
-    mean, ``source`` names the table."""
-    margins, gains = comparison["matched_delay_margins"], comparison["matched_gain_margins"]
+    mean, with the margins' run length and bisection tolerance (``margins.duration``,
+    ``margins.tolerance``) the table was measured with; ``source`` names the table."""
+    delays, gains = comparison["matched_delay_margins"], comparison["matched_gain_margins"]
     pairs = {}
     for name, pair in comparison.get("verdicts", {}).items():
-        rows = verdicts(table, margins, pair["first"], pair["other"], gains)
+        rows = verdicts(table, delays, pair["first"], pair["other"], gains)
         pairs[name] = {"first": list(pair["first"]), "other": list(pair["other"]),
                        "verdicts": rows.astype(object).where(rows.notna(), None)
                        .to_dict("records")}
@@ -41,18 +43,19 @@ def comparison_claims(table: pd.DataFrame, comparison: Mapping, source: str) -> 
                 "On the paper scenario; each side's best is its least value among the "
                 "candidates that pass the robustness set (comparison.skip_members left out) "
                 "and have at least the delay margin (the largest first-order actuator lag "
-                "survived for 60 s) and the gain margin (the largest factor on the commanded "
-                "force survived; 1 asks nothing, 2 is the textbook 6 dB), each bisected to "
-                f"5 %; within {PAR_BAND:.0%} of each other the two are "
-                "'on a par'. The candidates are seeded samples of each family, points by "
+                f"survived for {margins['duration']:g} s) and the gain margin (the largest "
+                "factor on the commanded force survived; 1 asks nothing, 2 is the textbook "
+                f"6 dB), each bisected to {margins['tolerance'] * 100:g} %; within "
+                f"{PAR_BAND:.0%} of each other the two are 'on a par'. The candidates are seeded samples of each family, points by "
                 "hand and, at the levels of comparison.refine, the ends of a pattern search "
                 "from each family's best there (converged at a factor sqrt(2) on its "
                 "parameters): a front is what the family reached, not a proven optimum.")}
 
 
 def committed_comparison(config: Mapping, path: str | os.PathLike) -> dict | None:
-    """:func:`comparison_claims` of the table at ``path``, or None without one (or without
-    a ``comparison`` section in ``config``)."""
+    """:func:`comparison_claims` of the table at ``path`` under ``config``'s ``comparison``
+    and ``margins``, or None without the table (or without a ``comparison`` section)."""
     if "comparison" not in config or not Path(path).is_file():
         return None
-    return comparison_claims(pd.read_csv(path), config["comparison"], COMMITTED_RUN)
+    return comparison_claims(pd.read_csv(path), config["comparison"], config["margins"],
+                             COMMITTED_RUN)

@@ -1,5 +1,6 @@
-"""The fair comparison's verdicts as claims of this reproduction: in the audit's claims
-file, its part 4 and the front page's summary, computed from the comparison's table."""
+"""The fair comparison's verdicts as claims of this reproduction
+(dascs_repro.analysis.comparison_claims): in the audit's claims file, its part 4 and the
+front page's summary, computed from the comparison's table under the config's conditions."""
 
 from __future__ import annotations
 
@@ -8,13 +9,15 @@ import json
 import pandas as pd
 
 from conftest import PAPER_DIR
-from dascs_repro.audit.comparison_claims import comparison_claims, committed_comparison
+from dascs_repro.analysis.comparison_claims import comparison_claims, committed_comparison
 from dascs_repro.audit.report import audit_markdown, write_audit
 from dascs_repro.audit.runner import run_audit
-from dascs_repro.pipeline.summary import _comparison_lines
+from dascs_repro.pipeline.front_page import _comparison_lines
 
 SETTINGS = {"matched_delay_margins": [1e-3, 2e-3], "matched_gain_margins": [1.0, 3.0],
             "verdicts": {"DASCS against SMRAC": {"first": ["DASCS"], "other": ["SMRAC"]}}}
+#: The margins' run length (s) and bisection tolerance, as config/config.yaml has them.
+MARGINS = {"duration": 60.0, "tolerance": 0.05}
 
 
 def _table():
@@ -29,7 +32,7 @@ def _table():
 
 
 def test_the_claims_compare_each_side_s_best_robust_candidate_at_each_margin():
-    claims = comparison_claims(_table(), SETTINGS, "docs/comparison_front.csv")
+    claims = comparison_claims(_table(), SETTINGS, MARGINS, "docs/comparison_front.csv")
     rows = {(v["gain_margin"], v["delay_margin_s"], v["measure"]): v
             for v in claims["pairs"]["DASCS against SMRAC"]["verdicts"]}
     ate = rows[(1.0, 1e-3, "ATE")]
@@ -46,7 +49,7 @@ def test_the_claims_compare_each_side_s_best_robust_candidate_at_each_margin():
 
 
 def test_the_audit_reports_them_in_part_4_and_its_claims_file(tmp_path):
-    claims = comparison_claims(_table(), SETTINGS, "docs/comparison_front.csv")
+    claims = comparison_claims(_table(), SETTINGS, MARGINS, "docs/comparison_front.csv")
     result = run_audit(PAPER_DIR, extra={"comparison": claims})
     text = audit_markdown(result)
     assert "## Part 4: this reproduction's claims: the fair comparison" in text
@@ -59,7 +62,7 @@ def test_the_audit_reports_them_in_part_4_and_its_claims_file(tmp_path):
 
 
 def test_the_summary_gives_each_pair_a_row_per_margin(tmp_path):
-    claims = comparison_claims(_table(), SETTINGS, "docs/comparison_front.csv")
+    claims = comparison_claims(_table(), SETTINGS, MARGINS, "docs/comparison_front.csv")
     lines = _comparison_lines(claims)
     assert "| 1, 1 ms | better ×1.60 | on a par ×0.900 | on a par ×1.02 | on a par ×0.900 |" in lines
     assert "| 1, 2 ms | untested | untested | untested | untested |" in lines
@@ -69,7 +72,20 @@ def test_the_summary_gives_each_pair_a_row_per_margin(tmp_path):
 
 def test_without_a_committed_run_or_section_there_are_no_claims(tmp_path):
     path = tmp_path / "front.csv"
-    assert committed_comparison({"comparison": SETTINGS}, path) is None
+    config = {"comparison": SETTINGS, "margins": MARGINS}
+    assert committed_comparison(config, path) is None
     _table().to_csv(path, index=False)
     assert committed_comparison({}, path) is None
-    assert committed_comparison({"comparison": SETTINGS}, path)["source"] == "docs/comparison_front.csv"
+    assert committed_comparison(config, path)["source"] == "docs/comparison_front.csv"
+
+
+def test_the_conditions_state_the_margins_the_config_measured_with():
+    def conditions(margins):
+        return comparison_claims(_table(), SETTINGS, margins, "x")["conditions"]
+
+    assert ("the largest first-order actuator lag survived for 60 s) and the gain margin "
+            "(the largest factor on the commanded force survived; 1 asks nothing, 2 is the "
+            "textbook 6 dB), each bisected to 5 %; within 10% of each other the two are "
+            "'on a par'.") in conditions(MARGINS)
+    other = conditions({"duration": 30.0, "tolerance": 0.02})
+    assert "survived for 30 s)" in other and "each bisected to 2 %;" in other
