@@ -1,4 +1,4 @@
-"""Adapter: results/studies/summary.md, one line per study (dascs_repro.pipeline.studies_overview)."""
+"""Adapter: results/studies/summary.md, a line per study (dascs_repro.pipeline.studies_overview)."""
 import sys
 
 sys.stderr = open(snakemake.log[0], "w")  # noqa: F821 - injected by Snakemake
