@@ -37,6 +37,88 @@ _LEGS = [f"qe{i}" for i in range(1, 7)]
 _EPS = [f"eps{i}" for i in range(1, 7)]
 
 
+def build_summary(tables: Mapping[str, pd.DataFrame], claims: Mapping,
+                  findings: list[Mapping]) -> str:
+    """``results/summary.md`` from its inputs.
+
+    Parameters
+    ----------
+    tables : mapping of scenario to DataFrame
+        Table 2 (``results/tables/table2_{scenario}.csv``) of each scenario that
+        reproduces the paper's experiment, in config order.
+    claims : mapping
+        ``results/audit/paper_audit_claims.json``.
+    findings : list of mapping
+        ``results/audit/paper_audit.json``.
+    """
+    scenarios = list(tables)
+    if not scenarios:
+        raise ValueError("no scenario reproduces the paper's experiment "
+                         "(compare_with_paper: true): nothing to summarize")
+    lines = [f"Numbers of `make reproduce` (rule `summary`: {', '.join(f'`{s}`' for s in scenarios)}, "
+             "from `results/tables/table2_*.csv` and `results/audit/`; ε as 1000·ε).", ""]
+    lines += _headline_table(tables) + [""]
+    lines += ["The paper's claims in our runs (Part 2 of `results/audit/paper_audit.md`; a "
+              "settling claim has one verdict per settling rule):", ""]
+    lines += _claims_table(claims["claims"], scenarios) + [""]
+    if claims.get("comparison"):
+        lines += _comparison_lines(claims["comparison"])
+    lines.append(_audit_sentence(findings, len(claims.get("passed_checks", []))))
+    return "\n".join(lines) + "\n"
+
+
+def write_summary(table_paths: Mapping[str, str | os.PathLike], audit_json: str | os.PathLike,
+                  claims_json: str | os.PathLike, out: str | os.PathLike) -> None:
+    """Read the pipeline's files, :func:`build_summary`, write ``out`` atomically."""
+    tables = {s: pd.read_csv(p) for s, p in table_paths.items()}
+    claims = json.loads(Path(claims_json).read_text(encoding="utf-8"))
+    findings = json.loads(Path(audit_json).read_text(encoding="utf-8"))
+    with atomic_output(out) as tmp:
+        tmp.write_text(build_summary(tables, claims, findings), encoding="utf-8")
+
+
+def summary_of_baselines(config: Mapping, baselines_dir: str | os.PathLike,
+                         paper_dir: str | os.PathLike, workdir: str | os.PathLike,
+                         comparison_run: str | os.PathLike | None = None, *,
+                         calibration: str | os.PathLike | None = None,
+                         probe: str | os.PathLike | None = None) -> str:
+    """The ``results/summary.md`` the pipeline writes when its metrics are the stored
+    baselines (``tests/baselines``).
+
+    The DAG's steps on the same files: Table 2 of each scenario that reproduces the
+    paper's experiment, the audit with the calibration record ``calibration`` and the
+    comparison run ``comparison_run`` (the committed ``docs/comparison_front.csv``, if
+    any) by the audit rule's own :func:`~dascs_repro.audit.runner.audit_files`, then
+    :func:`write_summary`, each file written under ``workdir``. The literal-layout
+    ``probe`` is a simulation the baselines do not hold: without it the audit's files
+    lack its evidence text, which the summary does not quote. The tests compare the
+    README with this; ``dascs-repro docs sync --from-baselines`` writes it without a run.
+    """
+    from dascs_repro.analysis.metrics import read_metrics
+    from dascs_repro.audit.runner import audit_files
+    from dascs_repro.config.resolve import compares_with_paper, context_controllers
+    from dascs_repro.outputs.table2 import build_table2, read_paper_table2, write_table2
+
+    baselines_dir, workdir = Path(baselines_dir), Path(workdir)
+    manifest = json.loads((baselines_dir / "manifest.json").read_text(encoding="utf-8"))
+    paper = read_paper_table2(Path(paper_dir) / "table2.csv")
+    scenarios = [s for s, sc in config["scenarios"].items() if compares_with_paper(sc)]
+    runs, run_configs, tables = {}, {}, {}
+    for s in scenarios:
+        controllers = config["scenarios"][s]["controllers"]
+        runs[s] = {c: read_metrics(baselines_dir / s / f"{c}.csv") for c in controllers}
+        run_configs[s] = {c: manifest["runs"][f"{s}/{c}"]["run_config"] for c in controllers}
+        table = build_table2(runs[s], paper, True)
+        tables[s] = write_table2(table, workdir / f"table2_{s}",
+                                 context_controllers(config, controllers))[0]
+    audit_json, _, claims_json = audit_files(
+        paper_dir, runs, run_configs, manifest["metrics_settings"],
+        [workdir / f for f in ("paper_audit.json", "paper_audit.md", "paper_audit_claims.json")],
+        probe=probe, calibration=calibration, comparison=comparison_run, settings=config)
+    write_summary(tables, audit_json, claims_json, workdir / "summary.md")
+    return (workdir / "summary.md").read_text(encoding="utf-8")
+
+
 def _label(quantity: str) -> str:
     """qe1 -> q_e1, eps1 -> ε1 (as in the paper's Table 2)."""
     if quantity.startswith("qe"):
@@ -44,10 +126,6 @@ def _label(quantity: str) -> str:
     if quantity.startswith("eps"):
         return f"ε{quantity[3:]}"
     return quantity
-
-
-# ----------------------------------------------------------------------------------------
-# results/summary.md
 
 
 def _table_controllers(table: pd.DataFrame) -> tuple[list[str], list[str]]:
@@ -167,36 +245,6 @@ def _audit_sentence(findings: list[Mapping], passed: int) -> str:
             f"It also passes {passed} checks.")
 
 
-def build_summary(tables: Mapping[str, pd.DataFrame], claims: Mapping,
-                  findings: list[Mapping]) -> str:
-    """``results/summary.md`` from its inputs.
-
-    Parameters
-    ----------
-    tables : mapping of scenario to DataFrame
-        Table 2 (``results/tables/table2_{scenario}.csv``) of each scenario that
-        reproduces the paper's experiment, in config order.
-    claims : mapping
-        ``results/audit/paper_audit_claims.json``.
-    findings : list of mapping
-        ``results/audit/paper_audit.json``.
-    """
-    scenarios = list(tables)
-    if not scenarios:
-        raise ValueError("no scenario reproduces the paper's experiment "
-                         "(compare_with_paper: true): nothing to summarize")
-    lines = [f"Numbers of `make reproduce` (rule `summary`: {', '.join(f'`{s}`' for s in scenarios)}, "
-             "from `results/tables/table2_*.csv` and `results/audit/`; ε as 1000·ε).", ""]
-    lines += _headline_table(tables) + [""]
-    lines += ["The paper's claims in our runs (Part 2 of `results/audit/paper_audit.md`; a "
-              "settling claim has one verdict per settling rule):", ""]
-    lines += _claims_table(claims["claims"], scenarios) + [""]
-    if claims.get("comparison"):
-        lines += _comparison_lines(claims["comparison"])
-    lines.append(_audit_sentence(findings, len(claims.get("passed_checks", []))))
-    return "\n".join(lines) + "\n"
-
-
 def _comparison_lines(comparison: Mapping) -> list[str]:
     """The fair comparison's verdicts (Part 4 of the audit): per pair, one row per matched
     gain margin and run of delay margins with the same cells, one column per measure,
@@ -223,55 +271,3 @@ def _comparison_lines(comparison: Mapping) -> list[str]:
         lines += markdown_table([f"{name}: gain margin ≥, delay margin ≥", *measures],
                                 table) + [""]
     return lines
-
-
-def write_summary(table_paths: Mapping[str, str | os.PathLike], audit_json: str | os.PathLike,
-                  claims_json: str | os.PathLike, out: str | os.PathLike) -> None:
-    """Read the pipeline's files, :func:`build_summary`, write ``out`` atomically."""
-    tables = {s: pd.read_csv(p) for s, p in table_paths.items()}
-    claims = json.loads(Path(claims_json).read_text(encoding="utf-8"))
-    findings = json.loads(Path(audit_json).read_text(encoding="utf-8"))
-    with atomic_output(out) as tmp:
-        tmp.write_text(build_summary(tables, claims, findings), encoding="utf-8")
-
-
-def summary_of_baselines(config: Mapping, baselines_dir: str | os.PathLike,
-                         paper_dir: str | os.PathLike, workdir: str | os.PathLike,
-                         comparison_run: str | os.PathLike | None = None, *,
-                         calibration: str | os.PathLike | None = None,
-                         probe: str | os.PathLike | None = None) -> str:
-    """The ``results/summary.md`` the pipeline writes when its metrics are the stored
-    baselines (``tests/baselines``).
-
-    The DAG's steps on the same files: Table 2 of each scenario that reproduces the
-    paper's experiment, the audit with the calibration record ``calibration`` and the
-    comparison run ``comparison_run`` (the committed ``docs/comparison_front.csv``, if
-    any) by the audit rule's own :func:`~dascs_repro.audit.runner.audit_files`, then
-    :func:`write_summary`, each file written under ``workdir``. The literal-layout
-    ``probe`` is a simulation the baselines do not hold: without it the audit's files
-    lack its evidence text, which the summary does not quote. The tests compare the
-    README with this; ``dascs-repro docs sync --from-baselines`` writes it without a run.
-    """
-    from dascs_repro.analysis.metrics import read_metrics
-    from dascs_repro.audit.runner import audit_files
-    from dascs_repro.config.resolve import compares_with_paper, context_controllers
-    from dascs_repro.outputs.table2 import build_table2, read_paper_table2, write_table2
-
-    baselines_dir, workdir = Path(baselines_dir), Path(workdir)
-    manifest = json.loads((baselines_dir / "manifest.json").read_text(encoding="utf-8"))
-    paper = read_paper_table2(Path(paper_dir) / "table2.csv")
-    scenarios = [s for s, sc in config["scenarios"].items() if compares_with_paper(sc)]
-    runs, run_configs, tables = {}, {}, {}
-    for s in scenarios:
-        controllers = config["scenarios"][s]["controllers"]
-        runs[s] = {c: read_metrics(baselines_dir / s / f"{c}.csv") for c in controllers}
-        run_configs[s] = {c: manifest["runs"][f"{s}/{c}"]["run_config"] for c in controllers}
-        table = build_table2(runs[s], paper, True)
-        tables[s] = write_table2(table, workdir / f"table2_{s}",
-                                 context_controllers(config, controllers))[0]
-    audit_json, _, claims_json = audit_files(
-        paper_dir, runs, run_configs, manifest["metrics_settings"],
-        [workdir / f for f in ("paper_audit.json", "paper_audit.md", "paper_audit_claims.json")],
-        probe=probe, calibration=calibration, comparison=comparison_run, settings=config)
-    write_summary(tables, audit_json, claims_json, workdir / "summary.md")
-    return (workdir / "summary.md").read_text(encoding="utf-8")

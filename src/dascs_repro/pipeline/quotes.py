@@ -42,15 +42,6 @@ def quoted_blocks(text: str) -> dict[str, str]:
     return {m["path"]: m["body"] for m in _QUOTE.finditer(text)}
 
 
-def _generated(path: str, root: str | os.PathLike, contents: Mapping[str, str] | None):
-    """The current text of generated ``path``: ``contents[path]`` if given, else the
-    file under ``root``, else None (not generated here)."""
-    if contents and path in contents:
-        return contents[path]
-    file = Path(root) / path
-    return file.read_text(encoding="utf-8") if file.is_file() else None
-
-
 def sync_quotes(text: str, root: str | os.PathLike = ".",
                 contents: Mapping[str, str] | None = None) -> str:
     """``text`` with every quote replaced by the current content of its file under
@@ -142,3 +133,11 @@ def check_docs(root: str | os.PathLike,
                       if not (root / p).is_file() and p not in (contents or {})})
     return missing, stale
 
+
+def _generated(path: str, root: str | os.PathLike, contents: Mapping[str, str] | None):
+    """The current text of generated ``path``: ``contents[path]`` if given, else the
+    file under ``root``, else None (not generated here)."""
+    if contents and path in contents:
+        return contents[path]
+    file = Path(root) / path
+    return file.read_text(encoding="utf-8") if file.is_file() else None

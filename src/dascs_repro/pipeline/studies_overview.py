@@ -31,20 +31,6 @@ def studies_fingerprint(run_configs: Mapping[str, list[dict]]) -> str:
                          json_options={"sort_keys": True, "default": str})
 
 
-def _ratio_by_point(points: pd.DataFrame, column: str) -> pd.Series:
-    ok = points[points["status"] == "ok"]
-    by = ok.pivot(index="point", columns="controller", values=column)
-    if not set(PAIR) <= set(by.columns):
-        return pd.Series(dtype=float)
-    ratio = by[PAIR[0]] / by[PAIR[1]]
-    return ratio[np.isfinite(ratio)]
-
-
-def _varied(points: pd.DataFrame) -> str:
-    keys = [c[len("param:"):] for c in points.columns if c.startswith("param:")]
-    return ", ".join(f"`{k}`" for k in keys)
-
-
 def build_studies_summary(points: Mapping[str, pd.DataFrame], claims: Mapping[str, pd.DataFrame],
                           descriptions: Mapping[str, str], fingerprint: str) -> str:
     """``results/studies/summary.md`` from each study's ``points.csv`` and
@@ -84,16 +70,31 @@ def build_studies_summary(points: Mapping[str, pd.DataFrame], claims: Mapping[st
     return "\n".join(lines) + "\n"
 
 
-def _rule(value) -> str:
-    return "" if value is None or (isinstance(value, float) and math.isnan(value)) else str(value)
-
-
 def write_studies_summary(points_paths: Mapping[str, str | os.PathLike],
                           claims_paths: Mapping[str, str | os.PathLike],
                           descriptions: Mapping[str, str], fingerprint: str,
                           out: str | os.PathLike) -> None:
+    """Read each study's files, :func:`build_studies_summary`, write ``out`` atomically."""
     points = {s: pd.read_csv(p, keep_default_na=True) for s, p in points_paths.items()}
     claims = {s: pd.read_csv(p) for s, p in claims_paths.items()}
     with atomic_output(out) as tmp:
         tmp.write_text(build_studies_summary(points, claims, descriptions, fingerprint),
                        encoding="utf-8")
+
+
+def _ratio_by_point(points: pd.DataFrame, column: str) -> pd.Series:
+    ok = points[points["status"] == "ok"]
+    by = ok.pivot(index="point", columns="controller", values=column)
+    if not set(PAIR) <= set(by.columns):
+        return pd.Series(dtype=float)
+    ratio = by[PAIR[0]] / by[PAIR[1]]
+    return ratio[np.isfinite(ratio)]
+
+
+def _varied(points: pd.DataFrame) -> str:
+    keys = [c[len("param:"):] for c in points.columns if c.startswith("param:")]
+    return ", ".join(f"`{k}`" for k in keys)
+
+
+def _rule(value) -> str:
+    return "" if value is None or (isinstance(value, float) and math.isnan(value)) else str(value)
