@@ -29,7 +29,7 @@ import numpy as np
 
 from dascs_repro.config.overrides import config_for, variant_scenario
 from dascs_repro.config.plugins import contract_problems, output_problems
-from dascs_repro.config.resolve import compares_with_paper
+from dascs_repro.config.resolve import compares_with_paper, controller_names
 from dascs_repro.config.schema_check import check_schema, config_key, did_you_mean, schema, shown
 from dascs_repro.config.study_points import point_values
 from dascs_repro.control.contract import is_external
@@ -147,13 +147,14 @@ def _controller_errors(config):
     except ValueError:  # the schema makes D Hurwitz (omega, zeta > 0), so Q is at fault
         yield (f"config key `controllers.common.lyapunov_Q` = {shown(common['lyapunov_Q'])}: "
                "must be a symmetric positive definite 2x2 matrix (Q of eq. 24)")
-    for name, block in controllers.items():
-        if name != "common" and block["type"] in ("pid", "pid_feedforward"):
+    for name in controller_names(config):
+        block = controllers[name]
+        if block["type"] in ("pid", "pid_feedforward"):
             for key in ("kp", "ki", "kd"):
                 if key not in block:
                     yield (f"config key `controllers.{name}.{key}` is missing: required for a "
                            f"controller of type {block['type']}, a finite number >= 0")
-        if name == "common" or not block["type"].startswith("dascs"):
+        if not block["type"].startswith("dascs"):
             continue
         for key in ("alpha", "beta"):
             where = f"controllers.{name}.{key}"
@@ -168,8 +169,8 @@ def _controller_errors(config):
 
 def _external(config) -> list[str]:
     """Names of the controllers of one's own (``type: python:...``)."""
-    return [name for name, block in config["controllers"].items()
-            if name != "common" and is_external(block["type"])]
+    return [name for name in controller_names(config)
+            if is_external(config["controllers"][name]["type"])]
 
 
 def _entry(config, name: str) -> tuple[str, dict]:
@@ -281,7 +282,7 @@ def _duration_errors(where: str, sc: dict):
 
 def _scenario_controller_errors(config, where: str, sc: dict):
     """The scenario's controllers must be entries of ``controllers``."""
-    known = [c for c in config["controllers"] if c != "common"]
+    known = controller_names(config)
     for c in sc["controllers"]:
         if c not in known:
             yield (f"config key `{where}.controllers` names {c!r}{did_you_mean(c, known)}: "
@@ -362,7 +363,7 @@ def _study_errors(config, name: str, spec: dict, step_controllers: bool):
         yield (f"config key `{where}.base` = {spec['base']!r}{did_you_mean(spec['base'], known)}"
                f": must name a scenario of `scenarios` (known: {', '.join(known)})")
         return
-    controllers = [c for c in config["controllers"] if c != "common"]
+    controllers = controller_names(config)
     for c in spec.get("controllers", []):
         if c not in controllers:
             yield (f"config key `{where}.controllers` names {c!r}{did_you_mean(c, controllers)}: "

@@ -1,7 +1,8 @@
 """The workflow's machinery: the config gate (``gate``), cluster resources
 (``resources``), code fingerprints per layer (``fingerprints``), the baseline comparison
-(``baselines``), the front page's numbers (``summary``) and workflow copies for tests
-(``workflow_copy``).
+(``baselines``), workflow copies for tests (``workflow_copy``), and the generated front
+page (``front_page``), studies' overview (``studies_overview``) and their quotes in the
+docs (``quotes``).
 
 May import: config, run, analysis, outputs, audit, studies, search (every layer below).
 """
