@@ -24,6 +24,7 @@ dependencies:
       - ConfigArgParse==1.10.2
       - connection_pool==0.0.3
       - contourpy==1.3.3
+      - control==0.10.2
       - coverage==7.18.0
       - cycler==0.12.1
       - dask==2026.11.0
@@ -83,6 +84,7 @@ dependencies:
       - rpds-py==2026.9.1
       - scipy==1.17.1
       - setproctitle==1.3.8
+      - slycot==0.7.1
       - smart_open==7.7.1
       - smmap==5.0.3
       - snakemake==9.27.1
