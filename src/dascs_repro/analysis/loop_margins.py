@@ -32,7 +32,10 @@ __all__ = ["pid_controller", "sampled_loop", "first_order_lag", "loop_at_a_time"
 #: Bisection: relative width at which a simultaneous margin is taken as found.
 BISECTION_TOLERANCE = 1e-4
 #: Frequencies of the classical margins' response (its crossings are interpolated).
-N_FREQUENCIES = 4000
+N_FREQUENCIES = 1000
+#: Frequencies of the disk margins (a minimum over them: 75 a decade resolve the
+#: lightest-damped mode, zeta ~ 0.2, to ~0.1 %).
+N_DISK_FREQUENCIES = 300
 #: Largest simultaneous gain margin searched; beyond it the margin is reported infinite.
 MAX_GAIN_MARGIN = 1e3
 
@@ -128,7 +131,7 @@ def frequencies(sample_period: float, n_frequencies: int = N_FREQUENCIES) -> np.
     return np.logspace(np.log10(nyquist) - 4, np.log10(nyquist), n_frequencies)
 
 
-def disk_margins(loop: ct.StateSpace, n_frequencies: int = 400) -> dict:
+def disk_margins(loop: ct.StateSpace, n_frequencies: int = N_DISK_FREQUENCIES) -> dict:
     """Balanced (skew 0) disk margins, python-control's :func:`control.disk_margins`,
     on :func:`frequencies`.
 

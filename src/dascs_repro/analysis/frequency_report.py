@@ -1,0 +1,142 @@
+"""The frequency-domain check of a scenario (issue 36, item 5), as one JSON-ready dict.
+
+The plant is linearised at poses along the scenario's circle, with and without its
+payload (:mod:`dascs_repro.model.linearization`); for each operating condition the
+report gives the leg-space modes, the RGA of G at the loops' crossover
+(:mod:`dascs_repro.analysis.frequency`) and, for each fixed-gain controller, the margins
+of its sampled loop (:mod:`dascs_repro.analysis.loop_margins`). Infinite margins are
+written as None (JSON has no infinity).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from dascs_repro.analysis.frequency import frequency_matrix, modes, rga
+from dascs_repro.analysis.loop_margins import (
+    classical_margins,
+    disk_margins,
+    loop_at_a_time,
+    pid_controller,
+    sampled_loop,
+    simultaneous_gain_margin,
+    simultaneous_lag_margin,
+)
+from dascs_repro.config.resolve import run_config
+from dascs_repro.model.geometry import geometry_from_config
+from dascs_repro.model.linearization import LegSpaceModel, circle_poses, linearize
+
+__all__ = ["FIXED_GAIN_TYPES", "operating_conditions", "controller_margins",
+           "frequency_report"]
+
+#: Controller types whose loop is a fixed-gain PID on (q, q') (PID_FF adds a
+#: feedforward outside the loop).
+FIXED_GAIN_TYPES = ("pid", "pid_feedforward")
+
+
+def operating_conditions(rc: dict, n_poses: int) -> list[LegSpaceModel]:
+    """The plant of a resolved run config ``rc`` linearised at ``n_poses`` poses of its
+    circle, each without and then with its payload: 2 n_poses models."""
+    geometry = geometry_from_config(rc["plant"]["geometry"])
+    return [linearize(geometry, rc["plant"], pose, payload)
+            for pose in circle_poses(rc["trajectory"], n_poses)
+            for payload in (None, rc["payload"])]
+
+
+def controller_margins(models: list[LegSpaceModel], gains: dict, sample_period: float
+                       ) -> list[dict]:
+    """Each condition's margins of the PID ``gains`` (kp, ki, kd) sampled at T_s (s).
+
+    Per condition: the loop-at-a-time classical and disk margins (the least over the six
+    legs, with the leg), the multiloop disk margins, and the simultaneous gain and lag
+    margins (all six actuators at once, as the time-domain margins are measured).
+    """
+    controller = pid_controller(gains["kp"], gains["ki"], gains["kd"], sample_period)
+    rows = []
+    for model in models:
+        loop = sampled_loop(model, controller)
+        legs = [loop_at_a_time(loop, leg) for leg in range(6)]
+        rows.append({**_condition(model),
+                     "loop_at_a_time": _least([classical_margins(L) for L in legs]),
+                     "loop_at_a_time_disk": _least([disk_margins(L) for L in legs]),
+                     "multiloop_disk": disk_margins(loop),
+                     "simultaneous_gain_margin": simultaneous_gain_margin(loop),
+                     "simultaneous_lag_margin_s": simultaneous_lag_margin(model, controller)})
+    return rows
+
+
+def frequency_report(config: dict, scenario: str = "paper", n_poses: int = 4) -> dict:
+    """The frequency-domain check of ``scenario`` for every fixed-gain controller of the
+    config.
+
+    Parameters
+    ----------
+    config : dict
+        The validated config.
+    scenario : str
+        Its plant (with the scenario's overrides), circle, payload and T_s.
+    n_poses : int
+        Poses along one period of the circle, the first at t = 0.
+
+    Returns
+    -------
+    dict
+        ``scenario``, ``sample_period_s``; ``modal_table``: per condition (pose,
+        payload_kg) the modes of :func:`~dascs_repro.analysis.frequency.modes`;
+        ``margins``: controller -> per condition (:func:`controller_margins`);
+        ``rga``: per condition, |RGA| of G at the first fixed-gain controller's
+        loop-at-a-time crossover (rad/s). All JSON-serialisable.
+    """
+    names = [n for n, c in config["controllers"].items()
+             if isinstance(c, dict) and c.get("type") in FIXED_GAIN_TYPES]
+    rc = run_config(config, scenario, names[0])
+    ts = float(rc["sample_period"])
+    models = operating_conditions(rc, n_poses)
+    margins = {name: controller_margins(models, run_config(config, scenario, name)
+                                        ["controller_config"], ts) for name in names}
+    crossovers = [row["loop_at_a_time"]["crossover_rad_s"] for row in margins[names[0]]]
+    return _json({
+        "scenario": scenario, "sample_period_s": ts,
+        "modal_table": [{**_condition(m), **_modes_row(m)} for m in models],
+        "margins": margins,
+        "rga": [{**_condition(m), "controller": names[0], "frequency_rad_s": w,
+                 "abs_rga": np.abs(rga(frequency_matrix(m, [w])[0]))}
+                for m, w in zip(models, crossovers)],
+    })
+
+
+def _condition(model: LegSpaceModel) -> dict:
+    return {"pose": model.pose, "payload_kg": model.payload_mass}
+
+
+def _modes_row(model: LegSpaceModel) -> dict:
+    table = modes(model)
+    del table["shapes"]
+    return table
+
+
+def _least(per_leg: list[dict]) -> dict:
+    """Each margin's least value over the legs, with the (1-based) leg where it is, and
+    the crossover of the least delay margin (if the margins are classical)."""
+    out = {}
+    for key in per_leg[0]:
+        if key.endswith("_margin") or key.endswith("_margin_s") or key.endswith("_deg"):
+            values = [row[key] for row in per_leg]
+            leg = int(np.argmin(values))
+            out[key], out[f"{key}_leg"] = values[leg], leg + 1
+    if "crossover_rad_s" in per_leg[0]:
+        out["crossover_rad_s"] = per_leg[out["delay_margin_s_leg"] - 1]["crossover_rad_s"]
+    return out
+
+
+def _json(value):
+    """Numpy arrays and scalars as lists and floats, infinities as None, recursively."""
+    if isinstance(value, dict):
+        return {k: _json(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple, np.ndarray)):
+        return [_json(v) for v in value]
+    if isinstance(value, (float, np.floating)):
+        return float(value) if np.isfinite(value) else None
+    if isinstance(value, np.integer):
+        return int(value)
+    return value
