@@ -43,7 +43,8 @@ __all__ = ["LegSpaceModel", "linearize", "circle_poses"]
 #: the error is O(step^2).
 NULL_SPACE_STEP = 1e-6
 #: Central-difference step of the static forces over the pose (m or rad), larger than
-#: the statics' own gradient step so that its rounding (~1e-10 N) stays below 1e-4 N/m.
+#: the statics' own gradient step so that its rounding (~1e-8 N) stays near 1e-4 N/m;
+#: the truncation error is ~1e-3 N/m (forces that vary over 0.1 m), on entries of 1e2.
 STIFFNESS_STEP = 1e-4
 
 
