@@ -71,7 +71,8 @@ def first_order_lag(time_constant: float, sample_period: float) -> ct.StateSpace
 
 
 def sampled_loop(model: LegSpaceModel, controller: ct.StateSpace,
-                 actuator: ct.StateSpace | None = None) -> ct.StateSpace:
+                 actuator: ct.StateSpace | None = None,
+                 plant: ct.StateSpace | None = None) -> ct.StateSpace:
     """L(z) = C(z) G_d(z) [A(z)], broken at the actuators' input, 6 x 6.
 
     Parameters
@@ -82,8 +83,13 @@ def sampled_loop(model: LegSpaceModel, controller: ct.StateSpace,
     actuator : control.StateSpace, optional
         Discrete 6 x 6 between the command and the legs (:func:`first_order_lag`, a
         delay); None: ideal actuators.
+    plant : control.StateSpace, optional
+        G_d, discrete at T_s, 6 inputs, 12 outputs (q, q'), e.g. the solver's
+        (:func:`~dascs_repro.analysis.solver_step.generalized_alpha_plant`); None: G
+        ZOH-discretised at T_s.
     """
-    plant = ct.sample_system(plant_system(model, rates=True), controller.dt, method="zoh")
+    if plant is None:
+        plant = ct.sample_system(plant_system(model, rates=True), controller.dt, method="zoh")
     loop = controller * plant
     return loop if actuator is None else loop * actuator
 
@@ -158,13 +164,14 @@ def simultaneous_gain_margin(loop: ct.StateSpace) -> float:
 
 
 def simultaneous_lag_margin(model: LegSpaceModel, controller: ct.StateSpace,
-                            largest: float = 0.1) -> float:
+                            largest: float = 0.1, plant: ct.StateSpace | None = None) -> float:
     """The actuator time constant tau (s) at which the loop with :func:`first_order_lag`
-    on all six legs loses stability (by bisection up to ``largest``); what the
-    time-domain "delay margin" (``plant.actuator_time_constant``) measures."""
+    on all six legs loses stability (by bisection up to ``largest``; ``plant`` as
+    :func:`sampled_loop` takes it); what the time-domain "delay margin"
+    (``plant.actuator_time_constant``) measures."""
     ts = controller.dt
     return _bisect(lambda tau: _stable(sampled_loop(model, controller,
-                                                    first_order_lag(tau, ts))),
+                                                    first_order_lag(tau, ts), plant)),
                    ts * 1e-3, largest)
 
 

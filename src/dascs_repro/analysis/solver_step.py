@@ -1,0 +1,75 @@
+"""The linearised plant as the project's solver steps it: generalized-alpha at one solver
+step per sample, instead of the exact zero-order hold.
+
+Exudyn's implicit generalized-alpha (Arnold & Bruels 2007), with the force set in the
+pre-step and held over the step, maps the state x_n = (q, q', a, q'') (a the algorithmic
+acceleration) by
+
+    M q''_n+1 + D q'_n+1 + K q_n+1 = F_n,
+    (1 - alpha_m) a_n+1 + alpha_m a_n = (1 - alpha_f) q''_n+1 + alpha_f q''_n,
+    q_n+1 = q_n + h q'_n + h^2 ((1/2 - beta) a_n + beta a_n+1),
+    q'_n+1 = q'_n + h ((1 - gamma) a_n + gamma a_n+1),
+
+with alpha_m = (2 rho - 1)/(rho + 1), alpha_f = rho/(rho + 1), gamma = 1/2 + alpha_f -
+alpha_m, beta = (gamma + 1/2)^2 / 4 for the spectral radius rho_inf. On a point mass in
+Exudyn 1.13.6 this reproduces the solver's positions and velocities to the last printed
+digit (tests/analysis/test_solver_step.py). It responds later than the exact hold: one
+step after a force step a mass has moved half as far, which lowers a stiff loop's
+margins (issue 36: up to 21 % in gain margin, x2.6 in lag margin on one modal mass).
+"""
+
+from __future__ import annotations
+
+import control as ct
+import numpy as np
+
+from dascs_repro.model.linearization import LegSpaceModel
+
+__all__ = ["generalized_alpha_parameters", "generalized_alpha_plant"]
+
+
+def generalized_alpha_parameters(spectral_radius: float) -> dict:
+    """alpha_m, alpha_f, gamma, beta of the generalized-alpha method for rho_inf."""
+    rho = float(spectral_radius)
+    alpha_m, alpha_f = (2 * rho - 1) / (rho + 1), rho / (rho + 1)
+    gamma = 0.5 + alpha_f - alpha_m
+    return {"alpha_m": alpha_m, "alpha_f": alpha_f, "gamma": gamma,
+            "beta": 0.25 * (gamma + 0.5) ** 2}
+
+
+def generalized_alpha_plant(model: LegSpaceModel, step: float, spectral_radius: float
+                            ) -> ct.StateSpace:
+    """The leg-space plant stepped by generalized-alpha at ``step`` (s), one step a
+    sample.
+
+    Parameters
+    ----------
+    model : LegSpaceModel
+    step : float
+        h = T_s, s.
+    spectral_radius : float
+        rho_inf (``solver.spectral_radius``).
+
+    Returns
+    -------
+    control.StateSpace
+        Discrete (dt = h), 24 states (q, q', a, q''), 6 inputs (the leg forces held over
+        the step, N), 12 outputs (q, q' at the start of the step: m, m/s), as
+        :func:`~dascs_repro.analysis.loop_margins.sampled_loop` takes it.
+    """
+    p = generalized_alpha_parameters(spectral_radius)
+    h, eye, zero = step, np.eye(6), np.zeros((6, 6))
+    # a_n+1 = c1 q''_n+1 + (c3 a_n + c2 q''_n)
+    c1, c2, c3 = (np.array([1 - p["alpha_f"], p["alpha_f"], -p["alpha_m"]]) / (1 - p["alpha_m"]))
+    a_next = np.hstack([zero, zero, c3 * eye, c2 * eye])
+    # q_n+1 and q'_n+1 from the state, and their coefficients on q''_n+1
+    q_next = np.hstack([eye, h * eye, h * h * (0.5 - p["beta"]) * eye, zero]) + h * h * p["beta"] * a_next
+    v_next = np.hstack([zero, eye, h * (1 - p["gamma"]) * eye, zero]) + h * p["gamma"] * a_next
+    q_acc, v_acc = h * h * p["beta"] * c1, h * p["gamma"] * c1
+    solve = np.linalg.inv(model.mass + v_acc * model.damping + q_acc * model.stiffness)
+    acc_state = -solve @ (model.damping @ v_next + model.stiffness @ q_next)
+    a = np.vstack([q_next + q_acc * acc_state, v_next + v_acc * acc_state,
+                   a_next + c1 * acc_state, acc_state])
+    b = np.vstack([q_acc * solve, v_acc * solve, c1 * solve, solve])
+    c = np.hstack([np.eye(12), np.zeros((12, 12))])
+    return ct.ss(a, b, c, np.zeros((12, 6)), step)
