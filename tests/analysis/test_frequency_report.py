@@ -24,7 +24,8 @@ def test_the_report_is_json_and_covers_every_fixed_gain_controller(report):
     for rows in report["margins"].values():
         assert [set(row) for row in rows] == [set(rows[0])] * 2
         assert {"loop_at_a_time", "loop_at_a_time_disk", "multiloop_disk",
-                "simultaneous_gain_margin", "simultaneous_lag_margin_s"} <= set(rows[0])
+                "simultaneous_gain_margin", "simultaneous_lag_margin_s",
+                "solver_step"} <= set(rows[0])
 
 
 def test_the_simultaneous_gain_margin_is_that_of_the_lightest_mode(config, report):
@@ -36,6 +37,20 @@ def test_the_simultaneous_gain_margin_is_that_of_the_lightest_mode(config, repor
     for name, rows in report["margins"].items():
         closed_form = 2 * lightest / (config["controllers"][name]["kd"] * 0.001)
         assert rows[0]["simultaneous_gain_margin"] == pytest.approx(closed_form, rel=1e-3)
+
+
+def test_the_solvers_step_lowers_every_margin(report):
+    """Generalized-alpha responds later than the exact hold (analysis.solver_step)."""
+    for rows in report["margins"].values():
+        for row in rows:
+            for key in ("simultaneous_gain_margin", "simultaneous_lag_margin_s"):
+                assert row["solver_step"][key] < row[key]
+
+
+def test_a_solver_step_other_than_the_sample_period_is_refused(config):
+    changed = {**config, "solver": {**config["solver"], "step": 0.0005}}
+    with pytest.raises(ValueError, match="one solver step a sample: solver.step = 0.0005 s"):
+        frequency_report(changed, "paper", n_poses=1)
 
 
 def test_the_rga_at_crossover_is_far_from_diagonal(report):

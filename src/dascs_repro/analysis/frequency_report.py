@@ -4,8 +4,10 @@ The plant is linearised at poses along the scenario's circle, with and without i
 payload (:mod:`dascs_repro.model.linearization`); for each operating condition the
 report gives the leg-space modes, the RGA of G at the loops' crossover
 (:mod:`dascs_repro.analysis.frequency`) and, for each fixed-gain controller, the margins
-of its sampled loop (:mod:`dascs_repro.analysis.loop_margins`). Infinite margins are
-written as None (JSON has no infinity).
+of its sampled loop (:mod:`dascs_repro.analysis.loop_margins`), with the plant held
+exactly over each sample and as the solver steps it
+(:mod:`dascs_repro.analysis.solver_step`). Infinite margins are written as None (JSON
+has no infinity).
 """
 
 from __future__ import annotations
@@ -22,6 +24,7 @@ from dascs_repro.analysis.loop_margins import (
     simultaneous_gain_margin,
     simultaneous_lag_margin,
 )
+from dascs_repro.analysis.solver_step import generalized_alpha_plant
 from dascs_repro.config.resolve import run_config
 from dascs_repro.model.geometry import geometry_from_config
 from dascs_repro.model.linearization import LegSpaceModel, circle_poses, linearize
@@ -43,25 +46,34 @@ def operating_conditions(rc: dict, n_poses: int) -> list[LegSpaceModel]:
             for payload in (None, rc["payload"])]
 
 
-def controller_margins(models: list[LegSpaceModel], gains: dict, sample_period: float
-                       ) -> list[dict]:
+def controller_margins(models: list[LegSpaceModel], gains: dict, sample_period: float,
+                       spectral_radius: float) -> list[dict]:
     """Each condition's margins of the PID ``gains`` (kp, ki, kd) sampled at T_s (s).
 
-    Per condition: the loop-at-a-time classical and disk margins (the least over the six
-    legs, with the leg), the multiloop disk margins, and the simultaneous gain and lag
-    margins (all six actuators at once, as the time-domain margins are measured).
+    Per condition, with the plant held exactly over each sample (zero-order hold): the
+    loop-at-a-time classical and disk margins (the least over the six legs, with the
+    leg), the multiloop disk margins, and the simultaneous gain and lag margins (all six
+    actuators at once, as the time-domain margins are measured); and under
+    ``solver_step`` the simultaneous ones with the plant stepped as the solver steps it
+    (generalized-alpha, ``spectral_radius``, one step a sample).
     """
     controller = pid_controller(gains["kp"], gains["ki"], gains["kd"], sample_period)
     rows = []
     for model in models:
         loop = sampled_loop(model, controller)
         legs = [loop_at_a_time(loop, leg) for leg in range(6)]
+        stepped = generalized_alpha_plant(model, sample_period, spectral_radius)
         rows.append({**_condition(model),
                      "loop_at_a_time": _least([classical_margins(L) for L in legs]),
                      "loop_at_a_time_disk": _least([disk_margins(L) for L in legs]),
                      "multiloop_disk": disk_margins(loop),
                      "simultaneous_gain_margin": simultaneous_gain_margin(loop),
-                     "simultaneous_lag_margin_s": simultaneous_lag_margin(model, controller)})
+                     "simultaneous_lag_margin_s": simultaneous_lag_margin(model, controller),
+                     "solver_step": {
+                         "simultaneous_gain_margin": simultaneous_gain_margin(
+                             sampled_loop(model, controller, plant=stepped)),
+                         "simultaneous_lag_margin_s": simultaneous_lag_margin(
+                             model, controller, plant=stepped)}})
     return rows
 
 
@@ -72,7 +84,7 @@ def frequency_report(config: dict, scenario: str = "paper", n_poses: int = 4) ->
     Parameters
     ----------
     config : dict
-        The validated config.
+        The validated config; its solver takes one step a sample (else ValueError).
     scenario : str
         Its plant (with the scenario's overrides), circle, payload and T_s.
     n_poses : int
@@ -91,9 +103,14 @@ def frequency_report(config: dict, scenario: str = "paper", n_poses: int = 4) ->
              if isinstance(c, dict) and c.get("type") in FIXED_GAIN_TYPES]
     rc = run_config(config, scenario, names[0])
     ts = float(rc["sample_period"])
+    if not np.isclose(rc["solver"]["step"], ts, rtol=1e-12, atol=0):
+        raise ValueError(f"the frequency-domain check models one solver step a sample: "
+                         f"solver.step = {rc['solver']['step']} s, scenarios.{scenario}"
+                         f".sample_period = {ts} s")
     models = operating_conditions(rc, n_poses)
     margins = {name: controller_margins(models, run_config(config, scenario, name)
-                                        ["controller_config"], ts) for name in names}
+                                        ["controller_config"], ts,
+                                        rc["solver"]["spectral_radius"]) for name in names}
     crossovers = [row["loop_at_a_time"]["crossover_rad_s"] for row in margins[names[0]]]
     return _json({
         "scenario": scenario, "sample_period_s": ts,
