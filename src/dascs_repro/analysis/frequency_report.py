@@ -21,8 +21,7 @@ from dascs_repro.analysis.loop_margins import (
     loop_at_a_time,
     pid_controller,
     sampled_loop,
-    simultaneous_gain_margin,
-    simultaneous_lag_margin,
+    simultaneous_margins,
 )
 from dascs_repro.analysis.solver_step import generalized_alpha_plant
 from dascs_repro.config.resolve import run_config
@@ -67,13 +66,8 @@ def controller_margins(models: list[LegSpaceModel], gains: dict, sample_period: 
                      "loop_at_a_time": _least([classical_margins(L) for L in legs]),
                      "loop_at_a_time_disk": _least([disk_margins(L) for L in legs]),
                      "multiloop_disk": disk_margins(loop),
-                     "simultaneous_gain_margin": simultaneous_gain_margin(loop),
-                     "simultaneous_lag_margin_s": simultaneous_lag_margin(model, controller),
-                     "solver_step": {
-                         "simultaneous_gain_margin": simultaneous_gain_margin(
-                             sampled_loop(model, controller, plant=stepped)),
-                         "simultaneous_lag_margin_s": simultaneous_lag_margin(
-                             model, controller, plant=stepped)}})
+                     **simultaneous_margins(model, controller),
+                     "solver_step": simultaneous_margins(model, controller, stepped)})
     return rows
 
 

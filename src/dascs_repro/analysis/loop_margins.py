@@ -27,7 +27,7 @@ from dascs_repro.model.linearization import LegSpaceModel
 
 __all__ = ["pid_controller", "sampled_loop", "first_order_lag", "loop_at_a_time",
            "classical_margins", "frequencies", "disk_margins", "simultaneous_gain_margin",
-           "simultaneous_lag_margin"]
+           "simultaneous_lag_margin", "simultaneous_margins"]
 
 #: Bisection: relative width at which a simultaneous margin is taken as found.
 BISECTION_TOLERANCE = 1e-4
@@ -173,6 +173,15 @@ def simultaneous_lag_margin(model: LegSpaceModel, controller: ct.StateSpace,
     return _bisect(lambda tau: _stable(sampled_loop(model, controller,
                                                     first_order_lag(tau, ts), plant)),
                    ts * 1e-3, largest)
+
+
+def simultaneous_margins(model: LegSpaceModel, controller: ct.StateSpace,
+                         plant: ct.StateSpace | None = None) -> dict:
+    """:func:`simultaneous_gain_margin` and :func:`simultaneous_lag_margin` (s) of the
+    loop of :func:`sampled_loop` (``plant`` as it takes it)."""
+    return {"simultaneous_gain_margin": simultaneous_gain_margin(
+                sampled_loop(model, controller, plant=plant)),
+            "simultaneous_lag_margin_s": simultaneous_lag_margin(model, controller, plant=plant)}
 
 
 def _stable(loop: ct.StateSpace) -> bool:
