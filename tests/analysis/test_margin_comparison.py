@@ -48,7 +48,8 @@ def test_the_solvers_lag_margins_agree_or_the_payload_rescued_the_run(compared):
     for key, row in compared.items():
         lag = row["solver_step"]["simultaneous_lag_margin_s"]
         if key == ("PID", "4"):
-            assert lag["without_payload"] < row["time_domain"]["delay_margin_s"] < lag["with_payload"]
+            credited = row["time_domain"]["delay_margin_s"]
+            assert lag["without_payload"] < credited < lag["with_payload"]
         else:
             assert abs(lag["ratio"] - 1) <= TOLERANCE, key
 

@@ -73,7 +73,8 @@ def test_stiffness_is_the_hessian_of_gravity_in_leg_coordinates(config, geometry
     q0, h = leg_lengths(geometry, start.pose), 1e-4
 
     def energy(q):
-        return potential_energy(geometry, config["plant"], forward_kinematics(geometry, q, start.pose))
+        pose = forward_kinematics(geometry, q, start.pose)
+        return potential_energy(geometry, config["plant"], pose)
 
     steps = h * np.eye(6)
     hessian = np.array([[(energy(q0 + a + b) - energy(q0 + a - b) - energy(q0 - a + b)

@@ -59,17 +59,19 @@ def generalized_alpha_plant(model: LegSpaceModel, step: float, spectral_radius: 
     """
     p = generalized_alpha_parameters(spectral_radius)
     h, eye, zero = step, np.eye(6), np.zeros((6, 6))
-    # a_n+1 = c1 q''_n+1 + (c3 a_n + c2 q''_n)
-    c1, c2, c3 = (np.array([1 - p["alpha_f"], p["alpha_f"], -p["alpha_m"]]) / (1 - p["alpha_m"]))
-    a_next = np.hstack([zero, zero, c3 * eye, c2 * eye])
-    # q_n+1 and q'_n+1 from the state, and their coefficients on q''_n+1
-    q_next = np.hstack([eye, h * eye, h * h * (0.5 - p["beta"]) * eye, zero]) + h * h * p["beta"] * a_next
-    v_next = np.hstack([zero, eye, h * (1 - p["gamma"]) * eye, zero]) + h * p["gamma"] * a_next
-    q_acc, v_acc = h * h * p["beta"] * c1, h * p["gamma"] * c1
+    alpha_m, alpha_f, gamma, beta = p["alpha_m"], p["alpha_f"], p["gamma"], p["beta"]
+    # a_n+1 = c1 q''_n+1 + a_rest x_n
+    c1 = (1 - alpha_f) / (1 - alpha_m)
+    a_rest = np.hstack([zero, zero, -alpha_m * eye, alpha_f * eye]) / (1 - alpha_m)
+    # q_n+1 = q_acc q''_n+1 + q_rest x_n, likewise q'_n+1
+    q_acc, v_acc = h * h * beta * c1, h * gamma * c1
+    q_rest = np.hstack([eye, h * eye, h * h * (0.5 - beta) * eye, zero]) + h * h * beta * a_rest
+    v_rest = np.hstack([zero, eye, h * (1 - gamma) * eye, zero]) + h * gamma * a_rest
+    # M q''_n+1 + D q'_n+1 + K q_n+1 = F_n solved for q''_n+1 = acc_state x_n + solve F_n
     solve = np.linalg.inv(model.mass + v_acc * model.damping + q_acc * model.stiffness)
-    acc_state = -solve @ (model.damping @ v_next + model.stiffness @ q_next)
-    a = np.vstack([q_next + q_acc * acc_state, v_next + v_acc * acc_state,
-                   a_next + c1 * acc_state, acc_state])
+    acc_state = -solve @ (model.damping @ v_rest + model.stiffness @ q_rest)
+    a = np.vstack([q_rest + q_acc * acc_state, v_rest + v_acc * acc_state,
+                   a_rest + c1 * acc_state, acc_state])
     b = np.vstack([q_acc * solve, v_acc * solve, c1 * solve, solve])
     c = np.hstack([np.eye(12), np.zeros((12, 12))])
     return ct.ss(a, b, c, np.zeros((12, 6)), step)
