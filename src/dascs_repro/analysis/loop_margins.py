@@ -14,7 +14,9 @@ C(z) = kp + ki (T_s/2)(z + 1)/(z - 1) on q and kd on q'. The loop broken at the
 actuators is L(z) = C(z) G_d(z), 6 x 6, closed with negative feedback.
 
 Exact zero-order hold differs from the project's runs, whose generalized-alpha solver
-takes one step per sample (issue 36: up to 21 % in gain margin on one modal mass).
+takes one step per sample (issue 36: up to 21 % in gain margin on one modal mass); pass
+:func:`~dascs_repro.analysis.solver_step.generalized_alpha_plant` as ``plant`` for the
+loop the runs close.
 """
 
 from __future__ import annotations
@@ -33,8 +35,8 @@ __all__ = ["pid_controller", "sampled_loop", "first_order_lag", "loop_at_a_time"
 BISECTION_TOLERANCE = 1e-4
 #: Frequencies of the classical margins' response (its crossings are interpolated).
 N_FREQUENCIES = 1000
-#: Frequencies of the disk margins (a minimum over them: 75 a decade resolve the
-#: lightest-damped mode, zeta ~ 0.2, to ~0.1 %).
+#: Frequencies of the disk margins, a minimum over them (300 and 400 give the config's
+#: PID the same margins to 0.1 %).
 N_DISK_FREQUENCIES = 300
 #: Largest simultaneous gain margin searched; beyond it the margin is reported infinite.
 MAX_GAIN_MARGIN = 1e3
