@@ -2,7 +2,12 @@
 effort (``effort_metrics``), a run measured from its files and study batches simulated
 and measured (``measure``), probe runs whose failure is the finding (``probe``), and the
 fair comparison's fronts and matched margins (``fronts``) and its verdicts as claims
-(``comparison_claims``).
+(``comparison_claims``); the frequency domain as an independent check of the margins:
+the leg-space transfer matrix, its modes and RGA (``frequency``), the plant as the
+solver steps it (``solver_step``), the sampled fixed-gain loop's margins
+(``loop_margins``), the report over poses and payloads (``frequency_report``) and its
+comparison with the time-domain margins of the committed comparison
+(``margin_comparison``).
 
 May import: run (and what it imports).
 """

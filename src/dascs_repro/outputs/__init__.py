@@ -1,6 +1,7 @@
 """What a reader sees: Table 2 beside the paper's (``table2``), Figures 8-14
 (``paper_figures``) and their plot style (``plotstyle``), the mechanism (``mechanism``)
-and the fair comparison's fronts (``comparison_figure``).
+the fair comparison's fronts (``comparison_figure``) and the legs' coupling in the
+frequency domain (``coupling_figure``).
 
 May import: analysis.
 """
