@@ -19,7 +19,7 @@ EXECUTOR ?= local
 WORKERS  ?= 2
 SEARCH  = --executor $(EXECUTOR) --workers $(WORKERS)
 
-.PHONY: reproduce test lint baselines-check baselines-update benchmark report tune calibrate calibrate-drives calibration-margin compare margins studies study studies-list docs docs-check clean cluster-test mutation
+.PHONY: reproduce test test-acceptance lint baselines-check baselines-update benchmark report tune calibrate calibrate-drives calibration-margin compare margins studies study studies-list docs docs-check clean cluster-test mutation
 
 # Measured on fresh clones (2 shared cores, pip's cache warm): 33 s idle, 62 s busy.
 $(STAMP): requirements.lock pyproject.toml
@@ -69,9 +69,13 @@ report: reproduce
 
 # Writes nothing inside the repository (besides the venv): the workflow tests run in
 # temporary copies, pytest keeps no cache and Python (here and in every subprocess) no
-# bytecode.
+# bytecode. `make test` leaves out the tests marked `acceptance` (pyproject.toml: the
+# long end-to-end checks); `make test-acceptance` runs them; CI runs both.
 test: $(STAMP)
 	PYTHONDONTWRITEBYTECODE=1 $(BIN)/python -m pytest -p no:cacheprovider
+
+test-acceptance: $(STAMP)
+	PYTHONDONTWRITEBYTECODE=1 $(BIN)/python -m pytest -p no:cacheprovider -m acceptance
 
 # A real one-node SLURM from Debian's packages (needs root), a small study through
 # `--executor slurm` compared byte for byte with the local run, and a failing job; about

@@ -25,7 +25,7 @@ $defs:
               description: "DASCS alpha, 1/s; required for dascs (> 0) and dascs_ablation (>= 0)"}
       beta: {$ref: "#/$defs/nonnegative",
              description: "DASCS beta, m/s; required for dascs (> 0) and dascs_ablation (>= 0)"}
-      coupling_reading: {enum: [consistent, literal],
+      coupling_reading: {enum: [consistent, literal], default: consistent,
                          description: "optional, DASCS: reading of eq. (13); see config.yaml"}
       kp: {$ref: "#/$defs/nonnegative", description: "PID proportional gain, N/m; required for pid and pid_feedforward"}
       ki: {$ref: "#/$defs/nonnegative", description: "PID integral gain, N/(m s); required for pid and pid_feedforward"}
@@ -165,12 +165,14 @@ properties:
           Optional. The force each drive applies over the force commanded (eq. 15): an
           actuator gain error, and the factor a gain margin is measured by. Absent or
           null: 1 (exact drives, the paper).
+        default: null
         anyOf: [{type: "null"}, {$ref: "#/$defs/positive"}]
       friction:
         description: >
           Optional. Friction of each leg between cylinder and piston, opposing its
           extension rate q' (h_i of eqs. 9-11): F_f = coulomb tanh(q' / velocity_scale) +
           viscous q'. Absent or null: none (the paper's plant).
+        default: null
         anyOf:
           - {type: "null"}
           - type: object
@@ -186,6 +188,7 @@ properties:
           Optional. Each leg's ball-screw drive: the inertia of what spins with the screw
           acts along the leg as the reflected mass rotor_inertia (2 pi / screw_lead)^2.
           Absent or null: none (the paper's plant).
+        default: null
         anyOf:
           - {type: "null"}
           - type: object
@@ -284,7 +287,8 @@ properties:
             center: {$ref: "#/$defs/vector3", description: "m"}
             radius: {$ref: "#/$defs/nonnegative", description: "circle/helix radius, m"}
             frequency: {$ref: "#/$defs/positive", description: "Hz"}
-            phase_deg: {type: number, description: "optional, circle/helix: phase at t = 0, deg"}
+            phase_deg: {type: number, default: 0,
+                        description: "optional, circle/helix: phase at t = 0, deg"}
             vertical_amplitude: {$ref: "#/$defs/nonnegative", description: "helix, m"}
             vertical_frequency: {$ref: "#/$defs/positive", description: "helix, Hz"}
             amplitude_deg: {$ref: "#/$defs/vector3",
@@ -320,15 +324,18 @@ properties:
           uniqueItems: true
         joint_layout: {enum: [literal, conventional],
                        description: "optional override of plant.geometry.joint_layout"}
-        sensor_noise: {$ref: "#/$defs/sensor_noise", description: "optional; null or absent: perfect sensors"}
+        sensor_noise: {$ref: "#/$defs/sensor_noise", default: null,
+                       description: "optional; null or absent: perfect sensors"}
         record_failure:
           type: boolean
+          default: false
           description: "optional, default false: a failed run is recorded (a time series without samples, the cause in its metadata) instead of failing its job; study points set it"
         overrides:
           description: "optional: config values this scenario changes, {dotted path under plant, solver or controllers: value} (studies generate these)"
           type: object
         compare_with_paper:
           type: boolean
+          default: false
           description: >
             optional, default false. true: the scenario reproduces the paper's experiment
             (circle of eq. 42: radius 0.1 m, 1 Hz, centre z = 0.5 m; a 40 kg payload at
@@ -545,4 +552,5 @@ properties:
   study_batch_size:
     description: "optional, default 10: runs of a study simulated by one job (its metrics too)"
     type: integer
+    default: 10
     minimum: 1

@@ -1,10 +1,13 @@
-"""Shared fixtures: the default config and its geometry."""
+"""Shared fixtures: the default config and its geometry, and the session's reference run
+of the workflow (one Snakemake run of the short config that every test needing a
+completed run reads, or copies to edit)."""
 from pathlib import Path
 
 import pytest
 
 from dascs_repro.config.loading import load_config
 from dascs_repro.model.geometry import geometry_from_config
+from workflow_helpers import Run, copy_run, full_run, make_repo, short_config
 
 ROOT = Path(__file__).resolve().parents[1]
 #: The paper as data (audit tests).
@@ -30,3 +33,19 @@ def paper():
 @pytest.fixture(scope="session")
 def geometry(config):
     return geometry_from_config(config["plant"]["geometry"])
+
+
+@pytest.fixture(scope="session")
+def reference_run(tmp_path_factory) -> Run:
+    """A completed run of :func:`~workflow_helpers.short_config` (every job of the
+    default target but the audit, :data:`~workflow_helpers.RUN_ARGS`), made once per
+    session; tests only read it: one that edits takes :func:`completed_copy`."""
+    config = short_config()
+    return full_run(make_repo(tmp_path_factory.mktemp("reference"), config), config)
+
+
+@pytest.fixture
+def completed_copy(reference_run, tmp_path) -> Path:
+    """A copy of the reference run, up to date (its mtimes and Snakemake's metadata), to
+    edit or to run more on."""
+    return copy_run(reference_run, tmp_path / "repo")

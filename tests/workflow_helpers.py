@@ -1,6 +1,7 @@
 """Shared by the Snakemake tests: temporary repository copies with their own config, a
-Snakemake runner, the outputs and jobs the data contracts (docs/data-contracts.md) expect, and a
-parser of Snakemake's job listing.
+Snakemake runner, a completed run and its copies (the session's reference run,
+tests/conftest.py), the outputs and jobs the data contracts (docs/data-contracts.md)
+expect, and a parser of Snakemake's job listing.
 
 Configs are read from ``config/config.yaml`` at test time and changed only in copies:
 the gains in that file are tuned while these tests run, so no test depends on them.
@@ -13,6 +14,7 @@ import copy
 import hashlib
 import os
 import re
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -133,6 +135,30 @@ def snakemake(repo: Path, *args, check: bool = True) -> subprocess.CompletedProc
         raise AssertionError(f"snakemake {' '.join(args)} exited {result.returncode}:\n"
                              f"{result.stdout[-6000:]}")
     return result
+
+
+class Run(NamedTuple):
+    """A finished Snakemake run: its repository copy, config, the jobs it executed and
+    its console (stdout and stderr)."""
+
+    repo: Path
+    config: dict
+    jobs: set[str]
+    console: str
+
+
+def full_run(repo: Path, config: dict) -> Run:
+    """Run every job of the default target but those :data:`RUN_ARGS` leave out."""
+    result = snakemake(repo, "--cores", "2", *RUN_ARGS)
+    return Run(repo, config, {job.name for job in parse_jobs(result.stdout).values()},
+               result.stdout)
+
+
+def copy_run(run: Run, dest: Path) -> Path:
+    """A copy of ``run``'s repository at ``dest``, with its mtimes and Snakemake's
+    metadata: up to date as the run left it, to edit or to run more on."""
+    shutil.copytree(run.repo, dest, symlinks=True)
+    return dest
 
 
 _JOB_BLOCK = re.compile(r"^(?:local)?rule (\S+):\n((?:[ \t]+\S.*\n?)*)", re.MULTILINE)

@@ -1,6 +1,6 @@
 """Configuration validation (dascs_repro.config.validation, config/schema.yaml): every bad input of
 docs/bad_inputs.md is rejected with a message naming the key, the value and what is
-allowed, and Snakemake refuses it before any job."""
+allowed, and the workflow's gate refuses it before any job."""
 
 from __future__ import annotations
 
@@ -334,12 +334,12 @@ BAD_INPUTS = [
          "config key `scenarios` = {}: must be a mapping with at least 1 entry"),
 ]
 CASES = {case.id: case for case in BAD_INPUTS}
-#: Cases also run through `snakemake -n`: a typo, a schema range, a reachability check,
-#: two keys that do not fit together, and the repeated key and the syntax error (caught
-#: on the YAML text, which Snakemake parses on its own).
-SNAKEMAKE_CASES = ("typo-key", "zero-mass", "leg-stroke-exceeded", "repeated-key",
-                   "yaml-syntax-error", "sample-period-above-duration",
-                   "controller-module-missing")
+#: Cases also run through the workflow's gate as the Snakefile runs it (:func:`gate`): a
+#: typo, a schema range, a reachability check, two keys that do not fit together, and
+#: the repeated key and the syntax error (caught on the YAML text, which Snakemake parses
+#: on its own).
+GATE_CASES = ("typo-key", "zero-mass", "leg-stroke-exceeded", "repeated-key",
+              "yaml-syntax-error", "sample-period-above-duration", "controller-module-missing")
 
 
 def pattern(message: str) -> str:
@@ -519,14 +519,34 @@ def test_every_schema_key_is_documented():
     assert not undocumented
 
 
+def gate(path: Path) -> None:
+    """What the workflow runs on its config file before it builds the DAG: the
+    Snakefile's YAML check, Snakemake's ``configfile:`` and common.smk's config check."""
+    refuse_unreadable_yaml(path)
+    refuse_invalid_config([path], yaml.safe_load(path.read_text()))
+
+
+@pytest.mark.parametrize("case_id", GATE_CASES)
+def test_gate_refuses_bad_config_with_its_message_alone(tmp_path, capsys, case_id):
+    """The refusal as the console shows it: the header, then the messages, status 1."""
+    with pytest.raises(SystemExit) as raised:
+        gate(bad_config_file(tmp_path, CASES[case_id]))
+    assert raised.value.code == EXIT_STATUS
+    err = capsys.readouterr().err
+    assert err.startswith(f"{HEADER}\n")
+    assert re.search(pattern(CASES[case_id].message), err.removeprefix(f"{HEADER}\n")), err
+    assert "Traceback" not in err and 'File "' not in err, err
+
+
 @pytest.mark.workflow
-@pytest.mark.parametrize("case_id", SNAKEMAKE_CASES)
-def test_snakemake_refuses_bad_config_before_any_job(tmp_path, case_id):
-    case = CASES[case_id]
+def test_snakemake_refuses_bad_config_before_any_job(tmp_path):
+    """The gate is wired in before the DAG: a syntax error of config/config.yaml (the
+    Snakefile's check) stops `snakemake -n` with the gate's message alone."""
+    case = CASES["yaml-syntax-error"]
     repo = make_repo(tmp_path / "repo", config_text(base_config(), case.edits))
     result = snakemake(repo, "-n", check=False)
-    assert result.returncode != 0
-    assert "invalid configuration, no job was started" in result.stdout
+    assert result.returncode == EXIT_STATUS
+    assert f"{HEADER}\n" in result.stdout
     assert re.search(pattern(case.message), result.stdout), result.stdout
     assert "Building DAG" not in result.stdout
     assert "Traceback" not in result.stdout and 'File "' not in result.stdout, result.stdout
@@ -535,8 +555,8 @@ def test_snakemake_refuses_bad_config_before_any_job(tmp_path, case_id):
 
 @pytest.mark.workflow
 def test_snakemake_checks_a_configfile_given_on_the_command_line(tmp_path):
-    """A valid-YAML override with --configfile is merged, then validated like the default;
-    a key it repeats is caught on its own text."""
+    """A valid-YAML override with --configfile is merged, then validated like the default
+    (common.smk's check); a key it repeats is caught on its own text."""
     repo = make_repo(tmp_path / "repo", base_config())
     (repo / "override.yaml").write_text("plant:\n  platform:\n    mass: 0\n    mass: 1\n")
     result = snakemake(repo, "-n", "--configfile", "override.yaml", check=False)

@@ -6,7 +6,7 @@ import pytest
 
 from dascs_repro.pipeline.fingerprints import (LAYERS, PACKAGE_DIR, layer_closure, layer_files,
                                                layer_fingerprint)
-from workflow_helpers import RUN_ARGS, make_repo, parse_jobs, short_config, snakemake
+from workflow_helpers import RUN_ARGS, parse_jobs, snakemake
 
 
 @pytest.fixture
@@ -54,18 +54,16 @@ def test_the_foundation_is_in_every_fingerprint(package):
 
 
 @pytest.mark.workflow
-@pytest.mark.slow
 def test_snakemake_reruns_the_figures_for_a_figure_edit_and_every_run_for_a_plant_edit(
-        tmp_path, monkeypatch):
-    """On a copy of the workflow with its own copy of the package: a comment appended to
-    the module that draws Figure 8 plans no simulation (only the jobs of its layer,
-    figures, Table 2 and the mechanism's figure), one appended to the plant plans all of them."""
-    config = short_config()
-    repo = make_repo(tmp_path / "repo", config)
+        reference_run, completed_copy, monkeypatch):
+    """On a copy of the reference run with its own copy of the package (the same bytes,
+    so the run stays up to date): a comment appended to the module that draws Figure 8
+    plans no simulation (only the jobs of its layer, figures, Table 2 and the mechanism's
+    figure), one appended to the plant plans all of them."""
+    config, repo = reference_run.config, completed_copy
     source = shutil.copytree(PACKAGE_DIR, repo / "src" / "dascs_repro",
                              ignore=shutil.ignore_patterns("__pycache__"))
     monkeypatch.setenv("PYTHONPATH", str(repo / "src"))
-    snakemake(repo, "--cores", "2", *RUN_ARGS)
     with open(source / "outputs" / "paper_figures.py", "a") as fh:
         fh.write("# a label fix\n")
     planned = {job.name for job in parse_jobs(snakemake(repo, "-n", *RUN_ARGS).stdout).values()}

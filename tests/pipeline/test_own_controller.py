@@ -12,7 +12,7 @@ import pandas as pd
 import pytest
 import yaml
 
-from workflow_helpers import make_repo, parse_jobs, short_config, snakemake
+from workflow_helpers import parse_jobs, snakemake
 
 pytestmark = [pytest.mark.workflow, pytest.mark.slow]
 
@@ -35,10 +35,13 @@ TARGETS = (f"results/tables/table2_{SCENARIO}.md", f"paper_figures/{SCENARIO}/co
 OTHER = "results/tables/table2_paper.md"
 
 
-def test_a_controller_from_a_file_outside_the_package_runs_and_reruns_alone(tmp_path):
-    config = short_config()
-    repo = make_repo(tmp_path / "repo", config)
-    (repo / "own.yaml").write_text(yaml.safe_dump(own_config(config), sort_keys=False))
+def test_a_controller_from_a_file_outside_the_package_runs_and_reruns_alone(
+        reference_run, completed_copy):
+    """On a copy of the reference run (whose `paper` is the config's scenario that does
+    not run the controller)."""
+    repo = completed_copy
+    (repo / "own.yaml").write_text(yaml.safe_dump(own_config(reference_run.config),
+                                                  sort_keys=False))
     args = (*TARGETS, "--configfile", "own.yaml")  # --configfile takes every word after it
     snakemake(repo, "--cores", "2", OTHER, *args)
 

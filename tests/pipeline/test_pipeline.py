@@ -1,13 +1,13 @@
 """The Snakemake workflow end to end on short scenarios, in temporary repository copies:
-valid outputs, the DAG and what reruns after an edit, byte-identical reruns, and a
-killed run that resumes without redoing finished jobs."""
+valid outputs of the session's reference run (tests/conftest.py), the DAG and what
+reruns after an edit, byte-identical reruns, and a killed run that resumes without
+redoing finished jobs."""
 
 from __future__ import annotations
 
 import copy
 import json
 import os
-import shutil
 import signal
 import stat
 import subprocess
@@ -24,12 +24,11 @@ from dascs_repro.analysis.metrics import QUANTITIES, read_metrics
 from dascs_repro.run.series import TIME_SERIES_COLUMNS
 from dascs_repro.outputs.table2 import read_paper_table2
 from browser import Chromium, find_chromium
-from workflow_helpers import (OMITTED_JOBS, ROOT, RUN_ARGS, SNAKEMAKE_TIMEOUT, all_jobs,
-                              base_config, edited_jobs, finished_job_ids, incomplete_outputs,
-                              make_repo,
-                              output_checksums, parse_jobs, planned_jobs, run_jobs,
-                              scenario_outputs, short_config, snakemake, snakemake_command,
-                              snakemake_env, write_config)
+from workflow_helpers import (OMITTED_JOBS, ROOT, RUN_ARGS, SNAKEMAKE_TIMEOUT, Run, all_jobs,
+                              base_config, edited_jobs, finished_job_ids, full_run,
+                              incomplete_outputs, make_repo, output_checksums, parse_jobs,
+                              planned_jobs, run_jobs, scenario_outputs, short_config, snakemake,
+                              snakemake_command, snakemake_env, write_config)
 
 pytestmark = pytest.mark.workflow
 
@@ -45,84 +44,53 @@ FINDING_KINDS = {"text_vs_table", "derived_claim", "internal", "equation", "unst
 POLL = 0.01
 
 
-class Run(NamedTuple):
-    """A finished Snakemake run: its repository copy, config, the jobs it executed and
-    its console (stdout and stderr)."""
-
-    repo: Path
-    config: dict
-    jobs: set[str]
-    console: str
-
-
-def full_run(repo: Path, config: dict) -> Run:
-    result = snakemake(repo, "--cores", "2", *RUN_ARGS)
-    return Run(repo, config, {job.name for job in parse_jobs(result.stdout).values()},
-               result.stdout)
-
-
-@pytest.fixture(scope="module")
-def reference(tmp_path_factory) -> Run:
-    """A completed run of the short config; tests only read it (or copy it)."""
-    config = short_config()
-    return full_run(make_repo(tmp_path_factory.mktemp("reference"), config), config)
-
-
-@pytest.fixture
-def completed_copy(reference, tmp_path) -> Path:
-    """A copy of the reference run, with its mtimes and Snakemake metadata, to edit."""
-    repo = tmp_path / "repo"
-    shutil.copytree(reference.repo, repo, symlinks=True)
-    return repo
-
-
 def scenarios(run: Run):
     return run.config["scenarios"].items()
 
 
 # --- every output exists and is valid --------------------------------------------------
 
-def test_reference_run_executes_every_job(reference):
-    assert reference.jobs == run_jobs(reference.config)
+def test_reference_run_executes_every_job(reference_run):
+    assert reference_run.jobs == run_jobs(reference_run.config)
 
 
-def test_expected_probe_failure_stays_in_its_log(reference):
+def test_expected_probe_failure_stays_in_its_log(reference_run):
     """The literal-layout probe's runs fail (as the audit expects): each failure is in the
     probe's record, whatever the runs print in the job's log (Exudyn's failure banner is
     silenced: the record names the failure), and the console has one line about it
     (issue 12). It runs the paper's controllers, not the PID baseline."""
-    config = reference.config
+    config = reference_run.config
     controllers = [c for c in config["scenarios"]["paper"]["controllers"]
                    if config["controllers"][c]["type"] != "pid"]
-    assert "SOLVER FAILED" not in reference.console
-    lines = [ln for ln in reference.console.splitlines() if "literal-layout probe" in ln]
+    assert "SOLVER FAILED" not in reference_run.console
+    lines = [ln for ln in reference_run.console.splitlines() if "literal-layout probe" in ln]
     assert lines == [f"literal-layout probe: {', '.join(controllers)} failed, as the audit "
                      "expects (UNSTATED-joint-layout); the runs' console output is in "
                      "logs/audit/literal_layout_probe.log"]
-    probe = json.loads((reference.repo / "results/audit/literal_layout_probe.json").read_text())
+    probe = json.loads((reference_run.repo / "results/audit/literal_layout_probe.json").read_text())
     assert sorted(probe) == sorted(controllers)
     assert all(o["status"] == "failed" and o["detail"] for o in probe.values())
     # a run can end in Exudyn's failure or in our own limit check: the record says which,
     # and no banner of the solver reaches the log or the console
-    log = (reference.repo / "logs/audit/literal_layout_probe.log").read_text()
+    log = (reference_run.repo / "logs/audit/literal_layout_probe.log").read_text()
     assert "SOLVER FAILED" not in log
 
 
-def test_time_series_and_metadata(reference):
-    for name, sc in scenarios(reference):
+def test_time_series_and_metadata(reference_run):
+    for name, sc in scenarios(reference_run):
         n = round(sc["duration"] / sc["sample_period"])
         for c in sc["controllers"]:
-            series = pd.read_csv(reference.repo / f"results/sim/{name}/{c}.csv.gz")
+            series = pd.read_csv(reference_run.repo / f"results/sim/{name}/{c}.csv.gz")
             assert list(series.columns) == TIME_SERIES_COLUMNS
             assert len(series) == n and np.isfinite(series.to_numpy()).all()
-            meta = json.loads((reference.repo / f"results/sim/{name}/{c}.json").read_text())
+            meta = json.loads((reference_run.repo / f"results/sim/{name}/{c}.json").read_text())
             assert (meta["run_config"]["scenario"], meta["run_config"]["controller"]) == (name, c)
 
 
-def test_metrics(reference):
-    for name, sc in scenarios(reference):
+def test_metrics(reference_run):
+    for name, sc in scenarios(reference_run):
         for c in sc["controllers"]:
-            metrics = read_metrics(reference.repo / f"results/metrics/{name}/{c}.csv")
+            metrics = read_metrics(reference_run.repo / f"results/metrics/{name}/{c}.csv")
             assert tuple(metrics["quantity"]) == QUANTITIES
             columns = ["max_abs", "mean_abs", "rms"]
             if sc["payload"] is not None:
@@ -131,9 +99,9 @@ def test_metrics(reference):
             assert np.isfinite(metrics[columns].to_numpy(float)).all()
 
 
-def test_tables(reference):
-    for name, sc in scenarios(reference):
-        stem = reference.repo / f"results/tables/table2_{name}"
+def test_tables(reference_run):
+    for name, sc in scenarios(reference_run):
+        stem = reference_run.repo / f"results/tables/table2_{name}"
         table = pd.read_csv(f"{stem}.csv")
         assert len(table) == PAPER_ROWS == len(QUANTITIES)
         assert tuple(table["quantity"]) == QUANTITIES
@@ -181,26 +149,26 @@ def test_paper_experiment_table_sets_ours_against_the_paper(tmp_path):
                                       table[f"{c}_max_ours"] / table[f"{c}_max_paper"])
 
 
-def test_figures(reference):
-    for name in reference.config["scenarios"]:
-        figures = [f for f in scenario_outputs(reference.config, name)
+def test_figures(reference_run):
+    for name in reference_run.config["scenarios"]:
+        figures = [f for f in scenario_outputs(reference_run.config, name)
                    if f.startswith("paper_figures/")]
         assert figures
         for f in figures:
-            data = (reference.repo / f).read_bytes()
+            data = (reference_run.repo / f).read_bytes()
             head, tail = MAGIC[Path(f).suffix]
             assert data.startswith(head) and data.rstrip().endswith(tail), f
 
 
-def test_outputs_follow_the_umask(reference):
+def test_outputs_follow_the_umask(reference_run):
     """Every output has the mode of any new file (0666 less the umask: 0644 under 022),
     not the 0600 of a private temporary file (issue 12)."""
     umask = os.umask(0)
     os.umask(umask)
-    outputs = [p for top in ("results", "paper_figures") for p in (reference.repo / top).rglob("*")
+    outputs = [p for top in ("results", "paper_figures") for p in (reference_run.repo / top).rglob("*")
                if p.is_file()]
     assert outputs
-    assert {str(p.relative_to(reference.repo)): oct(stat.S_IMODE(p.stat().st_mode))
+    assert {str(p.relative_to(reference_run.repo)): oct(stat.S_IMODE(p.stat().st_mode))
             for p in outputs if stat.S_IMODE(p.stat().st_mode) != 0o666 & ~umask} == {}
 
 
@@ -249,10 +217,10 @@ def _change_payload(config):
 
 @pytest.mark.parametrize("edit", [_add_scenario, _change_trajectory, _change_payload],
                          ids=["add-scenario", "change-trajectory", "change-payload"])
-def test_edit_plans_only_the_edited_scenario(reference, completed_copy, edit):
+def test_edit_plans_only_the_edited_scenario(reference_run, completed_copy, edit):
     """After a completed run, an edit of one scenario plans the jobs that read it and
     nothing else (beyond those the run left out)."""
-    config = copy.deepcopy(reference.config)  # not config.yaml: it may have changed since
+    config = copy.deepcopy(reference_run.config)  # not config.yaml: it may have changed since
     scenario = edit(config)
     write_config(completed_copy, config)
     assert planned_jobs(completed_copy) == edited_jobs(config, scenario) | OMITTED_JOBS
@@ -294,7 +262,7 @@ def _png_size(path: Path) -> list[int]:
 
 
 @pytest.mark.slow
-def test_report_opens_offline_in_chromium(reference, completed_copy, tmp_path):
+def test_report_opens_offline_in_chromium(reference_run, completed_copy, tmp_path):
     """`snakemake --report` of the reference run plus a scenario with its own DASCS gains,
     opened from disk in headless Chromium with the network off: the page loads without a
     script error or a request beyond the file itself and its data URIs, every figure's
@@ -307,7 +275,7 @@ def test_report_opens_offline_in_chromium(reference, completed_copy, tmp_path):
         if os.environ.get("DASCS_REQUIRE_CHROMIUM"):
             pytest.fail(message + " (DASCS_REQUIRE_CHROMIUM is set: CI must run this test)")
         pytest.skip(message)
-    config = copy.deepcopy(reference.config)
+    config = copy.deepcopy(reference_run.config)
     common = config["controllers"]["DASCS"]
     assert all(common[k] != v for k, v in OWN_GAINS.items())   # the check below can tell
     config["scenarios"][OWN_SCENARIO] = dict(
@@ -355,12 +323,12 @@ def test_report_opens_offline_in_chromium(reference, completed_copy, tmp_path):
 # --- determinism and interruption -------------------------------------------------------
 
 @pytest.mark.slow
-def test_two_clean_runs_are_byte_identical(reference, tmp_path):
-    again = full_run(make_repo(tmp_path / "repo", reference.config), reference.config)
+def test_two_clean_runs_are_byte_identical(reference_run, tmp_path):
+    again = full_run(make_repo(tmp_path / "repo", reference_run.config), reference_run.config)
     sums = output_checksums(again.repo)
     assert any(f.startswith("results/metrics/") for f in sums)
     assert any(f.startswith("results/tables/") for f in sums)
-    assert sums == output_checksums(reference.repo)
+    assert sums == output_checksums(reference_run.repo)
 
 
 def _first_job_finished(repo: Path, log: str) -> bool:
@@ -410,8 +378,8 @@ def _kill(repo: Path, kill: Kill) -> str:
 
 @pytest.mark.parametrize("kill", KILLS.values(), ids=KILLS)
 @pytest.mark.slow
-def test_killed_run_resumes_without_redoing_finished_jobs(reference, tmp_path, kill):
-    repo = make_repo(tmp_path / "repo", reference.config)
+def test_killed_run_resumes_without_redoing_finished_jobs(reference_run, tmp_path, kill):
+    repo = make_repo(tmp_path / "repo", reference_run.config)
     killed = _kill(repo, kill)
     assert finished_job_ids(killed), killed[-3000:]  # at least one job finished first
     # What the killed run finished: every output on disk that Snakemake does not mark
@@ -437,4 +405,4 @@ def test_killed_run_resumes_without_redoing_finished_jobs(reference, tmp_path, k
         args += ("--rerun-incomplete",)
     snakemake(repo, *args)
     assert {f: (repo / f).stat().st_mtime_ns for f in mtimes} == mtimes  # none redone
-    assert output_checksums(repo) == output_checksums(reference.repo)
+    assert output_checksums(repo) == output_checksums(reference_run.repo)

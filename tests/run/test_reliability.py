@@ -4,6 +4,7 @@ paper's (no payload, payload at t = 0, 0.5 s, helix, rotation) run to finite out
 
 from __future__ import annotations
 
+import copy
 import dataclasses
 import re
 
@@ -18,8 +19,8 @@ from dascs_repro.run import closed_loop
 from dascs_repro.run.closed_loop import run_closed_loop
 from dascs_repro.run.files import write_run
 from dascs_repro.run.series import TIME_SERIES_COLUMNS
-from workflow_helpers import (EDGE_SCENARIOS, RUN_ARGS, edge_config, make_repo,
-                              scenario_outputs, short_config, snakemake)
+from workflow_helpers import (EDGE_SCENARIOS, RUN_ARGS, edge_config, scenario_outputs,
+                              short_config, snakemake, write_config)
 
 #: Control samples that pass before a poisoned plant or controller returns NaN.
 POISON_AFTER = 3
@@ -122,27 +123,33 @@ def test_write_failure_leaves_no_temporary_file(tmp_path):
 
 
 @pytest.mark.workflow
-@pytest.mark.slow
-def test_failed_simulation_fails_only_its_jobs(tmp_path):
-    """With --keep-going, `second` (a payload no leg force within the limit can hold)
-    fails with its cause on the console and in its log and leaves no output, while every
-    output of `paper` is made."""
-    config = short_config()
-    config["plant"]["actuator_force_limit"] = FORCE_LIMIT
-    config["scenarios"]["second"]["payload"] = {  # the earliest time the metrics allow
-        "mass": HEAVY_PAYLOAD, "time": config["metrics"]["settling_hold"], "inertia": [0, 0, 0]}
-    repo = make_repo(tmp_path / "repo", config)
+def test_failed_simulation_fails_only_its_jobs(reference_run, completed_copy):
+    """On a copy of the reference run, with a scenario `heavy` added (`second` with a
+    payload no leg force within the limit can hold) and `paper`'s Table 2 and figures
+    removed: with --keep-going, `heavy` fails with its cause on the console and in its
+    log and leaves no output, while every output of `paper` is made again."""
+    config, repo = copy.deepcopy(reference_run.config), completed_copy
+    heavy = copy.deepcopy(config["scenarios"]["second"]) | {
+        "overrides": {"plant.actuator_force_limit": FORCE_LIMIT},
+        "payload": {"mass": HEAVY_PAYLOAD, "time": config["metrics"]["settling_hold"],
+                    "inertia": [0, 0, 0]}}  # the earliest payload time the metrics allow
+    config["scenarios"]["heavy"] = heavy
+    write_config(repo, config)
+    remade = [f for f in scenario_outputs(config, "paper")
+              if f.startswith(("results/tables/", "paper_figures/"))]
+    for f in remade:
+        (repo / f).unlink()
     result = snakemake(repo, "--cores", "2", "--keep-going", *RUN_ARGS, check=False)
     assert result.returncode != 0
-    controller = config["scenarios"]["second"]["controllers"][0]
-    message = re.compile(rf"SimulationError: scenario 'second', controller '{controller}': "
+    controller = heavy["controllers"][0]
+    message = re.compile(rf"SimulationError: scenario 'heavy', controller '{controller}': "
                          rf"actuator force -?\d+\.\d N on leg [1-6] exceeds "
                          rf"plant\.actuator_force_limit = {FORCE_LIMIT} N at t = \d\.\d{{4}} s")
     assert message.search(result.stdout), result.stdout[-3000:]
-    assert message.search((repo / f"logs/simulate/second/{controller}.log").read_text())
-    assert not [f for f in scenario_outputs(config, "second") if (repo / f).exists()]
-    assert not list((repo / "results" / "sim").glob("second/*"))  # no temporary file either
-    assert not [f for f in scenario_outputs(config, "paper") if not (repo / f).is_file()]
+    assert message.search((repo / f"logs/simulate/heavy/{controller}.log").read_text())
+    assert not [f for f in scenario_outputs(config, "heavy") if (repo / f).exists()]
+    assert not list((repo / "results" / "sim").glob("heavy/*"))  # no temporary file either
+    assert remade and not [f for f in scenario_outputs(config, "paper") if not (repo / f).is_file()]
 
 
 @pytest.mark.exudyn

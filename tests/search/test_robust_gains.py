@@ -14,7 +14,7 @@ import pytest
 
 from dascs_repro.search.objective import member_scenarios, run_member
 
-pytestmark = [pytest.mark.exudyn, pytest.mark.slow]
+pytestmark = [pytest.mark.exudyn, pytest.mark.slow, pytest.mark.acceptance]
 
 #: Acceptance runs beyond the robustness set, as overrides of the tuning scenario.
 EXTRA = {

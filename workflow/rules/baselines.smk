@@ -11,6 +11,10 @@ rule baselines_check:
     output:
         "results/baselines/comparison.md",
     params:
+        code=CODE["pipeline"],
+        # what it compares: every run's config (its runs and their run configs) and the
+        # metrics settings
+        config=config_sections("plant", "solver", "controllers", "metrics"),
         # results/metrics/{scenario}/{controller}.csv -> results/metrics, and so on
         metrics_dir=lambda w, input: str(Path(input.metrics[0]).parents[1]),
         sim_dir=lambda w, input: str(Path(input.meta[0]).parents[1]),

@@ -9,6 +9,11 @@ rule calibration:
         "results/calibration/calibration.json",
     params:
         code=CODE["search"],
+        # what it reads: the calibrated scenario and the tuning's (its robustness check),
+        # what their runs use, and the growth check and metrics settings
+        config=lambda w: config_sections(
+            "plant", "solver", "controllers", "metrics", "tuning",
+            scenarios=dict.fromkeys([CALIBRATED_SCENARIO, config["tuning"]["scenario"]])),
     threads: 2  # both controllers of an evaluation at once; Snakemake caps it at --cores
     resources:
         # Its evaluations one after the other, each STABILITY_FACTOR times the scenario's

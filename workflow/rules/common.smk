@@ -3,8 +3,6 @@
 import json
 from pathlib import Path
 
-from snakemake.utils import validate
-
 from dascs_repro.audit.comparison_claims import COMMITTED_RUN
 from dascs_repro.config.resolve import (compares_with_paper, context_controllers, run_config,
                                        with_joint_layout)
@@ -26,7 +24,6 @@ from dascs_repro.studies.plan import plan_studies
 # allowed (docs/bad_inputs.md); a repeated key in any config file is caught too, which
 # YAML (and so Snakemake's config) silently resolves to the last one.
 refuse_invalid_config(workflow.configfiles, config)
-validate(config, schema="../../config/schema.yaml")
 
 SCENARIOS = list(config["scenarios"])
 # A parameter of every job: the fingerprint of the package layer it runs
@@ -53,6 +50,16 @@ def simulation_job(run_configs):
     """Resources of a job that makes these runs, one after the other."""
     return {"runtime": simulation_runtime(run_configs), "mem_mb": SIMULATION_MEM_MB,
             "cpus_per_task": CPUS_PER_TASK}
+
+
+def config_sections(*sections, scenarios=None):
+    """The sections of the config a script reads, and of `scenarios` only those named
+    (all if None), for its params: a config edit reruns the job exactly when it changes
+    what the job reads (Snakemake's params rerun trigger)."""
+    part = {k: config[k] for k in sections}
+    part["scenarios"] = config["scenarios"] if scenarios is None else {
+        s: config["scenarios"][s] for s in scenarios}
+    return part
 
 
 def scenario_controllers(scenario):

@@ -7,7 +7,7 @@ sys.stderr = open(snakemake.log[0], "w")  # noqa: F821 - injected by Snakemake
 from dascs_repro.pipeline.baselines import compare_baselines, format_comparison
 
 p = snakemake.params
-comparison = compare_baselines(snakemake.config, p.metrics_dir, p.sim_dir, p.baselines_dir)
+comparison = compare_baselines(p.config, p.metrics_dir, p.sim_dir, p.baselines_dir)
 report = format_comparison(comparison)
 print(report)
 print(report, file=sys.stderr)

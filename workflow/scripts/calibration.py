@@ -12,6 +12,6 @@ out = Path(snakemake.output[0])
 with output_to(sys.stderr):  # progress (`tail -f` the log) and failing samples' solver output
     # finished evaluations are kept beside the output: a rerun after an interruption
     # continues where it stopped
-    result = calibrate(snakemake.config, read_paper_table2(snakemake.input.paper),
+    result = calibrate(snakemake.params.config, read_paper_table2(snakemake.input.paper),
                        workers=snakemake.threads, checkpoint=out.with_suffix(".evaluations.jsonl"))
 write_calibration(result, out)

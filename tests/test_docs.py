@@ -1,0 +1,123 @@
+"""Docs that do not drift: every repository path a doc cites exists, and the README's
+test count and times are those of the measured run in docs/test_timing.json, whose
+count is that of the default selection now.
+
+Cited paths: in README.md, config/README.md and docs/*.md, a backticked path under one
+of :data:`TRACKED` (relative to the repository) or the target of a Markdown link
+(relative to the doc). A pattern (``{scenario}``, ``*``, ``<name>``, ``…``) must match
+at least one file. What a run generates (:data:`GENERATED`) is not in a clone and is
+left to docs/data-contracts.md.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from workflow_helpers import ROOT
+
+DOCS = sorted([ROOT / "README.md", ROOT / "config" / "README.md",
+               *(ROOT / "docs").glob("*.md")])
+#: Top folders of the repository whose files a doc may cite in code (backticks or a
+#: code block).
+TRACKED = ("src", "tests", "docs", "config", "workflow", "benchmarks", "examples", "tools",
+           "profiles", ".ci", ".github")
+#: What a run or a tool generates (docs/data-contracts.md; mutmut's mutants/, the
+#: benchmarks' records).
+GENERATED = ("results/", "paper_figures/", "logs/", ".snakemake/", "mutants/", "report.html",
+             "benchmarks/out/")
+#: A fenced code block, and a code span (inside one paragraph): every path in them is
+#: checked (a command's arguments too).
+FENCE = re.compile(r"^```.*?^```", re.MULTILINE | re.DOTALL)
+CODE_SPAN = re.compile(r"`((?:[^`\n]|\n(?!\s*\n))+)`")
+#: A path under :data:`TRACKED` (a pattern's placeholders included).
+TRACKED_PATH = re.compile(r"(?<![\w/.-])((?:%s)/[\w./{},*<>…-]*)"
+                          % "|".join(re.escape(t) for t in TRACKED))
+LINKED = re.compile(r"\]\(([^)\s]+)\)")
+#: Placeholders of a cited pattern: ``{scenario}``, ``{csv,md,tex}``, ``<name>``, ``…``.
+PLACEHOLDER = re.compile(r"\{[^}]*\}|<[^>]*>|…")
+#: The record of measured runs of `make test` and `make test-acceptance` (tools/time_tests.py).
+TIMING = ROOT / "docs" / "test_timing.json"
+#: The README's sentence on them, quoted from :data:`TIMING`.
+README_TIMING = re.compile(r"`make test` took \*\*([\d.]+) min\*\* \((\d+) tests; (\d+) skip.*?"
+                           r"`make test-acceptance` \*\*([\d.]+) min\*\* \((\d+) tests\)", re.DOTALL)
+#: pytest's count of a collection: "829/830 tests collected (1 deselected) in 4.2s".
+COLLECTED = re.compile(r"^(\d+)/(\d+) tests collected \((\d+) deselected\)", re.MULTILINE)
+
+
+def cited_paths(text: str, folder: Path) -> list[str]:
+    """Paths the Markdown ``text`` of a doc in ``folder`` cites, relative to the
+    repository root."""
+    code = [*FENCE.findall(text), *CODE_SPAN.findall(FENCE.sub("", text))]
+    paths = [p.rstrip(".,") for block in code for p in TRACKED_PATH.findall(block)]
+    for target in LINKED.findall(text):
+        target = target.split("#")[0]
+        if target and "://" not in target and not target.startswith("mailto:"):
+            resolved = (folder / target).resolve()
+            if resolved.is_relative_to(ROOT):
+                paths.append(resolved.relative_to(ROOT).as_posix())
+    return [p for p in paths if not p.startswith(GENERATED)]
+
+
+def exists(path: str) -> bool:
+    pattern = PLACEHOLDER.sub("*", path).rstrip("/")
+    if "*" in pattern:
+        return any(ROOT.glob(pattern))
+    return (ROOT / pattern).exists()
+
+
+@pytest.mark.parametrize("doc", DOCS, ids=lambda d: d.relative_to(ROOT).as_posix())
+def test_every_path_a_doc_cites_exists(doc):
+    cited = dict.fromkeys(cited_paths(doc.read_text(encoding="utf-8"), doc.parent))
+    assert [p for p in cited if not exists(p)] == []
+
+
+def test_a_stale_path_is_found():
+    """The check above can fail: a test file that moved and a link to a missing doc; a
+    generated file is not checked."""
+    text = "see `tests/test_config.py` and [this](missing.md), not `results/x.csv`\n"
+    assert [p for p in cited_paths(text, ROOT / "docs") if not exists(p)] == [
+        "tests/test_config.py", "docs/missing.md"]
+
+
+def test_the_readme_quotes_the_measured_test_runs():
+    record = json.loads(TIMING.read_text())
+    found = README_TIMING.search((ROOT / "README.md").read_text(encoding="utf-8"))
+    assert found, "README.md: no `make test` took **… min** (… tests; … skip …) sentence"
+    test, acceptance = record["make test"], record["make test-acceptance"]
+    assert found.groups() == (f"{test['wall_time_s'] / 60:.1f}", str(test["tests"]),
+                              str(test.get("skipped", 0)),
+                              f"{acceptance['wall_time_s'] / 60:.1f}", str(acceptance["tests"]))
+
+
+def default_selection(request) -> tuple[int, int]:
+    """(selected, deselected) of `make test`'s selection (every test path, the
+    acceptance tests deselected): this session's own if it is that selection, else
+    those of a collection (which runs no test)."""
+    config = request.config
+    if (config.args_source is pytest.Config.ArgsSource.TESTPATHS and not config.option.keyword
+            and config.option.markexpr == "not acceptance"):
+        reporter = config.pluginmanager.get_plugin("terminalreporter")
+        return len(request.session.items), len(reporter.stats.get("deselected", []))
+    result = subprocess.run([sys.executable, "-m", "pytest", "--collect-only", "-q",
+                             "-p", "no:cacheprovider"], cwd=ROOT, capture_output=True,
+                            text=True, env=os.environ | {"PYTHONDONTWRITEBYTECODE": "1"})
+    found = COLLECTED.search(result.stdout)
+    assert found, result.stdout[-2000:]
+    selected, _, deselected = map(int, found.groups())
+    return selected, deselected
+
+
+def test_the_measured_runs_counted_the_tests_of_today(request):
+    """The record's counts are those of `make test`'s selection and of the acceptance
+    tests it deselects, today: a test added or removed since the measurement fails
+    here until `tools/time_tests.py` is run again."""
+    record = json.loads(TIMING.read_text())
+    assert (record["make test"]["tests"], record["make test-acceptance"]["tests"]) == \
+        default_selection(request)
