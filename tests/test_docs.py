@@ -20,6 +20,7 @@ from pathlib import Path
 
 import pytest
 
+from dascs_repro.config.schema_check import schema
 from workflow_helpers import ROOT
 
 DOCS = sorted([ROOT / "README.md", ROOT / "config" / "README.md",
@@ -85,6 +86,13 @@ def test_a_stale_path_is_found():
     assert [p for p in cited_paths(text, ROOT / "docs") if not exists(p)] == [
         "tests/test_config.py", "docs/missing.md"]
 
+
+def test_config_readme_names_every_section_of_the_config():
+    """config/README.md's table has a row for every top-level key of config/schema.yaml."""
+    rows = re.findall(r"^\| (`.+?`) \|", (ROOT / "config" / "README.md").read_text(encoding="utf-8"),
+                      re.MULTILINE)
+    named = {key for row in rows for key in re.findall(r"`(\w+)`", row)}
+    assert set(schema()["properties"]) - named == set()
 
 def test_the_readme_quotes_the_measured_test_runs():
     record = json.loads(TIMING.read_text())

@@ -14,7 +14,7 @@ import yaml
 
 from workflow_helpers import parse_jobs, snakemake
 
-pytestmark = [pytest.mark.workflow, pytest.mark.slow]
+pytestmark = [pytest.mark.workflow, pytest.mark.slow, pytest.mark.acceptance]
 
 OWN = "SlidingMode"
 #: The merged-in file: a short scenario (the short `paper`: 1 s, payload at 0.5 s) that

@@ -124,6 +124,7 @@ def test_tables(reference_run):
 
 
 @pytest.mark.slow
+@pytest.mark.acceptance
 def test_paper_experiment_table_sets_ours_against_the_paper(tmp_path):
     """A scenario with compare_with_paper (the paper's circle and 40 kg at 3 s, here cut
     to 3.2 s) gets the paper's columns: {controller}_{max|mean}_{paper|ours|ratio}; a
@@ -262,6 +263,7 @@ def _png_size(path: Path) -> list[int]:
 
 
 @pytest.mark.slow
+@pytest.mark.acceptance
 def test_report_opens_offline_in_chromium(reference_run, completed_copy, tmp_path):
     """`snakemake --report` of the reference run plus a scenario with its own DASCS gains,
     opened from disk in headless Chromium with the network off: the page loads without a
@@ -323,6 +325,7 @@ def test_report_opens_offline_in_chromium(reference_run, completed_copy, tmp_pat
 # --- determinism and interruption -------------------------------------------------------
 
 @pytest.mark.slow
+@pytest.mark.acceptance
 def test_two_clean_runs_are_byte_identical(reference_run, tmp_path):
     again = full_run(make_repo(tmp_path / "repo", reference_run.config), reference_run.config)
     sums = output_checksums(again.repo)
@@ -378,6 +381,7 @@ def _kill(repo: Path, kill: Kill) -> str:
 
 @pytest.mark.parametrize("kill", KILLS.values(), ids=KILLS)
 @pytest.mark.slow
+@pytest.mark.acceptance
 def test_killed_run_resumes_without_redoing_finished_jobs(reference_run, tmp_path, kill):
     repo = make_repo(tmp_path / "repo", reference_run.config)
     killed = _kill(repo, kill)
