@@ -19,7 +19,7 @@ from dascs_repro.run.closed_loop import run_closed_loop
 
 from conftest import ROOT
 
-pytestmark = [pytest.mark.exudyn, pytest.mark.slow]
+pytestmark = [pytest.mark.exudyn, pytest.mark.slow, pytest.mark.acceptance]
 
 CONVERGED = {"newton_relative_tolerance": 1e-11, "newton_absolute_tolerance": 1e-13}
 #: Share of a baseline tolerance the Newton-termination error may use.

@@ -87,6 +87,7 @@ def test_a_dask_executor_without_its_package_says_what_to_install(monkeypatch):
 
 @pytest.mark.exudyn
 @pytest.mark.slow
+@pytest.mark.acceptance
 def test_a_calibration_through_dask_writes_the_local_record(tmp_path, capsys):
     # Two coarse points and one step of the local optimizer, both controllers, on the 1 s
     # scenario: the records (wall time aside) are equal.

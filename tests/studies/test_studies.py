@@ -97,6 +97,7 @@ def test_bad_studies_are_rejected_naming_the_study_and_the_path(study, message):
 
 @pytest.mark.workflow
 @pytest.mark.slow
+@pytest.mark.acceptance
 def test_a_study_runs_records_its_failed_point_and_summarizes(tmp_path):
     """Two points of a short scenario; the second has an actuator force limit its first
     sample already breaks: recorded as failed, the study still finishes."""
