@@ -11,6 +11,7 @@ left to docs/data-contracts.md.
 
 from __future__ import annotations
 
+import importlib.util
 import json
 import os
 import re
@@ -43,14 +44,11 @@ TRACKED_PATH = re.compile(r"(?<![\w/.-])((?:%s)/[\w./{},*<>…-]*)"
 LINKED = re.compile(r"\]\(([^)\s]+)\)")
 #: Placeholders of a cited pattern: ``{scenario}``, ``{csv,md,tex}``, ``<name>``, ``…``.
 PLACEHOLDER = re.compile(r"\{[^}]*\}|<[^>]*>|…")
-#: The record of measured runs of `make test` and `make test-acceptance` (tools/time_tests.py).
-TIMING = ROOT / "docs" / "test_timing.json"
-#: The README's sentence on them, quoted from :data:`TIMING`.
-README_TIMING = re.compile(r"`make test` took \*\*([\d.]+) min\*\* \((\d+) tests; (\d+) skip.*?"
-                           r"`make test-acceptance` \*\*([\d.]+) min\*\* \((\d+) tests\)", re.DOTALL)
-#: pytest's count of a collection: "829/830 tests collected (1 deselected) in 4.2s".
-COLLECTED = re.compile(r"^(\d+)/(\d+) tests collected \((\d+) deselected\)", re.MULTILINE)
-
+#: The tool that measures `make test` and `make test-acceptance`, records them in
+#: docs/test_timing.json and quotes them in the README.
+_spec = importlib.util.spec_from_file_location("time_tests", ROOT / "tools" / "time_tests.py")
+time_tests = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(time_tests)
 
 def cited_paths(text: str, folder: Path) -> list[str]:
     """Paths the Markdown ``text`` of a doc in ``folder`` cites, relative to the
@@ -95,37 +93,27 @@ def test_config_readme_names_every_section_of_the_config():
     assert set(schema()["properties"]) - named == set()
 
 def test_the_readme_quotes_the_measured_test_runs():
-    record = json.loads(TIMING.read_text())
-    found = README_TIMING.search((ROOT / "README.md").read_text(encoding="utf-8"))
+    found = time_tests.QUOTE.search((ROOT / "README.md").read_text(encoding="utf-8"))
     assert found, "README.md: no `make test` took **… min** (… tests; … skip …) sentence"
-    test, acceptance = record["make test"], record["make test-acceptance"]
-    assert found.groups() == (f"{test['wall_time_s'] / 60:.1f}", str(test["tests"]),
-                              str(test.get("skipped", 0)),
-                              f"{acceptance['wall_time_s'] / 60:.1f}", str(acceptance["tests"]))
+    assert found.groups()[1::2] == time_tests.quoted(json.loads(time_tests.RECORD.read_text()))
 
 
 def default_selection(request) -> tuple[int, int]:
-    """(selected, deselected) of `make test`'s selection (every test path, the
-    acceptance tests deselected): this session's own if it is that selection, else
-    those of a collection (which runs no test)."""
+    """How many tests `make test` runs and how many acceptance tests it leaves out: this
+    session's own counts if it is that selection, else those of two collections (which
+    run no test)."""
     config = request.config
     if (config.args_source is pytest.Config.ArgsSource.TESTPATHS and not config.option.keyword
-            and config.option.markexpr == "not acceptance"):
+            and not config.option.deselect and config.option.markexpr == "not acceptance"):
         reporter = config.pluginmanager.get_plugin("terminalreporter")
         return len(request.session.items), len(reporter.stats.get("deselected", []))
-    result = subprocess.run([sys.executable, "-m", "pytest", "--collect-only", "-q",
-                             "-p", "no:cacheprovider"], cwd=ROOT, capture_output=True,
-                            text=True, env=os.environ | {"PYTHONDONTWRITEBYTECODE": "1"})
-    found = COLLECTED.search(result.stdout)
-    assert found, result.stdout[-2000:]
-    selected, _, deselected = map(int, found.groups())
-    return selected, deselected
+    return time_tests.collected("not acceptance"), time_tests.collected("acceptance")
 
 
 def test_the_measured_runs_counted_the_tests_of_today(request):
     """The record's counts are those of `make test`'s selection and of the acceptance
     tests it deselects, today: a test added or removed since the measurement fails
     here until `tools/time_tests.py` is run again."""
-    record = json.loads(TIMING.read_text())
+    record = json.loads(time_tests.RECORD.read_text())
     assert (record["make test"]["tests"], record["make test-acceptance"]["tests"]) == \
         default_selection(request)
