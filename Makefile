@@ -107,7 +107,7 @@ clean:
 # runs on each mutant, one at a time (the machine's 2 cores are shared). MODULES narrows
 # the run, e.g. `make mutation MODULES="model.plant analysis.metrics"`;
 # `.venv/bin/mutmut results` lists survivors.
-MODULES ?= model.plant run.closed_loop control.controllers control.adaptive_law control.synchronization analysis.metrics
+MODULES ?= model.plant run.closed_loop control.controllers control.registry control.adaptive_law control.synchronization analysis.metrics
 $(VENV)/.mutation-installed: $(STAMP)
 	$(BIN)/python -m pip install --quiet -c requirements.lock -e '.[test,mutation]'
 	touch $@
