@@ -9,6 +9,7 @@ would fail on the old record while it is being replaced; they take no measurable
 Usage (from the repository root, the venv built; words after ``--`` go to make):
     .venv/bin/python tools/time_tests.py --conditions "quiet 2-core machine"
     .venv/bin/python tools/time_tests.py --conditions "..." -- VENV=/other/venv
+    .venv/bin/python tools/time_tests.py --quote-only     # the record as it is, quoted
 """
 
 from __future__ import annotations
@@ -38,8 +39,9 @@ COUNT = re.compile(r"(\d+) (\w+)")
 COLLECTED = re.compile(r"^(\d+)/\d+ tests collected", re.MULTILINE)
 #: The README's sentence on the two runs: minutes, tests and skips of `make test`, then
 #: minutes and tests of `make test-acceptance`.
-QUOTE = re.compile(r"(`make test` took \*\*)([\d.]+)( min\*\* \()(\d+)( tests; )(\d+)( skip.*?"
-                   r"`make test-acceptance` \*\*)([\d.]+)( min\*\* \()(\d+)( tests\))", re.DOTALL)
+QUOTE = re.compile(r"(`make test`\s+took\s+\*\*)([\d.]+)(\s+min\*\*\s+\()(\d+)(\s+tests;\s+)(\d+)"
+                   r"(\s+skip.*?`make test-acceptance`\s+\*\*)([\d.]+)(\s+min\*\*\s+\()(\d+)"
+                   r"(\s+tests\))", re.DOTALL)
 
 
 def minutes(seconds: float) -> str:
@@ -88,18 +90,8 @@ def measure(target: str, make_args=()) -> dict:
             "outcomes_without_the_record_checks": found}
 
 
-def main(argv=None) -> None:
-    parser = argparse.ArgumentParser(description="Time make test and make test-acceptance; "
-                                     "record them in docs/test_timing.json and the README.")
-    parser.add_argument("--conditions", required=True,
-                        help='the machine as measured, e.g. "quiet 2-core machine"')
-    parser.add_argument("make_args", nargs="*", help="arguments for make (after --)")
-    args = parser.parse_args(argv)
-    record = {f"make {target}": {"date": datetime.date.today().isoformat(),
-                                 "conditions": args.conditions, "cores": os.cpu_count(),
-                                 **measure(target, args.make_args)}
-              for target in TARGETS}
-    RECORD.write_text(json.dumps(record, indent=2) + "\n")
+def quote_in_readme(record: dict) -> None:
+    """Set the numbers of the README's sentence (:data:`QUOTE`) to ``record``'s."""
     numbers = iter(quoted(record))
     text = README.read_text(encoding="utf-8")
     if not QUOTE.search(text):
@@ -107,7 +99,28 @@ def main(argv=None) -> None:
     README.write_text(QUOTE.sub(lambda m: "".join(
         part if i % 2 else next(numbers) for i, part in enumerate(m.groups(), 1)), text, count=1),
         encoding="utf-8")
-    print(f"wrote {RECORD.relative_to(ROOT)} and the README's quote of it")
+
+
+def main(argv=None) -> None:
+    parser = argparse.ArgumentParser(description="Time make test and make test-acceptance; "
+                                     "record them in docs/test_timing.json and the README.")
+    parser.add_argument("--conditions", help='the machine as measured, e.g. "quiet 2-core machine"')
+    parser.add_argument("--quote-only", action="store_true",
+                        help="measure nothing: quote the record as it is in the README")
+    parser.add_argument("make_args", nargs="*", help="arguments for make (after --)")
+    args = parser.parse_args(argv)
+    if args.quote_only:
+        record = json.loads(RECORD.read_text())
+    elif not args.conditions:
+        parser.error("--conditions is required to measure")
+    else:
+        record = {f"make {target}": {"date": datetime.date.today().isoformat(),
+                                     "conditions": args.conditions, "cores": os.cpu_count(),
+                                     **measure(target, args.make_args)}
+                  for target in TARGETS}
+        RECORD.write_text(json.dumps(record, indent=2) + "\n")
+    quote_in_readme(record)
+    print(f"{RECORD.relative_to(ROOT)} quoted in the README")
 
 
 if __name__ == "__main__":
