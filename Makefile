@@ -19,7 +19,7 @@ EXECUTOR ?= local
 WORKERS  ?= 2
 SEARCH  = --executor $(EXECUTOR) --workers $(WORKERS)
 
-.PHONY: reproduce test test-acceptance lint baselines-check baselines-update benchmark report tune calibrate calibrate-drives calibration-margin compare margins studies study studies-list docs docs-check clean cluster-test mutation
+.PHONY: reproduce test test-acceptance lint baselines-check baselines-update benchmark report tune calibrate calibrate-drives calibration-margin compare margins frequency studies study studies-list docs docs-check clean cluster-test mutation
 
 # Measured on fresh clones (2 shared cores, pip's cache warm): 33 s idle, 62 s busy.
 $(STAMP): requirements.lock pyproject.toml
@@ -141,6 +141,11 @@ calibrate-drives: $(STAMP)
 # `margins`; dascs_repro.search.stability_margins; minutes, progress on the terminal).
 margins: $(STAMP)
 	$(BIN)/dascs-repro margins --config config/config.yaml $(SEARCH) --out results/margins/margins.json
+
+# The frequency-domain check of the margins: modes, coupling figure, the fixed-gain loops'
+# margins and the front's beside the time-domain ones (docs/frequency.md; ~2 min).
+frequency: $(STAMP)
+	$(BIN)/dascs-repro frequency --config config/config.yaml --out results/frequency/frequency.json
 
 calibration-margin: $(STAMP)
 	$(BIN)/dascs-repro calibration-margin --config config/config.yaml $(SEARCH) --out results/calibration/margin.json

@@ -91,3 +91,25 @@ def test_a_bad_comparison_is_refused_before_any_run(tmp_path, config, capsys):
     assert main(["compare", "--config", str(path), "--out", str(out)]) == 2
     assert "`comparison.families.LQR`: 'LQR' is not a controller" in capsys.readouterr().err
     assert not out.parent.exists()
+
+
+def test_frequency_passes_its_options_to_the_writer(monkeypatch, tmp_path, capsys):
+    """`dascs-repro frequency`: its defaults and options reach the writer as given, with
+    a progress line printer; the files it names are printed."""
+    import dascs_repro.outputs.frequency_check as frequency_check
+    from dascs_repro.search.harness import Progress
+
+    seen = []
+    monkeypatch.setattr(frequency_check, "write_frequency_check",
+                        lambda config, out, front, **kw: seen.append((out, front, kw)) or [out])
+    monkeypatch.chdir(ROOT)  # the default config is relative to the repository
+    assert main(["frequency"]) == 0
+    out, front, kw = seen[0]
+    assert (out, front, kw["n_poses"]) == ("results/frequency/frequency.json",
+                                           "docs/comparison_front.csv", 4)
+    assert isinstance(kw["progress"], Progress)
+    assert main(["frequency", "--config", str(ROOT / "config" / "config.yaml"), "--out",
+                 str(tmp_path / "f.json"), "--front", "front.csv", "--poses", "2"]) == 0
+    assert seen[1][:2] == (str(tmp_path / "f.json"), "front.csv")
+    assert seen[1][2]["n_poses"] == 2
+    assert capsys.readouterr().out.splitlines()[-1] == f"wrote {tmp_path / 'f.json'}"

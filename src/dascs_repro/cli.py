@@ -130,6 +130,15 @@ def _margins(args) -> None:
             print(f"{controller:8s} {margin} margin: {shown}")
 
 
+def _frequency(args) -> None:
+    from dascs_repro.outputs.frequency_check import write_frequency_check
+    from dascs_repro.search.harness import Progress
+
+    written = write_frequency_check(load_config(args.config), args.out, args.front,
+                                    n_poses=args.poses, progress=Progress())
+    print("wrote " + ", ".join(map(str, written)))
+
+
 def _compare(args) -> None:
     from dascs_repro.atomic import atomic_output
     from dascs_repro.outputs.comparison_figure import matched_markdown, verdicts_markdown
@@ -321,6 +330,19 @@ def _parser() -> argparse.ArgumentParser:
     _executor_arguments(p)
     p.add_argument("--out", default="results/margins/margins.json")
     p.set_defaults(func=_margins)
+
+    p = sub.add_parser("frequency", help="the frequency-domain check of the margins: the "
+                       "linearised plant's modes and coupling, the fixed-gain loops' "
+                       "margins, and the front's beside their time-domain ones "
+                       "(docs/frequency.md; dascs_repro.outputs.frequency_check)")
+    p.add_argument("--config", default="config/config.yaml")
+    p.add_argument("--out", default="results/frequency/frequency.json",
+                   help="the report; the figure and margin_comparison.md go beside it")
+    p.add_argument("--front", default="docs/comparison_front.csv",
+                   help="the comparison whose fixed-gain front rows are compared")
+    p.add_argument("--poses", type=int, default=4, help="poses along the circle, each "
+                   "without and with the payload")
+    p.set_defaults(func=_frequency)
 
     p = sub.add_parser("compare", help="the fair comparison: every family of config "
                        "`comparison` at its best for the same robustness "
