@@ -131,11 +131,12 @@ def _margins(args) -> None:
 
 
 def _frequency(args) -> None:
-    from dascs_repro.outputs.frequency_check import write_frequency_check
+    from dascs_repro.outputs.frequency_check import summary_lines, write_frequency_check
     from dascs_repro.search.harness import Progress
 
-    written = write_frequency_check(load_config(args.config), args.out, args.front,
-                                    n_poses=args.poses, progress=Progress())
+    report, written = write_frequency_check(load_config(args.config), args.out, args.front,
+                                            n_poses=args.poses, progress=Progress())
+    print("\n".join(summary_lines(report)))
     print("wrote " + ", ".join(map(str, written)))
 
 

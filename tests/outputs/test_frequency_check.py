@@ -11,6 +11,7 @@ from dascs_repro.outputs.frequency_check import (
     COUPLING_STEM,
     comparison_markdown,
     front_rows,
+    summary_lines,
     write_frequency_check,
 )
 
@@ -48,6 +49,29 @@ def test_the_page_prints_each_margin_beside_the_time_domain_one():
                               "| 9.50 ms | 0.762 |")
 
 
+def test_the_summary_gives_each_margins_least_over_the_conditions():
+    """Modal masses as ranges over the poses; each margin the least over the conditions,
+    an infinite one (None in the JSON) counting as the largest."""
+    def row(gain, lag, solver_gain, disk):
+        return {"simultaneous_gain_margin": gain, "simultaneous_lag_margin_s": lag,
+                "solver_step": {"simultaneous_gain_margin": solver_gain,
+                                "simultaneous_lag_margin_s": lag / 2},
+                "loop_at_a_time": {"gain_margin": None, "phase_margin_deg": 80.0,
+                                   "delay_margin_s": 0.0045},
+                "loop_at_a_time_disk": {"disk_gain_margin": disk},
+                "multiloop_disk": {"disk_gain_margin": disk / 2, "disk_phase_margin_deg": 20.0}}
+    report = {"modal_table": [{"payload_kg": 0.0, "modal_mass_kg": [3.3, 29.3]},
+                              {"payload_kg": 40.0, "modal_mass_kg": [4.1, 87.9]},
+                              {"payload_kg": 0.0, "modal_mass_kg": [3.4, 28.0]}],
+              "margins": {"PID": [row(3.7, 0.006, 3.5, 2.3), row(4.6, 0.004, None, 3.0)]}}
+    assert summary_lines(report) == [
+        "modal masses, payload 0 kg, 2 poses: 3.30–29.3 kg (lightest 3.30–3.40 kg)",
+        "modal masses, payload 40 kg, 1 poses: 4.10–87.9 kg (lightest 4.10 kg)",
+        "PID: all legs at once, gain 3.70 exact hold, 3.50 solver step; lag 4.00 ms exact "
+        "hold, 2.00 ms solver step; loop at a time: gain inf, phase 80.0 deg, delay "
+        "4.50 ms, disk gain 2.30; multiloop disk gain 1.15, phase 20.0 deg"]
+
+
 @pytest.mark.exudyn
 @pytest.mark.slow
 def test_every_file_is_written_on_one_pose(config, tmp_path):
@@ -62,14 +86,15 @@ def test_every_file_is_written_on_one_pose(config, tmp_path):
         writer.writerows(r for r in table if (r["controller"], r["candidate"]) in keys)
     calls = []
     out = tmp_path / "frequency" / "frequency.json"
-    written = write_frequency_check(config, out, front, n_poses=1,
+    report, written = write_frequency_check(config, out, front, n_poses=1,
                                     progress=lambda *a: calls.append(a))
     folder = out.parent
     assert written == [out, folder / f"{COUPLING_STEM}.pdf", folder / f"{COUPLING_STEM}.png",
                        folder / COMPARISON_PAGE]
-    report = json.loads(out.read_text())
+    assert json.loads(out.read_text()) == report
     assert [row["payload_kg"] for row in report["modal_table"]] == [0.0, 40.0]
     assert all(p.stat().st_size > 0 for p in written)
+    assert len(summary_lines(report)) == 4  # two payload conditions, PID and PID_FF
     page = (folder / COMPARISON_PAGE).read_text()
     assert "| PID 35 |" in page and "| PID_FF 17 |" in page
     assert calls == [("frequency report, 2 operating conditions", 0, 1),

@@ -20,10 +20,10 @@ from dascs_repro.atomic import atomic_output
 from dascs_repro.config.resolve import run_config
 from dascs_repro.outputs.coupling_figure import coupling_figure
 from dascs_repro.outputs.plotstyle import save
-from dascs_repro.text import markdown_table, significant
+from dascs_repro.text import markdown_table, significant, value_range
 
 __all__ = ["COUPLING_STEM", "COMPARISON_PAGE", "front_rows", "comparison_markdown",
-           "write_frequency_check"]
+           "summary_lines", "write_frequency_check"]
 
 #: Beside the report: the coupling figure (``.png``, ``.pdf``) and the comparison page.
 COUPLING_STEM, COMPARISON_PAGE = "coupling", "margin_comparison.md"
@@ -73,6 +73,32 @@ def comparison_markdown(compared: list[dict], front: str | Path) -> str:
     return "\n".join(lines) + "\n"
 
 
+def summary_lines(report: dict) -> list[str]:
+    """The report in a few lines: the modal masses per payload condition (range over the
+    poses), and per controller each margin's least over the conditions."""
+    lines = []
+    for payload in sorted({row["payload_kg"] for row in report["modal_table"]}):
+        masses = [row["modal_mass_kg"] for row in report["modal_table"]
+                  if row["payload_kg"] == payload]
+        lines.append(f"modal masses, payload {payload:g} kg, {len(masses)} poses: "
+                     f"{value_range([m for ms in masses for m in ms], unit=' kg')} "
+                     f"(lightest {value_range([ms[0] for ms in masses], unit=' kg')})")
+    for name, rows in report["margins"].items():
+        least = _least_over(rows)
+        lines.append(
+            f"{name}: all legs at once, gain {least('simultaneous_gain_margin')} exact "
+            f"hold, {least('solver_step', 'simultaneous_gain_margin')} solver step; lag "
+            f"{least('simultaneous_lag_margin_s', scale=1e3)} ms exact hold, "
+            f"{least('solver_step', 'simultaneous_lag_margin_s', scale=1e3)} ms solver "
+            f"step; loop at a time: gain {least('loop_at_a_time', 'gain_margin')}, phase "
+            f"{least('loop_at_a_time', 'phase_margin_deg')} deg, delay "
+            f"{least('loop_at_a_time', 'delay_margin_s', scale=1e3)} ms, disk gain "
+            f"{least('loop_at_a_time_disk', 'disk_gain_margin')}; multiloop disk gain "
+            f"{least('multiloop_disk', 'disk_gain_margin')}, phase "
+            f"{least('multiloop_disk', 'disk_phase_margin_deg')} deg")
+    return lines
+
+
 def write_frequency_check(config: dict, out: str | Path, front: str | Path,
                           n_poses: int = 4, progress=None) -> list[Path]:
     """Write the frequency-domain check of the ``paper`` scenario, each file atomically.
@@ -96,7 +122,9 @@ def write_frequency_check(config: dict, out: str | Path, front: str | Path,
 
     Returns
     -------
-    list of Path
+    report : dict
+        The report written.
+    written : list of Path
         The files written.
     """
     progress = progress or (lambda part, done, total: None)
@@ -119,8 +147,21 @@ def write_frequency_check(config: dict, out: str | Path, front: str | Path,
     page = out.parent / COMPARISON_PAGE
     with atomic_output(page) as tmp:
         tmp.write_text(comparison_markdown(compared, front))
-    return [*written, page]
+    return report, [*written, page]
 
 
 def _family(row: dict) -> str:
     return row["controller"]
+
+
+def _least_over(rows: list[dict]):
+    """A function printing a margin's least over the conditions ``rows`` (a key path
+    into each row; None, an infinite margin, counts as the largest)."""
+    def least(*keys: str, scale: float = 1.0) -> str:
+        values = []
+        for row in rows:
+            for key in keys:
+                row = row[key]
+            values.append(float("inf") if row is None else row)
+        return significant(min(values) * scale)
+    return least
