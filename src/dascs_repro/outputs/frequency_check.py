@@ -100,7 +100,7 @@ def summary_lines(report: dict) -> list[str]:
 
 
 def write_frequency_check(config: dict, out: str | Path, front: str | Path,
-                          n_poses: int = 4, progress=None) -> list[Path]:
+                          n_poses: int = 4, progress=None) -> tuple[dict, list[Path]]:
     """Write the frequency-domain check of the ``paper`` scenario, each file atomically.
 
     Parameters
@@ -117,8 +117,9 @@ def write_frequency_check(config: dict, out: str | Path, front: str | Path,
     n_poses : int
         Poses along the circle.
     progress : callable, optional
-        Called as ``progress(part, done, total)`` as each part begins and after each
-        unit (:class:`~dascs_repro.search.harness.Progress`); None: silent.
+        Called as ``progress(part, done, total)`` as the report begins, when it is done
+        and after each family's rows are compared
+        (:class:`~dascs_repro.search.harness.Progress`); None: silent.
 
     Returns
     -------
@@ -129,11 +130,12 @@ def write_frequency_check(config: dict, out: str | Path, front: str | Path,
     """
     progress = progress or (lambda part, done, total: None)
     out = Path(out)
-    progress(f"frequency report, {2 * n_poses} operating conditions", 0, 1)
+    part = f"frequency report, {2 * n_poses} operating conditions"
+    progress(part, 0, 1)
     report = frequency_report(config, n_poses=n_poses)
     with atomic_output(out) as tmp:
         tmp.write_text(json.dumps(report, indent=2, allow_nan=False) + "\n")
-    progress(f"frequency report, {2 * n_poses} operating conditions", 1, 1)
+    progress(part, 1, 1)
 
     first = report["rga"][:2]  # the first pose without and with the payload
     models = operating_conditions(run_config(config, "paper", first[0]["controller"]), 1)
@@ -141,7 +143,7 @@ def write_frequency_check(config: dict, out: str | Path, front: str | Path,
                           out.parent / COUPLING_STEM)]
 
     rows, compared = sorted(front_rows(config, front), key=_family), []
-    for _, family in groupby(rows, key=_family):
+    for _, family in groupby(rows, key=_family):  # a family at a time: a progress line each
         compared += compared_rows(config, list(family), n_poses=n_poses)
         progress("margin comparison, front rows", len(compared), len(rows))
     page = out.parent / COMPARISON_PAGE
@@ -155,8 +157,8 @@ def _family(row: dict) -> str:
 
 
 def _least_over(rows: list[dict]):
-    """A function printing a margin's least over the conditions ``rows`` (a key path
-    into each row; None, an infinite margin, counts as the largest)."""
+    """A function printing the least over the conditions ``rows`` of the margin at a
+    path of keys into each row (None, an infinite margin, counts as the largest)."""
     def least(*keys: str, scale: float = 1.0) -> str:
         values = []
         for row in rows:
