@@ -74,6 +74,7 @@ def test_the_summary_gives_each_margins_least_over_the_conditions():
 
 @pytest.mark.exudyn
 @pytest.mark.slow
+@pytest.mark.acceptance  # ~30 s: the report on one pose, the figure, two rows compared
 def test_every_file_is_written_on_one_pose(config, tmp_path):
     """One pose, one row of each fixed-gain family: the report's JSON, the figure and
     the page, each file complete, and the progress of each part."""
