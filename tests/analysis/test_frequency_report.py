@@ -7,7 +7,8 @@ import pytest
 
 from dascs_repro.analysis.frequency_report import frequency_report
 
-pytestmark = [pytest.mark.exudyn, pytest.mark.slow]
+# ~25 s each (the report linearises 8 operating points): CI runs them (make test-acceptance)
+pytestmark = [pytest.mark.exudyn, pytest.mark.slow, pytest.mark.acceptance]
 
 
 @pytest.fixture(scope="module")

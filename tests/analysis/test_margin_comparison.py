@@ -7,7 +7,8 @@ import pytest
 
 from dascs_repro.analysis.margin_comparison import TOLERANCE, compared_rows, row_gains
 
-pytestmark = [pytest.mark.exudyn, pytest.mark.slow]
+# ~25 s each (the report linearises 8 operating points): CI runs them (make test-acceptance)
+pytestmark = [pytest.mark.exudyn, pytest.mark.slow, pytest.mark.acceptance]
 
 FRONT = Path(__file__).resolve().parents[2] / "docs" / "comparison_front.csv"
 #: (family, candidate): the config's PID and PID_FF points, and rows across the gains.

@@ -289,6 +289,7 @@ def _persistently_disturbed(leakage, duration=20.0):
 
 
 @pytest.mark.slow
+@pytest.mark.acceptance  # a 20 s closed loop on a simple plant, twice: CI runs it (make test-acceptance)
 def test_leakage_bounds_the_gains_under_a_persistent_disturbance():
     """Without leakage k0 and k1 grow for as long as the error persists (their regressors
     Omega r, Omega r' have a positive mean) until the sampled loop of the lightest plant
