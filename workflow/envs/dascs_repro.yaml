@@ -32,6 +32,7 @@ dependencies:
       - distributed==2026.11.0
       - docutils==0.22.4
       - dpath==2.2.0
+      - execnet==2.1.2
       - exudyn==1.13.6
       - fastjsonschema==2.22.3
       - fonttools==4.69.1
@@ -75,6 +76,7 @@ dependencies:
       - Pygments==2.21.0
       - pyparsing==3.3.3
       - pytest==9.2.0
+      - pytest-xdist==3.9.0
       - python-dateutil==4.0.0
       - PyYAML==6.0.4
       - PyYAML-ft==8.0.0; python_version >= "3.13"
