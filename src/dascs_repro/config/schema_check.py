@@ -37,15 +37,82 @@ def _validator() -> jsonschema.Draft202012Validator:
     return jsonschema.Draft202012Validator(schema())
 
 
+@functools.cache
+def _top_validator() -> jsonschema.Draft202012Validator:
+    """The default schema's top level alone: its sections accept anything."""
+    root = schema()
+    return _validator().evolve(schema={**root, "properties": dict.fromkeys(root["properties"], True)})
+
+
 def check_schema(config, root: dict | None = None) -> None:
     """Raise :class:`ConfigError` with a message per violation of the schema ``root``
-    (default: ``config/schema.yaml``) by ``config``."""
-    root = schema() if root is None else root
-    validator = _validator() if root is schema() else jsonschema.Draft202012Validator(root)
-    errors = sorted(validator.iter_errors(config), key=lambda e: list(map(str, e.absolute_path)))
-    messages = [m for e in errors for m in _schema_messages(e, root, validator)]
+    (default: ``config/schema.yaml``) by ``config``.
+
+    Against the default schema a mapping's top-level sections are checked one by one and
+    each section's messages are remembered, so the variants of a scenario, which share
+    the base config's plant, solver, controllers and metrics, re-check only what they
+    change; the messages are those of one check of the whole config.
+    """
+    if root is None or root is schema():
+        messages = _default_messages(config)
+    else:
+        validator = jsonschema.Draft202012Validator(root)
+        messages = _messages(validator.iter_errors(config), root, validator)
     if messages:
         raise ConfigError("\n".join(dict.fromkeys(messages)))
+
+
+def _messages(errors, root: dict, validator) -> list[str]:
+    """The messages of ``errors``, in the order of their keys' paths."""
+    errors = sorted(errors, key=lambda e: list(map(str, e.absolute_path)))
+    return [m for e in errors for m in _schema_messages(e, root, validator)]
+
+
+def _default_messages(config) -> list[str]:
+    """:func:`_messages` of ``config`` against the default schema: the top level's own
+    keywords (type, required and unknown keys) first, then each section in name order,
+    as sorting the errors of one whole check by path puts them."""
+    root, validator = schema(), _validator()
+    top = list(_top_validator().iter_errors(config))
+    for error in top:
+        error.schema = root  # the schema they are about (e.g. its sections' descriptions)
+    messages = _messages(top, root, validator)
+    if isinstance(config, dict):
+        for name in sorted(root["properties"].keys() & config.keys()):
+            messages += _section_messages(name, config[name])
+    return messages
+
+
+#: Messages of a section's value, by section name and :func:`_fingerprint` of the value.
+_SECTION_MESSAGES: dict = {}
+#: Entries :data:`_SECTION_MESSAGES` holds at most (it is emptied when full).
+_MAX_REMEMBERED = 4096
+
+
+def _section_messages(name: str, value) -> list[str]:
+    """The messages of top-level section ``name`` = ``value`` (paths from the config's
+    top), remembered."""
+    key = (name, _fingerprint(value))
+    if key not in _SECTION_MESSAGES:
+        if len(_SECTION_MESSAGES) >= _MAX_REMEMBERED:
+            _SECTION_MESSAGES.clear()
+        validator = _validator()
+        errors = list(validator.descend(value, schema()["properties"][name], path=name,
+                                        schema_path=name))
+        for error in errors:
+            error.schema_path.appendleft("properties")
+        _SECTION_MESSAGES[key] = tuple(_messages(errors, schema(), validator))
+    return list(_SECTION_MESSAGES[key])
+
+
+def _fingerprint(value):
+    """A hashable key equal for two values only if they have the same types and the same
+    contents in the same order (``1``, ``1.0`` and ``True`` differ, as for the schema)."""
+    if isinstance(value, dict):
+        return dict, tuple((_fingerprint(k), _fingerprint(v)) for k, v in value.items())
+    if isinstance(value, (list, tuple)):
+        return type(value), tuple(map(_fingerprint, value))
+    return type(value), repr(value)
 
 
 def _schema_messages(error: jsonschema.ValidationError, root: dict, validator) -> list[str]:
