@@ -487,6 +487,34 @@ def test_bad_input_is_rejected(tmp_path, case):
         load_config(bad_config_file(tmp_path, case))
 
 
+#: A study whose points leave the schema in a scenario key and in an override: each point's
+#: value alone is checked again, with the message a check of the whole variant gives.
+STUDY_POINT_CASES = {
+    "payload": ("payload.mass", [-10.0, 20.0],
+                "config key `studies.payload.payload.mass` = -10.0: must be a finite number "
+                ">= 0 (kg (0: a payload event that adds nothing))"),
+    "actuator_lag": ("plant.actuator_time_constant", [0.0, -0.001],
+                     "studies.actuator_lag.overrides: config key `plant.actuator_time_constant`"
+                     " = -0.001: must be null or a finite number >= 0 (first-order lag from "
+                     "the commanded to the applied leg force, s; null or 0 = ideal actuators "
+                     "(the paper))"),
+}
+
+
+@pytest.mark.parametrize("study", STUDY_POINT_CASES)
+def test_study_point_outside_the_schema_is_rejected_with_its_message(study):
+    key, values, message = STUDY_POINT_CASES[study]
+    config = base_config()
+    validate_config(config, step_controllers=False)  # its sections' checks are remembered
+    spec = config["studies"][study]
+    for way in ("values", "grid", "random"):
+        spec.pop(way, None)
+    spec["values"] = {key: values}
+    with pytest.raises(ConfigError) as err:
+        validate_config(config, step_controllers=False)
+    assert str(err.value) == message
+
+
 def test_doc_table_lists_every_case():
     """The table of docs/bad_inputs.md has exactly one row per case, as the test states it."""
     lines = DOC.read_text(encoding="utf-8").splitlines()
