@@ -41,7 +41,8 @@ def _validator() -> jsonschema.Draft202012Validator:
 def _top_validator() -> jsonschema.Draft202012Validator:
     """The default schema's top level alone: its sections accept anything."""
     root = schema()
-    return _validator().evolve(schema={**root, "properties": dict.fromkeys(root["properties"], True)})
+    sections = dict.fromkeys(root["properties"], True)
+    return _validator().evolve(schema={**root, "properties": sections})
 
 
 def check_schema(config, root: dict | None = None) -> None:
