@@ -102,6 +102,34 @@ def _calibration_margin(args) -> None:
         print(f"{r['controller']:6s} {r['change']}: {outcome}")
 
 
+def _calibration_maxima(args) -> None:
+    from dascs_repro.analysis.maxima_timing import maxima_timing, phase_counts, scenario_metrics
+    from dascs_repro.atomic import atomic_output
+    from dascs_repro.search.calibration_space import CONTROLLERS
+
+    config = load_config(args.config)
+    unknown = [s for s in args.scenarios if s not in config["scenarios"]]
+    if unknown:
+        raise ConfigError(f"--scenarios {' '.join(unknown)}: not in `scenarios` of "
+                          f"{args.config} (known: {', '.join(config['scenarios'])})")
+    window = config["metrics"]["transient_window"]
+    report = {"transient_window_s": window, "scenarios": {}}
+    for scenario in args.scenarios:
+        payload = config["scenarios"][scenario].get("payload")
+        timing = maxima_timing(scenario_metrics(config, scenario, CONTROLLERS,
+                                                args.metrics_dir))
+        counts = phase_counts(timing)
+        report["scenarios"][scenario] = {"payload_time_s": payload and payload["time"],
+                                         "legs": timing.to_dict("records"),
+                                         "counts": counts.to_dict("records")}
+        print(f"{scenario} (payload at {payload and payload['time']} s; start: t < "
+              f"{window:g} s, payload: within {window:g} s after it):")
+        print(counts.to_string(index=False, float_format=lambda v: f"{v:.3f}"))
+    Path(args.out).parent.mkdir(parents=True, exist_ok=True)
+    with atomic_output(args.out) as tmp:
+        tmp.write_text(json.dumps(report, indent=2) + "\n")
+
+
 def _margins(args) -> None:
     from dascs_repro.atomic import atomic_output
     from dascs_repro.config.resolve import controller_names
@@ -356,6 +384,17 @@ def _parser() -> argparse.ArgumentParser:
                    "and --drives (default: docs/calibration_record.json, or the drive "
                    "record with --drives)")
     p.set_defaults(func=_calibration_margin)
+
+    p = sub.add_parser("calibration-maxima", help="when each leg's max |q_e| and |eps| "
+                       "occurs, per controller: the start, the payload or elsewhere "
+                       "(issue 38; dascs_repro.analysis.maxima_timing)")
+    p.add_argument("--config", default="config/config.yaml")
+    p.add_argument("--scenarios", nargs="+",
+                   default=["paper", "paper_calibrated", "paper_drives_calibrated"])
+    p.add_argument("--metrics-dir", default="results/metrics", help="the pipeline's "
+                   "metrics, read where present (else the runs are simulated here)")
+    p.add_argument("--out", default="results/calibration/maxima_timing.json")
+    p.set_defaults(func=_calibration_maxima)
 
     p = sub.add_parser("margins", help="the delay, lag and gain margins of controllers, "
                        "measured alike (dascs_repro.search.stability_margins)")

@@ -48,16 +48,19 @@ from dascs_repro.search.calibration_space import (
     RESULT,
     RESULT_DRIVES,
     SCAN_FACTORS,
+    SPLITS,
     STABILITY_FACTOR,
+    Stage,
     evaluation_count,
     space,
+    table_cells,
     variant_values,
 )
 from dascs_repro.search.executors import open_executor
 from dascs_repro.search.harness import Checkpoint, Progress, Search
 from dascs_repro.search.objective import evaluate, judged_run
 
-__all__ = ["FAILED_RESIDUAL", "residual", "calibrate", "write_calibration"]
+__all__ = ["FAILED_RESIDUAL", "residual", "cells_residual", "calibrate", "write_calibration"]
 
 #: The residual of a point whose run fails (larger than any fit we would keep).
 FAILED_RESIDUAL = 10.0
@@ -79,9 +82,23 @@ def residual(metrics: dict, paper: pd.DataFrame) -> tuple[float, pd.DataFrame]:
     ours = pd.DataFrame({f"{c}_{s}": metrics[c].set_index("quantity").loc[reference.index, col]
                          for c in CONTROLLERS for s, col in STATISTICS.items()})
     ratio = ours / reference
-    logs = np.log(ratio.to_numpy(float))
-    value = float(np.sqrt(np.mean(logs**2))) if np.all(np.isfinite(logs)) else FAILED_RESIDUAL
-    return value, ratio
+    return _rms_log(ratio.to_numpy(float)), ratio
+
+
+def cells_residual(ratios: pd.DataFrame, cells=None) -> float:
+    """R over ``cells`` only (``(quantity, column)`` pairs of ``ratios``, the ours /
+    paper of :func:`residual`; None: all of them, as :func:`residual`)."""
+    if cells is None:
+        return _rms_log(ratios.to_numpy(float))
+    return _rms_log(np.array([ratios.at[q, c] for q, c in cells], dtype=float))
+
+
+def _rms_log(ratios: np.ndarray) -> float:
+    """sqrt(mean(log(ratio)^2)), or :data:`FAILED_RESIDUAL` if a ratio is not finite
+    and positive."""
+    with np.errstate(divide="ignore", invalid="ignore"):
+        logs = np.log(ratios)
+    return float(np.sqrt(np.mean(logs**2))) if np.all(np.isfinite(logs)) else FAILED_RESIDUAL
 
 
 def _run(args) -> dict | None:
@@ -111,8 +128,10 @@ class _Evaluator:
         self.config, self.paper, self.search = config, paper, search
         self.progress, self.total = progress, total
         self.history = []
+        self.exact = []   # each history entry's ours / paper, unrounded (None if failed)
 
-    def many(self, points: list[dict], stage: str) -> list[float]:
+    def many(self, points: list[dict], stage: str, cells=None) -> list[float]:
+        """R of each point over ``cells`` (None: all 60; :func:`cells_residual`)."""
         jobs = [(self.config, variant_values(self.config, p), c) for p in points
                 for c in CONTROLLERS]
         results = self.search.map(_run, jobs)
@@ -124,8 +143,11 @@ class _Evaluator:
             else:
                 value, ratio = residual({c: pd.DataFrame(m) for c, m in metrics.items()},
                                         self.paper)
+                if cells is not None:
+                    value = cells_residual(ratio, cells)
             self.history.append({"stage": stage, "point": point, "residual": value,
                                  "ratios": None if ratio is None else ratio.round(6).to_dict()})
+            self.exact.append(ratio)
             values.append(value)
         best = min(h["residual"] for h in self.history)
         self.progress("calibration (then the robustness check)", len(self.history), self.total,
@@ -148,14 +170,17 @@ def _to_log(point: dict, parameters) -> np.ndarray:
     return np.array([math.log(point[p.name]) for p in parameters])
 
 
-def _from_log(x: np.ndarray, choices: dict, parameters) -> dict:
+def _from_log(x: np.ndarray, fixed: dict, parameters) -> dict:
+    """The point of log-values ``x`` of ``parameters`` (clipped to their ranges), with
+    the ``fixed`` values (the choices, and the parameters a stage does not move)."""
     clipped = [min(max(v, math.log(p.low)), math.log(p.high)) for v, p in zip(x, parameters)]
-    return {**{p.name: float(math.exp(v)) for v, p in zip(clipped, parameters)}, **choices}
+    return {**{p.name: float(math.exp(v)) for v, p in zip(clipped, parameters)}, **fixed}
 
 
 def calibrate(config: dict, paper: pd.DataFrame, workers: int = 2, budget: dict = BUDGET,
               stream=sys.stderr, checkpoint=None, executor: str = "local",
-              drives: bool = False, seed: int | None = None) -> dict:
+              drives: bool = False, seed: int | None = None, fit_on: str | None = None
+              ) -> dict:
     """Run the four stages; return the best point, its ratios, the scans and the record.
 
     ``seed``: of the coarse pass's samples (None: :data:`SEED`, the committed records'),
@@ -166,6 +191,12 @@ def calibrate(config: dict, paper: pd.DataFrame, workers: int = 2, budget: dict 
     (:data:`~dascs_repro.search.calibration_space.DRIVE_PARAMETERS`; the result is the
     scenario ``paper_drives_calibrated``).
 
+    ``fit_on``: a held-out fit, a name of
+    :data:`~dascs_repro.search.calibration_space.SPLITS` (issue 38): R is taken over its
+    stages' cells only, and the record adds R and the count within the goal on the
+    held-out cells (``"held_out"``), on the fitted ones and on all 60; its
+    ``best_residual`` is then R over all 60. None: the fit on all 60 values.
+
     ``checkpoint``: a file of finished evaluations (:class:`~dascs_repro.search.harness.
     Checkpoint`); an interrupted calibration rerun with it continues where it stopped.
     ``executor``, ``workers``: where the evaluations run
@@ -173,46 +204,100 @@ def calibrate(config: dict, paper: pd.DataFrame, workers: int = 2, budget: dict 
     them).
     """
     seed = SEED if seed is None else seed
+    split = None if fit_on is None else SPLITS[fit_on]
+    stages = (Stage(None),) if split is None else split.stages
     start = time.perf_counter()
     with open_executor(executor, workers) as pool:
         search = Search(pool, Checkpoint(checkpoint))
         parameters = space(drives)
-        ev = _Evaluator(config, paper, search, Progress(stream), evaluation_count(budget, drives))
+        ev = _Evaluator(config, paper, search, Progress(stream),
+                        evaluation_count(budget, drives, split))
         coarse = _coarse_points(budget["coarse"], seed, parameters)
         coarse_r = [r for k in range(0, len(coarse), PROGRESS_EVERY)
-                    for r in ev.many(coarse[k:k + PROGRESS_EVERY], "coarse")]
+                    for r in ev.many(coarse[k:k + PROGRESS_EVERY], "coarse", stages[0].cells)]
         best = coarse[int(np.argmin(coarse_r))]
-        choices = {k: best[k] for k in CHOICES}
-        local = minimize(lambda x: ev.many([_from_log(x, choices, parameters)], "local")[0],
-                         _to_log(best, parameters),
-                         method="Nelder-Mead",
-                         options={"maxfev": budget["local"], "xatol": 0.02, "fatol": 1e-3,
-                                  "initial_simplex": _simplex(_to_log(best, parameters))})
-        best = _from_log(local.x, choices, parameters)
+        locals_ = []
+        for k, stage in enumerate(stages):
+            best, local = _local(ev, best, stage, stage.free(parameters), budget["local"],
+                                 "local" if split is None else f"local {k + 1}")
+            locals_.append(local)
         best_r = ev.many([best], "best")[0]
-        scans = _scans(ev, best, best_r, budget["scan_per_direction"], parameters)
+        best_entry, exact = ev.history[-1], ev.exact[-1]
+        scans = {}
+        for stage in stages:
+            stage_r = best_r if stage.cells is None else _score(exact, stage.cells)["residual"]
+            scans.update(_scans(ev, best, stage_r, budget["scan_per_direction"],
+                                stage.free(parameters), stage.cells))
     final = variant_values(config, best)
     robust_cfg = {**config, "scenarios": {**config["scenarios"], BASE: variant_scenario(
         config["scenarios"][BASE], final, "calibration")}}
     robust = {c: evaluate(robust_cfg, c)[1] for c in CONTROLLERS}
-    best_entry = next(h for h in reversed(ev.history) if h["point"] == best)
-    return {"objective": "RMS over the 60 Table 2 values of log(ours / paper), eps as 1000 eps",
-            "stability_factor": STABILITY_FACTOR,
-            "budget": budget, "seed": seed,
-            "result": RESULT_DRIVES if drives else RESULT,
-            "parameters": {p.name: [p.low, p.high, p.description] for p in parameters},
-            "choices": {k: list(v) for k, v in CHOICES.items()},
-            "best": best, "best_residual": best_r, "ratios": best_entry["ratios"],
-            "goal": GOAL_FACTORS,
-            "within_goal": int(within_goal(pd.DataFrame(best_entry["ratios"])).to_numpy().sum()),
-            "scenario_values": final, "local_optimizer": {
-                "method": "Nelder-Mead", "evaluations": int(local.nfev),
-                "converged": bool(local.success), "message": str(local.message)},
-            "identifiability": scans,
-            "robustness": {c: [{"member": r.name, "rms_mm": r.rms_mm if r.ok else None,
-                                "failure": r.failure} for r in results]
-                           for c, results in robust.items()},
-            "history": ev.history, "wall_time_s": time.perf_counter() - start}
+    record = {"objective": "RMS over the 60 Table 2 values of log(ours / paper), eps as 1000 eps",
+              "stability_factor": STABILITY_FACTOR,
+              "budget": budget, "seed": seed,
+              "result": RESULT_DRIVES if drives else RESULT,
+              "parameters": {p.name: [p.low, p.high, p.description] for p in parameters},
+              "choices": {k: list(v) for k, v in CHOICES.items()},
+              "best": best, "best_residual": best_r, "ratios": best_entry["ratios"],
+              "goal": GOAL_FACTORS,
+              "within_goal": int(within_goal(pd.DataFrame(best_entry["ratios"]))
+                                 .to_numpy().sum()),
+              "scenario_values": final, "local_optimizer": _optimizer_record(locals_[0]),
+              "identifiability": scans,
+              "robustness": {c: [{"member": r.name, "rms_mm": r.rms_mm if r.ok else None,
+                                  "failure": r.failure} for r in results]
+                             for c, results in robust.items()},
+              "history": ev.history, "wall_time_s": time.perf_counter() - start}
+    if split is not None:
+        record.update(_split_record(fit_on, split, exact, locals_, parameters))
+        record["result"] = f"{record['result']}_fit_on_{fit_on}"
+    return record
+
+
+def _local(ev: _Evaluator, best: dict, stage: Stage, free, budget: int, label: str):
+    """Nelder-Mead on the log-values of ``free`` from ``best``, the rest of it fixed, R
+    over the stage's cells; the best point and scipy's result."""
+    fixed = {k: v for k, v in best.items() if k not in {p.name for p in free}}
+    local = minimize(lambda x: ev.many([_from_log(x, fixed, free)], label, stage.cells)[0],
+                     _to_log(best, free),
+                     method="Nelder-Mead",
+                     options={"maxfev": budget, "xatol": 0.02, "fatol": 1e-3,
+                              "initial_simplex": _simplex(_to_log(best, free))})
+    return _from_log(local.x, fixed, free), local
+
+
+def _optimizer_record(local) -> dict:
+    return {"method": "Nelder-Mead", "evaluations": int(local.nfev),
+            "converged": bool(local.success), "message": str(local.message)}
+
+
+def _split_record(name: str, split, ratios: pd.DataFrame | None, locals_, parameters) -> dict:
+    """What a held-out fit adds to the record: the split, and R and the count within the
+    goal (:func:`_score`) over its held-out cells, its fitted cells, its reported groups
+    and all 60, at the best point (``ratios``: its ours / paper, None if it failed)."""
+    return {"fit_on": name,
+            "objective": f"RMS of log(ours / paper) over each stage's cells ({name}: "
+                         f"{split.description})",
+            "split": {"description": split.description, "stages": [
+                {"cells": [list(c) for c in stage.cells],
+                 "parameters": [p.name for p in stage.free(parameters)],
+                 "local_optimizer": _optimizer_record(local)}
+                for stage, local in zip(split.stages, locals_)],
+                "held_out": [list(c) for c in split.held_out()]},
+            "held_out": _score(ratios, split.held_out()),
+            "fitted": _score(ratios, split.fitted()),
+            "reported": {k: _score(ratios, cells) for k, cells in split.reported.items()},
+            "all": _score(ratios, table_cells())}
+
+
+def _score(ratios: pd.DataFrame | None, cells) -> dict:
+    """R over ``cells``, how many of them, and how many are within the goal (a failed
+    point, ``ratios`` None: :data:`FAILED_RESIDUAL` and none)."""
+    if ratios is None:
+        return {"residual": FAILED_RESIDUAL, "cells": len(cells), "within_goal": 0}
+    goal = within_goal(ratios)
+    return {"residual": cells_residual(ratios, cells), "cells": len(cells),
+            "within_goal": int(sum(bool(goal.at[q, c]) for q, c in cells))}
 
 
 def _simplex(x0: np.ndarray) -> np.ndarray:
@@ -220,9 +305,11 @@ def _simplex(x0: np.ndarray) -> np.ndarray:
     return np.vstack([x0] + [x0 + math.log(2.0) * np.eye(len(x0))[k] for k in range(len(x0))])
 
 
-def _scans(ev: _Evaluator, best: dict, best_r: float, per_direction: int, parameters) -> dict:
+def _scans(ev: _Evaluator, best: dict, best_r: float, per_direction: int, parameters,
+           cells=None) -> dict:
     """For each continuous parameter: the factors it can move by, down and up, while R
-    stays within 10 % of the best (``None``: even the first step leaves that band)."""
+    (over ``cells``, None: all 60) stays within 10 % of the best (``None``: even the
+    first step leaves that band)."""
     scans = {}
     for p in parameters:
         reach = {}
@@ -233,7 +320,7 @@ def _scans(ev: _Evaluator, best: dict, best_r: float, per_direction: int, parame
                 value = best[p.name] * f
                 if not p.low <= value <= p.high:
                     break
-                r = ev.many([{**best, p.name: value}], f"scan {p.name}")[0]
+                r = ev.many([{**best, p.name: value}], f"scan {p.name}", cells)[0]
                 if r > 1.1 * best_r:
                     break
                 last_ok = f

@@ -9,15 +9,17 @@ its budget (for the calibration rule's wall time) when it builds the DAG.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
+from dascs_repro.analysis.metrics import QUANTITIES
 from dascs_repro.config.overrides import variant_scenario
 from dascs_repro.control.adaptive_law import GAIN_NAMES
 
 __all__ = ["BASE", "RESULT", "RESULT_DRIVES", "CONTROLLERS", "Parameter", "PARAMETERS",
            "DRIVE_PARAMETERS", "DRIVE_FIXED", "ALL_PARAMETERS", "NOISE_RATE", "CHOICES",
-           "BUDGET", "SCAN_FACTORS", "STABILITY_FACTOR", "space", "variant_values",
-           "evaluation_count", "calibrated_scenario"]
+           "BUDGET", "SCAN_FACTORS", "STABILITY_FACTOR", "Stage", "Split", "SPLITS",
+           "table_cells", "space", "variant_values", "evaluation_count",
+           "calibrated_scenario"]
 
 #: The scenario calibrated, and the name of the result.
 BASE, RESULT = "paper", "paper_calibrated"
@@ -144,11 +146,83 @@ def variant_values(config: dict, point: dict) -> dict:
     return values
 
 
-def evaluation_count(budget: dict = BUDGET, drives: bool = False) -> int:
+def table_cells(controllers=CONTROLLERS, statistics=("max", "mean"), rows=QUANTITIES
+                ) -> tuple[tuple[str, str], ...]:
+    """Table 2 values as cells ``(quantity, "{controller}_{statistic}")``, the index and
+    column of the calibration's ratios, in the order of the table."""
+    return tuple((q, f"{c}_{s}") for q in rows for c in controllers for s in statistics)
+
+
+@dataclass(frozen=True)
+class Stage:
+    """One stage of a fit: R taken over ``cells`` only (None: all 60, the fit without a
+    split), with ``parameters`` free (names; None: every parameter of the space,
+    ``exclude`` left out) and the others fixed at the previous stage's best."""
+
+    cells: tuple[tuple[str, str], ...] | None
+    parameters: tuple[str, ...] | None = None
+    exclude: tuple[str, ...] = ()
+
+    def free(self, parameters: tuple[Parameter, ...]) -> tuple[Parameter, ...]:
+        """The parameters of ``parameters`` (a space) this stage moves."""
+        return tuple(p for p in parameters if p.name not in self.exclude
+                     and (self.parameters is None or p.name in self.parameters))
+
+
+@dataclass(frozen=True)
+class Split:
+    """A held-out fit (issue 38 item 1): its stages, in order, and groups of cells
+    reported beside the held-out ones (name -> cells). The held-out cells are those no
+    stage fits."""
+
+    description: str
+    stages: tuple[Stage, ...]
+    reported: dict = field(default_factory=dict)
+
+    def fitted(self) -> tuple[tuple[str, str], ...]:
+        """Every cell some stage fits, in the order of the table."""
+        seen = {c for stage in self.stages for c in stage.cells}
+        return tuple(c for c in table_cells() if c in seen)
+
+    def held_out(self) -> tuple[tuple[str, str], ...]:
+        """The cells no stage fits, in the order of the table."""
+        seen = set(self.fitted())
+        return tuple(c for c in table_cells() if c not in seen)
+
+
+_POSE_AND_LEGS = tuple(q for q in QUANTITIES if not q.startswith("eps"))
+#: The held-out fits of `dascs-repro calibrate --fit-on NAME` (issue 38 item 1): fit on
+#: part of Table 2, and report R and the count within the goal on the rest. The first
+#: stage is the whole procedure (coarse pass, Nelder-Mead, over the stage's parameters;
+#: the coarse samples are those of the full fit, the parameters a stage leaves out kept
+#: at the best sample's values); a later stage is Nelder-Mead from the previous best,
+#: with the same local budget. Each parameter's identifiability scan is judged by the R
+#: of the stage that fitted it.
+SPLITS = {
+    "means": Split(
+        "fit the means of X, Y, Z and q_e1-q_e6 (18 values: 9 rows x 2 controllers); "
+        "held out: every maximum and the eps rows (42 values)",
+        (Stage(table_cells(statistics=("mean",), rows=_POSE_AND_LEGS)),)),
+    "smrac": Split(
+        "fit SMRAC's 30 values with every parameter but alpha and beta (which do not act "
+        "on SMRAC), then alpha and beta alone on DASCS's 15 means, the common values "
+        "kept; held out: DASCS's 15 maxima, never fitted; DASCS's 30 reported too, its "
+        "means fitted by alpha and beta only",
+        (Stage(table_cells(controllers=("SMRAC",)), exclude=("alpha", "beta")),
+         Stage(table_cells(controllers=("DASCS",), statistics=("mean",)),
+               parameters=("alpha", "beta"))),
+        reported={"DASCS": table_cells(controllers=("DASCS",))}),
+}
+
+
+def evaluation_count(budget: dict = BUDGET, drives: bool = False,
+                     split: Split | None = None) -> int:
     """The most evaluations :func:`calibrate` makes (each: both controllers on the paper
-    scenario): the coarse and local budgets, the best point again and the full scans."""
+    scenario): the coarse and local budgets (one local budget per stage of a ``split``),
+    the best point again and the full scans."""
     scans = 2 * len(space(drives)) * budget["scan_per_direction"]
-    return budget["coarse"] + budget["local"] + 1 + scans
+    stages = 1 if split is None else len(split.stages)
+    return budget["coarse"] + stages * budget["local"] + 1 + scans
 
 
 def calibrated_scenario(config: dict, record: dict) -> dict:
