@@ -56,13 +56,20 @@ def _calibrate(args) -> None:
     from dascs_repro.search.calibration import calibrate, write_calibration
     from dascs_repro.search.calibration_space import calibrated_scenario
 
+    if args.drives and args.null_model:
+        raise ConfigError("--drives searches the drive and --null-model fixes it: give one")
     config = load_config(args.config)
     result = calibrate(config, read_paper_table2(args.paper), workers=args.workers,
                        executor=args.executor, budget=args.budget, drives=args.drives,
-                       seed=args.seed,
+                       seed=args.seed, fit_on=args.fit_on, null_model=args.null_model,
                        checkpoint=Path(args.out).with_suffix(".evaluations.jsonl"))
     write_calibration(result, args.out)
     name = result["result"]
+    if args.fit_on:
+        for part in ("fitted", "held_out"):
+            score = result[part]
+            print(f"{part.replace('_', '-')}: R = {score['residual']:.4f}, "
+                  f"{score['within_goal']} of {score['cells']} values within the goal")
     print(f"best residual R = {result['best_residual']:.4f}, {result['within_goal']} of 60 "
           f"values within the goal; the scenario `{name}` (docs/calibration.md), to copy "
           "into config/config.yaml under `scenarios:`:")
@@ -331,6 +338,8 @@ def _budget(text: str) -> dict:
 
 
 def _parser() -> argparse.ArgumentParser:
+    from dascs_repro.search.calibration_space import SPLITS
+
     parser = argparse.ArgumentParser(prog="dascs-repro", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
 
@@ -364,6 +373,15 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--seed", type=int, default=None,
                    help="seed of the coarse pass's samples (default: the procedure's, "
                         "that of the committed records; issue 38: fits from several seeds)")
+    p.add_argument("--fit-on", choices=sorted(SPLITS), default=None,
+                   help="a held-out fit (issue 38): fit on part of Table 2 and report R "
+                        "on the rest (dascs_repro.search.calibration_space.SPLITS: "
+                        + "; ".join(f"{k}: {v.description}" for k, v in SPLITS.items())
+                        + ")")
+    p.add_argument("--null-model", action="store_true",
+                   help="the null model (issue 38): the gains and run settings searched "
+                        "over the catalog drive of scenario paper_drives, fixed (the "
+                        "result is paper_drives_null_calibrated; not with --drives)")
     _executor_arguments(p)
     p.add_argument("--out", default="results/calibration/calibration.json")
     p.set_defaults(func=_calibrate)

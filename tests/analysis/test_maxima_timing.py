@@ -84,3 +84,32 @@ def test_a_failed_run_has_no_phase():
     assert set(timing["phase"]) == {"undefined"} and timing["t_max"].isna().all()
     counts = phase_counts(timing)
     assert counts.loc[0, "undefined"] == 6 and counts.loc[0, "start"] == 0
+
+
+def test_the_command_reads_the_pipeline_metrics_and_names_an_unknown_scenario(tmp_path,
+                                                                              capsys):
+    """`dascs-repro calibration-maxima` on metrics files (no run): per scenario the legs'
+    times and phases, and the window and payload time it classified them by."""
+    import json
+
+    from conftest import ROOT
+    from dascs_repro.analysis.metrics import write_metrics
+    from dascs_repro.cli import main
+
+    for controller in ("SMRAC", "DASCS"):
+        write_metrics(compute_metrics(_series(SPIKES), PAYLOAD, **SETTINGS),
+                      tmp_path / "metrics" / "paper" / f"{controller}.csv")
+    out = tmp_path / "timing.json"
+    config = str(ROOT / "config" / "config.yaml")
+    assert main(["calibration-maxima", "--config", config, "--scenarios", "paper",
+                 "--metrics-dir", str(tmp_path / "metrics"), "--out", str(out)]) == 0
+    report = json.loads(out.read_text())
+    assert report["transient_window_s"] == WINDOW
+    paper = report["scenarios"]["paper"]
+    assert paper["payload_time_s"] == PAYLOAD
+    assert {leg["quantity"]: leg["phase"] for leg in paper["legs"]
+            if leg["controller"] == "DASCS"} == EXPECTED
+    assert "paper (payload at 3.0 s" in capsys.readouterr().out
+    assert main(["calibration-maxima", "--config", config, "--scenarios", "nope",
+                 "--out", str(out)]) == 2
+    assert "--scenarios nope: not in `scenarios`" in capsys.readouterr().err

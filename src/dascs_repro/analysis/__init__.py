@@ -1,5 +1,6 @@
 """Numbers from runs: the Table 2 metrics of a time series (``metrics``) and its control
-effort (``effort_metrics``), the whole-run verdict of a margin run (``run_verdict``), a
+effort (``effort_metrics``), when each leg's maximum occurs (``maxima_timing``), the
+whole-run verdict of a margin run (``run_verdict``), a
 run measured from its files and study batches simulated
 and measured (``measure``), probe runs whose failure is the finding (``probe``), and the
 fair comparison's fronts and matched margins (``fronts``) and its verdicts as claims

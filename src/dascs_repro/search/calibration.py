@@ -45,8 +45,11 @@ from dascs_repro.search.calibration_space import (
     BUDGET,
     CHOICES,
     CONTROLLERS,
+    DRIVE_KEY,
+    NULL_DRIVE,
     RESULT,
     RESULT_DRIVES,
+    RESULT_NULL,
     SCAN_FACTORS,
     SPLITS,
     STABILITY_FACTOR,
@@ -179,8 +182,8 @@ def _from_log(x: np.ndarray, fixed: dict, parameters) -> dict:
 
 def calibrate(config: dict, paper: pd.DataFrame, workers: int = 2, budget: dict = BUDGET,
               stream=sys.stderr, checkpoint=None, executor: str = "local",
-              drives: bool = False, seed: int | None = None, fit_on: str | None = None
-              ) -> dict:
+              drives: bool = False, seed: int | None = None, fit_on: str | None = None,
+              null_model: bool = False) -> dict:
     """Run the four stages; return the best point, its ratios, the scans and the record.
 
     ``seed``: of the coarse pass's samples (None: :data:`SEED`, the committed records'),
@@ -190,6 +193,12 @@ def calibrate(config: dict, paper: pd.DataFrame, workers: int = 2, budget: dict 
     ``drives``: search the drive's friction and reflected mass as well
     (:data:`~dascs_repro.search.calibration_space.DRIVE_PARAMETERS`; the result is the
     scenario ``paper_drives_calibrated``).
+
+    ``null_model``: the null model (issue 38): the parameters of the fit without drives
+    over the catalog drive of scenario
+    :data:`~dascs_repro.search.calibration_space.NULL_DRIVE`, fixed (each point names
+    it under ``DRIVE_KEY``; the same coarse samples as that fit's, the same seed; the
+    result is ``paper_drives_null_calibrated``).
 
     ``fit_on``: a held-out fit, a name of
     :data:`~dascs_repro.search.calibration_space.SPLITS` (issue 38): R is taken over its
@@ -203,6 +212,9 @@ def calibrate(config: dict, paper: pd.DataFrame, workers: int = 2, budget: dict 
     (:func:`~dascs_repro.search.executors.open_executor`; the record does not depend on
     them).
     """
+    if drives and null_model:
+        raise ValueError("a calibration searches the drive (drives) or fixes it "
+                         "(null_model), not both")
     seed = SEED if seed is None else seed
     split = None if fit_on is None else SPLITS[fit_on]
     stages = (Stage(None),) if split is None else split.stages
@@ -213,6 +225,8 @@ def calibrate(config: dict, paper: pd.DataFrame, workers: int = 2, budget: dict 
         ev = _Evaluator(config, paper, search, Progress(stream),
                         evaluation_count(budget, drives, split))
         coarse = _coarse_points(budget["coarse"], seed, parameters)
+        if null_model:
+            coarse = [{**p, DRIVE_KEY: NULL_DRIVE} for p in coarse]
         coarse_r = [r for k in range(0, len(coarse), PROGRESS_EVERY)
                     for r in ev.many(coarse[k:k + PROGRESS_EVERY], "coarse", stages[0].cells)]
         best = coarse[int(np.argmin(coarse_r))]
@@ -235,7 +249,7 @@ def calibrate(config: dict, paper: pd.DataFrame, workers: int = 2, budget: dict 
     record = {"objective": "RMS over the 60 Table 2 values of log(ours / paper), eps as 1000 eps",
               "stability_factor": STABILITY_FACTOR,
               "budget": budget, "seed": seed,
-              "result": RESULT_DRIVES if drives else RESULT,
+              "result": RESULT_DRIVES if drives else RESULT_NULL if null_model else RESULT,
               "parameters": {p.name: [p.low, p.high, p.description] for p in parameters},
               "choices": {k: list(v) for k, v in CHOICES.items()},
               "best": best, "best_residual": best_r, "ratios": best_entry["ratios"],

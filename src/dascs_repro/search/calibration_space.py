@@ -15,10 +15,11 @@ from dascs_repro.analysis.metrics import QUANTITIES
 from dascs_repro.config.overrides import variant_scenario
 from dascs_repro.control.adaptive_law import GAIN_NAMES
 
-__all__ = ["BASE", "RESULT", "RESULT_DRIVES", "CONTROLLERS", "Parameter", "PARAMETERS",
+__all__ = ["BASE", "RESULT", "RESULT_DRIVES", "RESULT_NULL", "NULL_DRIVE", "DRIVE_KEY",
+           "CONTROLLERS", "Parameter", "PARAMETERS",
            "DRIVE_PARAMETERS", "DRIVE_FIXED", "ALL_PARAMETERS", "NOISE_RATE", "CHOICES",
            "BUDGET", "SCAN_FACTORS", "STABILITY_FACTOR", "Stage", "Split", "SPLITS",
-           "table_cells", "space", "variant_values", "evaluation_count",
+           "catalog_drive", "table_cells", "space", "variant_values", "evaluation_count",
            "calibrated_scenario"]
 
 #: The scenario calibrated, and the name of the result.
@@ -119,6 +120,16 @@ DRIVE_FIXED = {"velocity_scale": 0.01, "screw_lead": 0.01}   # m/s, m
 RESULT_DRIVES = "paper_drives_calibrated"
 #: Every parameter a point may carry.
 ALL_PARAMETERS = PARAMETERS + DRIVE_PARAMETERS
+#: The null model (issue 38 item 4, `dascs-repro calibrate --null-model`): the parameters
+#: of the fit without drives (gains and unstated run settings) over the catalog drive of
+#: this scenario, fixed (its `plant.*` overrides: friction and rotor inertia), to tell how
+#: much of the drive fit's gain is the drive's mass and friction and how much its extra
+#: freedom. A point of it names that scenario under DRIVE_KEY.
+NULL_DRIVE = "paper_drives"
+#: The key of a point that fixes the drive to a scenario's (:data:`NULL_DRIVE`).
+DRIVE_KEY = "drive"
+#: The scenario a null-model calibration becomes.
+RESULT_NULL = "paper_drives_null_calibrated"
 
 
 def space(drives: bool) -> tuple[Parameter, ...]:
@@ -135,6 +146,11 @@ def variant_values(config: dict, point: dict) -> dict:
     """The dotted keys of a calibration point (parameter name -> value, and choices)."""
     values = {k: point[k] for k in CHOICES if k in point}
     values["controllers.DASCS.type"] = "dascs"
+    if DRIVE_KEY in point:
+        if any(p.name in point for p in DRIVE_PARAMETERS):
+            raise ValueError(f"a calibration point fixes the drive to scenario "
+                             f"{point[DRIVE_KEY]!r} and searches it too")
+        values.update(catalog_drive(config, point[DRIVE_KEY]))
     if any(p.name in point for p in DRIVE_PARAMETERS):
         values["plant.friction"] = {"coulomb": 0.0, "viscous": 0.0,
                                     "velocity_scale": DRIVE_FIXED["velocity_scale"]}
@@ -144,6 +160,13 @@ def variant_values(config: dict, point: dict) -> dict:
         if p.name in point:
             values.update(p.keys(point[p.name], config))
     return values
+
+
+def catalog_drive(config: dict, scenario: str = NULL_DRIVE) -> dict:
+    """The plant keys of ``scenario``'s overrides (the drive of :data:`NULL_DRIVE`: its
+    friction and actuator), as that scenario states them."""
+    overrides = config["scenarios"][scenario].get("overrides") or {}
+    return {k: v for k, v in overrides.items() if k == "plant" or k.startswith("plant.")}
 
 
 def table_cells(controllers=CONTROLLERS, statistics=("max", "mean"), rows=QUANTITIES

@@ -1,0 +1,219 @@
+"""Held-out fits (`dascs-repro calibrate --fit-on`, issue 38 item 1), on a synthetic
+objective: the search runs in this process, each point's Table 2 a smooth function of
+its parameters, so that what the fit sees can be changed cell by cell."""
+import contextlib
+import math
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from dascs_repro.analysis.metrics import QUANTITIES
+from dascs_repro.outputs.table2 import read_paper_table2
+from dascs_repro.search import calibration
+from dascs_repro.search.calibration_space import (CONTROLLERS, SPLITS, evaluation_count,
+                                                  table_cells)
+from dascs_repro.search.objective import MemberResult
+from conftest import PAPER_DIR
+
+TINY = {"coarse": 6, "local": 10, "scan_per_direction": 1}
+#: The synthetic optimum: ours = paper when these keys of the variant have these values.
+OPTIMUM = {"controllers.common.adaptation_rate_scale": 0.1,
+           "controllers.common.initial_gains.k1": 30.0,
+           "controllers.DASCS.alpha": 5.0, "controllers.DASCS.beta": 2.0}
+
+
+@pytest.fixture(scope="module")
+def paper_table():
+    return read_paper_table2(PAPER_DIR / "table2.csv")
+
+
+class _Serial:
+    """An executor that runs each job here, in order (the fake run is not importable
+    by a worker process)."""
+
+    def map(self, fn, jobs):
+        return map(fn, jobs)
+
+
+def _fake_run(paper_table, held_out=(), held_out_factor=1.0):
+    """A `calibration._run` whose values are the paper's times exp of a distance of the
+    point's log-values from OPTIMUM (SMRAC's independent of alpha and beta, as in the
+    plant), and the cells ``held_out`` times ``held_out_factor`` as well."""
+    table = paper_table.set_index("quantity")
+    held = set(held_out)
+
+    def run(args):
+        _, values, controller = args
+        keys = [k for k in OPTIMUM if controller == "DASCS" or ".DASCS." not in k]
+        offset = sum((k + 1) * math.log(values[key] / OPTIMUM[key]) ** 2 / 4
+                     for k, key in enumerate(keys))
+        out = {"quantity": list(QUANTITIES)}
+        for stat, column in (("max", "max_abs"), ("mean", "mean_abs")):
+            out[column] = [float(table.at[q, f"{controller}_{stat}"]) * math.exp(offset)
+                           * (held_out_factor if (q, f"{controller}_{stat}") in held else 1.0)
+                           for q in QUANTITIES]
+        return out
+
+    return run
+
+
+def _calibrate(monkeypatch, config, paper_table, run, **kwargs):
+    monkeypatch.setattr(calibration, "_run", run)
+    monkeypatch.setattr(calibration, "open_executor",
+                        lambda *a, **k: contextlib.nullcontext(_Serial()))
+    monkeypatch.setattr(calibration, "evaluate",
+                        lambda cfg, c: (0.1, [MemberResult("nominal", 0.1)]))
+    return calibration.calibrate(config, paper_table, budget=TINY, stream=open("/dev/null", "w"),
+                                 **kwargs)
+
+
+def _rms_log(ratios):
+    return float(np.sqrt(np.mean(np.log(np.asarray(ratios, float)) ** 2)))
+
+
+def test_the_splits_partition_table2_as_the_issue_says():
+    """(a) the means of X, Y, Z and q_e fitted, the maxima and eps rows held out; (b)
+    SMRAC's 30 fitted with every parameter but alpha, beta, then alpha, beta on DASCS's
+    means; DASCS's maxima never fitted."""
+    means, smrac = SPLITS["means"], SPLITS["smrac"]
+    assert len(table_cells()) == 60
+    assert len(means.fitted()) == 18 and len(means.held_out()) == 42
+    assert all(c.endswith("_mean") and not q.startswith("eps") for q, c in means.fitted())
+    assert {c for _, c in smrac.stages[0].cells} == {"SMRAC_max", "SMRAC_mean"}
+    assert set(smrac.held_out()) == set(table_cells(controllers=("DASCS",),
+                                                    statistics=("max",)))
+    space = calibration.space(False)
+    assert "alpha" not in {p.name for p in smrac.stages[0].free(space)}
+    assert [p.name for p in smrac.stages[1].free(space)] == ["alpha", "beta"]
+    assert evaluation_count(TINY, False, smrac) == evaluation_count(TINY) + TINY["local"]
+
+
+@pytest.mark.parametrize("name", ["means", "smrac"])
+def test_the_fit_never_sees_the_held_out_cells(monkeypatch, config, paper_table, name):
+    """Scaling the held-out cells by e^5 leaves the search's path (every point, and R of
+    every evaluation but the final one over all 60) unchanged; the held-out R is that of
+    the held-out cells alone at the best point."""
+    held = SPLITS[name].held_out()
+    plain = _calibrate(monkeypatch, config, paper_table, _fake_run(paper_table),
+                       fit_on=name)
+    moved = _calibrate(monkeypatch, config, paper_table,
+                       _fake_run(paper_table, held, math.exp(5.0)), fit_on=name)
+    assert [h["point"] for h in plain["history"]] == [h["point"] for h in moved["history"]]
+    assert [h["residual"] for h in plain["history"] if h["stage"] != "best"] == \
+        [h["residual"] for h in moved["history"] if h["stage"] != "best"]
+    assert plain["best"] == moved["best"]
+    for record in (plain, moved):
+        ratios = pd.DataFrame(record["ratios"])
+        assert record["held_out"]["cells"] == len(held)
+        assert record["held_out"]["residual"] == pytest.approx(
+            _rms_log([ratios.at[q, c] for q, c in held]), rel=1e-5)   # ratios kept to 6 decimals
+        assert record["fitted"]["residual"] == pytest.approx(
+            _rms_log([ratios.at[q, c] for q, c in SPLITS[name].fitted()]), rel=1e-5)
+        assert record["best_residual"] == pytest.approx(record["all"]["residual"], rel=1e-12)
+        assert record["result"] == f"paper_calibrated_fit_on_{name}"
+    # the held-out cells moved by e^5 and nothing else did
+    assert moved["fitted"] == plain["fitted"]
+    assert moved["held_out"]["residual"] > plain["held_out"]["residual"] + 1.0
+    assert moved["held_out"]["within_goal"] == 0
+
+
+def test_a_later_stage_moves_only_its_parameters_on_its_cells(monkeypatch, config,
+                                                               paper_table):
+    """Split (b): the points of stage 2 differ from stage 1's best in alpha and beta
+    only, and its R is DASCS's means alone (it moves toward the synthetic optimum)."""
+    record = _calibrate(monkeypatch, config, paper_table, _fake_run(paper_table),
+                        fit_on="smrac")
+    first = [h for h in record["history"] if h["stage"] == "local 1"]
+    second = [h for h in record["history"] if h["stage"] == "local 2"]
+    assert first and second
+    start = second[0]["point"]
+    for entry in second:
+        assert {k for k in entry["point"] if entry["point"][k] != start[k]} <= {"alpha", "beta"}
+        ratios = pd.DataFrame(entry["ratios"])
+        assert entry["residual"] == pytest.approx(_rms_log(
+            [ratios.at[q, "DASCS_mean"] for q in QUANTITIES]), rel=1e-5)
+    assert min(h["residual"] for h in second) <= second[0]["residual"]
+    assert [s["parameters"] for s in record["split"]["stages"]][1] == ["alpha", "beta"]
+    assert record["reported"]["DASCS"]["cells"] == 30
+
+
+def test_without_a_split_the_fit_is_over_all_sixty(monkeypatch, config, paper_table):
+    """No --fit-on: every R of the search is over the 60 values and the record has none
+    of a split's keys."""
+    record = _calibrate(monkeypatch, config, paper_table, _fake_run(paper_table))
+    for entry in record["history"]:
+        ratios = pd.DataFrame(entry["ratios"])
+        assert entry["residual"] == pytest.approx(_rms_log(ratios.to_numpy()), rel=1e-5)
+    assert not {"fit_on", "split", "held_out", "fitted", "all"} & set(record)
+    assert record["result"] == "paper_calibrated"
+    assert {h["stage"] for h in record["history"]} >= {"coarse", "local", "best"}
+
+
+def test_the_null_model_searches_the_gains_over_the_catalog_drive(monkeypatch, config,
+                                                                  paper_table):
+    """`--null-model` (issue 38 item 4): no drive parameter in its space or its points,
+    the coarse samples of the fit without drives (same seed), and every run on the
+    drive of scenario paper_drives as the config states it."""
+    from dascs_repro.config.resolve import run_config
+    from dascs_repro.config.validation import variant_errors
+    from dascs_repro.search.calibration_space import (DRIVE_PARAMETERS, RESULT_NULL,
+                                                      calibrated_scenario, variant_values)
+
+    seen = []
+    fake = _fake_run(paper_table)
+
+    def run(args):
+        seen.append(args[1])
+        return fake(args)
+
+    record = _calibrate(monkeypatch, config, paper_table, run, null_model=True)
+    ideal = _calibrate(monkeypatch, config, paper_table, fake)
+    drive_names = {p.name for p in DRIVE_PARAMETERS}
+    assert not drive_names & set(record["parameters"])
+    catalog = config["scenarios"]["paper_drives"]["overrides"]
+    assert seen and all(v["plant.friction"] == catalog["plant.friction"]
+                        and v["plant.actuator"] == catalog["plant.actuator"] for v in seen)
+    assert not any(k.startswith(("plant.friction.", "plant.actuator.")) for v in seen for k in v)
+    coarse = [h["point"] for h in record["history"] if h["stage"] == "coarse"]
+    assert [{k: v for k, v in p.items() if k != "drive"} for p in coarse] == \
+        [h["point"] for h in ideal["history"] if h["stage"] == "coarse"]
+    assert all(h["point"]["drive"] == "paper_drives" and not drive_names & set(h["point"])
+               for h in record["history"])
+    assert record["result"] == RESULT_NULL
+    # the record's scenario runs the catalog plant, exactly paper_drives'
+    assert variant_errors(config, "paper", record["scenario_values"], "calibration") == []
+    full = {**config, "scenarios": {**config["scenarios"],
+                                    RESULT_NULL: calibrated_scenario(config, record)}}
+    assert run_config(full, RESULT_NULL, "DASCS")["plant"]["friction"] == \
+        run_config(config, "paper_drives", "DASCS")["plant"]["friction"]
+    assert run_config(full, RESULT_NULL, "SMRAC")["plant"]["actuator"] == \
+        run_config(config, "paper_drives", "SMRAC")["plant"]["actuator"]
+    with pytest.raises(ValueError, match="not both"):
+        calibration.calibrate(config, paper_table, drives=True, null_model=True)
+    with pytest.raises(ValueError, match="searches it too"):
+        variant_values(config, {"drive": "paper_drives", "coulomb": 10.0})
+
+
+def test_the_command_line_passes_the_split_and_the_null_model(monkeypatch, tmp_path, capsys):
+    """`calibrate --fit-on NAME`, `--null-model` reach the search; an unknown split and
+    `--drives --null-model` are refused before any run."""
+    from conftest import ROOT
+    from dascs_repro.cli import main
+
+    seen = []
+    monkeypatch.setattr(calibration, "calibrate",
+                        lambda config, paper, **kw: seen.append(kw) or 1 / 0)
+    base = ["calibrate", "--paper", str(PAPER_DIR / "table2.csv"),
+            "--config", str(ROOT / "config" / "config.yaml"), "--out", str(tmp_path / "c.json")]
+    for extra, expected in ((["--fit-on", "means"], ("means", False)),
+                            (["--null-model"], (None, True)), ([], (None, False))):
+        with pytest.raises(ZeroDivisionError):
+            main(base + extra)
+        assert (seen[-1]["fit_on"], seen[-1]["null_model"]) == expected
+    with pytest.raises(SystemExit):
+        main(base + ["--fit-on", "maxima"])
+    assert "invalid choice: 'maxima'" in capsys.readouterr().err
+    assert main(base + ["--drives", "--null-model"]) == 2
+    assert "--drives searches the drive and --null-model fixes it" in capsys.readouterr().err
+    assert len(seen) == 3
