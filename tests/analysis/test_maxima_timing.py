@@ -113,3 +113,11 @@ def test_the_command_reads_the_pipeline_metrics_and_names_an_unknown_scenario(tm
     assert main(["calibration-maxima", "--config", config, "--scenarios", "nope",
                  "--out", str(out)]) == 2
     assert "--scenarios nope: not in `scenarios`" in capsys.readouterr().err
+
+
+def test_the_tally_of_one_run_counts_the_phases_that_occur():
+    from dascs_repro.analysis.maxima_timing import phase_tally
+
+    table = compute_metrics(_series(SPIKES), PAYLOAD, **SETTINGS)
+    assert phase_tally(table) == {"qe": {"start": 2, "payload": 2, "steady motion": 2},
+                                  "eps": {"payload": 2, "start": 1, "steady motion": 3}}

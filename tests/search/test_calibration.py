@@ -136,8 +136,9 @@ def test_the_margin_check_changes_one_value_at_a_time(config):
 
 @pytest.mark.exudyn
 def test_an_evaluation_measures_the_scenario_within_a_longer_run(config):
-    """The metrics of an evaluation are those of the scenario's own run, bit for bit,
-    although it runs STABILITY_FACTOR times longer to catch a later divergence."""
+    """The metrics of an evaluation (and where its maxima fall) are those of the
+    scenario's own run, bit for bit, although it runs STABILITY_FACTOR times longer to
+    catch a later divergence."""
     import copy
 
     from dascs_repro.outputs.table2 import STATISTICS
@@ -155,7 +156,8 @@ def test_an_evaluation_measures_the_scenario_within_a_longer_run(config):
     ours = pd.DataFrame(_run((short, values, "DASCS")))
     scenario = variant_scenario(short["scenarios"]["paper"], values, "test")
     direct = run_closed_loop(run_config({**short, "scenarios": {"x": scenario}}, "x", "DASCS"))
-    expected = run_metrics(*direct, short["metrics"])[["quantity", *STATISTICS.values()]]
+    expected = run_metrics(*direct, short["metrics"])[["quantity", *STATISTICS.values(),
+                                                       "t_max_phase"]]
     assert ours.equals(expected)
 
 

@@ -39,7 +39,8 @@ class _Serial:
 def _fake_run(paper_table, held_out=(), held_out_factor=1.0):
     """A `calibration._run` whose values are the paper's times exp of a distance of the
     point's log-values from OPTIMUM (SMRAC's independent of alpha and beta, as in the
-    plant), and the cells ``held_out`` times ``held_out_factor`` as well."""
+    plant), and the cells ``held_out`` times ``held_out_factor`` as well; every maximum
+    at the payload when k1(0) > 30 N s/m, else at the start."""
     table = paper_table.set_index("quantity")
     held = set(held_out)
 
@@ -53,6 +54,8 @@ def _fake_run(paper_table, held_out=(), held_out_factor=1.0):
             out[column] = [float(table.at[q, f"{controller}_{stat}"]) * math.exp(offset)
                            * (held_out_factor if (q, f"{controller}_{stat}") in held else 1.0)
                            for q in QUANTITIES]
+        phase = "payload" if values["controllers.common.initial_gains.k1"] > 30.0 else "start"
+        out["t_max_phase"] = [phase] * len(QUANTITIES)
         return out
 
     return run
@@ -217,3 +220,29 @@ def test_the_command_line_passes_the_split_and_the_null_model(monkeypatch, tmp_p
     assert main(base + ["--drives", "--null-model"]) == 2
     assert "--drives searches the drive and --null-model fixes it" in capsys.readouterr().err
     assert len(seen) == 3
+
+
+def test_each_evaluation_records_where_its_maxima_fall(monkeypatch, config, paper_table):
+    """The history's ``maxima`` (per controller and row kind, the phases' counts), and
+    the audit's best evaluation whose maxima all come at the payload, with its R over
+    all 60."""
+    from dascs_repro.audit.calibration_record import payload_maxima_fit
+
+    record = _calibrate(monkeypatch, config, paper_table, _fake_run(paper_table))
+    for entry in record["history"]:
+        k1 = entry["point"]["k1_initial"]
+        phase = "payload" if k1 > 30.0 else "start"
+        assert entry["maxima"] == {c: {"qe": {phase: 6}, "eps": {phase: 6}}
+                                   for c in CONTROLLERS}
+    found = payload_maxima_fit(record)
+    payload = [h for h in record["history"] if h["point"]["k1_initial"] > 30.0]
+    assert found["with_phases"] == len(record["history"])
+    assert found["evaluations"] == len(payload) > 0
+    best = min(payload, key=lambda h: _rms_log(pd.DataFrame(h["ratios"]).to_numpy()))
+    assert found["best"]["point"] == best["point"]
+    assert found["best"]["residual"] == pytest.approx(
+        _rms_log(pd.DataFrame(best["ratios"]).to_numpy()), rel=1e-12)
+    # a record without phases (older checkpoints, or the committed records) finds none
+    for entry in record["history"]:
+        entry.pop("maxima")
+    assert payload_maxima_fit(record) == {"evaluations": 0, "with_phases": 0, "best": None}

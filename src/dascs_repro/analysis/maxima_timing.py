@@ -24,7 +24,8 @@ from dascs_repro.analysis.metrics import LEGS, PHASES, failed_run_metrics, read_
 from dascs_repro.analysis.probe import probe_run
 from dascs_repro.config.resolve import run_config
 
-__all__ = ["LEG_ROWS", "TIMING_COLUMNS", "maxima_timing", "phase_counts", "scenario_metrics"]
+__all__ = ["LEG_ROWS", "TIMING_COLUMNS", "maxima_timing", "phase_counts", "phase_tally",
+           "scenario_metrics"]
 
 #: The rows whose maxima are timed: every leg's q_e and eps, in Table 2's order.
 LEG_ROWS = (*(f"qe{i}" for i in LEGS), *(f"eps{i}" for i in LEGS))
@@ -74,6 +75,18 @@ def phase_counts(timing: pd.DataFrame) -> pd.DataFrame:
     counts["t_max_min"] = grouped["t_max"].min()
     counts["t_max_max"] = grouped["t_max"].max()
     return counts.reset_index().rename_axis(columns=None)
+
+
+def phase_tally(metrics: pd.DataFrame) -> dict[str, dict[str, int]]:
+    """How many leg maxima of one run fall in each phase, as a small record: row kind
+    (``"qe"``, ``"eps"``) -> phase -> count, phases that occur only, from a table with
+    ``quantity`` and ``t_max_phase`` (a metrics table, or a calibration evaluation's)."""
+    phases = metrics.set_index("quantity").loc[list(LEG_ROWS), "t_max_phase"]
+    tally: dict[str, dict[str, int]] = {}
+    for row, phase in phases.items():
+        kind = tally.setdefault(row.rstrip("0123456789"), {})
+        kind[phase] = kind.get(phase, 0) + 1
+    return tally
 
 
 def scenario_metrics(config: dict, scenario: str, controllers, metrics_dir=None

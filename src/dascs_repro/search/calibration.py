@@ -35,6 +35,7 @@ import numpy as np
 import pandas as pd
 from scipy.optimize import minimize
 
+from dascs_repro.analysis.maxima_timing import phase_tally
 from dascs_repro.analysis.measure import run_metrics
 from dascs_repro.atomic import atomic_output
 from dascs_repro.config.overrides import variant_scenario
@@ -107,8 +108,10 @@ def _rms_log(ratios: np.ndarray) -> float:
 def _run(args) -> dict | None:
     """Table 2's statistics (``quantity`` and the columns of
     :data:`~dascs_repro.outputs.table2.STATISTICS`, as lists) of one controller at one
-    point over the scenario's duration, from a run :data:`STABILITY_FACTOR` times longer;
-    None if that run fails or grows (the tuning's growth check)."""
+    point over the scenario's duration, and where each row's maximum falls
+    (``t_max_phase``, :mod:`dascs_repro.analysis.maxima_timing`), from a run
+    :data:`STABILITY_FACTOR` times longer; None if that run fails or grows (the tuning's
+    growth check)."""
     config, values, controller = args
     scenario = variant_scenario(config["scenarios"][BASE], values, "calibration")
     duration = scenario["duration"]
@@ -121,7 +124,7 @@ def _run(args) -> dict | None:
     # the causal run's first `duration` seconds are the scenario's run, bit for bit
     within = run.series[run.series["t"] < duration - 0.5 * scenario["sample_period"]]
     metrics = run_metrics(within.reset_index(drop=True), run.meta, config["metrics"])
-    return metrics[["quantity", *STATISTICS.values()]].to_dict("list")
+    return metrics[["quantity", *STATISTICS.values(), "t_max_phase"]].to_dict("list")
 
 
 class _Evaluator:
@@ -149,13 +152,23 @@ class _Evaluator:
                 if cells is not None:
                     value = cells_residual(ratio, cells)
             self.history.append({"stage": stage, "point": point, "residual": value,
-                                 "ratios": None if ratio is None else ratio.round(6).to_dict()})
+                                 "ratios": None if ratio is None else ratio.round(6).to_dict(),
+                                 "maxima": _maxima(metrics)})
             self.exact.append(ratio)
             values.append(value)
         best = min(h["residual"] for h in self.history)
         self.progress("calibration (then the robustness check)", len(self.history), self.total,
                       f"best R {best:.4f} ({stage})")
         return values
+
+
+def _maxima(metrics: dict) -> dict | None:
+    """Controller -> where its leg maxima fall (:func:`~dascs_repro.analysis.
+    maxima_timing.phase_tally`); None for a failed point, or one replayed from a
+    checkpoint older than the phases."""
+    if any(m is None or "t_max_phase" not in m for m in metrics.values()):
+        return None
+    return {c: phase_tally(pd.DataFrame(m)) for c, m in metrics.items()}
 
 
 def _coarse_points(n: int, seed: int, parameters=space(False)) -> list[dict]:
