@@ -22,6 +22,11 @@ The search is staged, with a stated budget (:data:`BUDGET`):
 3. identifiability: each continuous parameter alone moved by factors of
    :data:`SCAN_FACTORS` until the residual exceeds 1.1 times the best;
 4. the calibrated point on the tuning's robustness set (:mod:`dascs_repro.search.objective`).
+
+Issue 38 asks the fit to be a test as well: a held-out fit (``fit_on``, a split of
+:data:`~dascs_repro.search.calibration_space.SPLITS`) takes R over part of Table 2 only,
+in stages, and reports it on the rest; the null model (``null_model``) fixes the catalog
+drive; and every evaluation records where its leg maxima fall.
 """
 
 from __future__ import annotations
