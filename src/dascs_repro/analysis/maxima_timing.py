@@ -21,8 +21,6 @@ from pathlib import Path
 import pandas as pd
 
 from dascs_repro.analysis.metrics import LEGS, PHASES, failed_run_metrics, read_metrics
-from dascs_repro.analysis.probe import probe_run
-from dascs_repro.config.resolve import run_config
 
 __all__ = ["LEG_ROWS", "TIMING_COLUMNS", "maxima_timing", "phase_counts", "phase_tally",
            "scenario_metrics"]
@@ -95,6 +93,9 @@ def scenario_metrics(config: dict, scenario: str, controllers, metrics_dir=None
     ``{metrics_dir}/{scenario}/{controller}.csv`` where the pipeline wrote it, else
     simulated and measured here (config ``metrics``); a run that fails gives the table
     of a failed run (every phase ``"undefined"``)."""
+    from dascs_repro.analysis.probe import probe_run   # the simulator, only for a missing run
+    from dascs_repro.config.resolve import run_config
+
     tables = {}
     for controller in controllers:
         path = None if metrics_dir is None else Path(metrics_dir) / scenario / f"{controller}.csv"
