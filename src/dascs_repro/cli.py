@@ -56,13 +56,20 @@ def _calibrate(args) -> None:
     from dascs_repro.search.calibration import calibrate, write_calibration
     from dascs_repro.search.calibration_space import calibrated_scenario
 
+    if args.drives and args.null_model:
+        raise ConfigError("--drives searches the drive and --null-model fixes it: give one")
     config = load_config(args.config)
     result = calibrate(config, read_paper_table2(args.paper), workers=args.workers,
                        executor=args.executor, budget=args.budget, drives=args.drives,
-                       seed=args.seed,
+                       seed=args.seed, fit_on=args.fit_on, null_model=args.null_model,
                        checkpoint=Path(args.out).with_suffix(".evaluations.jsonl"))
     write_calibration(result, args.out)
     name = result["result"]
+    if args.fit_on:
+        for part in ("fitted", "held_out"):
+            score = result[part]
+            print(f"{part.replace('_', '-')}: R = {score['residual']:.4f}, "
+                  f"{score['within_goal']} of {score['cells']} values within the goal")
     print(f"best residual R = {result['best_residual']:.4f}, {result['within_goal']} of 60 "
           f"values within the goal; the scenario `{name}` (docs/calibration.md), to copy "
           "into config/config.yaml under `scenarios:`:")
@@ -100,6 +107,34 @@ def _calibration_margin(args) -> None:
         outcome = (f"ok, max |q_e| per 2 s {r['window_max_mm']} mm" if r["status"] == "ok"
                    else r["failure"])
         print(f"{r['controller']:6s} {r['change']}: {outcome}")
+
+
+def _calibration_maxima(args) -> None:
+    from dascs_repro.analysis.maxima_timing import maxima_timing, phase_counts, scenario_metrics
+    from dascs_repro.atomic import atomic_output
+    from dascs_repro.search.calibration_space import CONTROLLERS
+
+    config = load_config(args.config)
+    unknown = [s for s in args.scenarios if s not in config["scenarios"]]
+    if unknown:
+        raise ConfigError(f"--scenarios {' '.join(unknown)}: not in `scenarios` of "
+                          f"{args.config} (known: {', '.join(config['scenarios'])})")
+    window = config["metrics"]["transient_window"]
+    report = {"transient_window_s": window, "scenarios": {}}
+    for scenario in args.scenarios:
+        payload = config["scenarios"][scenario].get("payload")
+        timing = maxima_timing(scenario_metrics(config, scenario, CONTROLLERS,
+                                                args.metrics_dir))
+        counts = phase_counts(timing)
+        report["scenarios"][scenario] = {"payload_time_s": payload and payload["time"],
+                                         "legs": timing.to_dict("records"),
+                                         "counts": counts.to_dict("records")}
+        print(f"{scenario} (payload at {payload and payload['time']} s; start: t < "
+              f"{window:g} s, payload: within {window:g} s after it):")
+        print(counts.to_string(index=False, float_format=lambda v: f"{v:.3f}"))
+    Path(args.out).parent.mkdir(parents=True, exist_ok=True)
+    with atomic_output(args.out) as tmp:
+        tmp.write_text(json.dumps(report, indent=2) + "\n")
 
 
 def _margins(args) -> None:
@@ -303,6 +338,8 @@ def _budget(text: str) -> dict:
 
 
 def _parser() -> argparse.ArgumentParser:
+    from dascs_repro.search.calibration_space import SPLITS
+
     parser = argparse.ArgumentParser(prog="dascs-repro", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
 
@@ -336,6 +373,15 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--seed", type=int, default=None,
                    help="seed of the coarse pass's samples (default: the procedure's, "
                         "that of the committed records; issue 38: fits from several seeds)")
+    p.add_argument("--fit-on", choices=sorted(SPLITS), default=None,
+                   help="a held-out fit (issue 38): fit on part of Table 2 and report R "
+                        "on the rest (dascs_repro.search.calibration_space.SPLITS: "
+                        + "; ".join(f"{k}: {v.description}" for k, v in SPLITS.items())
+                        + ")")
+    p.add_argument("--null-model", action="store_true",
+                   help="the null model (issue 38): the gains and run settings searched "
+                        "over the catalog drive of scenario paper_drives, fixed (the "
+                        "result is paper_drives_null_calibrated; not with --drives)")
     _executor_arguments(p)
     p.add_argument("--out", default="results/calibration/calibration.json")
     p.set_defaults(func=_calibrate)
@@ -356,6 +402,17 @@ def _parser() -> argparse.ArgumentParser:
                    "and --drives (default: docs/calibration_record.json, or the drive "
                    "record with --drives)")
     p.set_defaults(func=_calibration_margin)
+
+    p = sub.add_parser("calibration-maxima", help="when each leg's max |q_e| and |eps| "
+                       "occurs, per controller: the start, the payload or elsewhere "
+                       "(issue 38; dascs_repro.analysis.maxima_timing)")
+    p.add_argument("--config", default="config/config.yaml")
+    p.add_argument("--scenarios", nargs="+",
+                   default=["paper", "paper_calibrated", "paper_drives_calibrated"])
+    p.add_argument("--metrics-dir", default="results/metrics", help="the pipeline's "
+                   "metrics, read where present (else the runs are simulated here)")
+    p.add_argument("--out", default="results/calibration/maxima_timing.json")
+    p.set_defaults(func=_calibration_maxima)
 
     p = sub.add_parser("margins", help="the delay, lag and gain margins of controllers, "
                        "measured alike (dascs_repro.search.stability_margins)")
