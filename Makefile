@@ -77,8 +77,9 @@ docs: $(STAMP)
 docs-check: $(STAMP)
 	$(BIN)/dascs-repro docs check
 
-report: reproduce
-	$(BIN)/snakemake --cores $(CORES) --report report.html
+# The report also holds the frequency-domain check (`make frequency`), which `all` leaves out.
+report: reproduce frequency
+	$(BIN)/snakemake --cores $(CORES) --report report.html all $(FREQUENCY)
 
 # Writes nothing inside the repository (besides the venv): the workflow tests run in
 # temporary copies, pytest keeps no cache and Python (here and in every subprocess) no
@@ -158,9 +159,12 @@ margins: $(STAMP)
 	$(BIN)/dascs-repro margins --config config/config.yaml $(SEARCH) --out results/margins/margins.json
 
 # The frequency-domain check of the margins: modes, coupling figure, the fixed-gain loops'
-# margins and the front's beside the time-domain ones (docs/frequency.md; ~2 min).
+# margins and the front's beside the time-domain ones, the adaptive controllers frozen at
+# the gains of their nominal paper runs (docs/frequency.md; Snakemake's rule `frequency`,
+# which makes those runs first if they are missing).
+FREQUENCY = results/frequency/frequency.json
 frequency: $(STAMP)
-	$(BIN)/dascs-repro frequency --config config/config.yaml --out results/frequency/frequency.json
+	$(BIN)/snakemake --cores $(CORES) --rerun-incomplete $(FREQUENCY)
 
 # The nominal metrics and the margins of a few committed comparison rows at solver steps
 # T_s, T_s/2, T_s/4 (docs/solver_step.md and its record docs/solver_step.json; progress on

@@ -28,6 +28,7 @@ include: "workflow/rules/baselines.smk"
 include: "workflow/rules/studies.smk"
 include: "workflow/rules/calibration.smk"
 include: "workflow/rules/comparison.smk"
+include: "workflow/rules/frequency.smk"
 include: "workflow/rules/summary.smk"
 include: "workflow/rules/article.smk"
 

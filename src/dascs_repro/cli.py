@@ -141,7 +141,8 @@ def _frequency(args) -> None:
     from dascs_repro.search.harness import Progress
 
     report, written = write_frequency_check(load_config(args.config), args.out, args.front,
-                                            n_poses=args.poses, progress=Progress())
+                                            n_poses=args.poses, progress=Progress(),
+                                            sim=args.sim)
     print("\n".join(summary_lines(report)))
     print("wrote " + ", ".join(map(str, written)))
 
@@ -401,6 +402,8 @@ def _parser() -> argparse.ArgumentParser:
                    help="the comparison whose fixed-gain front rows are compared")
     p.add_argument("--poses", type=int, default=4, help="poses along the circle, each "
                    "without and with the payload")
+    p.add_argument("--sim", default="results/sim", help="the nominal runs (the adaptive "
+                   "controllers' frozen-gain margins)")
     p.set_defaults(func=_frequency)
 
     p = sub.add_parser("compare", help="the fair comparison: every family of config "

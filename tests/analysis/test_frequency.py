@@ -72,6 +72,25 @@ def test_modes_of_a_diagonal_mass_are_its_entries():
                                np.sqrt(20 / table["modal_mass_kg"]) / (2 * np.pi), rtol=1e-14)
 
 
+def test_the_modes_are_those_of_k_and_m_and_the_resonance_is_the_restoring_one():
+    """Two uncoupled masses of 2 and 5 kg, gravity restoring the first (+8 N/m) and
+    overturning the second (-45 N/m): lambda = 4 and -9 1/s^2, |G| peaks at
+    sqrt(4) / 2 pi Hz and not at the divergence rate 3 / 2 pi; in a rotated basis (a
+    coupled M and K) the modes are the same."""
+    rotation = np.linalg.qr(np.random.default_rng(3).standard_normal((6, 6)))[0]
+    mass, stiffness = np.diag([2.0, 5, 1, 1, 1, 1]), np.diag([8.0, -45, 1, 1, 1, 1])
+    model = LegSpaceModel(np.zeros(6), 0.0, rotation @ mass @ rotation.T, np.zeros((6, 6)),
+                          rotation @ stiffness @ rotation.T)
+    table = modes(model)
+    np.testing.assert_allclose(table["eigenvalue_per_s2"], [-9, 1, 1, 1, 1, 4], rtol=1e-12)
+    np.testing.assert_allclose(table["mode_frequency_hz"][[0, 5]],
+                               np.array([3.0, 2.0]) / (2 * np.pi), rtol=1e-12)
+    np.testing.assert_allclose(table["modal_mass_kg"], [1, 1, 1, 1, 2, 5], rtol=1e-12)
+    near = np.array([2.0, 3.0]) * (1 + 1e-6)  # rad/s, just off the resonance and the rate
+    peak = np.abs(frequency_matrix(model, near)).max(axis=(1, 2))
+    assert peak[0] > 1e4 * peak[1]
+
+
 def test_the_gain_margin_of_the_sampled_pid_on_one_mass_is_the_closed_form(loop):
     """With zero-order hold, G_q(-1) = 0 and G_q'(-1) = -T_s / (2 m): the loop crosses
     -180 deg at the Nyquist frequency where L(-1) = -kd T_s / (2 m), so the gain margin

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import control as ct
 import numpy as np
+from scipy.linalg import eigh
 
 from dascs_repro.model.linearization import LegSpaceModel
 
@@ -62,12 +63,24 @@ def modes(model: LegSpaceModel) -> dict:
         eigenvectors v_j; ``modal_stiffness_n_per_m`` (6,): v_j^T K v_j;
         ``gravity_frequency_hz`` (6,): sqrt(|k_j| / m_j) / 2 pi, a divergence rate
         where k_j < 0; ``shapes`` (6, 6): the v_j as columns.
+        ``eigenvalue_per_s2`` (6,), ascending: the undamped plant's modes, K u = lambda
+        M u (the poles s^2 = -lambda); ``mode_frequency_hz`` (6,): sqrt(|lambda|) / 2 pi,
+        a resonance where lambda > 0 (gravity restores), a divergence rate where
+        lambda < 0 (gravity overturns: an inverted pendulum).
+
+    Notes
+    -----
+    M's eigenvectors are not the plant's modes, since K is not diagonal on them; the
+    generalized eigenvalues are. With D = 0 (ideal legs) G(j omega) is singular at
+    omega^2 = lambda > 0 only: the diverging modes put no peak on the j omega axis.
     """
     masses, shapes = np.linalg.eigh(model.mass)
     stiffness = np.einsum("ij,ik,kj->j", shapes, model.stiffness, shapes)
+    eigenvalues = eigh(model.stiffness, model.mass, eigvals_only=True)
     return {"modal_mass_kg": masses, "modal_stiffness_n_per_m": stiffness,
             "gravity_frequency_hz": np.sqrt(np.abs(stiffness) / masses) / (2 * np.pi),
-            "shapes": shapes}
+            "shapes": shapes, "eigenvalue_per_s2": eigenvalues,
+            "mode_frequency_hz": np.sqrt(np.abs(eigenvalues)) / (2 * np.pi)}
 
 
 def rga(matrix) -> np.ndarray:

@@ -6,7 +6,9 @@ report gives the leg-space modes, the RGA of G at the loops' crossover
 (:mod:`dascs_repro.analysis.frequency`) and, for each fixed-gain controller, the margins
 of its sampled loop (:mod:`dascs_repro.analysis.loop_margins`), with the plant held
 exactly over each sample and as the solver steps it
-(:mod:`dascs_repro.analysis.solver_step`). Infinite margins are written as None (JSON
+(:mod:`dascs_repro.analysis.solver_step`); given the runs of the adaptive controllers,
+the same margins of each frozen at the gains its run ended with
+(:mod:`dascs_repro.analysis.frozen_gains`). Infinite margins are written as None (JSON
 has no infinity).
 """
 
@@ -15,6 +17,7 @@ from __future__ import annotations
 import numpy as np
 
 from dascs_repro.analysis.frequency import frequency_matrix, modes, rga
+from dascs_repro.analysis.frozen_gains import ADAPTIVE_TYPES, final_gains, frozen_controllers
 from dascs_repro.analysis.loop_margins import (
     classical_margins,
     disk_margins,
@@ -25,15 +28,22 @@ from dascs_repro.analysis.loop_margins import (
 )
 from dascs_repro.analysis.solver_step import generalized_alpha_plant
 from dascs_repro.config.resolve import run_config
-from dascs_repro.model.geometry import geometry_from_config
+from dascs_repro.model.geometry import geometry_from_config, leg_lengths
 from dascs_repro.model.linearization import LegSpaceModel, circle_poses, linearize
 
-__all__ = ["FIXED_GAIN_TYPES", "operating_conditions", "controller_margins",
-           "frequency_report"]
+__all__ = ["FIXED_GAIN_TYPES", "fixed_gain_names", "operating_conditions", "controller_margins",
+           "adaptive_margins", "frequency_report"]
 
 #: Controller types whose loop is a fixed-gain PID on (q, q') (PID_FF adds a
 #: feedforward outside the loop).
 FIXED_GAIN_TYPES = ("pid", "pid_feedforward")
+
+
+def fixed_gain_names(config: dict) -> list[str]:
+    """The config's controllers of a type in :data:`FIXED_GAIN_TYPES`, in its order (the
+    first is the one whose crossover the report's RGA is taken at)."""
+    return [name for name, entry in config["controllers"].items()
+            if isinstance(entry, dict) and entry.get("type") in FIXED_GAIN_TYPES]
 
 
 def operating_conditions(rc: dict, n_poses: int) -> list[LegSpaceModel]:
@@ -45,9 +55,11 @@ def operating_conditions(rc: dict, n_poses: int) -> list[LegSpaceModel]:
             for payload in (None, rc["payload"])]
 
 
-def controller_margins(models: list[LegSpaceModel], gains: dict, sample_period: float,
+def controller_margins(models: list[LegSpaceModel], controllers: list, sample_period: float,
                        spectral_radius: float) -> list[dict]:
-    """Each condition's margins of the PID ``gains`` (kp, ki, kd) sampled at T_s (s).
+    """Each condition's margins of its sampled controller (``controllers``: one discrete
+    state-space system per model, 12 inputs q, q', 6 outputs, at T_s in s; e.g.
+    :func:`~dascs_repro.analysis.loop_margins.pid_controller`).
 
     Per condition, with the plant held exactly over each sample (zero-order hold): the
     loop-at-a-time classical and disk margins (the least over the six legs, with the
@@ -56,9 +68,8 @@ def controller_margins(models: list[LegSpaceModel], gains: dict, sample_period: 
     ``solver_step`` the simultaneous ones with the plant stepped as the solver steps it
     (generalized-alpha, ``spectral_radius``, one step a sample).
     """
-    controller = pid_controller(gains["kp"], gains["ki"], gains["kd"], sample_period)
     rows = []
-    for model in models:
+    for model, controller in zip(models, controllers):
         loop = sampled_loop(model, controller)
         legs = [loop_at_a_time(loop, leg) for leg in range(6)]
         stepped = generalized_alpha_plant(model, sample_period, spectral_radius)
@@ -71,9 +82,42 @@ def controller_margins(models: list[LegSpaceModel], gains: dict, sample_period: 
     return rows
 
 
-def frequency_report(config: dict, scenario: str = "paper", n_poses: int = 4) -> dict:
+def adaptive_margins(config: dict, models: list[LegSpaceModel], runs: dict,
+                     scenario: str = "paper") -> dict:
+    """The margins of each adaptive controller frozen at the gains its run of
+    ``scenario`` ended with (:func:`~dascs_repro.analysis.frozen_gains.final_gains`).
+
+    Parameters
+    ----------
+    models : list of LegSpaceModel
+        The operating conditions (:func:`operating_conditions`).
+    runs : dict
+        Controller name -> its run's metadata (``gains`` recorded).
+
+    Returns
+    -------
+    dict
+        name -> ``gains_time_s``, ``gains`` (name -> per leg) and ``conditions``
+        (:func:`controller_margins` of the frozen controller at each model's pose).
+    """
+    out = {}
+    for name, meta in runs.items():
+        rc = run_config(config, scenario, name)
+        t, gains = final_gains(meta)
+        geometry = geometry_from_config(rc["plant"]["geometry"])
+        controllers = frozen_controllers(rc, gains, [leg_lengths(geometry, m.pose)
+                                                     for m in models])
+        out[name] = {"gains_time_s": t, "gains": gains,
+                     "conditions": controller_margins(models, controllers,
+                                                      float(rc["sample_period"]),
+                                                      rc["solver"]["spectral_radius"])}
+    return out
+
+
+def frequency_report(config: dict, scenario: str = "paper", n_poses: int = 4,
+                     runs: dict | None = None) -> dict:
     """The frequency-domain check of ``scenario`` for every fixed-gain controller of the
-    config.
+    config, and for the adaptive ones whose runs are given.
 
     Parameters
     ----------
@@ -83,6 +127,10 @@ def frequency_report(config: dict, scenario: str = "paper", n_poses: int = 4) ->
         Its plant (with the scenario's overrides), circle, payload and T_s.
     n_poses : int
         Poses along one period of the circle, the first at t = 0.
+    runs : dict, optional
+        Adaptive controller (type in
+        :data:`~dascs_repro.analysis.frozen_gains.ADAPTIVE_TYPES`) -> the metadata of its
+        run of ``scenario`` (ValueError for another type); None: none.
 
     Returns
     -------
@@ -91,20 +139,24 @@ def frequency_report(config: dict, scenario: str = "paper", n_poses: int = 4) ->
         payload_kg) the modes of :func:`~dascs_repro.analysis.frequency.modes`;
         ``margins``: controller -> per condition (:func:`controller_margins`);
         ``rga``: per condition, |RGA| of G at the first fixed-gain controller's
-        loop-at-a-time crossover (rad/s). All JSON-serialisable.
+        loop-at-a-time crossover (rad/s); ``adaptive_margins``: of
+        :func:`adaptive_margins` ({} without runs). All JSON-serialisable.
     """
-    names = [n for n, c in config["controllers"].items()
-             if isinstance(c, dict) and c.get("type") in FIXED_GAIN_TYPES]
+    names = fixed_gain_names(config)
     rc = run_config(config, scenario, names[0])
     ts = float(rc["sample_period"])
     if not np.isclose(rc["solver"]["step"], ts, rtol=1e-12, atol=0):
         raise ValueError(f"the frequency-domain check models one solver step a sample: "
                          f"solver.step = {rc['solver']['step']} s, scenarios.{scenario}"
                          f".sample_period = {ts} s")
+    runs = runs or {}
+    wrong = [n for n in runs if config["controllers"][n]["type"] not in ADAPTIVE_TYPES]
+    if wrong:
+        raise ValueError(f"runs of {wrong}: frozen-gain margins need a controller of type "
+                         f"{ADAPTIVE_TYPES}")
     models = operating_conditions(rc, n_poses)
-    margins = {name: controller_margins(models, run_config(config, scenario, name)
-                                        ["controller_config"], ts,
-                                        rc["solver"]["spectral_radius"]) for name in names}
+    margins = {name: controller_margins(models, [_pid(config, scenario, name, ts)] * len(models),
+                                        ts, rc["solver"]["spectral_radius"]) for name in names}
     crossovers = [row["loop_at_a_time"]["crossover_rad_s"] for row in margins[names[0]]]
     return _json({
         "scenario": scenario, "sample_period_s": ts,
@@ -113,7 +165,13 @@ def frequency_report(config: dict, scenario: str = "paper", n_poses: int = 4) ->
         "rga": [{**_condition(m), "controller": names[0], "frequency_rad_s": w,
                  "abs_rga": np.abs(rga(frequency_matrix(m, [w])[0]))}
                 for m, w in zip(models, crossovers)],
+        "adaptive_margins": adaptive_margins(config, models, runs, scenario),
     })
+
+
+def _pid(config: dict, scenario: str, name: str, sample_period: float):
+    gains = run_config(config, scenario, name)["controller_config"]
+    return pid_controller(gains["kp"], gains["ki"], gains["kd"], sample_period)
 
 
 def _condition(model: LegSpaceModel) -> dict:

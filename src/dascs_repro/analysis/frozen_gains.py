@@ -47,13 +47,20 @@ from dascs_repro.control.synchronization import (
     synchronization_errors,
 )
 
-__all__ = ["ADAPTIVE_TYPES", "final_gains", "adaptive_controller", "frozen_controllers"]
+__all__ = ["ADAPTIVE_TYPES", "adaptive_names", "final_gains", "adaptive_controller",
+           "frozen_controllers"]
 
 #: Controller types with the adaptive law of eqs. (15)/(25).
 ADAPTIVE_TYPES = ("smrac", "dascs", "dascs_ablation")
 #: Singular values of Gamma below this fraction of the largest span no direction of its
 #: range (Gamma has rank 5: a ring's differences).
 RANK_TOLERANCE = 1e-9
+
+
+def adaptive_names(config: dict) -> list[str]:
+    """The config's controllers of a type in :data:`ADAPTIVE_TYPES`, in its order."""
+    return [name for name, entry in config["controllers"].items()
+            if isinstance(entry, dict) and entry.get("type") in ADAPTIVE_TYPES]
 
 
 def final_gains(meta: dict) -> tuple[float, dict[str, np.ndarray]]:

@@ -3,13 +3,18 @@ leg-force -> leg-length transfer matrix G is, with the RGA at the loops' crossov
 
 A decentralized design (paper Section 2: one loop per leg) rests on each leg's own
 response |G_ii| dominating the others' forces on it, max_j!=i |G_ij|, near the crossover.
+Each panel also names the plant's modes under gravity (K u = lambda M u,
+:func:`~dascs_repro.analysis.frequency.modes`): the restoring ones (lambda > 0), whose
+resonances are the peaks, and the diverging ones (lambda < 0, the inverted pendulum),
+which put no peak on the j omega axis.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from dascs_repro.analysis.frequency import frequency_matrix, rga
+from dascs_repro.analysis.frequency import frequency_matrix, modes, rga
+from dascs_repro.text import value_range
 from dascs_repro.outputs.plotstyle import COLUMN_WIDTH, new_figure, style_context
 
 __all__ = ["coupling_figure"]
@@ -44,6 +49,7 @@ def coupling_figure(models, crossovers_rad_s):
         for ax, model, crossover in zip(axes, models, crossovers_rad_s):
             _panel(ax, np.abs(frequency_matrix(model, omega)), model.payload_mass)
             _mark_crossover(ax, model, crossover)
+            _name_modes(ax, model)
         axes[-1].set_xlabel("frequency, Hz")
         fig.legend(*axes[0].get_legend_handles_labels(), loc="outside lower center",
                    ncols=1, fontsize="x-small")
@@ -74,3 +80,17 @@ def _mark_crossover(ax, model, crossover_rad_s: float) -> None:
     ax.text(0.02, 0.05, f"at the crossover ({crossover_rad_s / (2 * np.pi):.0f} Hz): "
             f"|RGA_ii| = {diagonal.min():.2f}-{diagonal.max():.2f}",
             transform=ax.transAxes, fontsize="x-small")
+
+
+def _name_modes(ax, model) -> None:
+    """The restoring modes' frequencies and the diverging modes' rates, top right."""
+    table = modes(model)
+    frequency, restoring = table["mode_frequency_hz"], table["eigenvalue_per_s2"] > 0
+    lines = [f"gravity: {restoring.sum()} restoring mode(s), "
+             f"{value_range(frequency[restoring], unit=' Hz')} (the peak)" if restoring.any()
+             else "gravity: no restoring mode",
+             f"{(~restoring).sum()} diverging (inverted pendulum), rates "
+             f"{value_range(frequency[~restoring], unit=' Hz')}" if (~restoring).any()
+             else "no diverging mode"]
+    ax.text(0.98, 0.95, "\n".join(lines), transform=ax.transAxes, fontsize="x-small",
+            ha="right", va="top")
