@@ -5,6 +5,7 @@ import control as ct
 import numpy as np
 import pytest
 
+from dascs_repro.analysis.frequency_report import adaptive_margins, frequency_report
 from dascs_repro.analysis.frozen_gains import adaptive_controller, final_gains
 from dascs_repro.analysis.loop_margins import (
     BISECTION_TOLERANCE,
@@ -14,8 +15,10 @@ from dascs_repro.analysis.loop_margins import (
     simultaneous_gain_margin,
 )
 from dascs_repro.control.adaptive_law import GAIN_NAMES, AdaptiveLaw
+from dascs_repro.config.resolve import run_config
 from dascs_repro.control.controllers import DASCS
-from dascs_repro.model.linearization import LegSpaceModel
+from dascs_repro.model.geometry import geometry_from_config, leg_lengths
+from dascs_repro.model.linearization import LegSpaceModel, circle_poses
 
 TS, MASS = 1e-3, 3.30
 #: Leg lengths of a pose, m (unequal, so that the synchronization's 1/q_d differ).
@@ -94,3 +97,28 @@ def test_the_final_gains_are_the_last_record():
     np.testing.assert_array_equal(gains["k0"], [4.0] * 6)
     with pytest.raises(ValueError, match="records no gains"):
         final_gains({"gains": None})
+
+
+def test_the_reports_frozen_smrac_on_one_mass_has_the_closed_form_margin(config):
+    """adaptive_margins wires the config's law into the frozen loop: SMRAC frozen at a
+    run's last gains on uncoupled 3.30 kg legs at the circle's first pose is kd-limited,
+    its rate gain k1 plus the proportional terms of f and a, P3 (rate_p_f + rate_p_a
+    q_d^2), with P3 = 0.05 (config: diag(omega^2, 1)) and q_d the pose's leg lengths.
+    Tolerance: the bisection's."""
+    rc = run_config(config, "paper", "SMRAC")
+    pose = circle_poses(rc["trajectory"], 1)[0]
+    single = LegSpaceModel(pose, 0.0, MASS * np.eye(6), np.zeros((6, 6)), np.zeros((6, 6)))
+    k1 = np.array([400.0, 420.0, 380.0, 450.0, 410.0, 430.0])
+    record = [[GAINS[name] * np.ones(6) if name != "k1" else k1 for name in GAIN_NAMES]]
+    meta = {"gains": {"names": list(GAIN_NAMES), "t": [9.9], "values": record}}
+    (row,) = adaptive_margins(config, [single], {"SMRAC": meta})["SMRAC"]["conditions"]
+    rates = config["controllers"]["common"]["proportional_rates"]
+    q = leg_lengths(geometry_from_config(rc["plant"]["geometry"]), pose)
+    rate_gain = k1 + 0.05 * (rates["f"] + rates["a"] * q**2)
+    assert row["simultaneous_gain_margin"] == pytest.approx(
+        (2 * MASS / (rate_gain * TS)).min(), rel=BISECTION_TOLERANCE)
+
+
+def test_the_report_refuses_runs_of_a_fixed_gain_controller(config):
+    with pytest.raises(ValueError, match=r"runs of \['PID'\]: frozen-gain margins need"):
+        frequency_report(config, runs={"PID": {}})

@@ -20,7 +20,19 @@ def test_the_figure_has_a_panel_per_plant_with_units_and_the_rga():
     assert [ax.get_title() for ax in axes] == ["no payload", "payload 40 kg"]
     for ax, m in zip(axes, (3.0, 43.0)):
         assert len(ax.get_lines()) == 13   # six |G_ii|, six couplings, the crossover
-        (text,) = ax.texts
+        (text,) = [t for t in ax.texts if "RGA" in t.get_text()]
         # K = 0: G = -M^-1 / w^2, RGA = M^-1 .* M, diagonal (m + 1)(m + 5) / (m (m + 6))
         diagonal = (m + 1) * (m + 5) / (m * (m + 6))
         assert f"|RGA_ii| = {diagonal:.2f}-{diagonal:.2f}" in text.get_text()
+
+
+def test_each_panel_names_the_restoring_and_the_diverging_modes():
+    """Uncoupled legs of 2 kg, gravity +8 N/m on one and -18 N/m on the others:
+    lambda = 4 (a resonance at 2 / 2 pi = 0.318 Hz) and -9 (a divergence rate of
+    3 / 2 pi = 0.477 Hz)."""
+    stiffness = np.diag([8.0, -18, -18, -18, -18, -18])
+    model = LegSpaceModel(np.zeros(6), 0.0, 2.0 * np.eye(6), np.zeros((6, 6)), stiffness)
+    (ax,) = coupling_figure([model], [300.0]).get_axes()
+    (text,) = [t.get_text() for t in ax.texts if "gravity" in t.get_text()]
+    assert text == ("gravity: 1 restoring mode(s), 0.318 Hz (the peak)\n"
+                    "5 diverging (inverted pendulum), rates 0.477 Hz")

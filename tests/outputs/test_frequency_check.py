@@ -9,8 +9,13 @@ import pytest
 from dascs_repro.outputs.frequency_check import (
     COMPARISON_PAGE,
     COUPLING_STEM,
+    MODAL_TABLE,
     comparison_markdown,
+    config_rows,
+    frozen_rows,
     front_rows,
+    modal_rows,
+    nominal_runs,
     summary_lines,
     write_frequency_check,
 )
@@ -25,6 +30,68 @@ def test_the_front_rows_are_the_fixed_gain_families_on_the_front(config):
     assert len(rows) == sum(r["controller"] in ("PID", "PID_FF") and r["on_front"] == "True"
                             for r in table)
     assert all(r["gain_margin"] and r["delay_margin_s"] for r in rows)
+
+
+def test_the_config_rows_are_the_adaptive_controllers_own_points():
+    rows = config_rows(FRONT, ["SMRAC", "DASCS"])
+    assert {name: row["candidate"] for name, row in rows.items()} == {"SMRAC": "0",
+                                                                       "DASCS": "0"}
+    assert all(row["source"] == "config" for row in rows.values())
+
+
+def test_the_modal_table_has_a_row_per_condition_and_mode():
+    report = {"modal_table": [
+        {"pose": [0.1, 0.0, 0.5, 0, 0, 0], "payload_kg": 40.0,
+         "modal_mass_kg": [4.2, 88.0], "eigenvalue_per_s2": [-39.6, 23.5],
+         "mode_frequency_hz": [1.0013, 0.7716]}]}
+    assert modal_rows(report) == [
+        {"x_m": "0.100", "y_m": "0", "payload_kg": "40", "mode": 1, "modal_mass_kg": "4.20",
+         "eigenvalue_per_s2": "-39.6", "mode_frequency_hz": "1.00", "mode_kind": "divergence"},
+        {"x_m": "0.100", "y_m": "0", "payload_kg": "40", "mode": 2, "modal_mass_kg": "88.0",
+         "eigenvalue_per_s2": "23.5", "mode_frequency_hz": "0.772", "mode_kind": "resonance"}]
+
+
+def _condition(payload, gain, lag):
+    """A condition's margins, every one but the simultaneous ones fixed."""
+    return {"payload_kg": payload, "simultaneous_gain_margin": gain,
+            "simultaneous_lag_margin_s": lag,
+            "solver_step": {"simultaneous_gain_margin": gain - 1,
+                            "simultaneous_lag_margin_s": lag / 2},
+            "loop_at_a_time": {"gain_margin": None, "phase_margin_deg": 60.0,
+                               "delay_margin_s": 0.004},
+            "loop_at_a_time_disk": {"disk_gain_margin": 1.6},
+            "multiloop_disk": {"disk_gain_margin": 1.2, "disk_phase_margin_deg": 10.0}}
+
+
+ADAPTIVE = {"SMRAC": {"gains_time_s": 9.9, "conditions": [
+    _condition(0.0, 6.5, 0.004), _condition(40.0, 8.0, 0.0036), _condition(0.0, 6.1, 0.005)],
+    "time_domain": {"candidate": 0, "gain_margin": 5.187, "delay_margin_s": 0.0020885}}}
+
+
+def test_the_frozen_table_gives_the_least_over_the_poses_beside_the_time_domain():
+    rows = frozen_rows({"adaptive_margins": ADAPTIVE})
+    assert [r["payload_kg"] for r in rows] == ["0", "40"]
+    assert rows[0] == {
+        "controller": "SMRAC", "gains_time_s": "9.9", "payload_kg": "0",
+        "time_domain_gain_margin": "5.19", "time_domain_lag_margin_ms": "2.09",
+        "gain_margin_exact_hold": "6.10", "gain_margin_solver_step": "5.10",
+        "lag_margin_exact_hold_ms": "4.00", "lag_margin_solver_step_ms": "2.00",
+        "loop_gain_margin": "inf", "loop_phase_margin_deg": "60.0",
+        "loop_delay_margin_ms": "4.00", "loop_disk_gain_margin": "1.60",
+        "multiloop_disk_gain_margin": "1.20", "multiloop_disk_phase_margin_deg": "10.0"}
+    without = frozen_rows({"adaptive_margins": {"SMRAC": {**ADAPTIVE["SMRAC"],
+                                                          "time_domain": None}}})
+    assert without[0]["time_domain_gain_margin"] == without[0]["time_domain_lag_margin_ms"] == ""
+
+
+def test_the_nominal_runs_are_read_and_a_missing_one_is_named(config, tmp_path):
+    (tmp_path / "paper").mkdir()
+    (tmp_path / "paper" / "SMRAC.json").write_text('{"gains": null}')
+    with pytest.raises(FileNotFoundError, match=r"paper/DASCS.json: the nominal run of DASCS "
+                                                r"is missing \(make it: snakemake"):
+        nominal_runs(config, tmp_path)
+    (tmp_path / "paper" / "DASCS.json").write_text('{"gains": {}}')
+    assert nominal_runs(config, tmp_path) == {"SMRAC": {"gains": None}, "DASCS": {"gains": {}}}
 
 
 def _margins(without, with_, ratio):
@@ -63,13 +130,18 @@ def test_the_summary_gives_each_margins_least_over_the_conditions():
     report = {"modal_table": [{"payload_kg": 0.0, "modal_mass_kg": [3.3, 29.3]},
                               {"payload_kg": 40.0, "modal_mass_kg": [4.1, 87.9]},
                               {"payload_kg": 0.0, "modal_mass_kg": [3.4, 28.0]}],
-              "margins": {"PID": [row(3.7, 0.006, 3.5, 2.3), row(4.6, 0.004, None, 3.0)]}}
+              "margins": {"PID": [row(3.7, 0.006, 3.5, 2.3), row(4.6, 0.004, None, 3.0)]},
+              "adaptive_margins": ADAPTIVE}
     assert summary_lines(report) == [
         "modal masses, payload 0 kg, 2 poses: 3.30–29.3 kg (lightest 3.30–3.40 kg)",
         "modal masses, payload 40 kg, 1 poses: 4.10–87.9 kg (lightest 4.10 kg)",
         "PID: all legs at once, gain 3.70 exact hold, 3.50 solver step; lag 4.00 ms exact "
         "hold, 2.00 ms solver step; loop at a time: gain inf, phase 80.0 deg, delay "
-        "4.50 ms, disk gain 2.30; multiloop disk gain 1.15, phase 20.0 deg"]
+        "4.50 ms, disk gain 2.30; multiloop disk gain 1.15, phase 20.0 deg",
+        "SMRAC frozen at t = 9.9 s: all legs at once, gain 6.10 exact hold, 5.10 solver "
+        "step; lag 3.60 ms exact hold, 1.80 ms solver step; loop at a time: gain inf, "
+        "phase 60.0 deg, delay 4.00 ms, disk gain 1.60; multiloop disk gain 1.20, phase "
+        "10.0 deg (time domain, its config row: gain 5.19, lag 2.09 ms)"]
 
 
 @pytest.mark.exudyn
@@ -91,7 +163,7 @@ def test_every_file_is_written_on_one_pose(config, tmp_path):
                                     progress=lambda *a: calls.append(a))
     folder = out.parent
     assert written == [out, folder / f"{COUPLING_STEM}.pdf", folder / f"{COUPLING_STEM}.png",
-                       folder / COMPARISON_PAGE]
+                       folder / COMPARISON_PAGE, folder / MODAL_TABLE]
     assert json.loads(out.read_text()) == report
     assert [row["payload_kg"] for row in report["modal_table"]] == [0.0, 40.0]
     assert all(p.stat().st_size > 0 for p in written)

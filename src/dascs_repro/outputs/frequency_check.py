@@ -36,8 +36,8 @@ MODAL_TABLE, FROZEN_TABLE = "modal_table.csv", "frozen_gain_margins.csv"
 FROZEN_MARGINS = {
     "gain_margin_exact_hold": ("simultaneous_gain_margin",),
     "gain_margin_solver_step": ("solver_step", "simultaneous_gain_margin"),
-    "lag_margin_ms_exact_hold": ("simultaneous_lag_margin_s",),
-    "lag_margin_ms_solver_step": ("solver_step", "simultaneous_lag_margin_s"),
+    "lag_margin_exact_hold_ms": ("simultaneous_lag_margin_s",),
+    "lag_margin_solver_step_ms": ("solver_step", "simultaneous_lag_margin_s"),
     "loop_gain_margin": ("loop_at_a_time", "gain_margin"),
     "loop_phase_margin_deg": ("loop_at_a_time", "phase_margin_deg"),
     "loop_delay_margin_ms": ("loop_at_a_time", "delay_margin_s"),
