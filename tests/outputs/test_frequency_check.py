@@ -41,14 +41,16 @@ def test_the_config_rows_are_the_adaptive_controllers_own_points():
 
 def test_the_modal_table_has_a_row_per_condition_and_mode():
     report = {"modal_table": [
-        {"pose": [0.1, 0.0, 0.5, 0, 0, 0], "payload_kg": 40.0,
+        {"pose": [0.1, 6.1e-18, 0.5, 0, 0, 0], "payload_kg": 40.0,
          "modal_mass_kg": [4.2, 88.0], "eigenvalue_per_s2": [-39.6, 23.5],
          "mode_frequency_hz": [1.0013, 0.7716]}]}
     assert modal_rows(report) == [
-        {"x_m": "0.100", "y_m": "0", "payload_kg": "40", "mode": 1, "modal_mass_kg": "4.20",
-         "eigenvalue_per_s2": "-39.6", "mode_frequency_hz": "1.00", "mode_kind": "divergence"},
-        {"x_m": "0.100", "y_m": "0", "payload_kg": "40", "mode": 2, "modal_mass_kg": "88.0",
-         "eigenvalue_per_s2": "23.5", "mode_frequency_hz": "0.772", "mode_kind": "resonance"}]
+        {"x_m": "0.100", "y_m": "0", "payload_kg": "40", "j": 1, "modal_mass_kg": "4.20",
+         "gravity_eigenvalue_per_s2": "-39.6", "gravity_mode_hz": "1.00",
+         "gravity_mode_kind": "divergence"},
+        {"x_m": "0.100", "y_m": "0", "payload_kg": "40", "j": 2, "modal_mass_kg": "88.0",
+         "gravity_eigenvalue_per_s2": "23.5", "gravity_mode_hz": "0.772",
+         "gravity_mode_kind": "resonance"}]
 
 
 def _condition(payload, gain, lag):

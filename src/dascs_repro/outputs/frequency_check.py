@@ -32,6 +32,8 @@ __all__ = ["COUPLING_STEM", "COMPARISON_PAGE", "MODAL_TABLE", "FROZEN_TABLE", "f
 #: modal table and the adaptive controllers' frozen-gain margins (CSV).
 COUPLING_STEM, COMPARISON_PAGE = "coupling", "margin_comparison.md"
 MODAL_TABLE, FROZEN_TABLE = "modal_table.csv", "frozen_gain_margins.csv"
+#: Decimals of the modal table's pose (the circle's cos and sin leave 1e-17 for 0).
+POSE_DECIMALS = 9
 #: The frozen-gain table's margins: column -> path of keys into a condition's margins.
 FROZEN_MARGINS = {
     "gain_margin_exact_hold": ("simultaneous_gain_margin",),
@@ -72,21 +74,22 @@ def config_rows(front: str | Path, names) -> dict:
 
 
 def modal_rows(report: dict) -> list[dict]:
-    """The modal table, one row per condition and mode: the pose (x, y, m), the payload,
-    the mode's number, the leg-space modal mass (eigenvalue j of M, ascending) and the
-    plant's mode j (K u = lambda M u, ascending: lambda, its frequency, and whether it
-    resonates or diverges)."""
+    """The modal table, one row per condition and rank j (1-6): the pose (x, y, m, to
+    :data:`POSE_DECIMALS`), the payload, the j-th leg-space modal mass (eigenvalue of M,
+    ascending) and, a separate list beside it, the plant's j-th mode under gravity
+    (K u = lambda M u, ascending: lambda, its frequency, and whether it resonates or
+    diverges)."""
     rows = []
     for condition in report["modal_table"]:
+        x, y = (round(v, POSE_DECIMALS) + 0.0 for v in condition["pose"][:2])
         for j in range(len(condition["modal_mass_kg"])):
             lam = condition["eigenvalue_per_s2"][j]
-            rows.append({"x_m": significant(condition["pose"][0] + 0.0),
-                         "y_m": significant(condition["pose"][1] + 0.0),
-                         "payload_kg": f"{condition['payload_kg']:g}", "mode": j + 1,
+            rows.append({"x_m": significant(x), "y_m": significant(y),
+                         "payload_kg": f"{condition['payload_kg']:g}", "j": j + 1,
                          "modal_mass_kg": significant(condition["modal_mass_kg"][j]),
-                         "eigenvalue_per_s2": significant(lam),
-                         "mode_frequency_hz": significant(condition["mode_frequency_hz"][j]),
-                         "mode_kind": "resonance" if lam > 0 else "divergence"})
+                         "gravity_eigenvalue_per_s2": significant(lam),
+                         "gravity_mode_hz": significant(condition["mode_frequency_hz"][j]),
+                         "gravity_mode_kind": "resonance" if lam > 0 else "divergence"})
     return rows
 
 
