@@ -2,13 +2,12 @@
 # plant linearised along the paper circle without and with the payload, its modes and
 # leg coupling, the fixed-gain loops' margins and those of the committed comparison's
 # front rows, and the adaptive controllers frozen at the gains their nominal runs ended
-# with. About FREQUENCY_RUNTIME_MIN on 2 cores: not in `all`; `make frequency` and
-# `make report` ask for it.
-from dascs_repro.analysis.frequency_report import fixed_gain_names
-from dascs_repro.analysis.frozen_gains import adaptive_names
+# with. 3-6 min on the shared 2-core machine (docs/frequency.md, "The run"): not in
+# `all`; `make frequency` and `make report` ask for it.
+from dascs_repro.analysis.frequency_families import adaptive_names, fixed_gain_names
 
-#: Measured: see docs/frequency.md ("The run").
-FREQUENCY_RUNTIME_MIN = 5
+#: The job's time limit (minutes): about twice the 5.9 min it took under load.
+FREQUENCY_RUNTIME_MIN = 12
 
 
 rule frequency:

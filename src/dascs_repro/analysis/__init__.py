@@ -6,9 +6,10 @@ fair comparison's fronts and matched margins (``fronts``) and its verdicts as cl
 (``comparison_claims``); the frequency domain as an independent check of the margins:
 the leg-space transfer matrix, its modes and RGA (``frequency``), the plant as the
 solver steps it (``solver_step``), the sampled fixed-gain loop's margins
-(``loop_margins``), the report over poses and payloads (``frequency_report``) and its
-comparison with the time-domain margins of the committed comparison
-(``margin_comparison``).
+(``loop_margins``), the controllers it covers by type (``frequency_families``), the
+adaptive ones frozen at a run's gains (``frozen_gains``), the report over poses and
+payloads (``frequency_report``) and its comparison with the time-domain margins of the
+committed comparison (``margin_comparison``).
 
 May import: run (and what it imports).
 """

@@ -17,7 +17,8 @@ from __future__ import annotations
 import numpy as np
 
 from dascs_repro.analysis.frequency import frequency_matrix, modes, rga
-from dascs_repro.analysis.frozen_gains import ADAPTIVE_TYPES, final_gains, frozen_controllers
+from dascs_repro.analysis.frequency_families import ADAPTIVE_TYPES, fixed_gain_names
+from dascs_repro.analysis.frozen_gains import final_gains, frozen_controllers
 from dascs_repro.analysis.loop_margins import (
     classical_margins,
     disk_margins,
@@ -31,19 +32,9 @@ from dascs_repro.config.resolve import run_config
 from dascs_repro.model.geometry import geometry_from_config, leg_lengths
 from dascs_repro.model.linearization import LegSpaceModel, circle_poses, linearize
 
-__all__ = ["FIXED_GAIN_TYPES", "fixed_gain_names", "operating_conditions", "controller_margins",
+__all__ = ["operating_conditions", "controller_margins",
            "adaptive_margins", "frequency_report"]
 
-#: Controller types whose loop is a fixed-gain PID on (q, q') (PID_FF adds a
-#: feedforward outside the loop).
-FIXED_GAIN_TYPES = ("pid", "pid_feedforward")
-
-
-def fixed_gain_names(config: dict) -> list[str]:
-    """The config's controllers of a type in :data:`FIXED_GAIN_TYPES`, in its order (the
-    first is the one whose crossover the report's RGA is taken at)."""
-    return [name for name, entry in config["controllers"].items()
-            if isinstance(entry, dict) and entry.get("type") in FIXED_GAIN_TYPES]
 
 
 def operating_conditions(rc: dict, n_poses: int) -> list[LegSpaceModel]:

@@ -39,6 +39,7 @@ from __future__ import annotations
 import control as ct
 import numpy as np
 
+from dascs_repro.analysis.frequency_families import ADAPTIVE_TYPES
 from dascs_repro.control.adaptive_law import GAIN_NAMES, AdaptiveLaw
 from dascs_repro.control.registry import adaptive_law
 from dascs_repro.control.synchronization import (
@@ -47,20 +48,11 @@ from dascs_repro.control.synchronization import (
     synchronization_errors,
 )
 
-__all__ = ["ADAPTIVE_TYPES", "adaptive_names", "final_gains", "adaptive_controller",
-           "frozen_controllers"]
+__all__ = ["final_gains", "adaptive_controller", "frozen_controllers"]
 
-#: Controller types with the adaptive law of eqs. (15)/(25).
-ADAPTIVE_TYPES = ("smrac", "dascs", "dascs_ablation")
 #: Singular values of Gamma below this fraction of the largest span no direction of its
 #: range (Gamma has rank 5: a ring's differences).
 RANK_TOLERANCE = 1e-9
-
-
-def adaptive_names(config: dict) -> list[str]:
-    """The config's controllers of a type in :data:`ADAPTIVE_TYPES`, in its order."""
-    return [name for name, entry in config["controllers"].items()
-            if isinstance(entry, dict) and entry.get("type") in ADAPTIVE_TYPES]
 
 
 def final_gains(meta: dict) -> tuple[float, dict[str, np.ndarray]]:
@@ -144,7 +136,7 @@ def adaptive_controller(gains: dict, law: AdaptiveLaw, leg_lengths, sample_perio
 
 def frozen_controllers(rc: dict, gains: dict, leg_lengths) -> list[ct.StateSpace]:
     """:func:`adaptive_controller` of a resolved run config ``rc`` (type in
-    :data:`ADAPTIVE_TYPES`) at each pose's leg lengths ``leg_lengths`` (shape
+    :data:`~dascs_repro.analysis.frequency_families.ADAPTIVE_TYPES`) at each pose's leg lengths ``leg_lengths`` (shape
     (n_poses, 6), m)."""
     entry, ts = rc["controller_config"], float(rc["sample_period"])
     if entry["type"] not in ADAPTIVE_TYPES:

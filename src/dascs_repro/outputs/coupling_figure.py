@@ -83,7 +83,8 @@ def _mark_crossover(ax, model, crossover_rad_s: float) -> None:
 
 
 def _name_modes(ax, model) -> None:
-    """The restoring modes' frequencies and the diverging modes' rates, top right."""
+    """The restoring modes' frequencies and the diverging modes' rates, bottom left above
+    the RGA (the curves fall to the right, the corner is free)."""
     table = modes(model)
     frequency, restoring = table["mode_frequency_hz"], table["eigenvalue_per_s2"] > 0
     lines = [f"gravity: {restoring.sum()} restoring mode(s), "
@@ -92,5 +93,5 @@ def _name_modes(ax, model) -> None:
              f"{(~restoring).sum()} diverging (inverted pendulum), rates "
              f"{value_range(frequency[~restoring], unit=' Hz')}" if (~restoring).any()
              else "no diverging mode"]
-    ax.text(0.98, 0.95, "\n".join(lines), transform=ax.transAxes, fontsize="x-small",
-            ha="right", va="top")
+    ax.text(0.02, 0.14, "\n".join(lines), transform=ax.transAxes, fontsize="x-small",
+            va="bottom")

@@ -11,12 +11,8 @@ import json
 from itertools import groupby
 from pathlib import Path
 
-from dascs_repro.analysis.frequency_report import (
-    fixed_gain_names,
-    frequency_report,
-    operating_conditions,
-)
-from dascs_repro.analysis.frozen_gains import adaptive_names
+from dascs_repro.analysis.frequency_families import adaptive_names, fixed_gain_names
+from dascs_repro.analysis.frequency_report import frequency_report, operating_conditions
 from dascs_repro.analysis.margin_comparison import compared_rows
 from dascs_repro.atomic import atomic_output
 from dascs_repro.config.resolve import run_config
@@ -56,7 +52,7 @@ MARGINS = (("simultaneous_gain_margin", "gain_margin", "Gain margin (factor)", 1
 
 def front_rows(config: dict, front: str | Path) -> list[dict]:
     """The rows of the comparison CSV ``front`` on the front whose family is of a
-    fixed-gain type (:data:`~dascs_repro.analysis.frequency_report.FIXED_GAIN_TYPES`),
+    fixed-gain type (:data:`~dascs_repro.analysis.frequency_families.FIXED_GAIN_TYPES`),
     as :func:`csv.DictReader` reads them."""
     fixed = set(fixed_gain_names(config))
     with open(front, newline="") as fh:
