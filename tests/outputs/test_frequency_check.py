@@ -9,6 +9,9 @@ import pytest
 from dascs_repro.outputs.frequency_check import (
     COMPARISON_PAGE,
     COUPLING_STEM,
+    FROZEN_COLUMNS,
+    FROZEN_TABLE,
+    MODAL_COLUMNS,
     MODAL_TABLE,
     comparison_markdown,
     config_rows,
@@ -44,6 +47,7 @@ def test_the_modal_table_has_a_row_per_condition_and_mode():
         {"pose": [0.1, 6.1e-18, 0.5, 0, 0, 0], "payload_kg": 40.0,
          "modal_mass_kg": [4.2, 88.0], "eigenvalue_per_s2": [-39.6, 23.5],
          "mode_frequency_hz": [1.0013, 0.7716]}]}
+    assert list(modal_rows(report)[0]) == MODAL_COLUMNS
     assert modal_rows(report) == [
         {"x_m": "0.100", "y_m": "0", "payload_kg": "40", "j": 1, "modal_mass_kg": "4.20",
          "gravity_eigenvalue_per_s2": "-39.6", "gravity_mode_hz": "1.00",
@@ -73,6 +77,7 @@ ADAPTIVE = {"SMRAC": {"gains_time_s": 9.9, "conditions": [
 def test_the_frozen_table_gives_the_least_over_the_poses_beside_the_time_domain():
     rows = frozen_rows({"adaptive_margins": ADAPTIVE})
     assert [r["payload_kg"] for r in rows] == ["0", "40"]
+    assert list(rows[0]) == FROZEN_COLUMNS
     assert rows[0] == {
         "controller": "SMRAC", "gains_time_s": "9.9", "payload_kg": "0",
         "time_domain_gain_margin": "5.19", "time_domain_lag_margin_ms": "2.09",
@@ -165,10 +170,13 @@ def test_every_file_is_written_on_one_pose(config, tmp_path):
                                     progress=lambda *a: calls.append(a))
     folder = out.parent
     assert written == [out, folder / f"{COUPLING_STEM}.pdf", folder / f"{COUPLING_STEM}.png",
-                       folder / COMPARISON_PAGE, folder / MODAL_TABLE]
+                       folder / COMPARISON_PAGE, folder / MODAL_TABLE, folder / FROZEN_TABLE]
     assert json.loads(out.read_text()) == report
     assert [row["payload_kg"] for row in report["modal_table"]] == [0.0, 40.0]
     assert all(p.stat().st_size > 0 for p in written)
+    # No runs given: no frozen-gain margins, the table its header only.
+    assert report["adaptive_margins"] == {}
+    assert (folder / FROZEN_TABLE).read_text().splitlines() == [",".join(FROZEN_COLUMNS)]
     assert len(summary_lines(report)) == 4  # two payload conditions, PID and PID_FF
     page = (folder / COMPARISON_PAGE).read_text()
     assert "| PID 35 |" in page and "| PID_FF 17 |" in page

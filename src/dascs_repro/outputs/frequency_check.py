@@ -20,9 +20,10 @@ from dascs_repro.outputs.coupling_figure import coupling_figure
 from dascs_repro.outputs.plotstyle import save
 from dascs_repro.text import markdown_table, significant, value_range
 
-__all__ = ["COUPLING_STEM", "COMPARISON_PAGE", "MODAL_TABLE", "FROZEN_TABLE", "front_rows",
-           "config_rows", "comparison_markdown", "modal_rows", "frozen_rows",
-           "summary_lines", "nominal_runs", "write_frequency_check"]
+__all__ = ["COUPLING_STEM", "COMPARISON_PAGE", "MODAL_TABLE", "FROZEN_TABLE", "MODAL_COLUMNS",
+           "FROZEN_COLUMNS", "front_rows", "config_rows", "comparison_markdown",
+           "modal_rows", "frozen_rows", "summary_lines", "nominal_runs",
+           "write_frequency_check"]
 
 #: Beside the report: the coupling figure (``.png``, ``.pdf``), the comparison page, the
 #: modal table and the adaptive controllers' frozen-gain margins (CSV).
@@ -43,6 +44,11 @@ FROZEN_MARGINS = {
     "multiloop_disk_gain_margin": ("multiloop_disk", "disk_gain_margin"),
     "multiloop_disk_phase_margin_deg": ("multiloop_disk", "disk_phase_margin_deg"),
 }
+#: The columns of the two CSV tables (:func:`modal_rows`, :func:`frozen_rows`).
+MODAL_COLUMNS = ["x_m", "y_m", "payload_kg", "j", "modal_mass_kg",
+                 "gravity_eigenvalue_per_s2", "gravity_mode_hz", "gravity_mode_kind"]
+FROZEN_COLUMNS = ["controller", "gains_time_s", "payload_kg", "time_domain_gain_margin",
+                  "time_domain_lag_margin_ms", *FROZEN_MARGINS]
 #: The page's two tables: each margin's key in :func:`compared_rows`, its heading, and
 #: the factor and unit it is printed in.
 MARGINS = (("simultaneous_gain_margin", "gain_margin", "Gain margin (factor)", 1.0, ""),
@@ -204,8 +210,8 @@ def write_frequency_check(config: dict, out: str | Path, front: str | Path,
         beside it :data:`COUPLING_STEM` ``.pdf``/``.png`` (the first pose, without and
         with the payload, at the report's RGA frequency) and :data:`COMPARISON_PAGE` (the
         :func:`front_rows` of ``front`` by :func:`comparison_markdown`),
-        :data:`MODAL_TABLE` (:func:`modal_rows`) and, with ``sim``,
-        :data:`FROZEN_TABLE` (:func:`frozen_rows`).
+        :data:`MODAL_TABLE` (:func:`modal_rows`) and :data:`FROZEN_TABLE`
+        (:func:`frozen_rows`; its header only without ``sim``).
     front : str or Path
         The comparison's CSV (``docs/comparison_front.csv``).
     n_poses : int
@@ -239,12 +245,11 @@ def write_frequency_check(config: dict, out: str | Path, front: str | Path,
     with atomic_output(out) as tmp:
         tmp.write_text(json.dumps(report, indent=2, allow_nan=False) + "\n")
     progress(part, 1, 1)
-    tables = [(out.parent / MODAL_TABLE, modal_rows(report))]
-    if runs:
-        tables.append((out.parent / FROZEN_TABLE, frozen_rows(report)))
-    for path, table in tables:
+    tables = [(out.parent / MODAL_TABLE, modal_rows(report), MODAL_COLUMNS),
+              (out.parent / FROZEN_TABLE, frozen_rows(report), FROZEN_COLUMNS)]
+    for path, table, columns in tables:
         with atomic_output(path) as tmp, tmp.open("w", newline="") as fh:
-            writer = csv.DictWriter(fh, fieldnames=list(table[0]))
+            writer = csv.DictWriter(fh, fieldnames=columns)
             writer.writeheader()
             writer.writerows(table)
 
@@ -260,7 +265,7 @@ def write_frequency_check(config: dict, out: str | Path, front: str | Path,
     page = out.parent / COMPARISON_PAGE
     with atomic_output(page) as tmp:
         tmp.write_text(comparison_markdown(compared, front))
-    return report, [*written, page, *(path for path, _ in tables)]
+    return report, [*written, page, *(path for path, _, _ in tables)]
 
 
 def _family(row: dict) -> str:
