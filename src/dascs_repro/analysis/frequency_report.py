@@ -32,9 +32,8 @@ from dascs_repro.config.resolve import run_config
 from dascs_repro.model.geometry import geometry_from_config, leg_lengths
 from dascs_repro.model.linearization import LegSpaceModel, circle_poses, linearize
 
-__all__ = ["operating_conditions", "controller_margins",
-           "adaptive_margins", "frequency_report"]
-
+__all__ = ["operating_conditions", "controller_margins", "adaptive_margins",
+           "frequency_report"]
 
 
 def operating_conditions(rc: dict, n_poses: int) -> list[LegSpaceModel]:
@@ -120,7 +119,7 @@ def frequency_report(config: dict, scenario: str = "paper", n_poses: int = 4,
         Poses along one period of the circle, the first at t = 0.
     runs : dict, optional
         Adaptive controller (type in
-        :data:`~dascs_repro.analysis.frozen_gains.ADAPTIVE_TYPES`) -> the metadata of its
+        :data:`~dascs_repro.analysis.frequency_families.ADAPTIVE_TYPES`) -> the metadata of its
         run of ``scenario`` (ValueError for another type); None: none.
 
     Returns
