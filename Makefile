@@ -22,7 +22,7 @@ EXECUTOR ?= local
 WORKERS  ?= 2
 SEARCH  = --executor $(EXECUTOR) --workers $(WORKERS)
 
-.PHONY: reproduce article test test-acceptance lint baselines-check baselines-update benchmark report tune calibrate calibrate-drives calibration-margin compare margins frequency solver-step studies study studies-list docs docs-check clean cluster-test mutation
+.PHONY: reproduce article animation test test-acceptance lint baselines-check baselines-update benchmark report tune calibrate calibrate-drives calibration-margin compare margins frequency solver-step studies study studies-list docs docs-check clean cluster-test mutation
 
 # Measured on fresh clones (2 shared cores, pip's cache warm): 33 s idle, 62 s busy.
 $(STAMP): requirements.lock pyproject.toml
@@ -55,6 +55,13 @@ reproduce: $(STAMP)
 article: $(ARTICLE_STAMP)
 	$(BIN)/snakemake --cores $(CORES) --rerun-incomplete article/article.pdf
 
+# The platform moving on the circle, DASCS and SMRAC side by side, its tracking error
+# magnified (config animation.error_magnification): results/animation/platform_circle.gif
+# and its still (.png). About 25 s on 2 shared cores, so not part of `reproduce`;
+# `make report` includes it.
+animation: $(STAMP)
+	$(BIN)/snakemake --cores $(CORES) --rerun-incomplete animation
+
 # The studies of config `studies` (docs/studies.md); not part of `reproduce`. The report
 # then includes them. `make studies-list` lists them; `make study STUDY=payload` runs one
 # (= snakemake --cores 2 results/studies/payload/summary.md).
@@ -77,8 +84,8 @@ docs: $(STAMP)
 docs-check: $(STAMP)
 	$(BIN)/dascs-repro docs check
 
-report: reproduce
-	$(BIN)/snakemake --cores $(CORES) --report report.html
+report: reproduce animation
+	$(BIN)/snakemake --cores $(CORES) --report report.html all animation
 
 # Writes nothing inside the repository (besides the venv): the workflow tests run in
 # temporary copies, pytest keeps no cache and Python (here and in every subprocess) no
@@ -115,7 +122,7 @@ benchmark: $(STAMP)
 	$(BIN)/python benchmarks/search_scaling.py
 
 clean:
-	rm -rf mutants results/sim results/metrics results/tables results/audit results/tuning results/studies results/calibration results/baselines results/summary.md results/article article/article.pdf paper_figures/*/ logs .snakemake report.html
+	rm -rf mutants results/sim results/metrics results/tables results/audit results/tuning results/studies results/calibration results/baselines results/summary.md results/article results/animation article/article.pdf paper_figures/*/ logs .snakemake report.html
 
 # Mutation testing (docs/mutation.md), not part of CI: mutmut 3 mutates the modules of
 # [tool.mutmut] in pyproject.toml and runs the tests that are neither slow nor workflow

@@ -29,6 +29,7 @@ include: "workflow/rules/studies.smk"
 include: "workflow/rules/calibration.smk"
 include: "workflow/rules/comparison.smk"
 include: "workflow/rules/summary.smk"
+include: "workflow/rules/animation.smk"
 include: "workflow/rules/article.smk"
 
 

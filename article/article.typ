@@ -118,6 +118,16 @@ and the sentences of its text that say what the figure shows, quoted.
     ])
 ]
 
+#if d.animation != none [
+  #let a = d.animation
+  #figure(image(a.path, width: 100%), numbering: none, caption: [A frame of the animation
+    (GIF, in the workflow's report) at t = #a.time s, the payload just landed:
+    #a.controllers.join(" and ") side by side, seen from above and from the side. The
+    tracking error is drawn #a.magnification times larger (the platform at
+    X#sub[d] + #a.magnification (X − X#sub[d])); black dashed: the desired path and the
+    platform at the desired pose; grey square: the payload.])
+]
+
 = The audit's major findings
 The audit finds #d.audit.total inconsistencies of the paper, #d.audit.by_severity.major major and
 #d.audit.by_severity.minor minor, and #d.audit.passed_checks checks it passes. By kind:

@@ -716,3 +716,10 @@ studies:
 # How the studies run: this many runs a job, so that starting Python and importing
 # Exudyn, numpy and pandas (1-2 s) is paid once per batch rather than once per run.
 study_batch_size: 10
+
+# The animation of the `paper` scenario (make animation; results/animation/, the report and
+# the article's still): the platform is drawn at X_d + m (X - X_d), its tracking error m
+# times larger, so that an error of about 1 mm on the 0.1 m circle is seen (5 cm at 50).
+# Not in the paper. Optional (default 50).
+animation:
+  error_magnification: 50

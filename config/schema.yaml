@@ -595,6 +595,17 @@ properties:
               description: "keys sampled log-uniformly (low > 0)"
               type: array
               items: {type: string}
+  animation:
+    description: "optional: the animation of the paper scenario (make animation)"
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      error_magnification:
+        description: "optional, default 50: the platform is drawn at X_d + m (X - X_d)"
+        type: number
+        default: 50
+        exclusiveMinimum: 0
   study_batch_size:
     description: "optional, default 10: runs of a study simulated by one job (its metrics too)"
     type: integer

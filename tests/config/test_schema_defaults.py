@@ -71,7 +71,7 @@ def test_the_schema_states_the_defaults_the_descriptions_give():
         "plant.actuator": None,
         "scenarios.*.trajectory.phase_deg": 0, "scenarios.*.sensor_noise": None,
         "scenarios.*.record_failure": False, "scenarios.*.compare_with_paper": False,
-        "study_batch_size": 10}
+        "animation": {}, "animation.error_magnification": 50, "study_batch_size": 10}
 
 
 @pytest.mark.parametrize("path", DEFAULTS)

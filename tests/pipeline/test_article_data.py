@@ -209,6 +209,16 @@ def test_each_figure_is_set_beside_the_papers_caption_and_quotes(results):
     assert figure["path"] == "/paper_figures/paper/fig08_sync_errors_both.png"
 
 
+def test_the_animation_still_and_the_numbers_of_its_caption(results):
+    still = results / "results" / "animation" / "platform_circle_still.png"
+    data = gather(results, animation={"still": still, "magnification": 50, "time": 3.25,
+                                      "controllers": ["SMRAC", "DASCS"]})
+    assert data["animation"] == {"path": "/results/animation/platform_circle_still.png",
+                                 "magnification": "50", "time": "3.25",
+                                 "controllers": ["SMRAC", "DASCS"]}
+    assert gather(results)["animation"] is None
+
+
 def test_a_figure_that_is_not_the_papers_is_refused(results):
     other = results / "paper_figures" / "paper" / "context_baseline.png"
     other.write_bytes(b"")

@@ -144,3 +144,16 @@ def test_table2_caption_states_the_leg_drives():
     assert ("friction 28 N Coulomb and 20 N s/m viscous per leg (tanh scale 10 mm/s); rotor "
             "inertia 3.44e-05 kg m² on a 10 mm lead, reflected as 13.6 kg along each leg"
             in captions["paper_drives"])
+
+
+def test_the_animation_caption_names_the_controllers_magnification_and_payload():
+    config = base_config()
+    sc = config["scenarios"]["paper"]
+    caption = render("animation.rst", {"scenario": {"name": "paper", **sc},
+                                       "controllers": ["SMRAC", "DASCS"],
+                                       "magnification": 50}, config)
+    assert caption.startswith("The platform on the circle, scenario paper")
+    assert "SMRAC and DASCS side by side" in caption
+    assert "drawn 50 times larger (the platform at X_d + 50 (X − X_d)" in caption
+    assert f"the {sc['payload']['mass']:g} kg payload" in caption
+    assert "animation.rst" in (ROOT / "workflow" / "rules" / "animation.smk").read_text()

@@ -42,6 +42,7 @@ dependencies:
       - greenlet==3.5.6
       - humanfriendly==10.1
       - idna==3.22
+      - imageio==2.39.0
       - immutables==0.21
       - importlib_metadata==10.2.0
       - iniconfig==2.3.1

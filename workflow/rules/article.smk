@@ -1,7 +1,9 @@
 # The reproduction as a ReScience C article (docs/article.md): article/article.pdf,
 # typeset by Typst from a data file that dascs_repro.pipeline.article_data gathers from
 # the headline scenario's Table 2 and figures, the audit, the paper's figure texts, the
-# committed calibration records and metadata.yaml. Not part of `all`: `make article`.
+# committed calibration records, metadata.yaml and the animation's still (animation.smk).
+# Not part of `all`: `make article`.
+from dascs_repro.outputs.animation import still_time
 from dascs_repro.pipeline.article_data import HEADLINE as ARTICLE_SCENARIO
 
 
@@ -16,6 +18,7 @@ rule article:
         figures_yaml="config/paper/figures.yaml",
         metadata="metadata.yaml",
         calibrations=["docs/calibration_record.json", "docs/calibration_drives_record.json"],
+        still=f"results/animation/{STILL_STEM}.png",
     output:
         pdf="article/article.pdf",
         data="results/article/article_data.json",
@@ -23,6 +26,10 @@ rule article:
         code=CODE["pipeline"],
         compared_with_paper=compares_with_paper(config["scenarios"][ARTICLE_SCENARIO]),
         calibration_names=["tables", "drives"],
+        # what the still's caption prints (workflow/rules/animation.smk)
+        animation={"magnification": ANIMATION_MAGNIFICATION, "controllers": ANIMATED,
+                   "time": still_time(config["scenarios"][ARTICLE_SCENARIO]["payload"],
+                                      config["scenarios"][ARTICLE_SCENARIO]["duration"])},
     resources:
         **LIGHT_JOB,
     log:

@@ -11,4 +11,5 @@ build_article(snakemake.output.pdf, snakemake.output.data, i.template,  # noqa: 
               scenario=HEADLINE, table2=i.table2, claims_json=i.claims, audit_json=i.audit,
               figures=list(i.figures), figures_yaml=i.figures_yaml, metadata_yaml=i.metadata,
               calibrations=dict(zip(p.calibration_names, i.calibrations)),
-              compared_with_paper=p.compared_with_paper)
+              compared_with_paper=p.compared_with_paper,
+              animation={"still": i.still, **p.animation})

@@ -98,7 +98,8 @@ def gather_article_data(*, scenario: str, table2: str | os.PathLike,
                         figures: list[str | os.PathLike], figures_yaml: str | os.PathLike,
                         metadata_yaml: str | os.PathLike,
                         calibrations: Mapping[str, str | os.PathLike],
-                        compared_with_paper: bool, root: str | os.PathLike = ".") -> dict:
+                        compared_with_paper: bool, animation: Mapping | None = None,
+                        root: str | os.PathLike = ".") -> dict:
     """The article's data file.
 
     Parameters
@@ -121,6 +122,11 @@ def gather_article_data(*, scenario: str, table2: str | os.PathLike,
         Whether the scenario reproduces the paper's experiment (``compare_with_paper``):
         if not, Table 2 has no paper columns and the article says its numbers are not
         comparable with the paper's.
+    animation : mapping, optional
+        The animation's still (``results/animation/platform_circle_still.png``): ``still``
+        (its path), ``magnification`` (``animation.error_magnification``), ``time`` (s,
+        :func:`~dascs_repro.outputs.animation.still_time`) and ``controllers``; None: the
+        article has no still.
     root : path
         The repository root; figure paths are written relative to it, as Typst's root
         (leading ``/``).
@@ -148,6 +154,7 @@ def gather_article_data(*, scenario: str, table2: str | os.PathLike,
         "table2": _table2(pd.read_csv(table2, dtype=str, keep_default_na=False)),
         "eps_unit_note": EPS_UNIT_NOTE,
         "figures": _figures(figures, Path(figures_yaml), claims.get("unchecked", {}), root),
+        "animation": None if animation is None else _animation(animation, root),
         "audit": _audit(findings, len(claims.get("passed_checks", []))),
         "claims": [_claim(c) for c in claims["claims"]],
         "not_reproduced": _not_reproduced(claims, scenario),
@@ -240,8 +247,21 @@ def _figures(paths: list, figures_yaml: Path, unchecked: Mapping, root) -> list[
         quotes += [s["quote"] for s in statements if n in s["figures"]]
         out.append({"number": str(n), "caption": captions[n]["caption"],
                     "quotes": list(dict.fromkeys(quotes)),
-                    "path": "/" + Path(os.path.relpath(path.resolve(), Path(root).resolve())).as_posix()})
+                    "path": _from_root(path, root)})
     return out
+
+
+def _animation(animation: Mapping, root) -> dict:
+    """The still of the animation: its path from the root and the numbers its caption
+    prints (as the config states them: ``%g``)."""
+    return {"path": _from_root(animation["still"], root),
+            "magnification": f"{float(animation['magnification']):g}",
+            "time": f"{float(animation['time']):g}", "controllers": list(animation["controllers"])}
+
+
+def _from_root(path, root) -> str:
+    """``path`` relative to ``root``, with a leading ``/`` (Typst's root)."""
+    return "/" + Path(os.path.relpath(Path(path).resolve(), Path(root).resolve())).as_posix()
 
 
 def _audit(findings: list[Mapping], passed: int) -> dict:
