@@ -166,6 +166,17 @@ def test_paths_in_mm(series):
     np.testing.assert_allclose(z_smrac, series["SMRAC"]["z"] * 1000 - 500, rtol=0, atol=1e-9)
 
 
+def test_figure_14_draws_the_desired_path_over_the_controllers_paths(series):
+    """3-D axes order lines by depth unless told not to: Figure 14 orders them by zorder,
+    the desired path's above the controllers', with a white edge under its dashes."""
+    ax3 = paper_figures.plot_xyz_tracking(series, PAYLOAD).axes[0]
+    assert ax3.computed_zorder is False
+    desired, *paths = [ln for ln in ax3.get_lines() if ln.get_marker() != "D"]
+    assert desired.get_label() == "desired" and desired.get_linestyle() == "--"
+    assert all(desired.get_zorder() > ln.get_zorder() for ln in paths)
+    assert [type(e).__name__ for e in desired.get_path_effects()] == ["withStroke"]
+
+
 def test_controller_colors_deterministic():
     names_ = ["PID", "SMRAC", "LQR", "MPC", "DASCS"]
     first, second = plotstyle.controller_colors(names_), plotstyle.controller_colors(names_)

@@ -9,7 +9,7 @@ from __future__ import annotations
 from pathlib import Path
 
 import pandas as pd
-from matplotlib.ticker import FuncFormatter, NullFormatter
+from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
 
 from dascs_repro.atomic import atomic_output
 from dascs_repro.outputs.plotstyle import (COLUMN_WIDTH, controller_colors, legend_label,
@@ -21,15 +21,24 @@ __all__ = ["fronts_figure", "matched_markdown", "verdicts_markdown", "write_comp
 
 #: The families that are not in the paper, as the legends and the table say.
 NOT_IN_PAPER = ("PID", "PID_FF")
+#: The legend's words for the filled and the hollow markers.
+_FRONT_TEXT = "filled, joined: the family's front"
+_BEATEN_TEXT = "hollow: one of the family has a lower ATE\nand a larger margin"
+#: A family's legend entry when its front is a single candidate.
+_ONE_POINT = ", front of one point"
+#: Mantissas of the labelled ATE ticks (mm).
+_ATE_TICK_MANTISSAS = (1.0, 2.0, 5.0)
 #: Labelled delay margins of the figure, ms.
 _DELAY_TICKS_MS = (0.5, 1, 1.5, 2, 3, 5, 10, 20, 30, 50)
 
 
 def fronts_figure(table: pd.DataFrame, gain_margin: float = 1.0):
     """ATE (mm, log) against delay margin (ms) of every robust candidate with a margin,
-    per family; the front joined by a line, the others as open markers; a black square
-    around the config's own point, a black cross on those whose gain margin is below
-    ``gain_margin``."""
+    per family; the front (:func:`~dascs_repro.analysis.fronts.front`) as filled markers
+    joined by a line, the candidates it beats as hollow markers (the legend says which
+    is which); a front of one point is named so in its family's legend entry. A black
+    square around the config's own point, a black cross on those whose gain margin is
+    below ``gain_margin``."""
     with style_context():
         fig = new_figure(3.6, width=1.5 * COLUMN_WIDTH)
         ax = fig.add_subplot()
@@ -41,10 +50,15 @@ def fronts_figure(table: pd.DataFrame, gain_margin: float = 1.0):
             on = rows[rows["on_front"]].sort_values("delay_margin_s")
             off = rows[~rows["on_front"]]
             label = legend_label(family, NOT_IN_PAPER)
+            if len(on) == 1:
+                label += _ONE_POINT
             ax.plot(on["delay_margin_s"] * 1e3, on["ate_mm"], "o-", color=colors[family],
                     label=label, markersize=4)
             ax.plot(off["delay_margin_s"] * 1e3, off["ate_mm"], "o", color=colors[family],
                     markerfacecolor="none", markersize=4)
+        for text, face in ((_FRONT_TEXT, "black"), (_BEATEN_TEXT, "none")):
+            ax.plot([], [], "o", color="black", markerfacecolor=face, markersize=4,
+                    label=text)
         own = shown[shown["candidate"] == 0]
         ax.plot(own["delay_margin_s"] * 1e3, own["ate_mm"], "s", markersize=8,
                 markerfacecolor="none", markeredgecolor="black", linestyle="none",
@@ -57,6 +71,8 @@ def fronts_figure(table: pd.DataFrame, gain_margin: float = 1.0):
             getattr(ax, f"set_{name}scale")("log")
             axis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
             axis.set_minor_formatter(NullFormatter())
+        # 1, 2 and 5 of every decade labelled: the ATEs span 0.02-10 mm
+        ax.yaxis.set_major_locator(LogLocator(subs=_ATE_TICK_MANTISSAS))
         ax.set_xticks([t for t in _DELAY_TICKS_MS if t <= 1.1 * shown["delay_margin_s"].max() * 1e3])
         ax.set_xlabel("delay margin: largest actuator lag survived for 60 s, ms")
         ax.set_ylabel("ATE on the paper scenario, mm")

@@ -41,6 +41,7 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
+from matplotlib import patheffects
 from matplotlib.figure import Figure
 from matplotlib.legend_handler import HandlerTuple
 
@@ -74,6 +75,11 @@ _CONTEXT_HEIGHT, _CONTEXT_FLOOR_PERCENTILE, _LOG_HEADROOM = 4.4, 1.0, 1.5
 #: Box aspect (x, y, z) of the 3-D axes, matplotlib's default 4:4:3 made explicit: the
 #: vertical exaggeration printed on figure 14 is computed from it.
 _BOX_3D = (4.0, 4.0, 3.0)
+#: Figure 14's desired path: drawn over the controllers' paths (3-D axes sort lines by
+#: depth otherwise, and the DASCS path, a few hundredths of a millimetre from it, hid it)
+#: with a white edge that keeps its dashes visible on the red and blue lines.
+_DESIRED_HALO = [patheffects.withStroke(linewidth=2.8, foreground="white")]
+_DESIRED_3D_WIDTH = 1.3
 #: Height of figure 14's note in axes coordinates: just above the tilted box.
 _NOTE_3D_HEIGHT = 0.96
 #: Rounding (mm) of the reference height z0 subtracted from Z in figure 14.
@@ -236,7 +242,9 @@ def plot_xyz_tracking(series: Mapping[str, pd.DataFrame],
     z0 is the desired path's mean height (the circle's 500 mm), rounded to 0.1 mm: the
     deviations of Z are a few tenths of a millimetre on a 500 mm height, so Z is drawn
     as a deviation, and the figure states how much the vertical scale exaggerates it
-    against X and Y. The payload instant is a diamond on the desired path.
+    against X and Y. The payload instant is a diamond on the desired path. The desired
+    path is drawn over the controllers' paths, with a white edge, so that it stays
+    visible where a path follows it closely.
     """
     _check(series, [*_POSITIONS, *(f"{c}_d" for c in _POSITIONS), "t"])
     colors = plotstyle.controller_colors(series)
@@ -245,8 +253,10 @@ def plot_xyz_tracking(series: Mapping[str, pd.DataFrame],
     scales = {"x": _to_mm, "y": _to_mm, "z": lambda values: _to_mm(values) - z0}
     with plotstyle.style_context():
         fig = plotstyle.new_figure(_PATH_HEIGHT)
-        ax = fig.add_subplot(projection="3d")
-        _draw_paths(ax, series, colors, scales)
+        # zorder, not depth, orders the lines: the desired path is drawn last (on top)
+        ax = fig.add_subplot(projection="3d", computed_zorder=False)
+        desired = _draw_paths(ax, series, colors, scales)
+        desired.set(path_effects=_DESIRED_HALO, linewidth=_DESIRED_3D_WIDTH)
         point = _payload_point(ax, first, payload_time, scales)
         ax.set(xlabel="X (mm)", ylabel="Y (mm)", zlabel=f"Z − {z0:g} (mm)")
         ax.set_box_aspect(_BOX_3D, zoom=_ZOOM_3D)   # zoom keeps the Z label inside
@@ -368,18 +378,20 @@ def make_all_figures(series: Mapping[str, pd.DataFrame], out_dir: str | os.PathL
     return paths
 
 
-def _draw_paths(ax, series: Mapping[str, pd.DataFrame], colors: dict, scales: dict) -> None:
-    """Desired path (black dashed, from the first series) and each controller's path.
+def _draw_paths(ax, series: Mapping[str, pd.DataFrame], colors: dict, scales: dict):
+    """Desired path (black dashed, from the first series, over the others: zorder 3) and
+    each controller's path; returns the desired path's line.
 
     ``scales``: position column -> function from metres to the plotted value.
     """
     first = next(iter(series.values()))
-    ax.plot(*(scale(first[f"{c}_d"]) for c, scale in scales.items()), **plotstyle.DESIRED_STYLE,
-            label="desired", zorder=3)
+    (desired,) = ax.plot(*(scale(first[f"{c}_d"]) for c, scale in scales.items()),
+                         **plotstyle.DESIRED_STYLE, label="desired", zorder=3)
     for name, df in series.items():
         ax.plot(*(scale(df[c]) for c, scale in scales.items()), color=colors[name],
                 label=plotstyle.legend_label(name))
     ax.locator_params(nbins=_PATH_TICKS)
+    return desired
 
 
 def _xy_error_mm(df: pd.DataFrame) -> np.ndarray:

@@ -49,15 +49,18 @@ DISPLAY_UNITS = {"sensor_noise.position_std": (1e6, "µm"), "sensor_noise.veloci
 _LOG_TICK_MANTISSAS = ((1, 2, 5), (1, 1.5, 2, 3, 5, 7), (1, 1.2, 1.5, 2, 2.5, 3, 4, 5, 6, 7, 8, 9),
                        tuple(np.round(np.arange(1.0, 10.0, 0.1), 1)))
 _MIN_COLORBAR_TICKS = 4
+#: A log metric axis takes the sparsest mantissa set whose ticks around its points (from
+#: the one at or below the least to the one at or above the greatest) number this many.
+_MIN_AXIS_TICKS = 3
+#: Padding of such an axis beyond those two ticks, as a fraction of its decades.
+_AXIS_PAD = 0.03
+#: Marker size of a category study's points (not joined: no line to follow).
+_CATEGORY_MARKER = 5
 #: Significant digits of a heat map's cell labels: at least, at most (_label_digits).
 _CELL_DIGITS = (2, 4)
 _CELL_FONT_SIZE = 5.5
 _FAILED_STYLE = {"marker": "x", "linestyle": "none", "markersize": 5, "markeredgewidth": 1.2}
 _BASE_STYLE = {"color": "0.3", "linestyle": "--", "linewidth": 0.8}
-
-
-
-
 
 
 def make_study_figures(plan: StudyPlan, spec: dict, points: pd.DataFrame,
@@ -71,8 +74,6 @@ def make_study_figures(plan: StudyPlan, spec: dict, points: pd.DataFrame,
     else:
         fig = _metric_panels(plan, spec, points, layout)
     return plotstyle.save(fig, out_dir / figure_stems(layout)[0])
-
-
 
 
 def _x_key(plan: StudyPlan, spec: dict) -> str:
@@ -179,8 +180,10 @@ def _metric_panels(plan: StudyPlan, spec: dict, points: pd.DataFrame, layout: st
                 else:
                     order = np.argsort(x[ok], kind="stable")
                     means = pd.Series(y[ok][order]).groupby(x[ok][order]).mean()
-                    ax.plot(means.index, means.to_numpy(), "o-", color=colors[controller],
-                            markersize=3, label=name)
+                    # categories (strings) have no order between them: markers only
+                    ax.plot(means.index, means.to_numpy(), "o" if labels else "o-",
+                            color=colors[controller],
+                            markersize=_CATEGORY_MARKER if labels else 3, label=name)
                     if len(means) < ok.sum():  # replicates (seeds): every run as a dot
                         ax.plot(x[ok], y[ok], ".", color=colors[controller], alpha=0.5)
                 if (~ok).any():  # each controller's crosses on their own height
@@ -190,6 +193,7 @@ def _metric_panels(plan: StudyPlan, spec: dict, points: pd.DataFrame, layout: st
             ax.set_ylabel(label)
             if log_y:
                 _scale_axis(ax, points[metric].to_numpy(float), "y", log_range=1.0)
+                _label_every_point(ax, points[metric].to_numpy(float))
             base = _base_value(plan, key)
             shown = base if labels is not None or base is None else base * factor
             _mark_base(ax, shown, labels, _base_label(spec))
@@ -366,14 +370,51 @@ def _label_digits(values: np.ndarray, most: int = _CELL_DIGITS[1]) -> int:
     return most
 
 
+def _label_every_point(ax, values: np.ndarray) -> None:
+    """A log y axis labelled so that every point can be read: major ticks (plain
+    numbers, minor ticks unlabelled) from :func:`_bracketing_ticks` of the finite positive
+    ``values``, the axis reaching just beyond the outer two. A symlog axis (0 among the
+    values) keeps matplotlib's ticks."""
+    positive = values[np.isfinite(values) & (values > 0)]
+    if ax.get_yscale() != "log" or not positive.size:
+        return
+    ticks = _bracketing_ticks(float(positive.min()), float(positive.max()))
+    pad = _AXIS_PAD * math.log10(ticks[-1] / ticks[0])
+    ax.set_yticks(ticks, [f"{t:g}" for t in ticks])
+    ax.yaxis.set_minor_formatter(NullFormatter())
+    ax.set_ylim(ticks[0] / 10**pad, ticks[-1] * 10**pad)
+
+
+def _bracketing_ticks(low: float, high: float) -> list[float]:
+    """The ticks of the sparsest of :data:`_LOG_TICK_MANTISSAS` from its last tick at or
+    below ``low`` to its first at or above ``high`` (a tick's neighbours too where both
+    are that tick), if they are at least :data:`_MIN_AXIS_TICKS`; else those of the
+    densest."""
+    for mantissas in _LOG_TICK_MANTISSAS:
+        ticks = _mantissa_ticks(mantissas, low, high)
+        first = max(i for i, t in enumerate(ticks) if t <= low)
+        last = min(i for i, t in enumerate(ticks) if t >= high)
+        if first == last:
+            first, last = first - 1, last + 1
+        inside = ticks[first:last + 1]
+        if len(inside) >= _MIN_AXIS_TICKS:
+            break
+    return inside
+
+
+def _mantissa_ticks(mantissas, vmin: float, vmax: float) -> list[float]:
+    """Every m 10^e (m of ``mantissas``) from the decade below ``vmin`` to the one above
+    ``vmax``, rounded to 3 digits, increasing."""
+    decades = range(math.floor(math.log10(vmin)) - 1, math.ceil(math.log10(vmax)) + 1)
+    return sorted({float(f"{m * 10.0**e:.3g}") for e in decades for m in mantissas})
+
+
 def _colorbar_ticks(vmin: float, vmax: float) -> list[float]:
     """Ticks of a log colour bar: the sparsest of :data:`_LOG_TICK_MANTISSAS` that puts
     at least :data:`_MIN_COLORBAR_TICKS` inside [vmin, vmax]; a range too narrow for any
     gets that many evenly spaced on the log scale, rounded to 2 digits."""
-    decades = range(math.floor(math.log10(vmin)) - 1, math.ceil(math.log10(vmax)) + 1)
     for mantissas in _LOG_TICK_MANTISSAS:
-        ticks = [m * 10.0**e for e in decades for m in mantissas]
-        ticks = [float(f"{v:.3g}") for v in ticks if vmin <= v <= vmax]
+        ticks = [v for v in _mantissa_ticks(mantissas, vmin, vmax) if vmin <= v <= vmax]
         if len(ticks) >= _MIN_COLORBAR_TICKS:
             return ticks
     even = np.geomspace(vmin, vmax, _MIN_COLORBAR_TICKS)
