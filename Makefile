@@ -14,6 +14,8 @@ SLURM_STAMP := $(VENV)/.installed-slurm
 # The venv plus the optional extra `article` (typst, pypdf): `make article` and the
 # article's acceptance test (so `make test-acceptance`) need it (docs/article.md).
 ARTICLE_STAMP := $(VENV)/.installed-article
+# The venv plus the optional extra `lint` (snakefmt, ruff): `make lint` needs it.
+LINT_STAMP := $(VENV)/.installed-lint
 CORES  ?= 2
 # Where `make tune`, `make calibrate` and `make calibration-margin` run their evaluations,
 # and how many workers (dascs-repro tune --help): local (default), dask, slurm (Dask
@@ -39,6 +41,11 @@ $(ARTICLE_STAMP): $(STAMP)
 	@echo "Adding the article extra (typst, pypdf, pinned) to $(VENV) ..."
 	$(BIN)/python -m pip install --quiet -c requirements.lock -e '.[test,article]'
 	touch $(ARTICLE_STAMP)
+
+$(LINT_STAMP): $(STAMP)
+	@echo "Adding the lint extra (snakefmt, ruff, pinned) to $(VENV) ..."
+	$(BIN)/python -m pip install --quiet -c requirements.lock -e '.[test,lint]'
+	touch $(LINT_STAMP)
 
 $(SLURM_STAMP): $(STAMP)
 	@echo "Adding the slurm extra (snakemake-executor-plugin-slurm, pinned) to $(VENV) ..."
@@ -105,10 +112,14 @@ test-acceptance: $(ARTICLE_STAMP)
 cluster-test: $(STAMP)
 	bash tests/cluster/run.sh
 
-# Snakemake's linter (catalog style: conda environments, functions in common.smk, logs);
-# exits 1 on any lint.
-lint: $(STAMP)
+# Snakemake's linter (catalog style: conda environments, functions in common.smk, logs),
+# snakefmt's format check of the Snakefile and the rules (the catalog shows both) and
+# ruff's pyflakes rules on the Python (pyproject.toml [tool.ruff]); exits 1 on any finding.
+# `.venv/bin/snakefmt Snakefile workflow/rules` reformats the rules.
+lint: $(LINT_STAMP)
 	$(BIN)/snakemake --lint
+	$(BIN)/snakefmt --check Snakefile workflow/rules
+	$(BIN)/ruff check src tests benchmarks tools workflow/scripts
 
 baselines-check: $(STAMP)
 	$(BIN)/snakemake --cores $(CORES) baselines_check

@@ -171,8 +171,8 @@ def test_controller_step_returns_new_arrays():
     first = ctrl.update(*args)
     kept = [first.force.copy(), first.r.copy(), first.gains.copy()]
     ctrl.update(np.full(6, 0.5), *args[1:])
-    for value, copy in zip((first.force, first.r, first.gains), kept):
-        np.testing.assert_array_equal(value, copy)
+    for value, before in zip((first.force, first.r, first.gains), kept):
+        np.testing.assert_array_equal(value, before)
 
 
 def test_unknown_coupling_reading_is_rejected_at_construction():

@@ -16,6 +16,7 @@ dependencies:
       - annotated-types==0.8.0
       - argparse-dataclass==2.0.0
       - attrs==26.1.0
+      - black==26.12.0
       - certifi==2026.10.19.post1
       - charset-normalizer==3.5.3
       - click==8.5.1
@@ -62,11 +63,13 @@ dependencies:
       - mdurl==0.1.2
       - msgpack==1.2.4
       - mutmut==3.8.1
+      - mypy_extensions==1.2.0
       - nbformat==5.11.1
       - numpy==2.4.6
       - packaging==25.0
       - pandas==3.1.2
       - partd==1.4.2
+      - pathspec==1.1.1
       - pillow==13.0.0
       - platformdirs==4.14.10
       - pluggy==1.7.0
@@ -80,17 +83,21 @@ dependencies:
       - pytest==9.2.0
       - pytest-xdist==3.9.0
       - python-dateutil==4.0.0
+      - pytokens==0.4.1
       - PyYAML==6.0.4
       - PyYAML-ft==8.0.0; python_version >= "3.13"
       - referencing==0.37.0
       - requests==2.34.2
       - rich==15.0.0
       - rpds-py==2026.9.1
+      - ruff==0.17.8
       - scipy==1.17.1
       - setproctitle==1.3.8
+      - shfmt-py==4.2.0
       - slycot==0.7.1
       - smart_open==7.7.1
       - smmap==5.0.3
+      - snakefmt==2.1.0
       - snakemake==9.27.1
       - snakemake-executor-plugin-slurm==2.8.0
       - snakemake-executor-plugin-slurm-jobstep==0.6.1

@@ -238,7 +238,7 @@ def _notes(table: pd.DataFrame, context=()) -> list[str]:
                      f"errors than {ref}).")
     digits = (f"Values to {DIGITS} significant digits"
               + (", the paper's as printed where it gives fewer" if with_paper else "")
-              + f"; the CSV keeps every digit. ε is given as 1000·ε (dimensionless"
+              + "; the CSV keeps every digit. ε is given as 1000·ε (dimensionless"
               + ("; the paper prints mm)." if with_paper else ")."))
     notes.append(digits)
     notes += [f"{c}: not part of the paper (a baseline for context)"
