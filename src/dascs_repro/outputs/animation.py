@@ -25,6 +25,7 @@ import pandas as pd
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
+from dascs_repro.analysis.metrics import MM_PER_M
 from dascs_repro.atomic import atomic_output
 from dascs_repro.model.geometry import Geometry, geometry_from_config, rotation_zyx
 from dascs_repro.outputs import plotstyle
@@ -124,7 +125,7 @@ class PlatformAnimation:
                                     self.magnification)
                       for n, s in series.items()}
         #: Controller -> |position error| of the run per sample (mm, not magnified).
-        self.error_mm = {n: 1e3 * np.linalg.norm(
+        self.error_mm = {n: MM_PER_M * np.linalg.norm(
             s[list(POSE_NAMES[:3])].to_numpy(dtype=float)
             - s[[f"{p}_d" for p in POSE_NAMES[:3]]].to_numpy(dtype=float), axis=1)
             for n, s in series.items()}
