@@ -13,8 +13,11 @@ rule article:
         table2=f"results/tables/table2_{ARTICLE_SCENARIO}.csv",
         audit="results/audit/paper_audit.json",
         claims="results/audit/paper_audit_claims.json",
-        figures=[f for f in figure_files(ARTICLE_SCENARIO)
-                 if f.endswith(".png") and Path(f).stem in FIGURE_STEMS],
+        figures=[
+            f
+            for f in figure_files(ARTICLE_SCENARIO)
+            if f.endswith(".png") and Path(f).stem in FIGURE_STEMS
+        ],
         figures_yaml="config/paper/figures.yaml",
         metadata="metadata.yaml",
         calibrations=["docs/calibration_record.json", "docs/calibration_drives_record.json"],
@@ -22,19 +25,24 @@ rule article:
     output:
         pdf="article/article.pdf",
         data="results/article/article_data.json",
+    log:
+        "logs/article/article.log",
+    conda:
+        "../envs/dascs_repro.yaml"
+    resources:
+        **LIGHT_JOB,
     params:
         code=CODE["pipeline"],
         compared_with_paper=compares_with_paper(config["scenarios"][ARTICLE_SCENARIO]),
         calibration_names=["tables", "drives"],
         # what the still's caption prints (workflow/rules/animation.smk)
-        animation={"magnification": ANIMATION_MAGNIFICATION, "controllers": ANIMATED,
-                   "time": still_time(config["scenarios"][ARTICLE_SCENARIO]["payload"],
-                                      config["scenarios"][ARTICLE_SCENARIO]["duration"])},
-    resources:
-        **LIGHT_JOB,
-    log:
-        "logs/article/article.log",
-    conda:
-        "../envs/dascs_repro.yaml"
+        animation={
+            "magnification": ANIMATION_MAGNIFICATION,
+            "controllers": ANIMATED,
+            "time": still_time(
+                config["scenarios"][ARTICLE_SCENARIO]["payload"],
+                config["scenarios"][ARTICLE_SCENARIO]["duration"],
+            ),
+        },
     script:
         "../scripts/article.py"

@@ -10,6 +10,12 @@ rule baselines_check:
         stored=sorted(str(p) for p in Path("tests/baselines").rglob("*") if p.is_file()),
     output:
         "results/baselines/comparison.md",
+    log:
+        "logs/baselines/comparison.log",
+    conda:
+        "../envs/dascs_repro.yaml"
+    resources:
+        **LIGHT_JOB,
     params:
         code=CODE["pipeline"],
         # what it compares: every run's config (its runs and their run configs) and the
@@ -19,11 +25,5 @@ rule baselines_check:
         metrics_dir=lambda w, input: str(Path(input.metrics[0]).parents[1]),
         sim_dir=lambda w, input: str(Path(input.meta[0]).parents[1]),
         baselines_dir=lambda w, input: str(Path(input.manifest).parent),
-    resources:
-        **LIGHT_JOB,
-    log:
-        "logs/baselines/comparison.log",
-    conda:
-        "../envs/dascs_repro.yaml"
     script:
         "../scripts/baselines_check.py"

@@ -4,14 +4,28 @@ import json
 from pathlib import Path
 
 from dascs_repro.analysis.comparison_claims import COMMITTED_RUN
-from dascs_repro.config.resolve import (compares_with_paper, context_controllers,
-                                       controller_names, run_config, with_joint_layout)
-from dascs_repro.outputs.figure_names import (FIGURE_STEMS, caption_name, figure_stems,
-                                             paper_controllers)
+from dascs_repro.config.resolve import (
+    compares_with_paper,
+    context_controllers,
+    controller_names,
+    run_config,
+    with_joint_layout,
+)
+from dascs_repro.outputs.figure_names import (
+    FIGURE_STEMS,
+    caption_name,
+    figure_stems,
+    paper_controllers,
+)
 from dascs_repro.pipeline.fingerprints import LAYERS, layer_fingerprint
 from dascs_repro.pipeline.gate import refuse_invalid_config
-from dascs_repro.pipeline.resources import (CPUS_PER_TASK, LIGHT_MEM_MB, MIN_RUNTIME_MIN,
-                                            SIMULATION_MEM_MB, simulation_runtime)
+from dascs_repro.pipeline.resources import (
+    CPUS_PER_TASK,
+    LIGHT_MEM_MB,
+    MIN_RUNTIME_MIN,
+    SIMULATION_MEM_MB,
+    simulation_runtime,
+)
 from dascs_repro.pipeline.studies_overview import studies_fingerprint
 from dascs_repro.search.calibration_space import BASE as CALIBRATED_SCENARIO
 from dascs_repro.search.calibration_space import CONTROLLERS as CALIBRATED_CONTROLLERS
@@ -47,8 +61,11 @@ wildcard_constraints:
 
 def simulation_job(run_configs):
     """Resources of a job that makes these runs, one after the other."""
-    return {"runtime": simulation_runtime(run_configs), "mem_mb": SIMULATION_MEM_MB,
-            "cpus_per_task": CPUS_PER_TASK}
+    return {
+        "runtime": simulation_runtime(run_configs),
+        "mem_mb": SIMULATION_MEM_MB,
+        "cpus_per_task": CPUS_PER_TASK,
+    }
 
 
 def config_sections(*sections, scenarios=None):
@@ -56,8 +73,9 @@ def config_sections(*sections, scenarios=None):
     (all if None), for its params: a config edit reruns the job exactly when it changes
     what the job reads (Snakemake's params rerun trigger)."""
     part = {k: config[k] for k in sections}
-    part["scenarios"] = config["scenarios"] if scenarios is None else {
-        s: config["scenarios"][s] for s in scenarios}
+    part["scenarios"] = (
+        config["scenarios"] if scenarios is None else {s: config["scenarios"][s] for s in scenarios}
+    )
     return part
 
 
@@ -106,9 +124,11 @@ def claim_runs():
 
 
 def figure_files(scenario):
-    return [f"paper_figures/{scenario}/{stem}.{ext}"
-            for stem in figure_stems(scenario_controllers(scenario), scenario_context(scenario))
-            for ext in ("pdf", "png")]
+    return [
+        f"paper_figures/{scenario}/{stem}.{ext}"
+        for stem in figure_stems(scenario_controllers(scenario), scenario_context(scenario))
+        for ext in ("pdf", "png")
+    ]
 
 
 #: The committed run of the fair comparison (make compare; docs/comparison.md).
@@ -127,16 +147,19 @@ def comparison_verdict_settings():
     and the margins' run length and bisection tolerance that their conditions state."""
     spec, margins = config.get("comparison", {}), config.get("margins", {})
     keys = ("matched_delay_margins", "matched_gain_margins", "verdicts")
-    return {"comparison": {k: spec[k] for k in keys if k in spec},
-            "margins": {k: margins[k] for k in ("duration", "tolerance") if k in margins}}
+    return {
+        "comparison": {k: spec[k] for k in keys if k in spec},
+        "margins": {k: margins[k] for k in ("duration", "tolerance") if k in margins},
+    }
 
 
 def comparison_outputs():
     """The comparison's figure and table, once a run of it is committed."""
     if not comparison_inputs():
         return []
-    return [f"results/comparison/{f}" for f in ("fronts.png", "fronts.pdf", "matched.md",
-                                                 "matched.csv")]
+    return [
+        f"results/comparison/{f}" for f in ("fronts.png", "fronts.pdf", "matched.md", "matched.csv")
+    ]
 
 
 def all_outputs():
@@ -148,18 +171,26 @@ def all_outputs():
         outputs += figure_files(s)
     if claim_scenarios():
         outputs.append("results/summary.md")
-    return outputs + comparison_outputs() + ["paper_figures/mechanism.pdf",
-                                             "paper_figures/mechanism.png"]
+    return (
+        outputs
+        + comparison_outputs()
+        + ["paper_figures/mechanism.pdf", "paper_figures/mechanism.png"]
+    )
 
 
 def run_files(scenario, controller):
     """Time series, metadata and metrics of one run."""
-    return [f"results/sim/{scenario}/{controller}.csv.gz",
-            f"results/sim/{scenario}/{controller}.json",
-            f"results/metrics/{scenario}/{controller}.csv"]
+    return [
+        f"results/sim/{scenario}/{controller}.csv.gz",
+        f"results/sim/{scenario}/{controller}.json",
+        f"results/metrics/{scenario}/{controller}.csv",
+    ]
 
 
 def study_figure_files(study):
     layout = figure_layout(STUDY_PLANS[study], config["studies"][study])
-    return [f"results/studies/{study}/{stem}.{ext}"
-            for stem in study_figure_stems(layout) for ext in ("pdf", "png")]
+    return [
+        f"results/studies/{study}/{stem}.{ext}"
+        for stem in study_figure_stems(layout)
+        for ext in ("pdf", "png")
+    ]

@@ -11,10 +11,25 @@ for _scenario in SCENARIOS:
             # Each figure its own caption: workflow/report/fig08.rst ... fig14.rst, and
             # context_baseline.rst for the context figure (the PID's, one's own: not in
             # the paper).
-            [report(f, caption=f"../report/{caption_name(Path(f).stem)}.rst",
-                    category=figure_category(Path(f).stem), subcategory=_scenario)
-             if f.endswith(".png") else f
-             for f in figure_files(_scenario)],
+            [
+                (
+                    report(
+                        f,
+                        caption=f"../report/{caption_name(Path(f).stem)}.rst",
+                        category=figure_category(Path(f).stem),
+                        subcategory=_scenario,
+                    )
+                    if f.endswith(".png")
+                    else f
+                )
+                for f in figure_files(_scenario)
+            ],
+        log:
+            f"logs/figures/{_scenario}.log",
+        conda:
+            "../envs/dascs_repro.yaml"
+        resources:
+            **LIGHT_JOB,
         params:
             code=CODE["outputs"],
             # The scenario's block and name, for the captions (a mapping: Snakemake's lint
@@ -25,15 +40,10 @@ for _scenario in SCENARIOS:
             payload_time=payload_time(_scenario),
             controllers=scenario_controllers(_scenario),
             # Those Figures 8-14 show (the context figure shows every one), by type.
-            paper_controllers=paper_controllers(scenario_controllers(_scenario),
-                                                scenario_context(_scenario)),
+            paper_controllers=paper_controllers(
+                scenario_controllers(_scenario), scenario_context(_scenario)
+            ),
             context=scenario_context(_scenario),
-        resources:
-            **LIGHT_JOB,
-        log:
-            f"logs/figures/{_scenario}.log",
-        conda:
-            "../envs/dascs_repro.yaml"
         script:
             "../scripts/figures.py"
 
@@ -41,16 +51,17 @@ for _scenario in SCENARIOS:
 rule mechanism:
     output:
         pdf="paper_figures/mechanism.pdf",
-        png=report("paper_figures/mechanism.png", caption="../report/mechanism.rst",
-                   category="Mechanism"),
-    params:
-        code=CODE["outputs"],
-        geometry=config["plant"]["geometry"],
-    resources:
-        **LIGHT_JOB,
+        png=report(
+            "paper_figures/mechanism.png", caption="../report/mechanism.rst", category="Mechanism"
+        ),
     log:
         "logs/figures/mechanism.log",
     conda:
         "../envs/dascs_repro.yaml"
+    resources:
+        **LIGHT_JOB,
+    params:
+        code=CODE["outputs"],
+        geometry=config["plant"]["geometry"],
     script:
         "../scripts/mechanism.py"

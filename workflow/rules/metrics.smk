@@ -5,15 +5,15 @@ rule metrics:
     output:
         metrics="results/metrics/{scenario}/{controller}.csv",
         effort="results/effort/{scenario}/{controller}.csv",
-    params:
-        code=CODE["analysis"],
-        metrics=config["metrics"],
-    resources:
-        **LIGHT_JOB,
     log:
         "logs/metrics/{scenario}/{controller}.log",
     conda:
         "../envs/dascs_repro.yaml"
+    resources:
+        **LIGHT_JOB,
+    params:
+        code=CODE["analysis"],
+        metrics=config["metrics"],
     script:
         "../scripts/metrics.py"
 

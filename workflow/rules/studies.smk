@@ -10,16 +10,16 @@ for _study, _plan in STUDY_PLANS.items():
                 f"study_{_study}_batch{_k}"
             output:
                 [f for s, c in _runs for f in run_files(s, c)],
-            params:
-                code=CODE["analysis"],
-                run_configs=[_plan.run_configs[run] for run in _runs],
-                metrics=config["metrics"],
-            resources:
-                **simulation_job(_plan.run_configs[run] for run in _runs),
             log:
                 f"logs/studies/{_study}/batch{_k}.log",
             conda:
                 "../envs/dascs_repro.yaml"
+            resources:
+                **simulation_job(_plan.run_configs[run] for run in _runs),
+            params:
+                code=CODE["analysis"],
+                run_configs=[_plan.run_configs[run] for run in _runs],
+                metrics=config["metrics"],
             script:
                 "../scripts/study_batch.py"
 
@@ -31,24 +31,37 @@ for _study, _plan in STUDY_PLANS.items():
             paper=sorted(str(p) for p in Path("config/paper").glob("*") if p.is_file()),
         output:
             points=f"results/studies/{_study}/points.csv",
-            summary=report(f"results/studies/{_study}/summary.md",
-                           caption="../report/study.rst", category="Studies",
-                           subcategory=_study),
+            summary=report(
+                f"results/studies/{_study}/summary.md",
+                caption="../report/study.rst",
+                category="Studies",
+                subcategory=_study,
+            ),
             claims=f"results/studies/{_study}/claims.csv",
-            figures=[report(f, caption="../report/study_figure.rst", category="Studies",
-                            subcategory=_study) if f.endswith(".png") else f
-                     for f in study_figure_files(_study)],
+            figures=[
+                (
+                    report(
+                        f,
+                        caption="../report/study_figure.rst",
+                        category="Studies",
+                        subcategory=_study,
+                    )
+                    if f.endswith(".png")
+                    else f
+                )
+                for f in study_figure_files(_study)
+            ],
+        log:
+            f"logs/studies/{_study}/summary.log",
+        conda:
+            "../envs/dascs_repro.yaml"
+        resources:
+            **LIGHT_JOB,
         params:
             code=CODE["studies"],
             study=_study,
             spec=config["studies"][_study],
             metrics=config["metrics"],
-        resources:
-            **LIGHT_JOB,
-        log:
-            f"logs/studies/{_study}/summary.log",
-        conda:
-            "../envs/dascs_repro.yaml"
         script:
             "../scripts/study_summary.py"
 

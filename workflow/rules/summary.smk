@@ -13,15 +13,15 @@ rule summary:
         claims="results/audit/paper_audit_claims.json",
     output:
         "results/summary.md",
-    params:
-        code=CODE["pipeline"],
-        scenarios=claim_scenarios(),
-    resources:
-        **LIGHT_JOB,
     log:
         "logs/summary/summary.log",
     conda:
         "../envs/dascs_repro.yaml"
+    resources:
+        **LIGHT_JOB,
+    params:
+        code=CODE["pipeline"],
+        scenarios=claim_scenarios(),
     script:
         "../scripts/summary.py"
 
@@ -32,6 +32,12 @@ rule studies_summary:
         claims=[f"results/studies/{s}/claims.csv" for s in STUDY_PLANS],
     output:
         "results/studies/summary.md",
+    log:
+        "logs/summary/studies_summary.log",
+    conda:
+        "../envs/dascs_repro.yaml"
+    resources:
+        **LIGHT_JOB,
     params:
         code=CODE["pipeline"],
         studies=list(STUDY_PLANS),
@@ -39,12 +45,7 @@ rule studies_summary:
         # What the studies ran: a page that quotes this summary names it, and a test
         # compares it with the config's (tests/pipeline/test_summary.py).
         fingerprint=studies_fingerprint(
-            {s: list(p.run_configs.values()) for s, p in STUDY_PLANS.items()}),
-    resources:
-        **LIGHT_JOB,
-    log:
-        "logs/summary/studies_summary.log",
-    conda:
-        "../envs/dascs_repro.yaml"
+            {s: list(p.run_configs.values()) for s, p in STUDY_PLANS.items()}
+        ),
     script:
         "../scripts/studies_summary.py"
