@@ -14,6 +14,8 @@ SLURM_STAMP := $(VENV)/.installed-slurm
 # The venv plus the optional extra `article` (typst, pypdf): `make article` and the
 # article's acceptance test (so `make test-acceptance`) need it (docs/article.md).
 ARTICLE_STAMP := $(VENV)/.installed-article
+# The venv plus the optional extra `lint` (snakefmt, ruff): `make lint` needs it.
+LINT_STAMP := $(VENV)/.installed-lint
 CORES  ?= 2
 # Where `make tune`, `make calibrate` and `make calibration-margin` run their evaluations,
 # and how many workers (dascs-repro tune --help): local (default), dask, slurm (Dask
@@ -22,7 +24,7 @@ EXECUTOR ?= local
 WORKERS  ?= 2
 SEARCH  = --executor $(EXECUTOR) --workers $(WORKERS)
 
-.PHONY: reproduce article test test-acceptance lint baselines-check baselines-update benchmark report tune calibrate calibrate-drives calibration-margin compare margins frequency solver-step studies study studies-list docs docs-check clean cluster-test mutation
+.PHONY: reproduce article animation test test-acceptance lint baselines-check baselines-update benchmark report tune calibrate calibrate-drives calibration-margin compare margins frequency solver-step studies study studies-list docs docs-check clean cluster-test mutation
 
 # Measured on fresh clones (2 shared cores, pip's cache warm): 33 s idle, 62 s busy.
 $(STAMP): requirements.lock pyproject.toml
@@ -40,6 +42,11 @@ $(ARTICLE_STAMP): $(STAMP)
 	$(BIN)/python -m pip install --quiet -c requirements.lock -e '.[test,article]'
 	touch $(ARTICLE_STAMP)
 
+$(LINT_STAMP): $(STAMP)
+	@echo "Adding the lint extra (snakefmt, ruff, pinned) to $(VENV) ..."
+	$(BIN)/python -m pip install --quiet -c requirements.lock -e '.[test,lint]'
+	touch $(LINT_STAMP)
+
 $(SLURM_STAMP): $(STAMP)
 	@echo "Adding the slurm extra (snakemake-executor-plugin-slurm, pinned) to $(VENV) ..."
 	$(BIN)/python -m pip install --quiet -c requirements.lock -e '.[test,slurm]'
@@ -54,6 +61,13 @@ reproduce: $(STAMP)
 # the pipeline's outputs (runs what is missing first; not part of `reproduce`).
 article: $(ARTICLE_STAMP)
 	$(BIN)/snakemake --cores $(CORES) --rerun-incomplete article/article.pdf
+
+# The platform moving on the circle, DASCS and SMRAC side by side, its tracking error
+# magnified (config animation.error_magnification): results/animation/platform_circle.gif
+# and its still (.png). About 25 s on 2 shared cores, so not part of `reproduce`;
+# `make report` includes it.
+animation: $(STAMP)
+	$(BIN)/snakemake --cores $(CORES) --rerun-incomplete animation
 
 # The studies of config `studies` (docs/studies.md); not part of `reproduce`. The report
 # then includes them. `make studies-list` lists them; `make study STUDY=payload` runs one
@@ -77,9 +91,10 @@ docs: $(STAMP)
 docs-check: $(STAMP)
 	$(BIN)/dascs-repro docs check
 
-# The report also holds the frequency-domain check (`make frequency`), which `all` leaves out.
-report: reproduce frequency
-	$(BIN)/snakemake --cores $(CORES) --report report.html all $(FREQUENCY)
+# The report also holds the frequency-domain check (`make frequency`) and the animation
+# (`make animation`), which `all` leaves out.
+report: reproduce frequency animation
+	$(BIN)/snakemake --cores $(CORES) --report report.html all $(FREQUENCY) animation
 
 # Writes nothing inside the repository (besides the venv): the workflow tests run in
 # temporary copies, pytest keeps no cache and Python (here and in every subprocess) no
@@ -99,10 +114,14 @@ test-acceptance: $(ARTICLE_STAMP)
 cluster-test: $(STAMP)
 	bash tests/cluster/run.sh
 
-# Snakemake's linter (catalog style: conda environments, functions in common.smk, logs);
-# exits 1 on any lint.
-lint: $(STAMP)
+# Snakemake's linter (catalog style: conda environments, functions in common.smk, logs),
+# snakefmt's format check of the Snakefile and the rules (the catalog shows both) and
+# ruff's pyflakes rules on the Python (pyproject.toml [tool.ruff]); exits 1 on any finding.
+# `.venv/bin/snakefmt Snakefile workflow/rules` reformats the rules.
+lint: $(LINT_STAMP)
 	$(BIN)/snakemake --lint
+	$(BIN)/snakefmt --check Snakefile workflow/rules
+	$(BIN)/ruff check src tests benchmarks tools workflow/scripts
 
 baselines-check: $(STAMP)
 	$(BIN)/snakemake --cores $(CORES) baselines_check
@@ -116,7 +135,7 @@ benchmark: $(STAMP)
 	$(BIN)/python benchmarks/search_scaling.py
 
 clean:
-	rm -rf mutants results/sim results/metrics results/tables results/audit results/tuning results/studies results/calibration results/baselines results/summary.md results/article article/article.pdf paper_figures/*/ logs .snakemake report.html
+	rm -rf mutants results/sim results/metrics results/tables results/audit results/tuning results/studies results/calibration results/baselines results/summary.md results/article results/animation article/article.pdf paper_figures/*/ logs .snakemake report.html
 
 # Mutation testing (docs/mutation.md), not part of CI: mutmut 3 mutates the modules of
 # [tool.mutmut] in pyproject.toml and runs the tests that are neither slow nor workflow

@@ -30,6 +30,7 @@ include: "workflow/rules/calibration.smk"
 include: "workflow/rules/comparison.smk"
 include: "workflow/rules/frequency.smk"
 include: "workflow/rules/summary.smk"
+include: "workflow/rules/animation.smk"
 include: "workflow/rules/article.smk"
 
 
