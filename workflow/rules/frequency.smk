@@ -13,19 +13,34 @@ FREQUENCY_RUNTIME_MIN = 12
 rule frequency:
     input:
         front=COMPARISON_FRONT,
-        runs=expand("results/sim/paper/{controller}.json",
-                    controller=adaptive_names(config)),
+        runs=expand("results/sim/paper/{controller}.json", controller=adaptive_names(config)),
     output:
         json="results/frequency/frequency.json",
-        png=report("results/frequency/coupling.png", caption="../report/coupling.rst",
-                   category="Frequency domain"),
+        png=report(
+            "results/frequency/coupling.png",
+            caption="../report/coupling.rst",
+            category="Frequency domain",
+        ),
         pdf="results/frequency/coupling.pdf",
         page="results/frequency/margin_comparison.md",
-        modal=report("results/frequency/modal_table.csv",
-                     caption="../report/modal_table.rst", category="Frequency domain"),
-        frozen=report("results/frequency/frozen_gain_margins.csv",
-                      caption="../report/frozen_gain_margins.rst",
-                      category="Frequency domain"),
+        modal=report(
+            "results/frequency/modal_table.csv",
+            caption="../report/modal_table.rst",
+            category="Frequency domain",
+        ),
+        frozen=report(
+            "results/frequency/frozen_gain_margins.csv",
+            caption="../report/frozen_gain_margins.rst",
+            category="Frequency domain",
+        ),
+    log:
+        "logs/frequency/frequency.log",
+    conda:
+        "../envs/dascs_repro.yaml"
+    resources:
+        runtime=FREQUENCY_RUNTIME_MIN,
+        mem_mb=SIMULATION_MEM_MB,
+        cpus_per_task=CPUS_PER_TASK,
     params:
         code=CODE["outputs"],
         # Poses along one period of the circle, each without and with the payload.
@@ -36,13 +51,5 @@ rule frequency:
         sample_period=config["scenarios"]["paper"]["sample_period"],
         # The controller whose loop-at-a-time crossover the RGA is taken at.
         crossover_of=fixed_gain_names(config)[0],
-    resources:
-        runtime=FREQUENCY_RUNTIME_MIN,
-        mem_mb=SIMULATION_MEM_MB,
-        cpus_per_task=CPUS_PER_TASK,
-    log:
-        "logs/frequency/frequency.log",
-    conda:
-        "../envs/dascs_repro.yaml"
     script:
         "../scripts/frequency.py"
