@@ -167,6 +167,11 @@ controllers:
     kp: 580560.0128681031          # N/m
     ki: 5156201.100559963          # N/(m s)
     kd: 2481.8984236851848         # N s/m
+    # Optional, absent here: model_error, the errors of PID_FF's nominal model (issue 37
+    # item 3), scale factors {platform_mass, platform_inertia, leg_mass} (each > 0, 1 when
+    # absent) on the plant's values, e.g. 1.2 for a model 20 % heavy. Absent: the exact
+    # model, the simulated plant's own dynamics, which no engineer has: PID_FF as
+    # configured is the model-based baseline's upper bound (docs/comparison.md).
   SlidingMode:
     type: "python:examples.sliding_mode:SlidingMode"
     lambda: 200.0                  # 1/s, slope of the sliding surface

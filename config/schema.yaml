@@ -30,6 +30,23 @@ $defs:
       kp: {$ref: "#/$defs/nonnegative", description: "PID proportional gain, N/m; required for pid and pid_feedforward"}
       ki: {$ref: "#/$defs/nonnegative", description: "PID integral gain, N/(m s); required for pid and pid_feedforward"}
       kd: {$ref: "#/$defs/nonnegative", description: "PID derivative gain, N s/m; required for pid and pid_feedforward"}
+      model_error:
+        description: >-
+          optional, pid_feedforward only (issue 37 item 3): the errors of the nominal model it
+          feeds forward, as scale factors on the plant's values (dascs_repro.model.nominal_dynamics);
+          null or absent: the exact model, the simulated plant's own dynamics (an upper bound)
+        default: null
+        anyOf:
+          - {type: "null"}
+          - type: object
+            additionalProperties: false
+            properties:
+              platform_mass: {$ref: "#/$defs/positive", default: 1.0,
+                              description: "scale on plant.platform.mass; 1: exact"}
+              platform_inertia: {$ref: "#/$defs/positive", default: 1.0,
+                                 description: "scale on plant.platform.inertia; 1: exact"}
+              leg_mass: {$ref: "#/$defs/positive", default: 1.0,
+                         description: "scale on plant.leg.cylinder_mass and piston_mass, their inertias with them; 1: exact"}
   vector3:
     type: array
     items: {type: number}

@@ -80,6 +80,19 @@ BAD_INPUTS = [
          "config key `solvr`: unknown key (did you mean `solver`?)"),
     Case("typo-controller-key", (("rename", "controllers.DASCS.alpha", "aplha"),),
          "config key `controllers.DASCS.aplha`: unknown key (did you mean `alpha`?)"),
+    Case("model-error-not-positive",
+         (("set", "controllers.PID_FF.model_error", {"platform_mass": 0.0}),),
+         "config key `controllers.PID_FF.model_error.platform_mass` = 0.0: must be a finite "
+         "number > 0 (scale on plant.platform.mass; 1: exact)"),
+    Case("model-error-typo-key",
+         (("set", "controllers.PID_FF.model_error", {"leg_masses": 1.2}),),
+         "config key `controllers.PID_FF.model_error.leg_masses`: unknown key (did you mean "
+         "`leg_mass`?); `controllers.PID_FF.model_error` takes: leg_mass, platform_inertia, "
+         "platform_mass"),
+    Case("model-error-without-a-model",
+         (("set", "controllers.PID.model_error", {"leg_mass": 1.2}),),
+         "config key `controllers.PID.model_error`: only a controller of type "
+         "pid_feedforward has a model to be wrong, not pid"),
     Case("string-for-number", (("set", "plant.platform.mass", "4.92 kg"),),
          'config key `plant.platform.mass` = "4.92 kg": must be a finite number > 0 (kg)'),
     Case("string-for-boolean", (("set", "solver.modified_newton", "yes"),),

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from dascs_repro.control.contract import MotionPlan
+from dascs_repro.control.contract import MotionPlan, is_external
 from dascs_repro.model.geometry import geometry_from_config
 from dascs_repro.model.trajectories import desired_pose
 
@@ -19,10 +19,13 @@ def motion_plan(rc: dict) -> MotionPlan:
     """The plan of a run: its sample times t_k = k * sample_period, k = 0 ..
     duration / sample_period - 1, the desired pose, rate and acceleration there, and the
     nominal inverse dynamics of its plant along them
-    (:func:`~dascs_repro.model.nominal_dynamics.nominal_leg_forces`).
+    (:func:`~dascs_repro.model.nominal_dynamics.nominal_leg_forces`), with the model error
+    of a built-in controller's ``model_error`` (absent: the exact model; a controller of
+    one's own owns its parameters, so its plan is always the exact model).
 
     ``rc`` is a resolved run config (:func:`~dascs_repro.config.resolve.run_config`); its
-    ``plant``, ``trajectory``, ``duration`` and ``sample_period`` are read.
+    ``plant``, ``controller_config``, ``trajectory``, ``duration`` and ``sample_period``
+    are read.
     """
     # the inverse dynamics need the plant model, which imports the simulator: imported
     # here, so that validating a config whose controllers have no prepare imports none
@@ -32,8 +35,10 @@ def motion_plan(rc: dict) -> MotionPlan:
     t = np.arange(int(round(rc["duration"] / ts))) * ts
     pose, rate, acceleration = desired_pose(rc["trajectory"], t)
     geometry = geometry_from_config(rc["plant"]["geometry"])
+    entry = rc["controller_config"]
+    model_error = None if is_external(entry["type"]) else entry.get("model_error")
     return MotionPlan(t, pose, rate, acceleration, nominal_leg_forces(
-        geometry, rc["plant"], t, pose, rate, acceleration))
+        geometry, rc["plant"], t, pose, rate, acceleration, model_error))
 
 
 def prepared(controller, rc: dict):

@@ -157,6 +157,9 @@ def _controller_errors(config):
                 if key not in block:
                     yield (f"config key `controllers.{name}.{key}` is missing: required for a "
                            f"controller of type {block['type']}, a finite number >= 0")
+        if block.get("model_error") is not None and block["type"] != "pid_feedforward":
+            yield (f"config key `controllers.{name}.model_error`: only a controller of type "
+                   f"pid_feedforward has a model to be wrong, not {block['type']}")
         if not block["type"].startswith("dascs"):
             continue
         for key in ("alpha", "beta"):

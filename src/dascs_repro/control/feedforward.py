@@ -2,9 +2,16 @@
 of eq. (6) on the leg errors plus a feedforward of the nominal inverse dynamics along the
 desired motion, computed before the run and given to :meth:`PIDFeedforward.prepare` in
 the :class:`~dascs_repro.control.contract.MotionPlan`
-(:func:`~dascs_repro.model.nominal_dynamics.nominal_leg_forces`: the config's plant
-without the payload, the platform and the legs' swing and slide, and the drives if it
+(:func:`~dascs_repro.model.nominal_dynamics.nominal_leg_forces`: Kane's equations of the
+config's plant without the payload, the platform and every leg body with its mass and
+inertia in its swing and slide, and the drives' friction and reflected mass if the plant
 has them). The payload is left to the PID part.
+
+With no ``model_error`` in the controller's entry the model is the simulated plant's own
+dynamics, exactly: an oracle no engineer has, so its results are an upper bound of the
+model-based baseline. ``model_error`` (scale factors on the platform's mass and inertia
+and the legs' masses, :func:`~dascs_repro.model.nominal_dynamics.with_model_error`) makes
+the model a nominal one with errors (issue 37 item 3).
 """
 
 from __future__ import annotations
