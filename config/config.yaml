@@ -639,6 +639,32 @@ comparison:
       ki: {keys: [controllers.PID_FF.ki], range: [1000.0, 1.0e+8]}
       kd: {keys: [controllers.PID_FF.kd], range: [30.0, 30000.0]}
 
+# The Monte Carlo over plant uncertainty of the verdicts (issue 37 item 5; not run by
+# `all`): each family's pick at each matched level is run on `draws` variants of
+# `base_scenario`, every quantity below drawn uniformly from its [low, high]
+# (dascs_repro.config.plant_draws; the same seed, the same draws). Not drawn: the
+# payload's centre-of-mass offset (the plant adds a payload at the platform's centre of
+# mass only).
+monte_carlo:
+  base_scenario: paper
+  draws: 100                       # per level: the issue's "at least 100"
+  seed: 1
+  payload_mass: [0.0, 60.0]        # kg: none up to 1.5 x the paper's 40 kg
+  payload_time: [1.0, 5.0]         # s: after the start-up transient, before the run's last half
+  payload_inertia_scale: [0.5, 1.5]   # x the base scenario's payload inertia (its shape unknown)
+  friction:                        # from ideal legs to 1.5 x paper_drives' estimate (28 N, 20 N s/m)
+    coulomb: [0.0, 42.0]           # N
+    viscous: [0.0, 30.0]           # N s/m
+    velocity_scale: 0.01           # m/s, paper_drives' (steeper breaks the modified Newton)
+  actuator:                        # reflected mass 0 to 27 kg per leg: 2 x paper_drives' 13.6 kg
+    rotor_inertia: [0.0, 6.88e-5]  # kg m^2
+    screw_lead: 0.01               # m, paper_drives'
+  sensor_noise:                    # none up to the 3 um of tuning's noise member
+    position_std: [0.0, 3.0e-6]    # m
+    velocity_ratio: 1000.0         # 1/s: 3 mm/s at 3 um, as that member and paper_calibrated
+  # plant.actuator_delay as a fraction of the level's delay margin: anywhere inside it
+  actuator_delay_fraction: [0.0, 1.0]
+
 # Studies: where the paper's claims hold (`snakemake --cores 2 studies`; not part of `all`;
 # docs/studies.md). A key is a dotted path into the config (under
 # plant, solver, controllers) or into the base scenario. Each point is a generated

@@ -47,6 +47,12 @@ $defs:
                                  description: "scale on plant.platform.inertia; 1: exact"}
               leg_mass: {$ref: "#/$defs/positive", default: 1.0,
                          description: "scale on plant.leg.cylinder_mass and piston_mass, their inertias with them; 1: exact"}
+  range:
+    description: "[low, high], each a finite number >= 0"
+    type: array
+    items: {type: number, minimum: 0}
+    minItems: 2
+    maxItems: 2
   vector3:
     type: array
     items: {type: number}
@@ -612,6 +618,47 @@ properties:
               description: "keys sampled log-uniformly (low > 0)"
               type: array
               items: {type: string}
+  monte_carlo:
+    description: >-
+      optional (issue 37 item 5): the plant uncertainty of the verdicts' Monte Carlo, each
+      quantity drawn uniformly from its [low, high] (dascs_repro.config.plant_draws)
+    type: object
+    additionalProperties: false
+    required: [base_scenario, draws, seed, payload_mass, payload_time, payload_inertia_scale,
+               friction, actuator, sensor_noise, actuator_delay_fraction]
+    properties:
+      base_scenario: {type: string, description: "the scenario every draw varies; it must carry a payload"}
+      draws: {type: integer, minimum: 1, description: "number of draws per level"}
+      seed: {type: integer, minimum: 0, description: "seed of the draws: the same seed, the same draws"}
+      payload_mass: {$ref: "#/$defs/range", description: "[low, high] of the payload's mass, kg"}
+      payload_time: {$ref: "#/$defs/range", description: "[low, high] of its landing time, s (before the base scenario's end)"}
+      payload_inertia_scale: {$ref: "#/$defs/range", description: "[low, high] of a scale on the base scenario's payload inertia"}
+      friction:
+        description: "the drives' friction, plant.friction: the two parts drawn, the tanh scale fixed"
+        type: object
+        additionalProperties: false
+        required: [coulomb, viscous, velocity_scale]
+        properties:
+          coulomb: {$ref: "#/$defs/range", description: "[low, high] of the Coulomb part, N"}
+          viscous: {$ref: "#/$defs/range", description: "[low, high] of the viscous coefficient, N s/m"}
+          velocity_scale: {$ref: "#/$defs/positive", description: "leg rate of the tanh, m/s (fixed)"}
+      actuator:
+        description: "the drives' reflected mass, plant.actuator: the rotor inertia drawn, the lead fixed"
+        type: object
+        additionalProperties: false
+        required: [rotor_inertia, screw_lead]
+        properties:
+          rotor_inertia: {$ref: "#/$defs/range", description: "[low, high] of the rotor inertia, kg m^2"}
+          screw_lead: {$ref: "#/$defs/positive", description: "leg travel per screw turn, m (fixed)"}
+      sensor_noise:
+        description: "the sensor noise: the position's standard deviation drawn, the rate's a fixed multiple, each draw its own seed"
+        type: object
+        additionalProperties: false
+        required: [position_std, velocity_ratio]
+        properties:
+          position_std: {$ref: "#/$defs/range", description: "[low, high] of the standard deviation on q, m"}
+          velocity_ratio: {$ref: "#/$defs/nonnegative", description: "velocity_std / position_std, 1/s"}
+      actuator_delay_fraction: {$ref: "#/$defs/range", description: "[low, high] of plant.actuator_delay as a fraction of the level's delay margin, within [0, 1]"}
   study_batch_size:
     description: "optional, default 10: runs of a study simulated by one job (its metrics too)"
     type: integer

@@ -67,6 +67,10 @@ DEFAULTS = schema_defaults(schema()) | {
 def test_the_schema_states_the_defaults_the_descriptions_give():
     assert DEFAULTS == {
         "$defs.built_in_controller.coupling_reading": "consistent",
+        "$defs.built_in_controller.model_error": None,
+        "$defs.built_in_controller.model_error.platform_mass": 1.0,
+        "$defs.built_in_controller.model_error.platform_inertia": 1.0,
+        "$defs.built_in_controller.model_error.leg_mass": 1.0,
         "plant.actuator_gain": None, "plant.actuator_delay": None, "plant.friction": None,
         "plant.actuator": None,
         "scenarios.*.trajectory.phase_deg": 0, "scenarios.*.sensor_noise": None,

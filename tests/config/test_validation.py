@@ -93,6 +93,17 @@ BAD_INPUTS = [
          (("set", "controllers.PID.model_error", {"leg_mass": 1.2}),),
          "config key `controllers.PID.model_error`: only a controller of type "
          "pid_feedforward has a model to be wrong, not pid"),
+    Case("monte-carlo-range-reversed", (("set", "monte_carlo.payload_mass", [60.0, 0.0]),),
+         "config key `monte_carlo.payload_mass` = [60.0, 0.0]: must be [low, high] with "
+         "low <= high (kg)"),
+    Case("monte-carlo-landing-after-the-end",
+         (("set", "monte_carlo.payload_time", [1.0, 12.0]),),
+         "config key `monte_carlo.payload_time` = [1.0, 12.0]: must end before "
+         "scenarios.paper.duration = 10.0 s"),
+    Case("monte-carlo-delay-outside-the-margin",
+         (("set", "monte_carlo.actuator_delay_fraction", [0.0, 1.5]),),
+         "config key `monte_carlo.actuator_delay_fraction` = [0.0, 1.5]: must lie in [0, 1] "
+         "(a delay inside the level's margin)"),
     Case("string-for-number", (("set", "plant.platform.mass", "4.92 kg"),),
          'config key `plant.platform.mass` = "4.92 kg": must be a finite number > 0 (kg)'),
     Case("string-for-boolean", (("set", "solver.modified_newton", "yes"),),

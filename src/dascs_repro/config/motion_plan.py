@@ -35,8 +35,9 @@ def motion_plan(rc: dict) -> MotionPlan:
     t = np.arange(int(round(rc["duration"] / ts))) * ts
     pose, rate, acceleration = desired_pose(rc["trajectory"], t)
     geometry = geometry_from_config(rc["plant"]["geometry"])
-    entry = rc["controller_config"]
-    model_error = None if is_external(entry["type"]) else entry.get("model_error")
+    entry = rc.get("controller_config")   # absent in the pre-run check of one's own
+    model_error = None if entry is None or is_external(entry["type"]) \
+        else entry.get("model_error")
     return MotionPlan(t, pose, rate, acceleration, nominal_leg_forces(
         geometry, rc["plant"], t, pose, rate, acceleration, model_error))
 

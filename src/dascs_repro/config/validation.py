@@ -29,6 +29,7 @@ import math
 import numpy as np
 
 from dascs_repro.config.overrides import config_for, variant_scenario
+from dascs_repro.config.plant_draws import range_problems
 from dascs_repro.config.plugins import contract_problems, output_problems
 from dascs_repro.config.resolve import compares_with_paper, controller_names
 from dascs_repro.config.schema_check import check_schema, config_key, did_you_mean, schema, shown
@@ -108,6 +109,8 @@ def validate_config(config, step_controllers: bool = True) -> None:
         for name, spec in config.get("studies", {}).items():
             if not scenario_errors.get(spec["base"]):
                 errors += _study_errors(config, name, spec, step_controllers)
+        if "monte_carlo" in config:
+            errors += range_problems(config["monte_carlo"], config["scenarios"])
     if errors:
         raise ConfigError("\n".join(errors))
 
