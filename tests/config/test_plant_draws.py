@@ -3,11 +3,12 @@ same seed gives the same draws and more draws keep the first ones; every value l
 its configured range; each draw is a variant scenario the config's checks accept; the
 ranges are checked with messages naming the key."""
 import copy
+import re
 
 import pytest
 
 from dascs_repro.config.overrides import variant_scenario
-from dascs_repro.config.plant_draws import RANGES, plant_draws, range_problems
+from dascs_repro.config.plant_draws import RANGES, base_problems, plant_draws, range_problems
 from dascs_repro.config.validation import validate_config
 from dascs_repro.errors import ConfigError
 from workflow_helpers import base_config
@@ -22,8 +23,7 @@ def cfg():
 
 
 def _draws(cfg, n, seed=1, margin=MARGIN):
-    mc = cfg["monte_carlo"]
-    return plant_draws(mc, cfg["scenarios"][mc["base_scenario"]], n, seed, margin)
+    return plant_draws(cfg["monte_carlo"], cfg["scenarios"], n, seed, margin)
 
 
 def test_the_same_seed_gives_the_same_draws_and_more_draws_keep_the_first(cfg):
@@ -83,27 +83,47 @@ def test_no_draw_without_a_draw(cfg):
      "must be [low, high] with low <= high (kg)"),
     ("friction.coulomb", [5.0, 1.0], "config key `monte_carlo.friction.coulomb` = [5.0, 1.0]"
      ": must be [low, high] with low <= high (N)"),
-    ("payload_time", [1.0, 10.0], "config key `monte_carlo.payload_time` = [1.0, 10.0]: "
-     "must end before scenarios.paper.duration = 10.0 s"),
     ("actuator_delay_fraction", [0.0, 1.5], "config key `monte_carlo.actuator_delay_fraction`"
      " = [0.0, 1.5]: must lie in [0, 1] (a delay inside the level's margin)"),
-    ("base_scenario", "nope", "config key `monte_carlo.base_scenario` = 'nope': must be one "
-     "of the scenarios: paper"),
 ])
 def test_bad_ranges_are_named(cfg, key, value, message):
-    mc = copy.deepcopy(cfg["monte_carlo"])
-    *parents, last = key.split(".")
-    node = mc
-    for part in parents:
-        node = node[part]
-    node[last] = value
-    problems = range_problems(mc, cfg["scenarios"])
+    assert range_problems(_with(cfg["monte_carlo"], key, value)) == [message]
+
+
+@pytest.mark.parametrize("key, value, message", [
+    ("payload_time", [1.0, 10.0], "config key `monte_carlo.payload_time` = [1.0, 10.0]: "
+     "must end before scenarios.paper.duration = 10.0 s"),
+    ("base_scenario", "nope", "config key `monte_carlo.base_scenario` = 'nope': must be one "
+     "of the scenarios: paper, "),
+])
+def test_a_base_scenario_that_cannot_be_varied_is_named_before_any_draw(cfg, key, value,
+                                                                         message):
+    spec = _with(cfg["monte_carlo"], key, value)
+    problems = base_problems(spec, cfg["scenarios"])
     assert len(problems) == 1 and problems[0].startswith(message), problems
+    with pytest.raises(ConfigError, match=re.escape(message)):
+        plant_draws(spec, cfg["scenarios"], 10, 1)
 
 
 def test_a_base_scenario_without_a_payload_is_refused(cfg):
     scenarios = copy.deepcopy(cfg["scenarios"])
     scenarios["paper"]["payload"] = None
-    assert range_problems(cfg["monte_carlo"], scenarios) == [
+    assert base_problems(cfg["monte_carlo"], scenarios) == [
         "config key `monte_carlo.base_scenario` = 'paper': must be a scenario with a payload "
         "(its inertia is the one payload_inertia_scale scales)"]
+
+
+def test_the_configured_monte_carlo_is_valid(cfg):
+    assert range_problems(cfg["monte_carlo"]) == []
+    assert base_problems(cfg["monte_carlo"], cfg["scenarios"]) == []
+
+
+def _with(spec, key: str, value) -> dict:
+    """A copy of ``spec`` with the dotted ``key`` set to ``value``."""
+    spec = copy.deepcopy(spec)
+    *parents, last = key.split(".")
+    node = spec
+    for part in parents:
+        node = node[part]
+    node[last] = value
+    return spec

@@ -96,10 +96,6 @@ BAD_INPUTS = [
     Case("monte-carlo-range-reversed", (("set", "monte_carlo.payload_mass", [60.0, 0.0]),),
          "config key `monte_carlo.payload_mass` = [60.0, 0.0]: must be [low, high] with "
          "low <= high (kg)"),
-    Case("monte-carlo-landing-after-the-end",
-         (("set", "monte_carlo.payload_time", [1.0, 12.0]),),
-         "config key `monte_carlo.payload_time` = [1.0, 12.0]: must end before "
-         "scenarios.paper.duration = 10.0 s"),
     Case("monte-carlo-delay-outside-the-margin",
          (("set", "monte_carlo.actuator_delay_fraction", [0.0, 1.5]),),
          "config key `monte_carlo.actuator_delay_fraction` = [0.0, 1.5]: must lie in [0, 1] "

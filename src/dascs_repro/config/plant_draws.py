@@ -22,7 +22,7 @@ import numpy as np
 
 from dascs_repro.errors import ConfigError
 
-__all__ = ["RANGES", "range_problems", "plant_draws"]
+__all__ = ["RANGES", "range_problems", "base_problems", "plant_draws"]
 
 #: The drawn quantities: their path in the ``monte_carlo`` section -> unit.
 RANGES = {
@@ -39,27 +39,17 @@ RANGES = {
 SEED_BOUND = 2**31
 
 
-def range_problems(spec: Mapping, scenarios: Mapping, where: str = "monte_carlo") -> list[str]:
+def range_problems(spec: Mapping, where: str = "monte_carlo") -> list[str]:
     """What is wrong with the ranges of a ``monte_carlo`` section (the schema has checked
-    their types: pairs of numbers >= 0): each low <= high, the landing inside the base
-    scenario's run, which must carry a payload, and a delay fraction of at most 1."""
+    their types: pairs of numbers >= 0): each low <= high and a delay fraction of at
+    most 1. The base scenario is checked when the draws are made (:func:`plant_draws`):
+    a config whose scenarios are cut short for a test need not carry a Monte Carlo."""
     problems = []
     for key, unit in RANGES.items():
         low, high = _range(spec, key)
         if low > high:
             problems.append(f"config key `{where}.{key}` = [{low}, {high}]: must be "
                             f"[low, high] with low <= high ({unit})")
-    name = spec["base_scenario"]
-    base = scenarios.get(name)
-    if base is None:
-        return problems + [f"config key `{where}.base_scenario` = {name!r}: must be one of "
-                           f"the scenarios: {', '.join(scenarios)}"]
-    if not isinstance(base.get("payload"), Mapping):
-        problems.append(f"config key `{where}.base_scenario` = {name!r}: must be a scenario "
-                        "with a payload (its inertia is the one payload_inertia_scale scales)")
-    if _range(spec, "payload_time")[1] >= base["duration"]:
-        problems.append(f"config key `{where}.payload_time` = {list(_range(spec, 'payload_time'))}"
-                        f": must end before scenarios.{name}.duration = {base['duration']} s")
     if _range(spec, "actuator_delay_fraction")[1] > 1.0:
         problems.append(f"config key `{where}.actuator_delay_fraction` = "
                         f"{list(_range(spec, 'actuator_delay_fraction'))}: must lie in "
@@ -67,16 +57,35 @@ def range_problems(spec: Mapping, scenarios: Mapping, where: str = "monte_carlo"
     return problems
 
 
-def plant_draws(spec: Mapping, base_scenario: Mapping, n: int, seed: int,
+def base_problems(spec: Mapping, scenarios: Mapping, where: str = "monte_carlo") -> list[str]:
+    """What keeps ``spec``'s base scenario from being varied: it must be one of
+    ``scenarios``, carry a payload and last past the latest landing."""
+    name = spec["base_scenario"]
+    base = scenarios.get(name)
+    if base is None:
+        return [f"config key `{where}.base_scenario` = {name!r}: must be one of the "
+                f"scenarios: {', '.join(scenarios)}"]
+    problems = []
+    if not isinstance(base.get("payload"), Mapping):
+        problems.append(f"config key `{where}.base_scenario` = {name!r}: must be a scenario "
+                        "with a payload (its inertia is the one payload_inertia_scale scales)")
+    if _range(spec, "payload_time")[1] >= base["duration"]:
+        problems.append(f"config key `{where}.payload_time` = {list(_range(spec, 'payload_time'))}"
+                        f": must end before scenarios.{name}.duration = {base['duration']} s")
+    return problems
+
+
+def plant_draws(spec: Mapping, scenarios: Mapping, n: int, seed: int,
                 delay_margin: float | None = None) -> list[dict]:
-    """``n`` draws of the plant, each the dotted values of a variant of ``base_scenario``.
+    """``n`` draws of the plant, each the dotted values of a variant of the base scenario.
 
     Parameters
     ----------
     spec : mapping
         The config's ``monte_carlo`` section (checked: :func:`range_problems`).
-    base_scenario : mapping
-        The scenario the draws vary; its payload's inertia is the one scaled.
+    scenarios : mapping
+        The config's scenarios; ``spec["base_scenario"]`` is the one the draws vary (its
+        payload's inertia is the one scaled).
     n : int
         Number of draws, >= 1.
     seed : int
@@ -86,14 +95,22 @@ def plant_draws(spec: Mapping, base_scenario: Mapping, n: int, seed: int,
         The level's delay margin, s: ``plant.actuator_delay`` is drawn as
         ``actuator_delay_fraction`` of it; None: the base scenario's delay is kept.
 
+    Raises
+    ------
+    ConfigError
+        ``n`` < 1, or a base scenario the draws cannot vary (:func:`base_problems`).
+
     Returns
     -------
     list of dict
         Per draw: ``payload`` (mass, time, inertia), ``plant.friction``,
         ``plant.actuator``, ``sensor_noise`` and, with a margin, ``plant.actuator_delay``.
     """
-    if n < 1:
-        raise ConfigError(f"plant_draws: n = {n}: must be >= 1 draw")
+    problems = base_problems(spec, scenarios) + (
+        [] if n >= 1 else [f"plant_draws: n = {n}: must be >= 1 draw"])
+    if problems:
+        raise ConfigError("\n".join(problems))
+    base_scenario = scenarios[spec["base_scenario"]]
     return [_draw(spec, base_scenario, np.random.default_rng(stream), delay_margin)
             for stream in np.random.SeedSequence(seed).spawn(n)]
 

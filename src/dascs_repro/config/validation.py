@@ -110,7 +110,7 @@ def validate_config(config, step_controllers: bool = True) -> None:
             if not scenario_errors.get(spec["base"]):
                 errors += _study_errors(config, name, spec, step_controllers)
         if "monte_carlo" in config:
-            errors += range_problems(config["monte_carlo"], config["scenarios"])
+            errors += range_problems(config["monte_carlo"])
     if errors:
         raise ConfigError("\n".join(errors))
 
