@@ -24,7 +24,7 @@ NO_DEFAULT = {
         "scenarios.*.joint_layout", "scenarios.*.overrides", "studies.*.controllers",
         "studies.*.fixed", "comparison.samples_by_family"],
     "absent: the feature is off (its command or rule refuses to run, naming the key)": [
-        "tuning", "margins", "comparison", "studies", "comparison.baseline_pick",
+        "tuning", "margins", "comparison", "studies", "monte_carlo", "comparison.baseline_pick",
         "comparison.refine", "comparison.verdicts", "comparison.by_hand"],
     "one of a study's axis kinds: exactly one is given": [
         "studies.*.values", "studies.*.grid", "studies.*.random", "studies.*.random.log"],
