@@ -68,10 +68,11 @@ class _BuiltIn:
         return self.last.force
 
     def gains(self) -> dict[str, np.ndarray]:
-        """Each gain of the last sample over the six legs (none before the first)."""
+        """Each gain of the last sample over the six legs (none before the first): rows
+        of that sample's gain array, which every sample makes anew (read, not written)."""
         if self.last is None:
             return {}
-        return {name: row.copy() for name, row in zip(self.gain_names, self.last.gains)}
+        return dict(zip(self.gain_names, self.last.gains))
 
 
 class SMRAC(_BuiltIn):

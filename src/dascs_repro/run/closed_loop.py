@@ -239,8 +239,7 @@ class GainTrace:
             self.names = [str(name) for name in gains]
             self.values = np.full((len(self.values), len(self.names), 6), np.nan)
         try:
-            self.values[k] = [np.broadcast_to(np.asarray(gains[name], dtype=float), (6,))
-                              for name in self.names]
+            self.values[k] = _per_leg_rows([gains[name] for name in self.names])
         except (KeyError, ValueError) as err:
             raise ContractError(f"gains() gave {sorted(gains)} with shapes other than (6,) "
                                 f"or a scalar ({err})") from None
@@ -252,6 +251,18 @@ class GainTrace:
         every = max(1, int(round(GAIN_RECORD_PERIOD / (t[1] - t[0])))) if len(t) > 1 else 1
         return {"names": self.names, "t": t[::every].tolist(),
                 "values": self.values[::every].tolist()}
+
+
+def _per_leg_rows(gains: list) -> np.ndarray:
+    """Gains as rows of six values, a scalar standing for all six legs; ValueError for any
+    other shape. Six values each (the built-in laws) cost one conversion, ~1 us."""
+    try:
+        rows = np.array(gains, dtype=float)
+    except ValueError:  # ragged: scalars among arrays
+        rows = None
+    if rows is None or rows.shape != (len(gains), 6):
+        rows = np.array([np.broadcast_to(np.asarray(g, dtype=float), (6,)) for g in gains])
+    return rows
 
 
 class _Desired(NamedTuple):
