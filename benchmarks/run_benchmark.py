@@ -9,7 +9,7 @@ Measured, each repeated ``--repeat`` times (min and median reported):
 * closed loop: the paper scenario (10 s at the configured step) per controller;
 * open loop, same motion: the forces the closed loop applied, replayed into a fresh plant
   with no controller (the solver's own cost plus a minimal force-setting callback);
-* controller share = 1 - open/closed, per controller;
+* closed over open loop, and the controller share = 1 - open/closed, per controller;
 * one controller step alone (six legs), in microseconds, on the recorded inputs; and the
   two halves of the exchange alone: reading the state, applying six forces;
 * Newton iterations per step; peak resident memory of one run (separate process);
@@ -24,9 +24,11 @@ Measured, each repeated ``--repeat`` times (min and median reported):
   DAG, the rest).
 
 Targets (:data:`TARGETS`, never asserted in tests; the table prints each with met / not
-met): closed loop <= 1.5 s per 10 s run; controller and state exchange <= 15 % of it;
-controller step <= 20 us; default pipeline <= 30 s; parallel efficiency >= 85 %; a study
-within 1.3 x its floor.
+met): closed loop <= 1.1 x open loop for every controller (issue 40); controller step
+<= 20 us; default pipeline <= 30 s; parallel efficiency >= 85 %; a study within 1.2 x its
+closed-loop floor, N x (closed-loop time of one run) / 2 cores (issue 40). The stable keys
+of ``benchmark.json`` (:func:`headline`): ``closed_over_open``, ``solver_s``,
+``study_over_floor``. The solver's cost against its settings: ``solver_settings.py``.
 """
 
 from __future__ import annotations
@@ -242,6 +244,7 @@ def main() -> None:
         stats = meta["solver_statistics"]
         results["controllers"][controller] = {
             "closed_loop_s": closed, "open_loop_s": opened,
+            "closed_over_open": closed["min"] / opened["min"],
             "controller_share": 1.0 - opened["min"] / closed["min"],
             "controller_step_us": controller_step_us(rc, series, args.repeat),
             **exchange_us(rc, args.repeat),
@@ -260,39 +263,53 @@ def main() -> None:
         study_copy = _repo_copy(study_config(config))
         dry_run = dry_run_seconds(study_copy)
         wall = _snakemake_wall(study_copy, 2, ["studies"])
-        floor = STUDY_RUNS * statistics.mean(
-            c["open_loop_s"]["min"] for name, c in results["controllers"].items()
-            if name in ("SMRAC", "DASCS")) / 2
+        adaptive = [c for name, c in results["controllers"].items() if name in ("SMRAC", "DASCS")]
+        floor = STUDY_RUNS * statistics.mean(c["open_loop_s"]["min"] for c in adaptive) / 2
+        closed_floor = STUDY_RUNS * statistics.mean(c["closed_loop_s"]["min"] for c in adaptive) / 2
         results["imports_s"] = import_seconds(args.repeat)
         results["study"] = {"runs": STUDY_RUNS, "wall_s": wall, "floor_s": floor,
-                            "ratio": wall / floor, "dry_run_s": dry_run}
+                            "ratio": wall / floor, "closed_loop_floor_s": closed_floor,
+                            "ratio_closed_loop": wall / closed_floor, "dry_run_s": dry_run}
         results["study"]["breakdown_s"] = study_breakdown(
             results, -(-STUDY_RUNS // config["study_batch_size"]))
+    results |= headline(results)
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     Path(args.out).write_text(json.dumps(results, indent=2) + "\n")
     print(format_table(results))
 
 
+def headline(r: dict) -> dict:
+    """The stable keys of ``benchmark.json`` that the targets and the README quote:
+    ``closed_over_open`` and ``solver_s`` (the open loop, s per 10 s run) per controller,
+    and ``study_over_floor`` (the study's wall over its closed-loop floor, N x closed
+    loop / 2 cores; absent with ``--skip-pipeline``)."""
+    keys = {"closed_over_open": {n: c["closed_over_open"] for n, c in r["controllers"].items()},
+            "solver_s": {n: c["open_loop_s"]["min"] for n, c in r["controllers"].items()}}
+    if "study" in r:
+        keys["study_over_floor"] = r["study"]["ratio_closed_loop"]
+    return keys
+
+
 #: The targets (issue #7), as in README's performance table: row key -> (comparison,
 #: bound, how the bound is printed). Never asserted in tests; the table says met / not met.
 TARGETS = {
-    "closed_loop": ("<=", 1.5, "<= 1.5 s"),
-    "share": ("<=", 0.15, "<= 15 %"),
+    "closed_over_open": ("<=", 1.1, "<= 1.1 x open loop"),
     "controller_step": ("<=", 20.0, "<= 20 us"),
     "pipeline": ("<=", 30.0, "<= 30 s"),
     "efficiency": (">=", 0.85, ">= 85 %"),
-    "study": ("<=", 1.3, "<= 1.3 x floor"),
+    "study_over_floor": ("<=", 1.2, "<= 1.2 x closed-loop floor"),
 }
 #: Per-controller rows: label, the value in a controller's results, how it is printed,
 #: and the target it is held to (None: no target).
 _CONTROLLER_ROWS = (
-    ("closed loop, 10 s run: min / median (s)", lambda c: c["closed_loop_s"]["min"],
-     lambda c: f"{c['closed_loop_s']['min']:.2f} / {c['closed_loop_s']['median']:.2f}",
-     "closed_loop"),
-    ("open loop, same motion: min / median (s)", None,
+    ("closed loop, 10 s run: min / median (s)", None,
+     lambda c: f"{c['closed_loop_s']['min']:.2f} / {c['closed_loop_s']['median']:.2f}", None),
+    ("open loop (the solver): min / median (s)", None,
      lambda c: f"{c['open_loop_s']['min']:.2f} / {c['open_loop_s']['median']:.2f}", None),
-    ("controller + state exchange share", lambda c: c["controller_share"],
-     lambda c: f"{100 * c['controller_share']:.1f} %", "share"),
+    ("closed over open loop", lambda c: c["closed_over_open"],
+     lambda c: f"{c['closed_over_open']:.3f}", "closed_over_open"),
+    ("controller + state exchange share", None,
+     lambda c: f"{100 * c['controller_share']:.1f} %", None),
     ("controller step alone (us, six legs)", lambda c: c["controller_step_us"],
      lambda c: f"{c['controller_step_us']:.1f}", "controller_step"),
     ("state read alone (us)", None, lambda c: f"{c['read_state_us']:.1f}", None),
@@ -339,9 +356,11 @@ def format_table(r: dict) -> str:
     if "study" in r:
         study = r["study"]
         label = f"study of {study['runs']} runs: wall / floor (s)"
-        lines += [f"{label:44s} {study['wall_s']:.1f} / {study['floor_s']:.1f}",
-                  f"{'study: wall over floor':44s} {study['ratio']:14.2f}{pad}   "
-                  + verdict("study", {"": study["ratio"]})]
+        floors = f"{study['wall_s']:.1f} / {study['closed_loop_floor_s']:.1f}"
+        lines += [f"{label:44s} {floors:>14s}   (floor: N x closed loop / 2 cores)",
+                  f"{'study: wall over closed-loop floor':44s} {study['ratio_closed_loop']:14.2f}"
+                  f"{pad}   " + verdict("study_over_floor", {"": study["ratio_closed_loop"]}),
+                  f"{'study: wall over open-loop floor':44s} {study['ratio']:14.2f}"]
         lines += [f"  {part:42s} {seconds:14.1f}" for part, seconds in study["breakdown_s"].items()]
     return "\n".join(lines)
 

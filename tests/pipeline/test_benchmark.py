@@ -52,6 +52,7 @@ def fake_results(closed_s: float = 1.9, share: float = 0.16, step_us: float = 6.
     """A results dict of the benchmark's shape (README's numbers, DASCS as given)."""
     def one(closed, share_, step):
         return {"closed_loop_s": {"min": closed, "median": closed}, "controller_share": share_,
+                "closed_over_open": closed / 1.57,
                 "open_loop_s": {"min": 1.57, "median": 1.6}, "controller_step_us": step,
                 "read_state_us": 11.2, "set_forces_us": 5.3, "newton_iterations_per_step": 4.38,
                 "peak_memory_mb": 164.0, "write_run_s": {"min": 0.51, "median": 0.52}}
@@ -64,17 +65,28 @@ def test_table_prints_every_target_with_its_verdict():
     table = benchmark.format_table(fake_results())
     rows = {line.split("  ")[0]: line for line in table.splitlines()}
     assert table.splitlines()[0].endswith("target")
-    assert rows["closed loop, 10 s run: min / median (s)"].endswith("<= 1.5 s: not met (DASCS)")
-    assert rows["controller + state exchange share"].endswith("<= 15 %: not met (DASCS)")
+    assert rows["closed over open loop"].endswith("<= 1.1 x open loop: not met (DASCS)")
+    assert rows["controller + state exchange share"].rstrip().endswith("16.0 %")  # no target
     assert rows["controller step alone (us, six legs)"].endswith("<= 20 us: met")
     assert rows["default snakemake --cores 2 from clean (s)"].endswith("<= 30 s: met")
     assert rows["parallel efficiency on 2 cores"].endswith(">= 85 %: met")   # 87.4 %
     assert rows["Newton iterations per step"].rstrip().endswith("4.38")     # no target
     assert sum("target" in line or ": met" in line or "not met" in line
-               for line in table.splitlines()) == 1 + 5
+               for line in table.splitlines()) == 1 + 4
+
+
+def test_headline_keys_and_the_study_against_its_closed_loop_floor():
+    r = fake_results()
+    assert benchmark.headline(r) == {"closed_over_open": {"SMRAC": 1.4 / 1.57, "DASCS": 1.9 / 1.57},
+                                     "solver_s": {"SMRAC": 1.57, "DASCS": 1.57}}
+    r["study"] = {"runs": 40, "wall_s": 50.0, "floor_s": 31.4, "ratio": 50.0 / 31.4,
+                  "closed_loop_floor_s": 40.0, "ratio_closed_loop": 1.25, "breakdown_s": {}}
+    assert benchmark.headline(r)["study_over_floor"] == 1.25
+    table = benchmark.format_table(r)
+    assert "study: wall over closed-loop floor" in table and "<= 1.2 x closed-loop floor: not met" in table
 
 
 def test_verdict_at_and_beyond_the_bound():
-    assert benchmark.verdict("share", {"A": 0.15, "B": 0.1}) == "<= 15 %: met"  # the bound counts
+    assert benchmark.verdict("controller_step", {"A": 20.0, "B": 10.0}) == "<= 20 us: met"  # the bound counts
     assert benchmark.verdict("efficiency", {"": 0.8}) == ">= 85 %: not met"
-    assert benchmark.verdict("closed_loop", {"A": 1.6, "B": 2.0}) == "<= 1.5 s: not met (A, B)"
+    assert benchmark.verdict("closed_over_open", {"A": 1.1, "B": 1.2}) == "<= 1.1 x open loop: not met (B)"
