@@ -46,8 +46,10 @@ VARIANTS = {
     "full_newton": ("full Newton (a new Jacobian every iteration)", {"modified_newton": False}, {}, {}),
     "jacobian_per_step": ("modified Newton, the Jacobian updated once per step",
                           {}, {"timeIntegration.newton.modifiedNewtonJacUpdatePerStep": True}, {}),
-    "index2": ("index-2 (velocity-level) constraints",
-               {}, {"timeIntegration.generalizedAlpha.useIndex2Constraints": True}, {}),
+    "newmark_index2": ("Newmark (no numerical damping) with index-2 (velocity-level) "
+                       "constraints (Exudyn allows index 2 only with Newmark)",
+                       {}, {"timeIntegration.generalizedAlpha.useNewmark": True,
+                            "timeIntegration.generalizedAlpha.useIndex2Constraints": True}, {}),
     "eigen_dense": ("dense LU (Eigen) instead of sparse LU",
                     {}, {"linearSolver.solverType": "EigenDense"}, {}),
     "fast_build": ("Exudyn's build without range checks (EXUDYN_MODULE=fast)",
