@@ -110,8 +110,11 @@ baselines-update: $(STAMP)
 	$(BIN)/snakemake --cores $(CORES) metrics_all
 	$(BIN)/dascs-repro baselines update --metrics results/metrics --config config/config.yaml --baselines tests/baselines
 
+# The tables of docs/performance.md: a run's cost (run_benchmark.py), the solver's cost and error
+# per setting (solver_settings.py), the searches' executors (search_scaling.py).
 benchmark: $(STAMP)
 	$(BIN)/python benchmarks/run_benchmark.py
+	$(BIN)/python benchmarks/solver_settings.py
 	$(BIN)/python benchmarks/search_scaling.py
 
 clean:

@@ -2,7 +2,7 @@
 
 Usage (from the repository root, inside the project venv; `make benchmark` does this)::
 
-    python benchmarks/run_benchmark.py [--repeat 3] [--skip-pipeline] [--out benchmarks/out/benchmark.json]
+    python benchmarks/run_benchmark.py [--repeat 3] [--skip-pipeline] [--out benchmarks/out/benchmark.json] [--record CONDITIONS]
 
 Measured, each repeated ``--repeat`` times (min and median reported):
 
@@ -36,6 +36,7 @@ from __future__ import annotations
 import argparse
 import copy
 import json
+import re
 import statistics
 import subprocess
 import sys
@@ -233,7 +234,13 @@ def main() -> None:
     parser.add_argument("--skip-pipeline", action="store_true",
                         help="skip the Snakemake timings (pipeline from clean, sweep)")
     parser.add_argument("--out", default=str(ROOT / "benchmarks" / "out" / "benchmark.json"))
+    parser.add_argument("--record", metavar="CONDITIONS",
+                        help="also write the headline keys to docs/benchmark.json, which the "
+                             "README quotes, with these measuring conditions (e.g. 'quiet "
+                             "2-core machine'); needs the pipeline timings")
     args = parser.parse_args()
+    if args.record and args.skip_pipeline:
+        parser.error("--record needs the study's timing: drop --skip-pipeline")
     config = load_config(ROOT / "config" / "config.yaml")
     results = {"repeat": args.repeat, "controllers": {}}
     for controller in config["scenarios"]["paper"]["controllers"]:
@@ -276,6 +283,23 @@ def main() -> None:
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     Path(args.out).write_text(json.dumps(results, indent=2) + "\n")
     print(format_table(results))
+    if args.record:
+        record = {"date": time.strftime("%Y-%m-%d"), "conditions": args.record,
+                  "command": "python benchmarks/run_benchmark.py", **headline(results)}
+        RECORD.write_text(json.dumps(record, indent=2) + "\n")
+
+
+#: The measured run the README quotes (``--record``), and the README's sentence.
+RECORD = ROOT / "docs" / "benchmark.json"
+README_QUOTE = re.compile(r"a 10 s run costs \*\*([\d.]+)–([\d.]+)×\*\* the solver alone, a "
+                          r"study \*\*([\d.]+)×\*\* its closed-loop floor")
+
+
+def quoted(record: dict) -> tuple[str, str, str]:
+    """The numbers the README's sentence (:data:`README_QUOTE`) gives for ``record``: the
+    least and largest closed over open loop, and the study over its closed-loop floor."""
+    ratios = record["closed_over_open"].values()
+    return f"{min(ratios):.2f}", f"{max(ratios):.2f}", f"{record['study_over_floor']:.2f}"
 
 
 def headline(r: dict) -> dict:

@@ -6,6 +6,7 @@ config of eight distinct runs.
 """
 import copy
 import importlib.util
+import json
 
 import pytest
 
@@ -90,3 +91,30 @@ def test_verdict_at_and_beyond_the_bound():
     assert benchmark.verdict("controller_step", {"A": 20.0, "B": 10.0}) == "<= 20 us: met"  # the bound counts
     assert benchmark.verdict("efficiency", {"": 0.8}) == ">= 85 %: not met"
     assert benchmark.verdict("closed_over_open", {"A": 1.1, "B": 1.2}) == "<= 1.1 x open loop: not met (B)"
+
+
+def test_the_readme_quotes_the_recorded_benchmark():
+    """README's performance sentence gives docs/benchmark.json's numbers (`--record`)."""
+    found = benchmark.README_QUOTE.search((ROOT / "README.md").read_text(encoding="utf-8"))
+    assert found, "README.md: no 'a 10 s run costs **…–…×** the solver alone' sentence"
+    assert found.groups() == benchmark.quoted(json.loads(benchmark.RECORD.read_text()))
+
+
+_spec_settings = importlib.util.spec_from_file_location("solver_settings",
+                                                        ROOT / "benchmarks" / "solver_settings.py")
+solver_settings = importlib.util.module_from_spec(_spec_settings)
+_spec_settings.loader.exec_module(solver_settings)
+
+
+def test_every_solver_variant_names_settings_that_exist(config):
+    """Each candidate of benchmarks/solver_settings.py changes a key of the config's
+    solver block or an existing Exudyn setting (a typo would time the configured solver)."""
+    import exudyn as exu
+    for name, (_, overrides, direct, _) in solver_settings.VARIANTS.items():
+        assert set(overrides) <= set(config["solver"]), name
+        for path in direct:
+            target = exu.SimulationSettings()
+            *parents, leaf = path.split(".")
+            for part in parents:
+                target = getattr(target, part)
+            assert hasattr(target, leaf), f"{name}: {path}"
