@@ -24,7 +24,6 @@ machine doing other work; the error is deterministic.
 from __future__ import annotations
 
 import argparse
-import copy
 import json
 import os
 import subprocess
