@@ -21,7 +21,9 @@ Measured, each repeated ``--repeat`` times (min and median reported):
   batches of ``study_batch_size``): its wall time over the floor N x (open-loop time of
   one run) / 2 cores, and where the rest goes (:func:`study_breakdown`: the controller,
   metrics and writing per run, a fresh interpreter per batch job, Snakemake's parse and
-  DAG, the rest).
+  DAG, the rest); and its wall over the closed-loop floor (N x closed loop / 2), and over
+  N x (a closed-loop run while another runs beside it) / 2, which holds what two runs at
+  once cost each other on this machine.
 
 Targets (:data:`TARGETS`, never asserted in tests; the table prints each with met / not
 met): closed loop <= 1.1 x open loop for every controller (issue 40); controller step
@@ -142,6 +144,20 @@ def peak_memory_mb(controller: str) -> float:
             "print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss)")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     return int(out.stdout.strip().splitlines()[-1]) / 1024.0
+
+
+def closed_loop_two_at_once_s(controller: str) -> float:
+    """The closed-loop wall time of one 10 s run while a second one runs beside it on the
+    other core (two processes, each timing its own run, the mean of the two): what a run
+    costs when a study keeps both cores busy."""
+    code = ("import time; from dascs_repro.run.closed_loop import run_closed_loop;"
+            "from dascs_repro.config.resolve import run_config;"
+            "from dascs_repro.config.loading import load_config;"
+            f"rc = run_config(load_config({str(ROOT / 'config/config.yaml')!r}), 'paper', {controller!r});"
+            "start = time.perf_counter(); run_closed_loop(rc); print(time.perf_counter() - start)")
+    runs = [subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, text=True)
+            for _ in range(2)]
+    return statistics.mean(float(run.communicate()[0].strip().splitlines()[-1]) for run in runs)
 
 
 def _repo_copy(config: dict | None = None) -> Path:
@@ -273,10 +289,13 @@ def main() -> None:
         adaptive = [c for name, c in results["controllers"].items() if name in ("SMRAC", "DASCS")]
         floor = STUDY_RUNS * statistics.mean(c["open_loop_s"]["min"] for c in adaptive) / 2
         closed_floor = STUDY_RUNS * statistics.mean(c["closed_loop_s"]["min"] for c in adaptive) / 2
+        pair = statistics.mean(closed_loop_two_at_once_s(name) for name in ("SMRAC", "DASCS"))
         results["imports_s"] = import_seconds(args.repeat)
         results["study"] = {"runs": STUDY_RUNS, "wall_s": wall, "floor_s": floor,
                             "ratio": wall / floor, "closed_loop_floor_s": closed_floor,
-                            "ratio_closed_loop": wall / closed_floor, "dry_run_s": dry_run}
+                            "ratio_closed_loop": wall / closed_floor,
+                            "closed_loop_two_at_once_s": pair,
+                            "ratio_two_at_once": wall / (STUDY_RUNS * pair / 2), "dry_run_s": dry_run}
         results["study"]["breakdown_s"] = study_breakdown(
             results, -(-STUDY_RUNS // config["study_batch_size"]))
     results |= headline(results)
@@ -384,7 +403,10 @@ def format_table(r: dict) -> str:
         lines += [f"{label:44s} {floors:>14s}   (floor: N x closed loop / 2 cores)",
                   f"{'study: wall over closed-loop floor':44s} {study['ratio_closed_loop']:14.2f}"
                   f"{pad}   " + verdict("study_over_floor", {"": study["ratio_closed_loop"]}),
-                  f"{'study: wall over open-loop floor':44s} {study['ratio']:14.2f}"]
+                  f"{'study: wall over open-loop floor':44s} {study['ratio']:14.2f}",
+                  f"{'study: over two runs at once (N x pair / 2)':44s} "
+                  f"{study['ratio_two_at_once']:14.2f}   (a run beside another: "
+                  f"{study['closed_loop_two_at_once_s']:.2f} s)"]
         lines += [f"  {part:42s} {seconds:14.1f}" for part, seconds in study["breakdown_s"].items()]
     return "\n".join(lines)
 

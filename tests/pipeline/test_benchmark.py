@@ -81,6 +81,7 @@ def test_headline_keys_and_the_study_against_its_closed_loop_floor():
     assert benchmark.headline(r) == {"closed_over_open": {"SMRAC": 1.4 / 1.57, "DASCS": 1.9 / 1.57},
                                      "solver_s": {"SMRAC": 1.57, "DASCS": 1.57}}
     r["study"] = {"runs": 40, "wall_s": 50.0, "floor_s": 31.4, "ratio": 50.0 / 31.4,
+                  "closed_loop_two_at_once_s": 2.2, "ratio_two_at_once": 50.0 / 44.0,
                   "closed_loop_floor_s": 40.0, "ratio_closed_loop": 1.25, "breakdown_s": {}}
     assert benchmark.headline(r)["study_over_floor"] == 1.25
     table = benchmark.format_table(r)
