@@ -2,14 +2,14 @@
 
 Usage (from the repository root, inside the project venv; `make benchmark` does this)::
 
-    python benchmarks/run_benchmark.py [--repeat 3] [--skip-pipeline] [--out benchmarks/out/benchmark.json]
+    python benchmarks/run_benchmark.py [--repeat 3] [--skip-pipeline] [--out benchmarks/out/benchmark.json] [--record CONDITIONS]
 
 Measured, each repeated ``--repeat`` times (min and median reported):
 
 * closed loop: the paper scenario (10 s at the configured step) per controller;
 * open loop, same motion: the forces the closed loop applied, replayed into a fresh plant
   with no controller (the solver's own cost plus a minimal force-setting callback);
-* controller share = 1 - open/closed, per controller;
+* closed over open loop, and the controller share = 1 - open/closed, per controller;
 * one controller step alone (six legs), in microseconds, on the recorded inputs; and the
   two halves of the exchange alone: reading the state, applying six forces;
 * Newton iterations per step; peak resident memory of one run (separate process);
@@ -21,12 +21,16 @@ Measured, each repeated ``--repeat`` times (min and median reported):
   batches of ``study_batch_size``): its wall time over the floor N x (open-loop time of
   one run) / 2 cores, and where the rest goes (:func:`study_breakdown`: the controller,
   metrics and writing per run, a fresh interpreter per batch job, Snakemake's parse and
-  DAG, the rest).
+  DAG, the rest); and its wall over the closed-loop floor (N x closed loop / 2), and over
+  N x (a closed-loop run while another runs beside it) / 2, which holds what two runs at
+  once cost each other on this machine.
 
 Targets (:data:`TARGETS`, never asserted in tests; the table prints each with met / not
-met): closed loop <= 1.5 s per 10 s run; controller and state exchange <= 15 % of it;
-controller step <= 20 us; default pipeline <= 30 s; parallel efficiency >= 85 %; a study
-within 1.3 x its floor.
+met): closed loop <= 1.1 x open loop for every controller (issue 40); controller step
+<= 20 us; default pipeline <= 30 s; parallel efficiency >= 85 %; a study within 1.2 x its
+closed-loop floor, N x (closed-loop time of one run) / 2 cores (issue 40). The stable keys
+of ``benchmark.json`` (:func:`headline`): ``closed_over_open``, ``solver_s``,
+``study_over_floor``. The solver's cost against its settings: ``solver_settings.py``.
 """
 
 from __future__ import annotations
@@ -34,6 +38,7 @@ from __future__ import annotations
 import argparse
 import copy
 import json
+import re
 import statistics
 import subprocess
 import sys
@@ -141,6 +146,20 @@ def peak_memory_mb(controller: str) -> float:
     return int(out.stdout.strip().splitlines()[-1]) / 1024.0
 
 
+def closed_loop_two_at_once_s(controller: str) -> float:
+    """The closed-loop wall time of one 10 s run while a second one runs beside it on the
+    other core (two processes, each timing its own run, the mean of the two): what a run
+    costs when a study keeps both cores busy."""
+    code = ("import time; from dascs_repro.run.closed_loop import run_closed_loop;"
+            "from dascs_repro.config.resolve import run_config;"
+            "from dascs_repro.config.loading import load_config;"
+            f"rc = run_config(load_config({str(ROOT / 'config/config.yaml')!r}), 'paper', {controller!r});"
+            "start = time.perf_counter(); run_closed_loop(rc); print(time.perf_counter() - start)")
+    runs = [subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, text=True)
+            for _ in range(2)]
+    return statistics.mean(float(run.communicate()[0].strip().splitlines()[-1]) for run in runs)
+
+
 def _repo_copy(config: dict | None = None) -> Path:
     return copy_workflow(ROOT, Path(tempfile.mkdtemp(prefix="dascs-bench-")), config)
 
@@ -231,7 +250,13 @@ def main() -> None:
     parser.add_argument("--skip-pipeline", action="store_true",
                         help="skip the Snakemake timings (pipeline from clean, sweep)")
     parser.add_argument("--out", default=str(ROOT / "benchmarks" / "out" / "benchmark.json"))
+    parser.add_argument("--record", metavar="CONDITIONS",
+                        help="also write the headline keys to docs/benchmark.json, which the "
+                             "README quotes, with these measuring conditions (e.g. 'quiet "
+                             "2-core machine'); needs the pipeline timings")
     args = parser.parse_args()
+    if args.record and args.skip_pipeline:
+        parser.error("--record needs the study's timing: drop --skip-pipeline")
     config = load_config(ROOT / "config" / "config.yaml")
     results = {"repeat": args.repeat, "controllers": {}}
     for controller in config["scenarios"]["paper"]["controllers"]:
@@ -242,6 +267,7 @@ def main() -> None:
         stats = meta["solver_statistics"]
         results["controllers"][controller] = {
             "closed_loop_s": closed, "open_loop_s": opened,
+            "closed_over_open": closed["min"] / opened["min"],
             "controller_share": 1.0 - opened["min"] / closed["min"],
             "controller_step_us": controller_step_us(rc, series, args.repeat),
             **exchange_us(rc, args.repeat),
@@ -260,39 +286,73 @@ def main() -> None:
         study_copy = _repo_copy(study_config(config))
         dry_run = dry_run_seconds(study_copy)
         wall = _snakemake_wall(study_copy, 2, ["studies"])
-        floor = STUDY_RUNS * statistics.mean(
-            c["open_loop_s"]["min"] for name, c in results["controllers"].items()
-            if name in ("SMRAC", "DASCS")) / 2
+        adaptive = [c for name, c in results["controllers"].items() if name in ("SMRAC", "DASCS")]
+        floor = STUDY_RUNS * statistics.mean(c["open_loop_s"]["min"] for c in adaptive) / 2
+        closed_floor = STUDY_RUNS * statistics.mean(c["closed_loop_s"]["min"] for c in adaptive) / 2
+        pair = statistics.mean(closed_loop_two_at_once_s(name) for name in ("SMRAC", "DASCS"))
         results["imports_s"] = import_seconds(args.repeat)
         results["study"] = {"runs": STUDY_RUNS, "wall_s": wall, "floor_s": floor,
-                            "ratio": wall / floor, "dry_run_s": dry_run}
+                            "ratio": wall / floor, "closed_loop_floor_s": closed_floor,
+                            "ratio_closed_loop": wall / closed_floor,
+                            "closed_loop_two_at_once_s": pair,
+                            "ratio_two_at_once": wall / (STUDY_RUNS * pair / 2), "dry_run_s": dry_run}
         results["study"]["breakdown_s"] = study_breakdown(
             results, -(-STUDY_RUNS // config["study_batch_size"]))
+    results |= headline(results)
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     Path(args.out).write_text(json.dumps(results, indent=2) + "\n")
     print(format_table(results))
+    if args.record:
+        record = {"date": time.strftime("%Y-%m-%d"), "conditions": args.record,
+                  "command": "python benchmarks/run_benchmark.py", **headline(results)}
+        RECORD.write_text(json.dumps(record, indent=2) + "\n")
+
+
+#: The measured run the README quotes (``--record``), and the README's sentence.
+RECORD = ROOT / "docs" / "benchmark.json"
+README_QUOTE = re.compile(r"a 10 s run costs \*\*([\d.]+)–([\d.]+)×\*\* the solver alone, a "
+                          r"study \*\*([\d.]+)×\*\* its closed-loop floor")
+
+
+def quoted(record: dict) -> tuple[str, str, str]:
+    """The numbers the README's sentence (:data:`README_QUOTE`) gives for ``record``: the
+    least and largest closed over open loop, and the study over its closed-loop floor."""
+    ratios = record["closed_over_open"].values()
+    return f"{min(ratios):.2f}", f"{max(ratios):.2f}", f"{record['study_over_floor']:.2f}"
+
+
+def headline(r: dict) -> dict:
+    """The stable keys of ``benchmark.json`` that the targets and the README quote:
+    ``closed_over_open`` and ``solver_s`` (the open loop, s per 10 s run) per controller,
+    and ``study_over_floor`` (the study's wall over its closed-loop floor, N x closed
+    loop / 2 cores; absent with ``--skip-pipeline``)."""
+    keys = {"closed_over_open": {n: c["closed_over_open"] for n, c in r["controllers"].items()},
+            "solver_s": {n: c["open_loop_s"]["min"] for n, c in r["controllers"].items()}}
+    if "study" in r:
+        keys["study_over_floor"] = r["study"]["ratio_closed_loop"]
+    return keys
 
 
 #: The targets (issue #7), as in README's performance table: row key -> (comparison,
 #: bound, how the bound is printed). Never asserted in tests; the table says met / not met.
 TARGETS = {
-    "closed_loop": ("<=", 1.5, "<= 1.5 s"),
-    "share": ("<=", 0.15, "<= 15 %"),
+    "closed_over_open": ("<=", 1.1, "<= 1.1 x open loop"),
     "controller_step": ("<=", 20.0, "<= 20 us"),
     "pipeline": ("<=", 30.0, "<= 30 s"),
     "efficiency": (">=", 0.85, ">= 85 %"),
-    "study": ("<=", 1.3, "<= 1.3 x floor"),
+    "study_over_floor": ("<=", 1.2, "<= 1.2 x closed-loop floor"),
 }
 #: Per-controller rows: label, the value in a controller's results, how it is printed,
 #: and the target it is held to (None: no target).
 _CONTROLLER_ROWS = (
-    ("closed loop, 10 s run: min / median (s)", lambda c: c["closed_loop_s"]["min"],
-     lambda c: f"{c['closed_loop_s']['min']:.2f} / {c['closed_loop_s']['median']:.2f}",
-     "closed_loop"),
-    ("open loop, same motion: min / median (s)", None,
+    ("closed loop, 10 s run: min / median (s)", None,
+     lambda c: f"{c['closed_loop_s']['min']:.2f} / {c['closed_loop_s']['median']:.2f}", None),
+    ("open loop (the solver): min / median (s)", None,
      lambda c: f"{c['open_loop_s']['min']:.2f} / {c['open_loop_s']['median']:.2f}", None),
-    ("controller + state exchange share", lambda c: c["controller_share"],
-     lambda c: f"{100 * c['controller_share']:.1f} %", "share"),
+    ("closed over open loop", lambda c: c["closed_over_open"],
+     lambda c: f"{c['closed_over_open']:.3f}", "closed_over_open"),
+    ("controller + state exchange share", None,
+     lambda c: f"{100 * c['controller_share']:.1f} %", None),
     ("controller step alone (us, six legs)", lambda c: c["controller_step_us"],
      lambda c: f"{c['controller_step_us']:.1f}", "controller_step"),
     ("state read alone (us)", None, lambda c: f"{c['read_state_us']:.1f}", None),
@@ -339,9 +399,14 @@ def format_table(r: dict) -> str:
     if "study" in r:
         study = r["study"]
         label = f"study of {study['runs']} runs: wall / floor (s)"
-        lines += [f"{label:44s} {study['wall_s']:.1f} / {study['floor_s']:.1f}",
-                  f"{'study: wall over floor':44s} {study['ratio']:14.2f}{pad}   "
-                  + verdict("study", {"": study["ratio"]})]
+        floors = f"{study['wall_s']:.1f} / {study['closed_loop_floor_s']:.1f}"
+        lines += [f"{label:44s} {floors:>14s}   (floor: N x closed loop / 2 cores)",
+                  f"{'study: wall over closed-loop floor':44s} {study['ratio_closed_loop']:14.2f}"
+                  f"{pad}   " + verdict("study_over_floor", {"": study["ratio_closed_loop"]}),
+                  f"{'study: wall over open-loop floor':44s} {study['ratio']:14.2f}",
+                  f"{'study: over two runs at once (N x pair / 2)':44s} "
+                  f"{study['ratio_two_at_once']:14.2f}   (a run beside another: "
+                  f"{study['closed_loop_two_at_once_s']:.2f} s)"]
         lines += [f"  {part:42s} {seconds:14.1f}" for part, seconds in study["breakdown_s"].items()]
     return "\n".join(lines)
 
