@@ -16,6 +16,7 @@ from dascs_repro.run.closed_loop import run_closed_loop
 from dascs_repro.model.solver import newton_statistics
 
 from conftest import ROOT
+from workflow_helpers import make_repo, snakemake
 
 _spec = importlib.util.spec_from_file_location("run_benchmark",
                                                ROOT / "benchmarks" / "run_benchmark.py")
@@ -47,6 +48,15 @@ def test_sweep_is_a_valid_config_of_eight_distinct_runs(config):
     assert len(scenarios) * len(scenarios["sweep0"]["controllers"]) == 8
     assert len({sc["payload"]["time"] for sc in scenarios.values()}) == 4
     assert "paper" in config["scenarios"] and "paper" not in scenarios  # input untouched
+
+
+@pytest.mark.workflow
+def test_the_sweep_parses_as_a_workflow(config, tmp_path):
+    """A config without the `paper` scenario (the sweep's) builds its DAG: the rules of
+    the paper's circle (frequency check, animation, article) are simply absent."""
+    repo = make_repo(tmp_path / "repo", benchmark.sweep_config(config))
+    result = snakemake(repo, "metrics_all", "--cores", "1", "-n", "--quiet", "all")
+    assert "simulate" in result.stdout and "frequency" not in result.stdout
 
 
 def fake_results(closed_s: float = 1.9, share: float = 0.16, step_us: float = 6.4) -> dict:

@@ -7,34 +7,35 @@
 from dascs_repro.outputs.animation import ANIMATION_STEM, STILL_STEM
 from dascs_repro.pipeline.article_data import HEADLINE as ARTICLE_SCENARIO
 
-ANIMATION_MAGNIFICATION = config.get("animation", {}).get("error_magnification", 50)
-# The paper's controllers of the scenario (not the context PID), in the config's order.
-ANIMATED = paper_controllers(
-    scenario_controllers(ARTICLE_SCENARIO), scenario_context(ARTICLE_SCENARIO)
-)
+# Of the article's scenario: a config without it has no animation (nor article).
+if ARTICLE_SCENARIO in SCENARIOS:
+    ANIMATION_MAGNIFICATION = config.get("animation", {}).get("error_magnification", 50)
+    # The paper's controllers of the scenario (not the context PID), in the config's order.
+    ANIMATED = paper_controllers(
+        scenario_controllers(ARTICLE_SCENARIO), scenario_context(ARTICLE_SCENARIO)
+    )
 
-
-rule animation:
-    input:
-        **{c: f"results/sim/{ARTICLE_SCENARIO}/{c}.csv.gz" for c in ANIMATED},
-    output:
-        gif=report(
-            f"results/animation/{ANIMATION_STEM}.gif",
-            caption="../report/animation.rst",
-            category="Animation",
-        ),
-        still=f"results/animation/{STILL_STEM}.png",
-    log:
-        "logs/animation/animation.log",
-    conda:
-        "../envs/dascs_repro.yaml"
-    resources:
-        **LIGHT_JOB,
-    params:
-        code=CODE["outputs"],
-        geometry=config["plant"]["geometry"],
-        scenario={"name": ARTICLE_SCENARIO, **config["scenarios"][ARTICLE_SCENARIO]},
-        controllers=ANIMATED,
-        magnification=ANIMATION_MAGNIFICATION,
-    script:
-        "../scripts/animation.py"
+    rule animation:
+        input:
+            **{c: f"results/sim/{ARTICLE_SCENARIO}/{c}.csv.gz" for c in ANIMATED},
+        output:
+            gif=report(
+                f"results/animation/{ANIMATION_STEM}.gif",
+                caption="../report/animation.rst",
+                category="Animation",
+            ),
+            still=f"results/animation/{STILL_STEM}.png",
+        log:
+            "logs/animation/animation.log",
+        conda:
+            "../envs/dascs_repro.yaml"
+        resources:
+            **LIGHT_JOB,
+        params:
+            code=CODE["outputs"],
+            geometry=config["plant"]["geometry"],
+            scenario={"name": ARTICLE_SCENARIO, **config["scenarios"][ARTICLE_SCENARIO]},
+            controllers=ANIMATED,
+            magnification=ANIMATION_MAGNIFICATION,
+        script:
+            "../scripts/animation.py"

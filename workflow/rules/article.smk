@@ -6,43 +6,45 @@
 from dascs_repro.outputs.animation import still_time
 from dascs_repro.pipeline.article_data import HEADLINE as ARTICLE_SCENARIO
 
+# A config without the article's scenario has no article.
+if ARTICLE_SCENARIO in SCENARIOS:
 
-rule article:
-    input:
-        template="article/article.typ",
-        table2=f"results/tables/table2_{ARTICLE_SCENARIO}.csv",
-        audit="results/audit/paper_audit.json",
-        claims="results/audit/paper_audit_claims.json",
-        figures=[
-            f
-            for f in figure_files(ARTICLE_SCENARIO)
-            if f.endswith(".png") and Path(f).stem in FIGURE_STEMS
-        ],
-        figures_yaml="config/paper/figures.yaml",
-        metadata="metadata.yaml",
-        calibrations=["docs/calibration_record.json", "docs/calibration_drives_record.json"],
-        still=f"results/animation/{STILL_STEM}.png",
-    output:
-        pdf="article/article.pdf",
-        data="results/article/article_data.json",
-    log:
-        "logs/article/article.log",
-    conda:
-        "../envs/dascs_repro.yaml"
-    resources:
-        **LIGHT_JOB,
-    params:
-        code=CODE["pipeline"],
-        compared_with_paper=compares_with_paper(config["scenarios"][ARTICLE_SCENARIO]),
-        calibration_names=["tables", "drives"],
-        # what the still's caption prints (workflow/rules/animation.smk)
-        animation={
-            "magnification": ANIMATION_MAGNIFICATION,
-            "controllers": ANIMATED,
-            "time": still_time(
-                config["scenarios"][ARTICLE_SCENARIO]["payload"],
-                config["scenarios"][ARTICLE_SCENARIO]["duration"],
-            ),
-        },
-    script:
-        "../scripts/article.py"
+    rule article:
+        input:
+            template="article/article.typ",
+            table2=f"results/tables/table2_{ARTICLE_SCENARIO}.csv",
+            audit="results/audit/paper_audit.json",
+            claims="results/audit/paper_audit_claims.json",
+            figures=[
+                f
+                for f in figure_files(ARTICLE_SCENARIO)
+                if f.endswith(".png") and Path(f).stem in FIGURE_STEMS
+            ],
+            figures_yaml="config/paper/figures.yaml",
+            metadata="metadata.yaml",
+            calibrations=["docs/calibration_record.json", "docs/calibration_drives_record.json"],
+            still=f"results/animation/{STILL_STEM}.png",
+        output:
+            pdf="article/article.pdf",
+            data="results/article/article_data.json",
+        log:
+            "logs/article/article.log",
+        conda:
+            "../envs/dascs_repro.yaml"
+        resources:
+            **LIGHT_JOB,
+        params:
+            code=CODE["pipeline"],
+            compared_with_paper=compares_with_paper(config["scenarios"][ARTICLE_SCENARIO]),
+            calibration_names=["tables", "drives"],
+            # what the still's caption prints (workflow/rules/animation.smk)
+            animation={
+                "magnification": ANIMATION_MAGNIFICATION,
+                "controllers": ANIMATED,
+                "time": still_time(
+                    config["scenarios"][ARTICLE_SCENARIO]["payload"],
+                    config["scenarios"][ARTICLE_SCENARIO]["duration"],
+                ),
+            },
+        script:
+            "../scripts/article.py"

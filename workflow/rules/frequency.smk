@@ -10,46 +10,49 @@ from dascs_repro.analysis.frequency_families import adaptive_names, fixed_gain_n
 FREQUENCY_RUNTIME_MIN = 12
 
 
-rule frequency:
-    input:
-        front=COMPARISON_FRONT,
-        runs=expand("results/sim/paper/{controller}.json", controller=adaptive_names(config)),
-    output:
-        json="results/frequency/frequency.json",
-        png=report(
-            "results/frequency/coupling.png",
-            caption="../report/coupling.rst",
-            category="Frequency domain",
-        ),
-        pdf="results/frequency/coupling.pdf",
-        page="results/frequency/margin_comparison.md",
-        modal=report(
-            "results/frequency/modal_table.csv",
-            caption="../report/modal_table.rst",
-            category="Frequency domain",
-        ),
-        frozen=report(
-            "results/frequency/frozen_gain_margins.csv",
-            caption="../report/frozen_gain_margins.rst",
-            category="Frequency domain",
-        ),
-    log:
-        "logs/frequency/frequency.log",
-    conda:
-        "../envs/dascs_repro.yaml"
-    resources:
-        runtime=FREQUENCY_RUNTIME_MIN,
-        mem_mb=SIMULATION_MEM_MB,
-        cpus_per_task=CPUS_PER_TASK,
-    params:
-        code=CODE["outputs"],
-        # Poses along one period of the circle, each without and with the payload.
-        poses=4,
-        # The folder of the nominal runs (<sim>/paper/<controller>.json), from the input.
-        sim=lambda w, input: str(Path(input.runs[0]).parents[1]) if input.runs else None,
-        payload=config["scenarios"]["paper"]["payload"],
-        sample_period=config["scenarios"]["paper"]["sample_period"],
-        # The controller whose loop-at-a-time crossover the RGA is taken at.
-        crossover_of=fixed_gain_names(config)[0],
-    script:
-        "../scripts/frequency.py"
+# Along the paper scenario's circle: a config without it has no frequency check.
+if "paper" in SCENARIOS:
+
+    rule frequency:
+        input:
+            front=COMPARISON_FRONT,
+            runs=expand("results/sim/paper/{controller}.json", controller=adaptive_names(config)),
+        output:
+            json="results/frequency/frequency.json",
+            png=report(
+                "results/frequency/coupling.png",
+                caption="../report/coupling.rst",
+                category="Frequency domain",
+            ),
+            pdf="results/frequency/coupling.pdf",
+            page="results/frequency/margin_comparison.md",
+            modal=report(
+                "results/frequency/modal_table.csv",
+                caption="../report/modal_table.rst",
+                category="Frequency domain",
+            ),
+            frozen=report(
+                "results/frequency/frozen_gain_margins.csv",
+                caption="../report/frozen_gain_margins.rst",
+                category="Frequency domain",
+            ),
+        log:
+            "logs/frequency/frequency.log",
+        conda:
+            "../envs/dascs_repro.yaml"
+        resources:
+            runtime=FREQUENCY_RUNTIME_MIN,
+            mem_mb=SIMULATION_MEM_MB,
+            cpus_per_task=CPUS_PER_TASK,
+        params:
+            code=CODE["outputs"],
+            # Poses along one period of the circle, each without and with the payload.
+            poses=4,
+            # The folder of the nominal runs (<sim>/paper/<controller>.json), from the input.
+            sim=lambda w, input: str(Path(input.runs[0]).parents[1]) if input.runs else None,
+            payload=config["scenarios"]["paper"]["payload"],
+            sample_period=config["scenarios"]["paper"]["sample_period"],
+            # The controller whose loop-at-a-time crossover the RGA is taken at.
+            crossover_of=fixed_gain_names(config)[0],
+        script:
+            "../scripts/frequency.py"
