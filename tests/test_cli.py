@@ -107,7 +107,7 @@ def test_frequency_passes_its_options_to_the_writer(monkeypatch, tmp_path, capsy
     seen = []
     monkeypatch.setattr(frequency_check, "write_frequency_check",
                         lambda config, out, front, **kw: seen.append((out, front, kw))
-                        or ({"modal_table": [], "margins": {}}, [out]))
+                        or ({"modal_table": [], "margins": {}, "adaptive_margins": {}}, [out]))
     monkeypatch.chdir(ROOT)  # the default config is relative to the repository
     assert main(["frequency"]) == 0
     out, front, kw = seen[0]

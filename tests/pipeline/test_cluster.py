@@ -35,11 +35,12 @@ SITE_KEYS = re.compile(r"partition|account|qos|reservation|clusters?\b", re.IGNO
 def _undeclared(repo) -> dict[str, set[str]]:
     """Job -> the resources of DECLARED it does not ask for, over every job of the
     default target, the studies, the baseline check, the calibration, the front page's
-    summary and the article (a dry run from scratch; the short config has no scenario of the paper's
-    experiment, so `all` alone has no summary job), which have a job of every rule but
-    the target rules."""
+    summary, the article and the frequency check (a dry run from scratch; the short config
+    has no scenario of the paper's experiment, so `all` alone has no summary job), which
+    have a job of every rule but the target rules."""
     result = snakemake(repo, "-n", "--forceall", "all", "studies", "baselines_check",
-                       "calibration", "summary", "article/article.pdf")
+                       "calibration", "summary", "article/article.pdf",
+                       "results/frequency/frequency.json")
     jobs = parse_jobs(result.stdout).values()
     rules = set(snakemake(repo, "--list-rules").stdout.split())
     assert rules - TARGET_RULES <= {job.name.split("[")[0] for job in jobs}
