@@ -3,7 +3,7 @@ closed form, and every trajectory's analytic rates against its own finite differ
 import numpy as np
 import pytest
 
-from dascs_repro.model.trajectories import desired_leg_motion, desired_pose
+from dascs_repro.model.trajectories import desired_leg_motion, desired_pose, period
 
 CIRCLE = {"type": "circle", "radius": 0.1, "frequency": 1.0, "center": [0.0, 0.0, 0.5]}
 TRAJECTORIES = {
@@ -40,3 +40,23 @@ def test_rates_are_the_derivatives_of_the_pose_and_of_the_leg_lengths(name, geom
             for s in (dt, -dt)]
     np.testing.assert_allclose(q_dot, (legs[0][0] - legs[1][0]) / (2 * dt), atol=1e-8)
     np.testing.assert_allclose(q_ddot, (legs[0][1] - legs[1][1]) / (2 * dt), atol=1e-6)
+
+
+@pytest.mark.parametrize("name", TRAJECTORIES)
+def test_each_trajectory_repeats_after_its_period(name):
+    cfg = TRAJECTORIES[name]
+    t = np.linspace(0.0, 3.0, 301)
+    repeat = period(cfg)
+    later, _, _ = desired_pose(cfg, t + 7 * repeat)
+    np.testing.assert_allclose(later, desired_pose(cfg, t)[0], atol=1e-12)
+    shorter, _, _ = desired_pose(cfg, t + 0.9 * repeat)
+    assert np.abs(shorter - desired_pose(cfg, t)[0]).max() > 1e-3
+
+
+@pytest.mark.parametrize(("frequency", "vertical", "expected"),
+                         [(1.0, 2.0, 1.0), (2.0, 1.0, 1.0), (1.0, 3.0, 1.0), (2.0, 3.0, None),
+                          (1.0, np.sqrt(2.0), None)])
+def test_a_helix_repeats_only_when_one_frequency_is_a_multiple_of_the_other(
+        frequency, vertical, expected):
+    cfg = {**TRAJECTORIES["helix"], "frequency": frequency, "vertical_frequency": vertical}
+    assert period(cfg) == expected

@@ -39,7 +39,7 @@ from dascs_repro.control.reference_model import lyapunov_matrix, reference_matri
 from dascs_repro.control.registry import controller_params
 from dascs_repro.errors import ConfigError
 from dascs_repro.model.geometry import condition_number, geometry_from_config, leg_vectors
-from dascs_repro.model.trajectories import desired_pose
+from dascs_repro.model.trajectories import desired_pose, period
 
 __all__ = ["TRAJECTORY_KEYS", "TRAJECTORY_OPTIONAL_KEYS", "MAX_CONDITION_NUMBER",
            "PAPER_EXPERIMENT", "validate_config", "variant_errors"]
@@ -472,6 +472,19 @@ def _reach_errors(config, where: str, sc: dict):
     yield from (f"config key `{where}.trajectory`: {problem}" for problem in found)
 
 
+def _distinct_samples(sc: dict) -> int:
+    """The control samples of a run whose desired poses differ: all of them, or one period's
+    when the trajectory repeats after a whole number of samples (its later samples repeat
+    the first period's poses, so each problem's first occurrence lies in that period)."""
+    samples = max(1, int(round(sc["duration"] / sc["sample_period"])))
+    repeat = period(sc["trajectory"])
+    if repeat is None:
+        return samples
+    per_period = repeat / sc["sample_period"]
+    whole = abs(per_period - round(per_period)) <= 1e-9 * per_period
+    return min(samples, int(round(per_period))) if whole else samples
+
+
 @functools.lru_cache(maxsize=256)
 def _reach_problems(inputs_json: str) -> tuple[str, ...]:
     """The reachability problems of a trajectory (cached: the points of a study share it)."""
@@ -480,7 +493,7 @@ def _reach_problems(inputs_json: str) -> tuple[str, ...]:
 
 
 def _reach_texts(geometry, lo: float, hi: float, sc: dict):
-    t = np.arange(max(1, int(round(sc["duration"] / sc["sample_period"])))) * sc["sample_period"]
+    t = np.arange(_distinct_samples(sc)) * sc["sample_period"]
     pose, _, _ = desired_pose(sc["trajectory"], t)
     s = leg_vectors(geometry, pose)
     q = np.linalg.norm(s, axis=-1)

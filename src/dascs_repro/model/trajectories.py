@@ -12,7 +12,7 @@ import numpy as np
 
 from dascs_repro.model.geometry import Geometry, euler_rate_matrix, leg_vectors, rotation_zyx
 
-__all__ = ["TRAJECTORY_TYPES", "desired_pose", "desired_leg_motion", "angular_velocity"]
+__all__ = ["TRAJECTORY_TYPES", "desired_pose", "desired_leg_motion", "angular_velocity", "period"]
 
 
 def _circle(cfg: dict, t: np.ndarray):
@@ -58,6 +58,24 @@ def _rotation(cfg: dict, t: np.ndarray):
 
 _TRAJECTORIES = {"circle": _circle, "helix": _helix, "rotation": _rotation}
 TRAJECTORY_TYPES = tuple(_TRAJECTORIES)
+
+
+def period(cfg: dict) -> float | None:
+    """The time (s) after which the trajectory's poses repeat, or None if they never do.
+
+    The circle and the rotation repeat after 1/f; the helix after 1/f when f_z is a whole
+    multiple of f, after 1/f_z when f is one of f_z, and otherwise (an irrational or other
+    ratio) it is taken as never repeating.
+    """
+    f = cfg["frequency"]
+    if cfg["type"] != "helix":
+        return 1.0 / f
+    fz = cfg["vertical_frequency"]
+    for slow, fast in ((f, fz), (fz, f)):
+        ratio = fast / slow
+        if abs(ratio - round(ratio)) <= 1e-12 * ratio:
+            return 1.0 / slow
+    return None
 
 
 def desired_pose(cfg: dict, t):
