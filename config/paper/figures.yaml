@@ -85,7 +85,7 @@ figures:
     shows: "the synchronization errors of both schemes over time"
     descriptions:
       - location: "Section 4.2, paragraph 3, sentence 'Figure 8 shows the time trajectories of the synchronization errors of the six legs ... for the DASCS and the SMRAC ...'"
-        quote: "Figure 8 shows the time trajectories of the synchronization errors of the six legs"
+        quote: 'Figure 8 shows the time trajectories of the synchronization errors of the six legs (actuator lengths, q_i for $i = 1, 2, \dots, 6$)'
         shows: "the synchronization errors of both schemes over time"
   - number: 9
     caption: "Synchronization errors of DASCs."
@@ -135,6 +135,29 @@ figures:
       - location: "Section 4.2, paragraph 6, sentence 'Figures 13 and 14 show the time trajectories of the tracking of the two control schemes in the X-Y plane and the X-Y-Z space, respectively.'"
         quote: "Figures 13 and 14 show the time trajectories of the tracking of the two control schemes in the X-Y plane and the X-Y-Z space, respectively."
         shows: "the tracked path in X-Y-Z space"
+
+# The quantities Figures 8-14 plot, as the paper defines them: each quantity's name, the
+# symbols the transcription writes it with, and the sentence that defines it (verbatim; it
+# must hold the name and a symbol). A caption names its figure's quantity by these names;
+# a sentence about a figure that names another of them (by name or symbol) names the
+# wrong quantity (FIG<n>-named-quantity, dascs_repro.audit.paper.figures). `ours` is
+# the column prefix of our time series that plots the quantity (docs/data-contracts.md).
+quantities:
+  - name: "synchronization error"
+    symbols: ["ε_i", '\varepsilon_i']
+    ours: eps
+    location: "Section 2, sentence after eq. (7)"
+    quote: "where ε_i represents the synchronization error of the i th active joint"
+  - name: "tracking error"
+    symbols: ["q_{ei}", "q_{e1}", "q_ei"]
+    ours: qe
+    location: "Section 2, sentence before eq. (7)"
+    quote: "$q_{ei}(t)$, $q_{di}(t)$, $q_i(t)$ denote the tracking error trajectory, desired trajectory, and actual trajectory of the i th active joint"
+  - name: "actuator length"
+    symbols: ["q_i"]
+    ours: q
+    location: "Section 4.1, sentence after eq. (41)"
+    quote: 'the actuator lengths q_i for $i = 1, 2, \dots, 6$ can be determined from the Cartesian configuration of the moving platform'
 
 # Statements about figures that Table 2's numbers bear on. Table 2 gives whole-run
 # numbers only (its maxima and averages over the run), so it can confirm or fail to
@@ -204,11 +227,13 @@ unchecked:
   - figures: [8]
     location: "Section 4.2, paragraph 3, sentence 'We also observe that after the introduction of the sudden payload, the DASCS takes 5 s to make the legs converge to their steady states while the SMRAC fails to do so.'"
     quote: "the DASCS takes 5 s to make the legs converge to their steady states while the SMRAC fails to do so"
+    claims: [dascs-settles-in-5s, smrac-legs-fail-to-settle]
     what: "the 5 s the DASCS takes to settle after the payload, and that the SMRAC does not settle"
     why: "read off the plot; Table 2 has no settling times, and the paper states no settling criterion (UNSTATED-settling-criterion). The 5 s against 'after t ≥ 3.5 s' is finding AMBIGUOUS-dascs_settling_after_payload; our claims dascs-settles-in-5s and smrac-legs-fail-to-settle test it on our runs"
   - figures: [9, 10]
     location: "Section 4.2, paragraph 3, sentence 'Moreover, as shown in Figures 9 and 10, the DASC scheme enables the synchronization errors to globally and asymptotically converge to zero while the SMRAC fails to do so.'"
     quote: "as shown in Figures 9 and 10, the DASC scheme enables the synchronization errors to globally and asymptotically converge to zero while the SMRAC fails to do so"
+    claims: [dascs-sync-small, dascs-sync-converges, smrac-sync-fails]
     what: "that the DASCS's synchronization errors decay toward zero in the plots and the SMRAC's do not"
     why: "read off the plots; that one run cannot show 'globally' is finding CLAIM-global-convergence; our claims dascs-sync-small, dascs-sync-converges and smrac-sync-fails test the decay on our runs"
   - figures: [8, 9, 10]
@@ -219,11 +244,13 @@ unchecked:
   - figures: [11, 12]
     location: "Section 4.2, paragraph 5, sentence 'Regarding reaction to the sudden payload change at t = 3 s, the leg time trajectories with the DASCs enter the steady state after t ≥ 3.5 s while those with the SMRAC fail to reach the steady state.'"
     quote: 'the leg time trajectories with the DASCs enter the steady state after $t \geq 3.5$ s while those with the SMRAC fail to reach the steady state'
+    claims: [dascs-settles-by-3p5s, smrac-legs-fail-to-settle]
     what: "that the DASCS's legs are in steady state from t = 3.5 s and the SMRAC's never"
     why: "read off the plots; Table 2 has no settling times. Our claims dascs-settles-by-3p5s and smrac-legs-fail-to-settle test it on our runs"
   - figures: [13, 14]
     location: "Section 4.2, paragraph 6, sentences 'As the figures show, after the introduction of the sudden payload change, the SMRAC gets off track farther than the DASCs. Moreover, ... until the end of the motion ...'"
     quote: "after the introduction of the sudden payload change, the SMRAC gets off track farther than the DASCs"
+    claims: [xyz-after-payload-lower]
     what: "the deviations after the payload, which the two sentences describe"
     why: "Table 2 spans the whole run, so only the plots isolate the time after the payload (FIG13-14-farther and FIG13-14-much-smaller test the whole-run numbers); our claim xyz-after-payload-lower tests that window on our runs"
   - figures: [6]

@@ -1,8 +1,9 @@
 """The figures' descriptions on tiny papers (dascs_repro.audit.paper.figures).
 
-A caption and the text describing a figure differently is one finding; a statement
-about figures that Table 2 does not support by the paper's own "much" is one finding;
-and what the transcription cannot check is passed through for the report.
+A caption and the text describing a figure differently is one finding; a sentence about
+a figure that names another of the paper's quantities than its caption is one finding; a
+statement about figures that Table 2 does not support by the paper's own "much" is one
+finding; and what the transcription cannot check is passed through for the report.
 """
 
 from __future__ import annotations
@@ -10,9 +11,17 @@ from __future__ import annotations
 import pandas as pd
 import pytest
 
-from dascs_repro.audit.paper.figures import check_figures, unchecked_statements
+from dascs_repro.audit.paper.figures import (check_figures, figure_statements,
+                                             named_quantities, unchecked_statements)
 from dascs_repro.audit.paper_data import paper_from_mappings
-from dascs_repro.audit.records import Finding, PassedCheck
+from dascs_repro.audit.records import AuditError, Finding, PassedCheck
+
+#: Two of the paper's quantities as figures.yaml defines them.
+QUANTITIES = [
+    {"name": "synchronization error", "symbols": ["ε_i"], "ours": "eps", "location": "eq. 7",
+     "quote": "where ε_i represents the synchronization error"},
+    {"name": "actuator length", "symbols": ["q_i"], "ours": "q", "location": "eq. 41",
+     "quote": "the actuator lengths q_i for all legs"}]
 
 
 def split(results) -> tuple[dict, dict]:
@@ -93,9 +102,73 @@ def test_unchecked_statements_are_passed_through():
     assert unchecked_statements(paper) == {"transcription": "No images.", "statements": [item]}
 
 
+def quantity_paper(*quotes: str, caption="Synchronization errors of DASCs.") -> object:
+    """A paper whose Figure 9 has ``caption`` and one description per quote."""
+    fig = {"number": 9, "caption": caption, "caption_location": "caption of Figure 9",
+           "shows": "sync", "descriptions": [{"location": f"sentence {k}", "quote": q,
+                                              "shows": "sync"} for k, q in enumerate(quotes)]}
+    return paper_from_mappings(figures={"figures": [fig], "quantities": QUANTITIES})
+
+
+@pytest.mark.parametrize("quote, flagged", [
+    # as the paper's Figure 8: the synchronization errors, then 'actuator lengths, q_i'
+    ("the synchronization errors of the six legs (actuator lengths, q_i for i = 1..6)", True),
+    ("the synchronization errors ε_i of the six legs", False),
+    ("the q_{ei} of the legs", False),          # q_i is not q_{ei}
+    ("the six legs' lengths q_i", True),        # by symbol alone
+])
+def test_a_sentence_naming_another_quantity_is_a_finding(quote, flagged):
+    found, ok = split(check_figures(quantity_paper(quote)))
+    assert ("FIG9-named-quantity" in found) is flagged
+    assert ("FIG9-named-quantity" in ok) is not flagged
+    if flagged:
+        finding = found["FIG9-named-quantity"]
+        assert finding.kind == "internal" and finding.severity == "minor"
+        assert "actuator length q_i" in finding.paper_value
+        assert "the synchronization errors ε_i" in finding.expected_value
+        assert "'the actuator lengths q_i for all legs'" in finding.detail  # its definition
+
+
+def test_a_caption_naming_no_quantity_is_not_checked():
+    found, ok = split(check_figures(quantity_paper("the q_i", caption="Motion tracking.")))
+    assert "FIG9-named-quantity" not in found | ok
+
+
+def test_named_quantities_by_name_any_case_or_symbol():
+    paper = quantity_paper("x")
+    assert [q["name"] for q in named_quantities(paper, "Synchronization Errors")] == [
+        "synchronization error"]
+    assert [q["name"] for q in named_quantities(paper, "ε_i and q_i")] == [
+        "synchronization error", "actuator length"]
+    assert named_quantities(paper, "q_{ei}, q_id, ε_{i}") == []
+
+
+def test_a_definition_without_its_name_or_symbol_is_refused():
+    bad = [{**QUANTITIES[0], "quote": "where ε_i is defined"}]
+    paper = paper_from_mappings(figures={"figures": [], "quantities": bad})
+    with pytest.raises(AuditError, match="synchronization error.*must hold its name"):
+        named_quantities(paper, "text")
+
+
+def test_figure_statements_gathers_every_sentence_once():
+    item = {"figures": [9, 10], "location": "p. 3", "quote": "the same sentence",
+            "what": "w", "why": "y"}
+    paper = paper_from_mappings(figures={
+        "figures": [{"number": 9, "caption": "c", "caption_location": "c", "shows": "s",
+                     "descriptions": [{"location": "p. 3", "quote": "the same sentence",
+                                       "shows": "s"}]}],
+        "unchecked": [item, {**item, "quote": "another", "figures": [9]}]})
+    assert [(s["quote"], s["source"]) for s in figure_statements(paper, 9)] == [
+        ("the same sentence", "descriptions"), ("another", "unchecked")]
+    assert [s["quote"] for s in figure_statements(paper, 10)] == ["the same sentence"]
+
+
 def test_real_paper_figures(paper):
     found, ok = split(check_figures(paper))
-    assert set(found) == {"FIG6-caption-vs-text", "FIG7-caption-vs-text", "FIG13-14-much-smaller"}
+    assert set(found) == {"FIG6-caption-vs-text", "FIG7-caption-vs-text", "FIG13-14-much-smaller",
+                          "FIG8-named-quantity"}
+    assert {f"FIG{n}-named-quantity" for n in (9, 10, 11, 12)} <= set(ok)
+    assert "actuator length q_i" in found["FIG8-named-quantity"].paper_value
     assert {"FIG8-much-smaller", "FIG11-12-better", "FIG13-14-farther"} <= set(ok)
     assert "Y max 1.8/1.63 = 1.104" in found["FIG13-14-much-smaller"].detail
     assert len(unchecked_statements(paper)["statements"]) >= 6

@@ -32,7 +32,7 @@ __all__ = ["JSON_DIGITS", "CLAIMS_KEYS", "audit_json", "audit_markdown", "write_
 JSON_DIGITS = 6
 #: Keys of the audit result written to the claims file.
 CLAIMS_KEYS = ("claims", "conditions", "settling_rules", "maxima", "passed_checks", "unchecked",
-               "comparison")
+               "comparison", "figure_descriptions")
 #: Claim-row values shown without the row's unit.
 _UNITLESS = ("ratio", "settled", "converging", "tail_ratio")
 
@@ -67,7 +67,8 @@ def audit_markdown(result: dict) -> str:
     """The audit for people: part 1 the paper's inconsistencies, part 2 our verdicts,
     part 3 (with a calibration record) how close the paper's magnitudes can be brought,
     part 4 (with a committed comparison run) this reproduction's own claims."""
-    lines = _paper_part(result) + _claims_part(result)
+    lines = (_paper_part(result) + _claims_part(result)
+             + _figures_part(result.get("figure_descriptions", [])))
     if result.get("calibration"):
         lines += _calibration_part(result["calibration"])
     if result.get("comparison"):
@@ -174,6 +175,27 @@ def _claims_part(result: dict) -> list[str]:
         lines += ["In all: " + ", ".join(f"{tally[p]} at the {p}" if p != "steady motion"
                                          else f"{tally[p]} in steady motion" for p in PHASES)
                   + f", of {len(rows)}.", ""]
+    return lines
+
+
+def _figures_part(figures: list[dict]) -> list[str]:
+    """The paper's sentences about Figures 8-14 beside what our figures show
+    (:func:`dascs_repro.audit.figure_descriptions.describe_figures`), one table a figure."""
+    if not figures:
+        return []
+    lines = ["### The paper's figures beside ours", "",
+             "Every sentence of the paper about Figures 8-14 beside our figure of the paper",
+             "scenario: the quantities it names against the one ours plots, and the behaviour",
+             "it states as our run shows it (a verdict on this reproduction, not a finding).",
+             ""]
+    for f in figures:
+        lines += [f"#### Figure {f['number']}: '{f['caption']}'", "",
+                  f"Ours: `{f['stem']}`, plotting the {f['plots']}.", ""]
+        lines += _table(("sentence", "quantity", "test", "in our run"),
+                        [(f"'{s['quote']}' ({s['location']})", s["quantity_verdict"],
+                          s["behaviour"]["test"] if s["behaviour"] else "–",
+                          (f"**{s['behaviour']['verdict']}**: {s['behaviour']['detail']}"
+                           if s["behaviour"] else "–")) for s in f["statements"]])
     return lines
 
 

@@ -14,6 +14,7 @@ from dascs_repro.analysis.probe import read_probe
 from dascs_repro.audit.claims.conditions import run_conditions, settling_rules
 from dascs_repro.audit.claims.evaluation import evaluate_claims
 from dascs_repro.audit.claims.runs import summarize_runs, where_maxima_occur
+from dascs_repro.audit.figure_descriptions import describe_figures
 from dascs_repro.audit.paper import (
     consistency,
     equations,
@@ -80,8 +81,11 @@ def run_audit(paper_dir: Path, runs: Mapping[str, Mapping[str, pd.DataFrame]] | 
         (:func:`~dascs_repro.audit.paper.figures.unchecked_statements`); ``claims``
         (claims.yaml order); ``conditions``
         (per scenario), ``settling_rules`` and ``maxima`` (per scenario, where each
-        Table 2 maximum occurs); ``calibration`` and ``comparison`` (``extra``'s, or
-        None).
+        Table 2 maximum occurs); ``figure_descriptions``: the paper's sentences about
+        Figures 8-14 beside our figures of the paper scenario
+        (:func:`~dascs_repro.audit.figure_descriptions.describe_figures`; every
+        behaviour "cannot be tested" without its runs); ``calibration`` and
+        ``comparison`` (``extra``'s, or None).
 
     Raises
     ------
@@ -134,6 +138,8 @@ def run_audit(paper_dir: Path, runs: Mapping[str, Mapping[str, pd.DataFrame]] | 
             "conditions": conditions,
             "settling_rules": rules,
             "maxima": {s: where_maxima_occur(metrics) for s, metrics in runs.items()},
+            "figure_descriptions": describe_figures(paper, claims, runs.get(PAPER_SCENARIO),
+                                                    PAPER_SCENARIO),
             "calibration": extra.get("calibration"),
             "comparison": extra.get("comparison")}
 

@@ -215,7 +215,14 @@ _FIGURES = _obj({"figures": {"type": "array", "items": _obj(
         description="a statement about figures that Table 2's numbers can test")},
     "unchecked": {"type": "array", "items": _obj(
         {"figures": _FIGURE_NUMBERS, **_PLACE, "what": _TEXT, "why": _TEXT},
-        description="a statement about an image that the transcription cannot check")},
+        {"claims": _IDS},
+        description="a statement about an image that the transcription cannot check; "
+                    "`claims`: the claims of claims.yaml that test it on our runs")},
+    "quantities": {"type": "array", "items": _obj(
+        {"name": _TEXT, "symbols": _IDS, "ours": _TEXT, **_PLACE},
+        description="a quantity a figure plots: its name, its symbols as the "
+                    "transcription writes them, our series' column prefix and the "
+                    "sentence that defines it")},
 })
 
 #: Schema of each YAML file of the paper data, by file name.
