@@ -101,21 +101,30 @@ in the unit of each row (#d.eps_unit_note).
   ..t2.rows.map(r => ([#r.quantity], [#r.unit], ..r.cells.map(c => ([#c.paper], [#c.ours], [#c.ratio])).flatten())).flatten())
 
 = The figures beside the paper's descriptions
-Each of our figures of scenario #raw(d.scenario) beside the paper's caption of that figure
-and the sentences of its text that say what the figure shows, quoted.
+Each of the paper's Figures 8–14 beside ours of scenario #raw(d.scenario): the paper's
+caption, then every sentence of its text about the figure (quoted), the quantities the
+sentence names against the one our figure plots, and the behaviour it states as our run
+shows it (the audit's figure descriptions; a verdict speaks of this run, @verdicts).
 
-#if d.figures.len() == 0 [
-  This run has no figure of scenario #raw(d.scenario).
-]
 #for f in d.figures [
-  #grid(columns: (1.25fr, 1fr), gutter: 10pt, align: top,
-    figure(image(f.path, width: 100%), numbering: none, caption: [Ours: the paper's Figure #f.number in scenario #raw(d.scenario).]),
-    [
-      *The paper's Figure #f.number:* "#f.caption"
-      #for q in f.quotes [
-        #block(inset: (left: 6pt), stroke: (left: 1.5pt + luma(190)))[#text(style: "italic")["#q"]]
-      ]
-    ])
+  #block(breakable: false)[
+    #grid(columns: (1.05fr, 1fr), gutter: 10pt, align: top,
+      if f.path == none [_Our figure is not in this build._] else [
+        #figure(image(f.path, width: 100%), numbering: none,
+          caption: [Ours: the paper's Figure #f.number in scenario #raw(d.scenario), plotting the #f.plots.])],
+      [
+        *The paper's Figure #f.number:* "#f.caption"
+        #v(2pt)
+        #set text(size: 7.8pt)
+        #for st in f.statements [
+          #block(inset: (left: 5pt), stroke: (left: 1.5pt + luma(190)), above: 5pt, below: 3pt)[
+            #text(style: "italic")["#st.quote"] \
+            _Quantity:_ #st.quantity.
+            #if st.verdict != "–" [ _In our run:_ #verdict(st.verdict) (#st.test). #st.detail]
+          ]
+        ]
+      ])
+  ]
 ]
 
 #if d.animation != none [

@@ -20,7 +20,7 @@ import pandas as pd
 import pytest
 import yaml
 
-from conftest import PAPER_DIR, ROOT
+from conftest import ROOT
 from dascs_repro.audit.records import format_value
 from dascs_repro.pipeline.article_data import HEADLINE, number, title_prefix
 from workflow_helpers import copy_run, snakemake
@@ -102,7 +102,7 @@ def baseline_article(tmp_path_factory):
                   table2=folder / f"table2_{HEADLINE}.csv",
                   claims_json=folder / "paper_audit_claims.json",
                   audit_json=folder / "paper_audit.json", figures=[],
-                  figures_yaml=PAPER_DIR / "figures.yaml", metadata_yaml=ROOT / "metadata.yaml",
+                  metadata_yaml=ROOT / "metadata.yaml",
                   calibrations=CALIBRATIONS, compared_with_paper=True)
     claims = json.loads((folder / "paper_audit_claims.json").read_text(encoding="utf-8"))
     return folder, *pdf_text(folder / "article.pdf"), claims

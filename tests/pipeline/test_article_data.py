@@ -9,7 +9,7 @@ import json
 import pandas as pd
 import pytest
 
-from conftest import PAPER_DIR, ROOT
+from conftest import ROOT
 from dascs_repro.pipeline.article_data import (COMPARISON_CAVEAT, NOT_REPRODUCED, REPRODUCED,
                                                claim_tally, gather_article_data, number,
                                                title_prefix, write_article_data)
@@ -59,6 +59,20 @@ def test_no_testable_claim_has_no_title_prefix():
         title_prefix(claims, "paper")
 
 
+#: The audit's description of Figure 8 (dascs_repro.audit.figure_descriptions), cut short.
+FIGURE_8 = {
+    "number": 8, "caption": "Time responses of synchronization errors for SMRAC and DASCS.",
+    "stem": "fig08_sync_errors_both", "plots": "synchronization errors ε_i (eps1..eps6)",
+    "statements": [
+        {"quote": "Figure 8 shows ... (actuator lengths, q_i)", "location": "p. 3",
+         "names": ["synchronization error", "actuator length"],
+         "quantity_verdict": "names the actuator length too", "behaviour": None},
+        {"quote": "much smaller", "location": "p. 3", "names": [],
+         "quantity_verdict": "names none of the paper's quantities",
+         "behaviour": {"test": "SMRAC / DASCS at least 3.498", "verdict": FAILS,
+                       "detail": "Ratios: eps1 mean 1.34."}}]}
+
+
 @pytest.fixture
 def results(tmp_path):
     """A synthetic results folder: Table 2 of two rows (one controller not in the paper),
@@ -100,7 +114,8 @@ def results(tmp_path):
               "conditions": conditions, "comparison": comparison,
               "passed_checks": [{"id": "a"}, {"id": "b"}],
               "unchecked": {"statements": [{"figures": [8], "quote": "in red and blue",
-                                            "why": "a property of the image only"}]}}
+                                            "why": "a property of the image only"}]},
+              "figure_descriptions": [FIGURE_8]}
     (folder / "claims.json").write_text(json.dumps(claims))
     findings = [
         {"id": "UNSTATED-duration", "kind": "unstated_parameter", "severity": "major",
@@ -132,7 +147,7 @@ def inputs(root, **changes):
                   claims_json=root / "results" / "claims.json",
                   audit_json=root / "results" / "audit.json",
                   figures=[root / "paper_figures" / "paper" / "fig08_sync_errors_both.png"],
-                  figures_yaml=PAPER_DIR / "figures.yaml", metadata_yaml=ROOT / "metadata.yaml",
+                  metadata_yaml=ROOT / "metadata.yaml",
                   calibrations={"tables": root / "results" / "calibration.json"},
                   compared_with_paper=True, root=root) | changes
 
@@ -200,13 +215,24 @@ def test_the_conditions_of_the_headline_scenario(results):
                                     "ours": "4.92", "same": "yes"}]
 
 
-def test_each_figure_is_set_beside_the_papers_caption_and_quotes(results):
+def test_each_figure_is_set_beside_the_papers_sentences_and_our_run(results):
     (figure,) = gather(results)["figures"]
     assert figure["number"] == "8"
     assert figure["caption"] == "Time responses of synchronization errors for SMRAC and DASCS."
-    assert figure["quotes"][0] == "Figure 8 shows the time trajectories of the synchronization errors of the six legs"
-    assert "in red and blue" in figure["quotes"]
+    assert figure["plots"] == "synchronization errors ε_i (eps1..eps6)"
     assert figure["path"] == "/paper_figures/paper/fig08_sync_errors_both.png"
+    what, much = figure["statements"]
+    assert what == {"quote": "Figure 8 shows ... (actuator lengths, q_i)",
+                    "quantity": "names the actuator length too", "test": "–", "verdict": "–",
+                    "detail": ""}
+    assert much == {"quote": "much smaller", "quantity": "names none of the paper's quantities",
+                    "test": "SMRAC / DASCS at least 3.498", "verdict": FAILS,
+                    "detail": "Ratios: eps1 mean 1.34."}
+
+
+def test_a_described_figure_without_our_image_keeps_its_words(results):
+    (figure,) = gather(results, figures=[])["figures"]
+    assert figure["path"] is None and len(figure["statements"]) == 2
 
 
 def test_the_animation_still_and_the_numbers_of_its_caption(results):

@@ -1,7 +1,8 @@
 # The reproduction as a ReScience C article (docs/article.md): article/article.pdf,
 # typeset by Typst from a data file that dascs_repro.pipeline.article_data gathers from
-# the headline scenario's Table 2 and figures, the audit, the paper's figure texts, the
-# committed calibration records, metadata.yaml and the animation's still (animation.smk).
+# the headline scenario's Table 2 and figures, the audit (with the paper's sentences about
+# each figure beside ours), the committed calibration records, metadata.yaml and the
+# animation's still (animation.smk).
 # Not part of `all`: `make article`.
 from dascs_repro.outputs.animation import still_time
 from dascs_repro.pipeline.article_data import HEADLINE as ARTICLE_SCENARIO
@@ -20,7 +21,6 @@ if ARTICLE_SCENARIO in SCENARIOS:
                 for f in figure_files(ARTICLE_SCENARIO)
                 if f.endswith(".png") and Path(f).stem in FIGURE_STEMS
             ],
-            figures_yaml="config/paper/figures.yaml",
             metadata="metadata.yaml",
             calibrations=["docs/calibration_record.json", "docs/calibration_drives_record.json"],
             still=f"results/animation/{STILL_STEM}.png",

@@ -5,7 +5,8 @@ Nothing here is typed by hand: Table 2 from ``results/tables/table2_{scenario}.c
 the paper's claims and their verdicts with their conditions, and the fair comparison's
 verdicts, from ``results/audit/paper_audit_claims.json``; the paper's inconsistencies
 from ``results/audit/paper_audit.json``; the paper's figure captions and the sentences
-that describe them from ``config/paper/figures.yaml``; the calibration from its committed
+that describe them, each beside what our figure shows in the headline run, from the
+claims file's ``figure_descriptions`` (:mod:`dascs_repro.audit.figure_descriptions`); the calibration from its committed
 records (``docs/calibration_record.json``, ``docs/calibration_drives_record.json``); the
 title, authors and the original's reference from ``metadata.yaml``. Numbers are written
 as the strings the article prints (:func:`number`), so a test can look them up in the
@@ -95,8 +96,7 @@ def title_prefix(claims: list[Mapping], scenario: str) -> str:
 
 def gather_article_data(*, scenario: str, table2: str | os.PathLike,
                         claims_json: str | os.PathLike, audit_json: str | os.PathLike,
-                        figures: list[str | os.PathLike], figures_yaml: str | os.PathLike,
-                        metadata_yaml: str | os.PathLike,
+                        figures: list[str | os.PathLike], metadata_yaml: str | os.PathLike,
                         calibrations: Mapping[str, str | os.PathLike],
                         compared_with_paper: bool, animation: Mapping | None = None,
                         root: str | os.PathLike = ".") -> dict:
@@ -111,9 +111,9 @@ def gather_article_data(*, scenario: str, table2: str | os.PathLike,
     claims_json, audit_json : path
         ``results/audit/paper_audit_claims.json`` and ``paper_audit.json``.
     figures : list of path
-        Our figures of the scenario (``paper_figures/{scenario}/fig*.png``), in order.
-    figures_yaml : path
-        ``config/paper/figures.yaml``: the paper's captions and descriptions.
+        Our figures of the scenario (``paper_figures/{scenario}/fig*.png``), in order; a
+        figure the paper describes but not given here is set beside its words without
+        its image.
     metadata_yaml : path
         ReScience's ``metadata.yaml``: title, authors, keywords, code, the original.
     calibrations : mapping of str to path
@@ -153,7 +153,7 @@ def gather_article_data(*, scenario: str, table2: str | os.PathLike,
         # every cell a string: the paper's values as printed (3.0340, not 3.034)
         "table2": _table2(pd.read_csv(table2, dtype=str, keep_default_na=False)),
         "eps_unit_note": EPS_UNIT_NOTE,
-        "figures": _figures(figures, Path(figures_yaml), claims.get("unchecked", {}), root),
+        "figures": _figures(figures, claims.get("figure_descriptions", []), root),
         "animation": None if animation is None else _animation(animation, root),
         "audit": _audit(findings, len(claims.get("passed_checks", []))),
         "claims": [_claim(c) for c in claims["claims"]],
@@ -230,25 +230,28 @@ def _table2(table: pd.DataFrame) -> dict:
     return {"controllers": shown, "statistics": list(STATISTICS), "rows": rows}
 
 
-def _figures(paths: list, figures_yaml: Path, unchecked: Mapping, root) -> list[dict]:
-    """Each of our figures beside the paper's caption and the sentences that say what
-    the paper's figure shows (quoted verbatim from the transcription)."""
-    paper = yaml.safe_load(figures_yaml.read_text(encoding="utf-8"))
-    captions = {f["number"]: f for f in paper["figures"]}
-    statements = paper.get("table2_statements", []) + unchecked.get("statements", [])
-    out = []
+def _figures(paths: list, descriptions: list[Mapping], root) -> list[dict]:
+    """Each figure the audit describes (``figure_descriptions``): the paper's caption,
+    every sentence about it (quoted verbatim) with the quantities it names against ours
+    and the behaviour it states as our run shows it, and our figure's path (None when
+    ``paths`` lacks it)."""
+    described = {d["number"]: d for d in descriptions}
+    found = {}
     for path in paths:
         path = Path(path)
         match = _FIGURE_NUMBER.match(path.name)
-        if not match or int(match.group(1)) not in captions:
+        if not match or int(match.group(1)) not in described:
             raise ValueError(f"{path}: not one of the paper's figures (fig<number>_*.png)")
-        n = int(match.group(1))
-        quotes = [d["quote"] for d in captions[n]["descriptions"]]
-        quotes += [s["quote"] for s in statements if n in s["figures"]]
-        out.append({"number": str(n), "caption": captions[n]["caption"],
-                    "quotes": list(dict.fromkeys(quotes)),
-                    "path": _from_root(path, root)})
-    return out
+        found[int(match.group(1))] = _from_root(path, root)
+    return [{"number": str(n), "caption": d["caption"], "plots": d["plots"],
+             "path": found.get(n),
+             "statements": [{"quote": s["quote"], "quantity": s["quantity_verdict"],
+                             **({"test": s["behaviour"]["test"],
+                                 "verdict": s["behaviour"]["verdict"],
+                                 "detail": s["behaviour"]["detail"]} if s["behaviour"] else
+                                {"test": "–", "verdict": "–", "detail": ""})}
+                            for s in d["statements"]]}
+            for n, d in described.items()]
 
 
 def _animation(animation: Mapping, root) -> dict:
