@@ -131,3 +131,11 @@ def test_a_bad_magnification_or_unequal_times_are_refused(series):
     shifted = {"SMRAC": series["SMRAC"], "DASCS": series["DASCS"].assign(t=lambda s: s.t + DT)}
     with pytest.raises(ValueError, match="time series of DASCS has other sample times"):
         anim.PlatformAnimation(shifted, GEOMETRY, PAYLOAD, 50.0)
+
+
+def test_the_magnification_is_the_config_s_or_the_schema_s_default():
+    from dascs_repro.config.schema_check import schema
+    default = schema()["properties"]["animation"]["properties"]["error_magnification"]["default"]
+    assert anim.error_magnification({}) == default
+    assert anim.error_magnification({"animation": {}}) == default
+    assert anim.error_magnification({"animation": {"error_magnification": 7}}) == 7

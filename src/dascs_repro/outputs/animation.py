@@ -31,7 +31,8 @@ from dascs_repro.model.geometry import Geometry, geometry_from_config, rotation_
 from dascs_repro.outputs import plotstyle
 from dascs_repro.run.series import POSE_NAMES, read_series
 
-__all__ = ["ANIMATION_STEM", "STILL_STEM", "FRAME_RATE", "GIF_COLORS", "shown_pose",
+__all__ = ["ANIMATION_STEM", "STILL_STEM", "FRAME_RATE", "GIF_COLORS", "error_magnification",
+           "shown_pose",
            "platform_points", "frame_indices", "still_time", "palette_frames",
            "PlatformAnimation", "write_animation", "write_still", "render_animation"]
 
@@ -67,6 +68,13 @@ _CENTRE_STYLE = {"marker": "o", "markersize": 3, "color": "black", "linestyle": 
 #: Views: (title, index of the horizontal and of the vertical world axis).
 _VIEWS = (("seen from above", 0, 1), ("seen from the side", 0, 2))
 _AXIS_NAMES = "XYZ"
+
+
+def error_magnification(config: Mapping) -> float:
+    """m of the config: ``animation.error_magnification``, when absent the schema's
+    ``default:`` (config/schema.yaml; tests/config/test_schema_defaults.py keeps the two
+    equal), read here only."""
+    return config.get("animation", {}).get("error_magnification", 50)
 
 
 def shown_pose(pose: np.ndarray, desired: np.ndarray, magnification: float) -> np.ndarray:
