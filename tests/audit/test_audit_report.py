@@ -165,7 +165,7 @@ def test_claims_file_holds_verdicts_with_conditions(with_runs, tmp_path, config)
     _, _, claims_path = write_audit(with_runs, *(tmp_path / n for n in NAMES))
     claims = json.loads(claims_path.read_text(encoding="utf-8"))
     assert set(claims) == {"claims", "conditions", "settling_rules", "maxima", "passed_checks",
-                           "unchecked", "comparison"}
+                           "unchecked", "comparison", "figure_descriptions"}
     settle = next(c for c in claims["claims"] if c["id"] == "dascs-legs-settle")
     assert [(v["settling_rule"], v["verdict"]) for v in settle["verdicts"]] == [
         ("relative", "holds here"), ("absolute", "does not reproduce here")]

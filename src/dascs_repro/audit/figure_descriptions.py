@@ -84,7 +84,7 @@ def describe_figures(paper: PaperData, claims: list[ClaimResult],
         ours = our_quantity(stem)
         plotted = quantities.get(ours)
         plots = (f"{plotted['name']}s {plotted['symbols'][0]} ({ours}1..{ours}6)" if plotted
-                 else f"the platform's position ({ours})")
+                 else f"platform's position ({ours})")
         statements = []
         for s in figure_statements(paper, number):
             names = [q["name"] for q in named_quantities(paper, s["quote"])]
@@ -146,15 +146,14 @@ def _table2_behaviour(paper: PaperData, item: Mapping, tables) -> dict:
             if a is None or not b:
                 missing.append(f"{row} {statistic}")
                 continue
-            text = f"{row} {statistic} {format_number(a / b)}"
-            rows.append(text)
+            rows.append(f"{row} {statistic} {format_number(a / b)}")
             if not (a / b > 1 and a / b >= bound):
-                failing.append(text)
+                failing.append(f"{row} {statistic}")
     if missing:
         return {"test": test, "verdict": _UNTESTABLE,
                 "detail": f"no value of ours for {', '.join(missing)}"}
     verdict = _FAILS if failing else _HOLDS
-    detail = (f"fails for {len(failing)} of {len(rows)}: {'; '.join(failing)}. "
+    detail = (f"fails for {len(failing)} of {len(rows)} ({', '.join(failing)}). "
               if failing else "") + f"Ratios: {'; '.join(rows)}."
     return {"test": test, "verdict": verdict, "detail": detail}
 
