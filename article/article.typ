@@ -180,6 +180,7 @@ under each settling rule. Ratios are SMRAC / DASCS per row where the claim reads
   ]
 ]
 
+#block(breakable: false)[
 = The calibration
 The calibration searches the values the paper leaves open against Table 2; its records
 are committed. R is the #d.calibrations.first().objective.
@@ -188,6 +189,7 @@ are committed. R is the #d.calibrations.first().objective.
   table.header([*record*], [*R*], [*within the goal*], [*evaluations*], [*best point*]),
   ..d.calibrations.map(c => ([#raw(c.path)], [#c.residual], [#c.within_goal of #c.values (mean within ×#c.goal.mean, max within ×#c.goal.max)], [#c.evaluations],
     [#c.best.map(b => [#b.key #b.value]).join(", ")])).flatten())
+]
 
 = What could not be reproduced, and why
 The claims that do not hold in scenario #raw(d.scenario), with their verdicts (the evidence

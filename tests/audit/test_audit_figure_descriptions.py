@@ -60,7 +60,7 @@ def test_figure_8_names_q_i_beside_the_eps_ours_plots(without_runs):
     assert "FIG8-named-quantity" in s["quantity_verdict"]
     assert s["behaviour"] is None           # it says what the figure shows, no behaviour
     same = statement(without_runs, 9, "as shown in Figures 9 and 10, the DASC scheme enables the synchronization errors to")
-    assert same["quantity_verdict"].startswith("same quantity")
+    assert same["quantity_verdict"] == "names the synchronization error, which our figure plots"
 
 
 def test_without_runs_every_behaviour_cannot_be_tested(without_runs):

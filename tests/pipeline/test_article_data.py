@@ -290,3 +290,16 @@ def test_the_data_file_is_written_as_json(results, tmp_path):
                                          (111.4, "111"), ("", "–"), (None, "–")])
 def test_numbers_are_printed_to_three_significant_digits(value, text):
     assert number(value) == text
+
+
+@pytest.mark.parametrize("latex, text", [
+    (r"q_i for $i = 1, 2, \dots, 6$", "q_i for i = 1, 2, …, 6"),
+    (r"after $t \geq 3.5$ s", "after t ≥ 3.5 s"),
+    (r"$f: [0, \infty] \rightarrow \mathbb{R}$", "f: [0, ∞] → ℝ"),
+    (r"\Lambda_i = \Lambda_{i-1} + \theta_B \text{ deg}", "Λ_i = Λ_(i-1) + θ_B deg"),
+    (r"$q_{ei}(t)$", "q_ei(t)"),
+    ("no markup at all", "no markup at all"),
+])
+def test_quotations_lose_their_latex_markup_not_their_words(latex, text):
+    from dascs_repro.pipeline.article_data import readable
+    assert readable(latex) == text

@@ -105,7 +105,7 @@ def _quantity_verdict(names: list[str], plotted: dict | None, number: int) -> st
         return f"names the {', '.join(names)}; our figure plots the platform's position"
     others = [n for n in names if n != plotted["name"]]
     if not others:
-        return f"same quantity: our figure plots the {plotted['name']}s"
+        return f"names the {plotted['name']}, which our figure plots"
     return (f"names the {' and the '.join(others)} too; our figure plots the "
             f"{plotted['name']}s, as the caption says (finding FIG{number}-named-quantity)")
 

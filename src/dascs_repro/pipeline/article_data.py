@@ -33,7 +33,8 @@ from dascs_repro.audit.records import KINDS, SEVERITIES, VERDICTS, format_value
 from dascs_repro.outputs.table2 import STATISTICS
 from dascs_repro.text import significant
 
-__all__ = ["HEADLINE", "REPRODUCED", "NOT_REPRODUCED", "TITLE_RULE", "number", "claim_tally",
+__all__ = ["HEADLINE", "REPRODUCED", "NOT_REPRODUCED", "TITLE_RULE", "readable", "number",
+           "claim_tally",
            "title_prefix", "gather_article_data", "write_article_data"]
 
 #: The scenario that reproduces Section 4.2 (docs/data-contracts.md): the article's
@@ -50,6 +51,13 @@ TITLE_RULE = ("A claim of the paper holds when every verdict on it in the headli
 #: Markdown rendering, dascs_repro.outputs.table2.DIGITS).
 DIGITS = 3
 _FIGURE_NUMBER = re.compile(r"^fig(\d+)_")
+#: The transcription's LaTeX as the article prints it (Typst would show it raw): the
+#: commands it uses, by their symbols; other commands lose their backslash.
+_LATEX = {"dots": "…", "geq": "≥", "leq": "≤", "infty": "∞", "rightarrow": "→",
+          "varepsilon": "ε", "theta": "θ", "lambda": "λ", "Lambda": "Λ", "alpha": "α",
+          "beta": "β", "gamma": "γ", "Delta": "Δ", "varphi": "φ"}
+_LATEX_COMMAND = re.compile(r"\\(mathbb|mathbf|text)\{([^}]*)\}|\\([A-Za-z]+)")
+_BRACED_INDEX = re.compile(r"_\{([^}]*)\}")
 _HOLDS, _UNTESTABLE = VERDICTS[0], VERDICTS[2]
 _UNSTATED = "unstated_parameter"     # the kind of KINDS for a value the paper omits
 #: Where an unstated value's finding names the value this reproduction chose.
@@ -62,6 +70,21 @@ COMPARISON_CAVEAT = ("The delay margins here are those of a first-order lag on t
 #: How Table 2 reads the synchronization errors (docs/data-contracts.md, Metrics).
 EPS_UNIT_NOTE = ("1e-3 for the synchronization errors: 1000·ε, the only reading under "
                  "which the paper's 'mm' for ε is numerically meaningful; the audit flags it")
+
+
+def readable(text: str) -> str:
+    """A quotation of the transcription with its inline LaTeX as text: ``$`` dropped,
+    ``\\geq`` as ≥ (:data:`_LATEX`), ``\\mathbb{R}`` as ℝ, ``\\text{deg}`` as deg,
+    ``q_{ei}`` as q_ei, ``_{i-1}`` as _(i-1). The words are the paper's; only the markup
+    goes."""
+    def command(match: re.Match) -> str:
+        if match.group(1):
+            return "ℝ" if (match.group(1), match.group(2)) == ("mathbb", "R") else match.group(2)
+        return _LATEX.get(match.group(3), match.group(3))
+    text = _LATEX_COMMAND.sub(command, text.replace("$", ""))
+    text = _BRACED_INDEX.sub(lambda m: "_" + (m.group(1) if m.group(1).isalnum()
+                                              else f"({m.group(1)})"), text)
+    return re.sub(r" {2,}", " ", text)
 
 
 def number(value) -> str:
@@ -243,12 +266,13 @@ def _figures(paths: list, descriptions: list[Mapping], root) -> list[dict]:
         if not match or int(match.group(1)) not in described:
             raise ValueError(f"{path}: not one of the paper's figures (fig<number>_*.png)")
         found[int(match.group(1))] = _from_root(path, root)
-    return [{"number": str(n), "caption": d["caption"], "plots": d["plots"],
+    return [{"number": str(n), "caption": d["caption"], "plots": readable(d["plots"]),
              "path": found.get(n),
-             "statements": [{"quote": s["quote"], "quantity": s["quantity_verdict"],
+             "statements": [{"quote": readable(s["quote"]), "quantity": s["quantity_verdict"],
                              **({"test": s["behaviour"]["test"],
                                  "verdict": s["behaviour"]["verdict"],
-                                 "detail": s["behaviour"]["detail"]} if s["behaviour"] else
+                                 "detail": readable(s["behaviour"]["detail"])}
+                                if s["behaviour"] else
                                 {"test": "–", "verdict": "–", "detail": ""})}
                             for s in d["statements"]]}
             for n, d in described.items()]
@@ -277,7 +301,7 @@ def _audit(findings: list[Mapping], passed: int) -> dict:
         "by_severity": {s: str(sum(counts[s, k] for k in KINDS)) for s in SEVERITIES},
         "by_kind": [{"kind": k, **{s: str(counts[s, k]) for s in SEVERITIES}} for k in KINDS],
         "major": [{"id": f["id"], "kind": f["kind"], "location": f["location"],
-                   "detail": _first_sentence(f["detail"])}
+                   "detail": readable(_first_sentence(f["detail"]))}
                   for f in findings if f["severity"] == "major"],
         "unstated": [{"id": f["id"], "severity": f["severity"], "missing": f["expected_value"],
                       "choice": _first_sentence(f["detail"][f["detail"].find(_CHOICE):])
@@ -295,7 +319,8 @@ def _claim(claim: Mapping) -> dict:
     """A claim of the paper, its verdict on the paper's own Table 2 and each verdict in
     our runs with the ratio rows it read."""
     return {
-        "id": claim["id"], "statement": claim["statement"], "location": claim["location"],
+        "id": claim["id"], "statement": claim["statement"],
+        "location": readable(claim["location"]),
         "paper_verdict": claim["paper_verdict"],
         "verdicts": [{"scenario": v["scenario"], "rule": v["settling_rule"] or "–",
                       "verdict": v["verdict"], "detail": v["detail"],
@@ -316,7 +341,7 @@ def _not_reproduced(claims: Mapping, scenario: str) -> dict:
             failing.append({"id": claim["id"], "statement": claim["statement"],
                             "why": "; ".join(f"{v['settling_rule'] or 'verdict'}: "
                                              f"{v['verdict']}" for v in verdicts)})
-    unchecked = [{"quote": s["quote"], "why": s["why"]}
+    unchecked = [{"quote": readable(s["quote"]), "why": readable(s["why"])}
                  for s in claims.get("unchecked", {}).get("statements", [])]
     return {"claims": failing, "unchecked": unchecked}
 
