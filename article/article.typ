@@ -120,7 +120,7 @@ shows it (the audit's figure descriptions; a verdict speaks of this run, @verdic
           #block(inset: (left: 5pt), stroke: (left: 1.5pt + luma(190)), above: 5pt, below: 3pt)[
             #text(style: "italic")["#st.quote"] \
             _Quantity:_ #st.quantity.
-            #if st.verdict != "–" [ _In our run:_ #verdict(st.verdict) (#st.test). #st.detail]
+            #if st.verdict != "–" [ _In our run:_ #verdict(st.verdict) #if st.test == "none" [(#st.detail).] else [(#st.test). #st.detail]]
           ]
         ]
       ])

@@ -15,6 +15,7 @@ from __future__ import annotations
 import json
 import re
 import shutil
+from collections import Counter
 
 import pandas as pd
 import pytest
@@ -131,6 +132,28 @@ def test_the_verdicts_ratios_and_the_audit_counts_are_the_baselines(baseline_art
     for record in CALIBRATIONS.values():
         residual = json.loads(record.read_text(encoding="utf-8"))["best_residual"]
         assert f"{record.relative_to(ROOT).as_posix()} {number(residual)} " in text
+
+
+def test_the_figures_sentences_carry_the_audit_s_verdicts_and_ratios(baseline_article):
+    """Each of Figures 8-14 beside the paper's sentences about it (here without our
+    images): every stated behaviour's verdict and each ratio it read on our metrics, and
+    the finding that Figure 8's description names the actuator lengths."""
+    _, text, _, claims = baseline_article
+    figures = claims["figure_descriptions"]
+    assert [f["number"] for f in figures] == [8, 9, 10, 11, 12, 13, 14]
+    for figure in figures:
+        assert f"The paper's Figure {figure['number']}: " in text
+    ratios = [r for f in figures for s in f["statements"] if s["behaviour"]
+              and "Ratios: " in s["behaviour"]["detail"]
+              for r in s["behaviour"]["detail"].split("Ratios: ")[1].rstrip(".").split("; ")]
+    assert ratios, "no figure description read a ratio"
+    assert [r for r in ratios if r not in text] == []
+    verdicts = Counter(s["behaviour"]["verdict"] for f in figures for s in f["statements"]
+                       if s["behaviour"])
+    shown = Counter(re.findall(r"In our run: (holds here|does not reproduce here|cannot be "
+                               r"tested)", text))
+    assert shown == verdicts
+    assert "(finding FIG8-named-quantity)" in text
 
 
 def test_the_committed_title_follows_the_rule_on_the_baselines(baseline_article):

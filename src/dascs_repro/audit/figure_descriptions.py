@@ -153,7 +153,7 @@ def _table2_behaviour(paper: PaperData, item: Mapping, tables) -> dict:
         return {"test": test, "verdict": _UNTESTABLE,
                 "detail": f"no value of ours for {', '.join(missing)}"}
     verdict = _FAILS if failing else _HOLDS
-    detail = (f"fails for {len(failing)} of {len(rows)} ({', '.join(failing)}). "
+    detail = (f"Fails for {len(failing)} of {len(rows)} ({', '.join(failing)}). "
               if failing else "") + f"Ratios: {'; '.join(rows)}."
     return {"test": test, "verdict": verdict, "detail": detail}
 

@@ -65,6 +65,8 @@ _DESIRED_PLATFORM_STYLE = {"color": "black", "linestyle": (0, (3, 2)), "linewidt
                            "zorder": 6}
 _CENTRE_STYLE = {"marker": "o", "markersize": 3, "color": "black", "linestyle": "none",
                  "zorder": 7}
+#: The view's name in its corner, on white: the legs drawn there do not cross it.
+_VIEW_LABEL_BOX = {"facecolor": "white", "edgecolor": "none", "pad": 1.5, "alpha": 0.85}
 #: Views: (title, index of the horizontal and of the vertical world axis).
 _VIEWS = (("seen from above", 0, 1), ("seen from the side", 0, 2))
 _AXIS_NAMES = "XYZ"
@@ -240,7 +242,8 @@ class PlatformAnimation:
                     "centre": ax.plot([], [], **_CENTRE_STYLE)[0],
                     "payload": ax.plot([], [], **_PAYLOAD_STYLE)[0],
                 })
-                ax.text(0.02, 0.03, view, transform=ax.transAxes, fontsize="small")
+                ax.text(0.02, 0.03, view, transform=ax.transAxes, fontsize="small",
+                        bbox=_VIEW_LABEL_BOX, zorder=8)
                 if row == 0:
                     self.titles[name] = ax.set_title(name, color=colors[name],
                                                      fontweight="bold")
