@@ -16,6 +16,7 @@
 #show figure.caption: set text(size: 8.5pt)
 #set table(stroke: 0.4pt + luma(160), inset: 3.5pt)
 #show table: set text(size: 7.8pt)
+#show table: set par(justify: false)
 
 #let verdict-colour(v) = if v == "holds here" or v == "better" { rgb("#1a7f37") } else if v == "cannot be tested" or v == "untested" or v == "on a par" { rgb("#7a6a00") } else { rgb("#b42318") }
 #let verdict(v) = text(fill: verdict-colour(v), weight: "bold", v)
