@@ -9,17 +9,26 @@ import pytest
 
 from audit_helpers import metrics_table, run_configs
 from conftest import PAPER_DIR
+from dascs_repro.audit.claims.conditions import run_conditions, settling_rules
+from dascs_repro.audit.claims.evaluation import evaluate_claims
 from dascs_repro.audit.paper_data import load_paper
 from dascs_repro.audit.figure_descriptions import OUR_PLOTS, describe_figures, our_quantity
 from dascs_repro.audit.runner import run_audit
 from dascs_repro.outputs.figure_names import FIGURE_STEMS, PER_CONTROLLER_FIGURES
 
 
+PAPER = load_paper(PAPER_DIR)
+
+
 def run(config, smrac_level: float, dascs_level: float = 1.0, **dascs) -> list[dict]:
-    runs = {"paper": {"DASCS": metrics_table(dascs_level, True, 0.4, **dascs),
-                      "SMRAC": metrics_table(smrac_level, False)}}
-    return run_audit(PAPER_DIR, runs, {"paper": run_configs(config)},
-                     config["metrics"])["figure_descriptions"]
+    """The figure descriptions of a synthetic paper run (the claims' verdicts as
+    run_audit gives them, without the paper's own checks)."""
+    metrics = {"DASCS": metrics_table(dascs_level, True, 0.4, **dascs),
+               "SMRAC": metrics_table(smrac_level, False)}
+    conditions = {"paper": run_conditions(PAPER, run_configs(config))}
+    claims, _ = evaluate_claims(PAPER, {"paper": metrics}, conditions,
+                                settling_rules(config["metrics"]))
+    return describe_figures(PAPER, claims, metrics, "paper")
 
 
 def statement(figures: list[dict], number: int, start: str) -> dict:
@@ -103,11 +112,9 @@ def test_a_statement_without_a_measure_says_why(config):
                               "detail": "a property of the image only"}
 
 
-def test_an_unknown_claim_is_refused(config):
-
-    paper = load_paper(PAPER_DIR)
+def test_an_unknown_claim_is_refused():
     unchecked = [{**u, "claims": ["no-such-claim"]} if "claims" in u else u
-                 for u in paper.figures["unchecked"]]
-    paper = dataclasses.replace(paper, figures={**paper.figures, "unchecked": unchecked})
+                 for u in PAPER.figures["unchecked"]]
+    paper = dataclasses.replace(PAPER, figures={**PAPER.figures, "unchecked": unchecked})
     with pytest.raises(ValueError, match="no-such-claim"):
         describe_figures(paper, [], None, "paper")
