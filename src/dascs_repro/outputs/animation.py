@@ -31,7 +31,8 @@ from dascs_repro.model.geometry import Geometry, geometry_from_config, rotation_
 from dascs_repro.outputs import plotstyle
 from dascs_repro.run.series import POSE_NAMES, read_series
 
-__all__ = ["ANIMATION_STEM", "STILL_STEM", "FRAME_RATE", "GIF_COLORS", "shown_pose",
+__all__ = ["ANIMATION_STEM", "STILL_STEM", "FRAME_RATE", "GIF_COLORS", "error_magnification",
+           "shown_pose",
            "platform_points", "frame_indices", "still_time", "palette_frames",
            "PlatformAnimation", "write_animation", "write_still", "render_animation"]
 
@@ -64,9 +65,18 @@ _DESIRED_PLATFORM_STYLE = {"color": "black", "linestyle": (0, (3, 2)), "linewidt
                            "zorder": 6}
 _CENTRE_STYLE = {"marker": "o", "markersize": 3, "color": "black", "linestyle": "none",
                  "zorder": 7}
+#: The view's name in its corner, on white: the legs drawn there do not cross it.
+_VIEW_LABEL_BOX = {"facecolor": "white", "edgecolor": "none", "pad": 1.5, "alpha": 0.85}
 #: Views: (title, index of the horizontal and of the vertical world axis).
 _VIEWS = (("seen from above", 0, 1), ("seen from the side", 0, 2))
 _AXIS_NAMES = "XYZ"
+
+
+def error_magnification(config: Mapping) -> float:
+    """m of the config: ``animation.error_magnification``, when absent the schema's
+    ``default:`` (config/schema.yaml; tests/config/test_schema_defaults.py keeps the two
+    equal), read here only."""
+    return config.get("animation", {}).get("error_magnification", 50)
 
 
 def shown_pose(pose: np.ndarray, desired: np.ndarray, magnification: float) -> np.ndarray:
@@ -232,7 +242,8 @@ class PlatformAnimation:
                     "centre": ax.plot([], [], **_CENTRE_STYLE)[0],
                     "payload": ax.plot([], [], **_PAYLOAD_STYLE)[0],
                 })
-                ax.text(0.02, 0.03, view, transform=ax.transAxes, fontsize="small")
+                ax.text(0.02, 0.03, view, transform=ax.transAxes, fontsize="small",
+                        bbox=_VIEW_LABEL_BOX, zorder=8)
                 if row == 0:
                     self.titles[name] = ax.set_title(name, color=colors[name],
                                                      fontweight="bold")

@@ -5,7 +5,8 @@ Nothing here is typed by hand: Table 2 from ``results/tables/table2_{scenario}.c
 the paper's claims and their verdicts with their conditions, and the fair comparison's
 verdicts, from ``results/audit/paper_audit_claims.json``; the paper's inconsistencies
 from ``results/audit/paper_audit.json``; the paper's figure captions and the sentences
-that describe them from ``config/paper/figures.yaml``; the calibration from its committed
+that describe them, each beside what our figure shows in the headline run, from the
+claims file's ``figure_descriptions`` (:mod:`dascs_repro.audit.figure_descriptions`); the calibration from its committed
 records (``docs/calibration_record.json``, ``docs/calibration_drives_record.json``); the
 title, authors and the original's reference from ``metadata.yaml``. Numbers are written
 as the strings the article prints (:func:`number`), so a test can look them up in the
@@ -32,7 +33,8 @@ from dascs_repro.audit.records import KINDS, SEVERITIES, VERDICTS, format_value
 from dascs_repro.outputs.table2 import STATISTICS
 from dascs_repro.text import significant
 
-__all__ = ["HEADLINE", "REPRODUCED", "NOT_REPRODUCED", "TITLE_RULE", "number", "claim_tally",
+__all__ = ["HEADLINE", "REPRODUCED", "NOT_REPRODUCED", "TITLE_RULE", "readable", "number",
+           "claim_tally",
            "title_prefix", "gather_article_data", "write_article_data"]
 
 #: The scenario that reproduces Section 4.2 (docs/data-contracts.md): the article's
@@ -49,6 +51,13 @@ TITLE_RULE = ("A claim of the paper holds when every verdict on it in the headli
 #: Markdown rendering, dascs_repro.outputs.table2.DIGITS).
 DIGITS = 3
 _FIGURE_NUMBER = re.compile(r"^fig(\d+)_")
+#: The transcription's LaTeX as the article prints it (Typst would show it raw): the
+#: commands it uses, by their symbols; other commands lose their backslash.
+_LATEX = {"dots": "…", "geq": "≥", "leq": "≤", "infty": "∞", "rightarrow": "→",
+          "varepsilon": "ε", "theta": "θ", "lambda": "λ", "Lambda": "Λ", "alpha": "α",
+          "beta": "β", "gamma": "γ", "Delta": "Δ", "varphi": "φ"}
+_LATEX_COMMAND = re.compile(r"\\(mathbb|mathbf|text)\{([^}]*)\}|\\([A-Za-z]+)")
+_BRACED_INDEX = re.compile(r"_\{([^}]*)\}")
 _HOLDS, _UNTESTABLE = VERDICTS[0], VERDICTS[2]
 _UNSTATED = "unstated_parameter"     # the kind of KINDS for a value the paper omits
 #: Where an unstated value's finding names the value this reproduction chose.
@@ -61,6 +70,21 @@ COMPARISON_CAVEAT = ("The delay margins here are those of a first-order lag on t
 #: How Table 2 reads the synchronization errors (docs/data-contracts.md, Metrics).
 EPS_UNIT_NOTE = ("1e-3 for the synchronization errors: 1000·ε, the only reading under "
                  "which the paper's 'mm' for ε is numerically meaningful; the audit flags it")
+
+
+def readable(text: str) -> str:
+    """A quotation of the transcription with its inline LaTeX as text: ``$`` dropped,
+    ``\\geq`` as ≥ (:data:`_LATEX`), ``\\mathbb{R}`` as ℝ, ``\\text{deg}`` as deg,
+    ``q_{ei}`` as q_ei, ``_{i-1}`` as _(i-1). The words are the paper's; only the markup
+    goes."""
+    def command(match: re.Match) -> str:
+        if match.group(1):
+            return "ℝ" if (match.group(1), match.group(2)) == ("mathbb", "R") else match.group(2)
+        return _LATEX.get(match.group(3), match.group(3))
+    text = _LATEX_COMMAND.sub(command, text.replace("$", ""))
+    text = _BRACED_INDEX.sub(lambda m: "_" + (m.group(1) if m.group(1).isalnum()
+                                              else f"({m.group(1)})"), text)
+    return re.sub(r" {2,}", " ", text)
 
 
 def number(value) -> str:
@@ -95,8 +119,7 @@ def title_prefix(claims: list[Mapping], scenario: str) -> str:
 
 def gather_article_data(*, scenario: str, table2: str | os.PathLike,
                         claims_json: str | os.PathLike, audit_json: str | os.PathLike,
-                        figures: list[str | os.PathLike], figures_yaml: str | os.PathLike,
-                        metadata_yaml: str | os.PathLike,
+                        figures: list[str | os.PathLike], metadata_yaml: str | os.PathLike,
                         calibrations: Mapping[str, str | os.PathLike],
                         compared_with_paper: bool, animation: Mapping | None = None,
                         root: str | os.PathLike = ".") -> dict:
@@ -111,9 +134,9 @@ def gather_article_data(*, scenario: str, table2: str | os.PathLike,
     claims_json, audit_json : path
         ``results/audit/paper_audit_claims.json`` and ``paper_audit.json``.
     figures : list of path
-        Our figures of the scenario (``paper_figures/{scenario}/fig*.png``), in order.
-    figures_yaml : path
-        ``config/paper/figures.yaml``: the paper's captions and descriptions.
+        Our figures of the scenario (``paper_figures/{scenario}/fig*.png``), in order; a
+        figure the paper describes but not given here is set beside its words without
+        its image.
     metadata_yaml : path
         ReScience's ``metadata.yaml``: title, authors, keywords, code, the original.
     calibrations : mapping of str to path
@@ -153,7 +176,7 @@ def gather_article_data(*, scenario: str, table2: str | os.PathLike,
         # every cell a string: the paper's values as printed (3.0340, not 3.034)
         "table2": _table2(pd.read_csv(table2, dtype=str, keep_default_na=False)),
         "eps_unit_note": EPS_UNIT_NOTE,
-        "figures": _figures(figures, Path(figures_yaml), claims.get("unchecked", {}), root),
+        "figures": _figures(figures, claims.get("figure_descriptions", []), root),
         "animation": None if animation is None else _animation(animation, root),
         "audit": _audit(findings, len(claims.get("passed_checks", []))),
         "claims": [_claim(c) for c in claims["claims"]],
@@ -230,25 +253,29 @@ def _table2(table: pd.DataFrame) -> dict:
     return {"controllers": shown, "statistics": list(STATISTICS), "rows": rows}
 
 
-def _figures(paths: list, figures_yaml: Path, unchecked: Mapping, root) -> list[dict]:
-    """Each of our figures beside the paper's caption and the sentences that say what
-    the paper's figure shows (quoted verbatim from the transcription)."""
-    paper = yaml.safe_load(figures_yaml.read_text(encoding="utf-8"))
-    captions = {f["number"]: f for f in paper["figures"]}
-    statements = paper.get("table2_statements", []) + unchecked.get("statements", [])
-    out = []
+def _figures(paths: list, descriptions: list[Mapping], root) -> list[dict]:
+    """Each figure the audit describes (``figure_descriptions``): the paper's caption,
+    every sentence about it (quoted verbatim) with the quantities it names against ours
+    and the behaviour it states as our run shows it, and our figure's path (None when
+    ``paths`` lacks it)."""
+    described = {d["number"]: d for d in descriptions}
+    found = {}
     for path in paths:
         path = Path(path)
         match = _FIGURE_NUMBER.match(path.name)
-        if not match or int(match.group(1)) not in captions:
+        if not match or int(match.group(1)) not in described:
             raise ValueError(f"{path}: not one of the paper's figures (fig<number>_*.png)")
-        n = int(match.group(1))
-        quotes = [d["quote"] for d in captions[n]["descriptions"]]
-        quotes += [s["quote"] for s in statements if n in s["figures"]]
-        out.append({"number": str(n), "caption": captions[n]["caption"],
-                    "quotes": list(dict.fromkeys(quotes)),
-                    "path": _from_root(path, root)})
-    return out
+        found[int(match.group(1))] = _from_root(path, root)
+    return [{"number": str(n), "caption": d["caption"], "plots": readable(d["plots"]),
+             "path": found.get(n),
+             "statements": [{"quote": readable(s["quote"]), "quantity": s["quantity_verdict"],
+                             **({"test": s["behaviour"]["test"],
+                                 "verdict": s["behaviour"]["verdict"],
+                                 "detail": readable(s["behaviour"]["detail"])}
+                                if s["behaviour"] else
+                                {"test": "–", "verdict": "–", "detail": ""})}
+                            for s in d["statements"]]}
+            for n, d in described.items()]
 
 
 def _animation(animation: Mapping, root) -> dict:
@@ -274,7 +301,7 @@ def _audit(findings: list[Mapping], passed: int) -> dict:
         "by_severity": {s: str(sum(counts[s, k] for k in KINDS)) for s in SEVERITIES},
         "by_kind": [{"kind": k, **{s: str(counts[s, k]) for s in SEVERITIES}} for k in KINDS],
         "major": [{"id": f["id"], "kind": f["kind"], "location": f["location"],
-                   "detail": _first_sentence(f["detail"])}
+                   "detail": readable(_first_sentence(f["detail"]))}
                   for f in findings if f["severity"] == "major"],
         "unstated": [{"id": f["id"], "severity": f["severity"], "missing": f["expected_value"],
                       "choice": _first_sentence(f["detail"][f["detail"].find(_CHOICE):])
@@ -292,7 +319,8 @@ def _claim(claim: Mapping) -> dict:
     """A claim of the paper, its verdict on the paper's own Table 2 and each verdict in
     our runs with the ratio rows it read."""
     return {
-        "id": claim["id"], "statement": claim["statement"], "location": claim["location"],
+        "id": claim["id"], "statement": claim["statement"],
+        "location": readable(claim["location"]),
         "paper_verdict": claim["paper_verdict"],
         "verdicts": [{"scenario": v["scenario"], "rule": v["settling_rule"] or "–",
                       "verdict": v["verdict"], "detail": v["detail"],
@@ -313,7 +341,7 @@ def _not_reproduced(claims: Mapping, scenario: str) -> dict:
             failing.append({"id": claim["id"], "statement": claim["statement"],
                             "why": "; ".join(f"{v['settling_rule'] or 'verdict'}: "
                                              f"{v['verdict']}" for v in verdicts)})
-    unchecked = [{"quote": s["quote"], "why": s["why"]}
+    unchecked = [{"quote": readable(s["quote"]), "why": readable(s["why"])}
                  for s in claims.get("unchecked", {}).get("statements", [])]
     return {"claims": failing, "unchecked": unchecked}
 
