@@ -488,10 +488,53 @@ properties:
     description: "optional: the fair comparison of `dascs-repro compare` (dascs_repro.search.comparison)"
     type: object
     additionalProperties: false
-    required: [seed, samples, matched_delay_margins, matched_gain_margins, skip_members, families]
+    required: [seed, matched_delay_margins, matched_gain_margins, skip_members, families]
     properties:
       seed: {type: integer, minimum: 0, description: "seed of the Latin-hypercube samples (family k: seed + k)"}
-      samples: {type: integer, minimum: 1, maximum: 1000, description: "candidates per family besides the config's own point"}
+      samples: {type: integer, minimum: 1, maximum: 1000, description: "candidates per family besides the config's own point (exactly one of samples and effort)"}
+      effort:
+        description: "equal effort (issue 37; dascs_repro.search.effort, search.equal_effort): the budget rule of the samples and of a multistart refinement of every family at every level and objective; replaces samples, samples_by_family, refine and points by hand"
+        type: object
+        additionalProperties: false
+        required: [rule, samples, evaluations, starts, best_starts, seed, levels, objectives, first_step, last_step, min_gain, max_moves, check_batch]
+        properties:
+          rule: {enum: [per_parameter, equal], description: "per_parameter: samples and evaluations times the family's number of searched parameters; equal: the same for every family"}
+          samples: {type: integer, minimum: 1, maximum: 1000, description: "Latin-hypercube samples (per parameter under per_parameter)"}
+          evaluations: {type: integer, minimum: 1, maximum: 100000, description: "points measured (one nominal run each) per family, level and objective (per parameter under per_parameter)"}
+          starts: {type: integer, minimum: 3, maximum: 100, description: "searches owed a share of the budget per family, level and objective (issue 37: at least three)"}
+          best_starts: {type: integer, minimum: 0, maximum: 100, description: "the first starts: the family's best coarse candidates at the level; then the others in a seeded random order, then seeded random points"}
+          seed: {type: integer, minimum: 0, description: "seed of the random starts"}
+          levels:
+            description: "[delay margin (s), gain margin (>= 1)] pairs at which every family is refined"
+            type: array
+            minItems: 1
+            items:
+              type: array
+              minItems: 2
+              maxItems: 2
+              prefixItems: [{$ref: "#/$defs/positive"}, {type: number, minimum: 1}]
+          objectives:
+            description: "the measures each level is refined for (table columns)"
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items: {enum: [ate_mm, mte_mm]}
+          first_step: {type: number, exclusiveMinimum: 1, description: "the first factor of the moves"}
+          last_step: {type: number, exclusiveMinimum: 1, description: "a search ends when the factor falls below this"}
+          min_gain: {type: number, minimum: 0, exclusiveMaximum: 1, description: "the fraction of the measure a move must save"}
+          max_moves: {type: integer, minimum: 1, maximum: 1000, description: "moves taken at most per search"}
+          check_batch: {type: integer, minimum: 1, maximum: 64, description: "moves checked at once"}
+      variants:
+        description: "a family that is a controller with fixed config values (e.g. DASCS with beta = 0, an ablation): name -> {controller, fixed, note}"
+        type: object
+        additionalProperties:
+          type: object
+          additionalProperties: false
+          required: [controller, fixed, note]
+          properties:
+            controller: {type: string, description: "the controller of `controllers` its candidates run"}
+            fixed: {type: object, minProperties: 1, description: "dotted config keys and the values every candidate of the variant has"}
+            note: {type: string, description: "what the variant asks"}
       matched_delay_margins:
         description: "s, the delay margins at which the families' best ATEs are set side by side"
         type: array

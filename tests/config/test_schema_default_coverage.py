@@ -25,7 +25,9 @@ NO_DEFAULT = {
         "studies.*.fixed", "comparison.samples_by_family"],
     "absent: the feature is off (its command or rule refuses to run, naming the key)": [
         "tuning", "margins", "comparison", "studies", "monte_carlo", "comparison.baseline_pick",
-        "comparison.refine", "comparison.verdicts", "comparison.by_hand"],
+        "comparison.refine", "comparison.verdicts", "comparison.by_hand", "comparison.variants"],
+    "one of the comparison's protocols: exactly one of samples and effort is given": [
+        "comparison.samples", "comparison.effort"],
     "one of a study's axis kinds: exactly one is given": [
         "studies.*.values", "studies.*.grid", "studies.*.random", "studies.*.random.log"],
 }

@@ -3,49 +3,51 @@
 candidate of the family beats in both ATE and delay margin (a Pareto front), and each
 family's least ATE among robust candidates with at least a given delay margin and gain
 margin (a gain margin of 1 asks nothing: every robust candidate survives its nominal
-drive)."""
+drive). Each takes another measure too (``measure``: MTE, issue 37 item 4)."""
 
 from __future__ import annotations
 
 import pandas as pd
 
-__all__ = ["PAR_BAND", "VERDICT_MEASURES", "front", "matched", "best_candidate", "best_at",
-           "verdicts", "equal_margin_pick"]
+__all__ = ["PAR_BAND", "VERDICT_MEASURES", "front", "with_margins", "matched",
+           "best_candidate", "best_at", "verdicts", "equal_margin_pick"]
 
 
-def front(table: pd.DataFrame) -> pd.Series:
+def front(table: pd.DataFrame, measure: str = "ate_mm") -> pd.Series:
     """Per controller, the robust candidates with a delay margin that no other such
-    candidate beats in both ATE (lower) and delay margin (higher, or equal with a lower
-    ATE)."""
+    candidate beats in both ``measure`` (lower; default ATE) and delay margin (higher, or
+    equal with a lower ``measure``)."""
     on = pd.Series(False, index=table.index)
     ok = table[table["robust"] & table["delay_margin_s"].notna()]
     for _, family in ok.groupby("controller"):
         for i, row in family.iterrows():
             others = family.drop(index=i)
-            beaten = ((others["ate_mm"] <= row["ate_mm"])
+            beaten = ((others[measure] <= row[measure])
                       & (others["delay_margin_s"] >= row["delay_margin_s"])
-                      & ((others["ate_mm"] < row["ate_mm"])
+                      & ((others[measure] < row[measure])
                          | (others["delay_margin_s"] > row["delay_margin_s"]))).any()
             on[i] = not beaten
     return on
 
 
-def _with_margins(table: pd.DataFrame, delay_margin: float, gain_margin: float) -> pd.DataFrame:
+def with_margins(table: pd.DataFrame, delay_margin: float, gain_margin: float) -> pd.DataFrame:
     """The robust candidates with at least both margins."""
     return table[table["robust"] & (table["delay_margin_s"] >= delay_margin)
                  & (table["gain_margin"] >= gain_margin)]
 
 
-def matched(table: pd.DataFrame, delay_margins, gain_margin: float = 1.0) -> pd.DataFrame:
-    """Each controller's least ATE (and that candidate's MTE, and its index) among robust
-    candidates whose delay margin is at least each of ``delay_margins`` (s) and whose
-    gain margin is at least ``gain_margin``; NaN where none has it."""
+def matched(table: pd.DataFrame, delay_margins, gain_margin: float = 1.0,
+            measure: str = "ate_mm") -> pd.DataFrame:
+    """Each controller's least ``measure`` (default ATE) among robust candidates whose
+    delay margin is at least each of ``delay_margins`` (s) and whose gain margin is at
+    least ``gain_margin``, with that candidate's ATE, MTE and index; NaN where none has
+    it."""
     rows = []
     for controller, family in table[table["robust"]].groupby("controller", sort=False):
         row = {"controller": controller, "gain_margin_at_least": gain_margin}
         for d in delay_margins:
-            ok = _with_margins(family, d, gain_margin)
-            best = ok.loc[ok["ate_mm"].idxmin()] if len(ok) else None
+            ok = with_margins(family, d, gain_margin)
+            best = ok.loc[ok[measure].idxmin()] if len(ok) else None
             row[f"ate_mm@{d * 1e3:g}ms"] = None if best is None else best["ate_mm"]
             row[f"mte_mm@{d * 1e3:g}ms"] = None if best is None else best["mte_mm"]
             row[f"candidate@{d * 1e3:g}ms"] = None if best is None else int(best["candidate"])
@@ -67,7 +69,7 @@ def best_candidate(table: pd.DataFrame, families, column: str, delay_margin: flo
     """The row of least ``column`` among the robust candidates of ``families`` with a delay
     margin of at least ``delay_margin`` (s) and a gain margin of at least ``gain_margin``;
     None if none has them."""
-    ok = _with_margins(table[table["controller"].isin(list(families))], delay_margin,
+    ok = with_margins(table[table["controller"].isin(list(families))], delay_margin,
                        gain_margin)
     return ok.loc[ok[column].idxmin()] if len(ok) else None
 

@@ -19,6 +19,14 @@ checkpointed, with a progress line):
    (:mod:`dascs_repro.search.refinement`); each refined point is a candidate (source
    "refined") measured as the others, 5. the front check.
 
+With ``comparison.effort`` (issue 37) instead of ``samples``, ``samples_by_family``,
+``by_hand`` and ``refine``: every family's samples come from the budget rule of
+:mod:`dascs_repro.search.effort`, no point is by hand, phase 4 is the multistart of
+:mod:`dascs_repro.search.equal_effort` at every level and objective, and the table has
+the MTE front (``on_front_mte``) and the nominal run's effort (``effort_hf_n``) beside.
+A family may be a variant of a controller (``comparison.variants``: its controller and
+fixed config values, e.g. DASCS with beta = 0 as an ablation).
+
 The fronts and the matched-margin table are :mod:`dascs_repro.analysis.fronts`.
 """
 
@@ -37,6 +45,9 @@ from dascs_repro.analysis.fronts import best_candidate, front
 from dascs_repro.config.overrides import apply_overrides
 from dascs_repro.config.resolve import controller_names, run_config
 from dascs_repro.errors import ConfigError
+from dascs_repro.run.effort import high_frequency
+from dascs_repro.search.effort import budgets, check_effort
+from dascs_repro.search.equal_effort import refine_with_effort
 from dascs_repro.search.executors import open_executor
 from dascs_repro.search.harness import Checkpoint, Progress, Search
 from dascs_repro.search.objective import judged_run, member_scenarios, run_member
@@ -44,13 +55,16 @@ from dascs_repro.search.refinement import pattern_search
 from dascs_repro.search.stability_margins import (MARGINS, bisect_margins, margin_settings,
                                                   survives)
 
-__all__ = ["COLUMNS", "Candidate", "check_comparison", "candidates", "candidate_config",
-           "nominal_and_robust", "compare"]
+__all__ = ["COLUMNS", "EFFORT_COLUMNS", "Candidate", "check_comparison", "candidates",
+           "runs_as", "candidate_config", "nominal_and_robust", "compare"]
 
 #: The columns of comparison_front.csv (docs/data-contracts.md).
 COLUMNS = ["controller", "candidate", "overrides", "robust", "ate_mm", "mte_mm",
            "delay_margin_s", "gain_margin", "on_front", "ate_after_mm", "mte_after_mm",
            "source", "failure"]
+#: ... and under ``comparison.effort``: the MTE front and the nominal run's effort (the
+#: largest leg's RMS force above ``metrics.effort_cutoff_hz``, N; issue 23's effort).
+EFFORT_COLUMNS = COLUMNS + ["on_front_mte", "effort_hf_n"]
 #: The front check: each front candidate rerun at these factors on its delay margin
 #: should survive (below 1) and fail (above 1), if the margin is an edge and not a gap.
 FRONT_CHECK_FACTORS = (0.8, 1.25)
@@ -85,11 +99,28 @@ def check_comparison(config: dict) -> None:
                               "shows one)")
     spec = config["comparison"]
     known = controller_names(config)
+    if ("effort" in spec) == ("samples" in spec):
+        raise ConfigError("config key `comparison`: give exactly one of `samples` (the "
+                          "samples and refinement of issue 24) and `effort` (equal effort, "
+                          "issue 37)")
+    if "effort" in spec:
+        check_effort(spec)
+    for name, variant in spec.get("variants", {}).items():
+        where = f"comparison.variants.{name}"
+        if name in known:
+            raise ConfigError(f"config key `{where}`: {name!r} is a controller of "
+                              "`controllers`; a variant needs a name of its own")
+        if variant["controller"] not in known:
+            raise ConfigError(f"config key `{where}.controller`: {variant['controller']!r} "
+                              f"is not a controller of `controllers` (known: "
+                              f"{', '.join(known)})")
+        apply_overrides(config, variant["fixed"], f"{where}.fixed")
     for controller, params in spec["families"].items():
         where = f"comparison.families.{controller}"
-        if controller not in known:
+        if controller not in known and controller not in spec.get("variants", {}):
             raise ConfigError(f"config key `{where}`: {controller!r} is not a controller of "
-                              f"`controllers` (known: {', '.join(known)})")
+                              f"`controllers` (known: {', '.join(known)}) nor of "
+                              "`comparison.variants`")
         for name, param in params.items():
             low, high = param["range"]
             if not low < high:
@@ -134,16 +165,18 @@ def _check_key(config: dict, key: str, where: str) -> None:
 def candidates(config: dict) -> list[Candidate]:
     """Every :class:`Candidate` of the comparison: per family, index 0
     is the config's own point (no override, source "config"), then
-    ``comparison.samples`` (or the family's ``samples_by_family``) Latin-hypercube points
-    on the log ranges (seeded by
+    ``comparison.samples`` (or the family's ``samples_by_family``, or its budget's under
+    ``comparison.effort``) Latin-hypercube points on the log ranges (seeded by
     ``comparison.seed`` and the family's order; "sample"), then the family's points of
     ``comparison.by_hand`` ("by hand": e.g. a PID tuned by hand, measured the same way)."""
     spec = config["comparison"]
+    allotted = budgets(spec) if "effort" in spec else {}
     found = []
     for k, (controller, params) in enumerate(spec["families"].items()):
         found.append(Candidate(controller, 0, {}, "config"))
         names = list(params)
-        n = spec.get("samples_by_family", {}).get(controller, spec["samples"])
+        n = (allotted[controller].samples if allotted else
+             spec.get("samples_by_family", {}).get(controller, spec["samples"]))
         unit = qmc.LatinHypercube(d=len(names), seed=spec["seed"] + k).random(n)
         for i, row in enumerate(unit, start=1):
             overrides = {}
@@ -172,6 +205,19 @@ def candidate_config(config: dict, overrides: dict) -> dict:
     return apply_overrides(lean, overrides, "comparison.candidate")
 
 
+def runs_as(spec: dict, family: str) -> tuple[str, dict]:
+    """The controller a family's candidates run and the config values its variant fixes
+    (``comparison.variants``; a family that is a controller: itself, none)."""
+    variant = spec.get("variants", {}).get(family)
+    return (family, {}) if variant is None else (variant["controller"], variant["fixed"])
+
+
+def _candidate_run(config: dict, family: str, overrides: dict) -> tuple[dict, str]:
+    """The config and controller of a candidate of ``family`` with ``overrides``."""
+    controller, fixed = runs_as(config["comparison"], family)
+    return candidate_config(config, {**fixed, **overrides}), controller
+
+
 def nominal_and_robust(args) -> dict:
     """Phase 1 of one candidate: its errors on the nominal scenario and its verdict on
     the rest of the robustness set but the members ``skipped`` (stopping at the first
@@ -186,7 +232,8 @@ def nominal_and_robust(args) -> dict:
     after = run.series["t"].to_numpy() >= (rc["payload"] or {}).get("time", math.inf)
     errors = {"ate_mm": float(qe.mean(axis=0).mean()), "mte_mm": float(qe.max()),
               "ate_after_mm": float(qe[after].mean(axis=0).mean()) if after.any() else None,
-              "mte_after_mm": float(qe[after].max()) if after.any() else None}
+              "mte_after_mm": float(qe[after].max()) if after.any() else None,
+              "effort_hf_n": _effort_n(run.series, config["metrics"]["effort_cutoff_hz"])}
     failure = f"nominal: {run.failure}" if run.failure else ""
     for name, scenario in member_scenarios(config).items():
         if failure:
@@ -197,12 +244,23 @@ def nominal_and_robust(args) -> dict:
     return {**errors, "robust": not failure, "failure": failure}
 
 
+def _effort_n(series: pd.DataFrame, cutoff_hz: float) -> float:
+    """The largest leg's RMS of the force above ``cutoff_hz`` over the run, N."""
+    t = series["t"].to_numpy()
+    force = series[[f"force{i}" for i in range(1, 7)]].to_numpy()
+    return float(np.sqrt(np.mean(high_frequency(force, t[1] - t[0], cutoff_hz) ** 2,
+                                 axis=0)).max())
+
+
 def compare(config: dict, workers: int = 2, executor: str = "local", checkpoint=None,
             stream=sys.stderr) -> tuple[pd.DataFrame, dict]:
-    """Every candidate measured; the table of :data:`COLUMNS` and the record (settings and
-    every margin bisection's runs)."""
+    """Every candidate measured; the table of :data:`COLUMNS` (:data:`EFFORT_COLUMNS`
+    under ``comparison.effort``) and the record (settings, every margin bisection's runs,
+    the front check, phase 4's searches and, under ``effort``, each family's budget and
+    what it used)."""
+    spec = config["comparison"]
     found = candidates(config)
-    configs = {c.label: candidate_config(config, c.overrides) for c in found}
+    runs = {c.label: _candidate_run(config, c.controller, c.overrides) for c in found}
     progress = Progress(stream)
     rows = []
     with open_executor(executor, workers) as pool:
@@ -215,11 +273,10 @@ def compare(config: dict, workers: int = 2, executor: str = "local", checkpoint=
                      f"{len(robust)} robust" + (f", least ATE {min(robust):.4g} mm"
                                                 if robust else ""))
 
-        skipped = tuple(config["comparison"]["skip_members"])
-        search.map(nominal_and_robust, [(configs[c.label], c.controller, skipped)
-                                        for c in found], on_result=show)
-        robust = {c.label: (configs[c.label], c.controller)
-                  for c, r in zip(found, rows) if r["robust"]}
+        skipped = tuple(spec["skip_members"])
+        search.map(nominal_and_robust, [(*runs[c.label], skipped) for c in found],
+                   on_result=show)
+        robust = {c.label: runs[c.label] for c, r in zip(found, rows) if r["robust"]}
         margins = {label: {} for label in robust}
 
         def measure(subjects):
@@ -230,23 +287,74 @@ def compare(config: dict, workers: int = 2, executor: str = "local", checkpoint=
                     margins.setdefault(label, {})[margin] = result[margin]
 
         measure(robust)
-        refined, refinement = _refine(config, _table(found, rows, margins), search,
-                                      progress)
+        coarse = _table(found, rows, margins)
+        if "effort" in spec:
+            refined, refinement = _refine_with_effort(config, coarse, search, progress)
+        else:
+            refined, refinement = _refine(config, coarse, search, progress)
         new = [c.label for c in refined]
-        configs.update({c.label: candidate_config(config, c.overrides) for c in refined})
+        runs.update({c.label: _candidate_run(config, c.controller, c.overrides)
+                     for c in refined})
         found = found + refined
-        rows += search.map(nominal_and_robust, [(configs[c.label], c.controller, skipped)
-                                                for c in refined])
-        measure({c.label: (configs[c.label], c.controller) for c, r in zip(found, rows)
+        rows += search.map(nominal_and_robust, [(*runs[c.label], skipped) for c in refined])
+        measure({c.label: runs[c.label] for c, r in zip(found, rows)
                  if c.label in new and r["robust"]})
         checked = _front_check(_table(found, rows, margins), [c.label for c in found],
-                               configs, search, progress)
+                               runs, search, progress)
     table = _table(found, rows, margins)
-    record = {"settings": {"comparison": config["comparison"],
+    record = {"settings": {"comparison": spec,
                            "margins": margin_settings(config["margins"], ("delay", "gain")),
                            "robustness": config["tuning"]["robustness"]},
               "margins": margins, "front_check": checked, "refinement": refinement}
-    return table[COLUMNS], record
+    if "effort" not in spec:
+        return table[COLUMNS], record
+    table["on_front_mte"] = front(table, "mte_mm")
+    record["effort"] = _effort_used(spec, found, refinement)
+    return table[EFFORT_COLUMNS], record
+
+
+def _refine_with_effort(config: dict, table: pd.DataFrame, search: Search,
+                        progress: Progress) -> tuple[list[Candidate], list]:
+    """Phase 4 under ``comparison.effort``
+    (:func:`~dascs_repro.search.equal_effort.refine_with_effort`): each multistart's best
+    end a candidate (source "refined") unless the table or an earlier end has its point;
+    each record entry names its end (``result``)."""
+    def probe(family, delay, gain, measure, step):
+        return _Refinement(config, search, family, delay, gain, progress, step, measure)
+
+    ends, record = refine_with_effort(config["comparison"], table, probe, progress)
+    next_index = table.groupby("controller")["candidate"].max().to_dict()
+    known = {(c, o): f"{c}/{i}" for c, i, o in zip(table["controller"], table["candidate"],
+                                                   table["overrides"])}
+    found = []
+    for family, overrides in ends:
+        key = (family, json.dumps(overrides, sort_keys=True))
+        if key not in known:
+            next_index[family] += 1
+            found.append(Candidate(family, next_index[family], overrides, "refined"))
+            known[key] = found[-1].label
+    for entry in record:
+        if "best_overrides" in entry:
+            entry["result"] = known[(entry["family"], entry.pop("best_overrides"))]
+    return found, record
+
+
+def _effort_used(spec: dict, found: list[Candidate], refinement: list) -> dict:
+    """Per family: its budget by the rule of ``comparison.effort``, the samples it got,
+    the points each multistart measured and checked, and its refined candidates."""
+    used = {}
+    for family, budget in budgets(spec).items():
+        searches = [e for e in refinement if e["family"] == family]
+        used[family] = {
+            "parameters": budget.parameters, "samples_budget": budget.samples,
+            "samples": sum(c.source == "sample" for c in found if c.controller == family),
+            "by_hand": sum(c.source == "by hand" for c in found if c.controller == family),
+            "evaluations_budget": budget.evaluations,
+            "evaluations": {f"{e['delay_margin_s'] * 1e3:g} ms, {e['gain_margin']:g}, "
+                            f"{e['objective']}": e["used"] for e in searches},
+            "checks": sum(e["checks"] for e in searches),
+            "starts": min((len(e["searches"]) for e in searches), default=0)}
+    return {"rule": spec["effort"]["rule"], "families": used}
 
 
 def _refine(config: dict, table: pd.DataFrame, search: Search,
@@ -290,49 +398,56 @@ class _Refinement:
     """One search of phase 4: ``family``'s best candidate at the level (``delay`` s,
     ``gain``) refined, its two measurements through ``search`` (parallel, checkpointed).
 
-    A move's ATE is its nominal run (the rest of the robustness set skipped); a move holds
-    if it passes the robustness set (but ``comparison.skip_members``) and survives both
-    margins of the level. ``step`` is (this search's number, the number of searches), for
-    the progress line.
+    A move's ``measure`` (ATE, or MTE) is from its nominal run (the rest of the robustness
+    set skipped); a move holds if it passes the robustness set (but
+    ``comparison.skip_members``) and survives both margins of the level. ``step`` is
+    (this search's number, the number of searches), for the progress line.
     """
 
     def __init__(self, config: dict, search: Search, family: str, delay: float, gain: float,
-                 progress: Progress, step: tuple[int, int]):
+                 progress: Progress, step: tuple[int, int], measure: str = "ate_mm"):
         self.config, self.search, self.family = config, search, family
-        self.delay, self.gain = delay, gain
+        self.controller, self.fixed = runs_as(config["comparison"], family)
+        self.delay, self.gain, self.measure = delay, gain, measure
         self.params = config["comparison"]["families"][family]
+        self.ranges = {name: tuple(p["range"]) for name, p in self.params.items()}
         self.progress, self.step = progress, step
         self.level = f"{family} at delay margin >= {delay * 1e3:g} ms, gain margin >= {gain:g}"
 
     def run(self, start: pd.Series, spec: dict) -> dict:
         """:func:`~dascs_repro.search.refinement.pattern_search` from the table row
-        ``start`` (its overrides, the config's values for the parameters it leaves)."""
-        given = json.loads(start["overrides"])
-        point = {name: given.get(p["keys"][0], _value(self.config, p["keys"][0]))
-                 for name, p in self.params.items()}
-        ranges = {name: tuple(p["range"]) for name, p in self.params.items()}
-        return pattern_search(point, float(start["ate_mm"]), ranges, self.errors, self.holds,
-                              spec, self.report)
+        ``start``."""
+        return pattern_search(self.point_of(start), float(start["ate_mm"]), self.ranges,
+                              self.errors, self.holds, spec, self.report)
+
+    def point_of(self, row: pd.Series) -> dict:
+        """The parameters of table row ``row``: its overrides, the config's values (with
+        the variant's fixed ones) for the parameters it leaves."""
+        given = json.loads(row["overrides"])
+        base = apply_overrides(self.config, self.fixed, "comparison.variants")
+        return {name: given.get(p["keys"][0], _value(base, p["keys"][0]))
+                for name, p in self.params.items()}
 
     def overrides(self, point: dict) -> dict:
         """The config values of ``point`` (parameter name -> value): each of its keys."""
         return {key: v for name, v in point.items() for key in self.params[name]["keys"]}
 
     def errors(self, points: list[dict]) -> list:
-        """Each point's nominal ATE, mm (None: the nominal run failed)."""
+        """Each point's nominal measure, mm (None: the nominal run failed)."""
         nominal_only = tuple(m for m in self.config["tuning"]["robustness"] if m != "nominal")
-        jobs = [(self._config(p), self.family, nominal_only) for p in points]
-        return [r.get("ate_mm") if r["robust"] else None
+        jobs = [(self._config(p), self.controller, nominal_only) for p in points]
+        return [r.get(self.measure) if r["robust"] else None
                 for r in self.search.map(nominal_and_robust, jobs)]
 
     def holds(self, points: list[dict]) -> list[bool]:
         """Whether each point passes the robustness set and survives both margins."""
         cfgs = [self._config(p) for p in points]
         lasting = self.search.map(survives, [
-            (c, self.family, MARGINS[m], v) for c in cfgs
+            (c, self.controller, MARGINS[m], v) for c in cfgs
             for m, v in (("delay", self.delay), ("gain", self.gain))])
         skipped = tuple(self.config["comparison"]["skip_members"])
-        robust = self.search.map(nominal_and_robust, [(c, self.family, skipped) for c in cfgs])
+        robust = self.search.map(nominal_and_robust, [(c, self.controller, skipped)
+                                                      for c in cfgs])
         return [not lasting[2 * k] and not lasting[2 * k + 1] and r["robust"]
                 for k, r in enumerate(robust)]
 
@@ -342,7 +457,7 @@ class _Refinement:
         self.progress("refinements", done, total, f"{self.level}: {text}")
 
     def _config(self, point: dict) -> dict:
-        return candidate_config(self.config, self.overrides(point))
+        return candidate_config(self.config, {**self.fixed, **self.overrides(point)})
 
 
 def _value(config: dict, key: str):
@@ -362,17 +477,18 @@ def _table(found, rows, margins) -> pd.DataFrame:
         "delay_margin_s": margins.get(c.label, {}).get("delay", {}).get("margin"),
         "gain_margin": margins.get(c.label, {}).get("gain", {}).get("margin"),
         "ate_after_mm": r.get("ate_after_mm"), "mte_after_mm": r.get("mte_after_mm"),
-        "source": c.source, "failure": r["failure"]}
+        "source": c.source, "failure": r["failure"], "effort_hf_n": r.get("effort_hf_n")}
         for c, r in zip(found, rows)])
     table["on_front"] = front(table)
     return table
 
 
-def _front_check(table, labels, configs, search, progress) -> dict:
-    """Every front candidate rerun at :data:`FRONT_CHECK_FACTORS` times its delay margin:
-    ``{label: {factor: failure or ""}}``."""
+def _front_check(table, labels, runs, search, progress) -> dict:
+    """Every front candidate (``runs``: label -> its config and controller) rerun at
+    :data:`FRONT_CHECK_FACTORS` times its delay margin: ``{label: {factor: failure or
+    ""}}``."""
     on = [(label, row) for label, (_, row) in zip(labels, table.iterrows()) if row["on_front"]]
-    jobs = [(configs[label], row["controller"], MARGINS["delay"], f * row["delay_margin_s"])
+    jobs = [(*runs[label], MARGINS["delay"], f * row["delay_margin_s"])
             for label, row in on for f in FRONT_CHECK_FACTORS]
     verdicts = search.map(survives, jobs)
     progress("front check", len(on), len(on))
