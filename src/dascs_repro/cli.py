@@ -210,9 +210,10 @@ def _solver_step(args) -> None:
 def _compare(args) -> None:
     from dascs_repro.atomic import atomic_output
     from dascs_repro.outputs.comparison_figure import matched_markdown, verdicts_markdown
-    from dascs_repro.search.comparison import check_comparison, compare
+    from dascs_repro.search.comparison import check_comparison, compare, with_comparison
 
     config = load_config(args.config)
+    config = with_comparison(config, args.comparison) if args.comparison else config
     check_comparison(config)
     out = Path(args.out)
     table, record = compare(config, workers=args.workers, executor=args.executor,
@@ -469,6 +470,8 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--config", default="config/config.yaml")
     _executor_arguments(p)
     p.add_argument("--out", default="results/comparison/comparison_front.csv")
+    p.add_argument("--comparison", help="a YAML file whose `comparison` section replaces "
+                   "the config's (config/comparison_equal_effort.yaml: issue 37's rerun)")
     p.set_defaults(func=_compare)
 
     p = sub.add_parser("validate", help="check a config file and exit")

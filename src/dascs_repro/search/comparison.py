@@ -43,7 +43,9 @@ from scipy.stats import qmc
 
 from dascs_repro.analysis.fronts import best_candidate, front
 from dascs_repro.config.overrides import apply_overrides
+from dascs_repro.config.loading import read_yaml
 from dascs_repro.config.resolve import controller_names, run_config
+from dascs_repro.config.schema_check import check_schema
 from dascs_repro.errors import ConfigError
 from dascs_repro.run.effort import high_frequency
 from dascs_repro.search.effort import budgets, check_effort
@@ -56,7 +58,7 @@ from dascs_repro.search.stability_margins import (MARGINS, bisect_margins, margi
                                                   survives)
 
 __all__ = ["COLUMNS", "EFFORT_COLUMNS", "Candidate", "check_comparison", "candidates",
-           "runs_as", "candidate_config", "nominal_and_robust", "compare"]
+           "runs_as", "with_comparison", "candidate_config", "nominal_and_robust", "compare"]
 
 #: The columns of comparison_front.csv (docs/data-contracts.md).
 COLUMNS = ["controller", "candidate", "overrides", "robust", "ate_mm", "mte_mm",
@@ -88,6 +90,19 @@ class Candidate(NamedTuple):
         return f"{self.controller}/{self.index}"
 
 
+def with_comparison(config: dict, path) -> dict:
+    """``config`` with its ``comparison`` section replaced by the one of the YAML file at
+    ``path`` (a file of that one key, e.g. config/comparison_equal_effort.yaml), checked
+    against the schema."""
+    found = read_yaml(path)
+    if not isinstance(found, dict) or set(found) != {"comparison"}:
+        raise ConfigError(f"{path}: must hold one key, `comparison` (found: "
+                          f"{', '.join(found) if isinstance(found, dict) else found!r})")
+    merged = {**config, "comparison": found["comparison"]}
+    check_schema(merged)
+    return merged
+
+
 def check_comparison(config: dict) -> None:
     """Refuse, before any run, a comparison whose family is not a controller of the
     config, whose key does not lead to a value of the config, whose range is not
@@ -99,12 +114,12 @@ def check_comparison(config: dict) -> None:
                               "shows one)")
     spec = config["comparison"]
     known = controller_names(config)
-    if ("effort" in spec) == ("samples" in spec):
+    if "effort" in spec:
+        check_effort(spec)
+    elif "samples" not in spec:
         raise ConfigError("config key `comparison`: give exactly one of `samples` (the "
                           "samples and refinement of issue 24) and `effort` (equal effort, "
                           "issue 37)")
-    if "effort" in spec:
-        check_effort(spec)
     for name, variant in spec.get("variants", {}).items():
         where = f"comparison.variants.{name}"
         if name in known:

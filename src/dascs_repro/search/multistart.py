@@ -15,7 +15,7 @@ family spends exactly its budget.
 Why this guards against a better point found by hand (issue 37's "done when"): the best
 coarse starts refine where the samples already are, the random ones look elsewhere, and
 the budget is the same for every family by the rule of :mod:`dascs_repro.search.effort`;
-``tests/search/test_multistart.py`` plants a better basin that the best starts alone miss
+``tests/search/test_refinement_multistart.py`` plants a better basin that the best starts alone miss
 and checks that the multistart finds it within its budget.
 """
 

@@ -1,0 +1,226 @@
+"""The comparison under equal effort (issue 37 items 1, 2 and 4): the budget rule, the
+variants, the multistart phase on a synthetic plant, the rerun's section
+(config/comparison_equal_effort.yaml) and a tiny run through the harness."""
+
+from __future__ import annotations
+
+import copy
+import json
+import math
+import re
+from types import SimpleNamespace
+
+import pandas as pd
+import pytest
+
+from conftest import ROOT
+from dascs_repro.errors import ConfigError
+from dascs_repro.search.comparison import (EFFORT_COLUMNS, candidates, check_comparison,
+                                           compare, runs_as, with_comparison)
+from dascs_repro.search.effort import budgets
+from dascs_repro.search.equal_effort import refine_with_effort
+
+RERUN = ROOT / "config" / "comparison_equal_effort.yaml"
+#: The issue's levels: delay margins 1 to 2 ms by 0.25 ms, each without and with 6 dB.
+ISSUE_LEVELS = {(d * 1e-3, g) for d in (1.0, 1.25, 1.5, 1.75, 2.0) for g in (1.0, 2.0)}
+
+
+@pytest.fixture(scope="module")
+def rerun(config):
+    return with_comparison(config, RERUN)
+
+
+def test_the_rerun_section_is_valid_and_is_the_issue_s_protocol(rerun):
+    check_comparison(rerun)
+    spec = rerun["comparison"]
+    effort = spec["effort"]
+    assert {(round(d, 8), g) for d, g in effort["levels"]} == {
+        (round(d, 8), g) for d, g in ISSUE_LEVELS}
+    assert effort["objectives"] == ["ate_mm", "mte_mm"] and effort["starts"] >= 3
+    assert spec["by_hand"] == []
+    families = spec["families"]
+    # DASCS turns SMRAC's knobs (k0(0), k1(0), sigma, the rate scale) and its own
+    for name, param in families["SMRAC"].items():
+        assert families["DASCS"][name] == families["DASCS_beta0"][name] == param
+    assert {"alpha", "beta"} <= set(families["DASCS"]) and "beta" not in families["DASCS_beta0"]
+    assert families["DASCS"]["beta"]["range"][1] > 10.0     # the last run's bound, widened
+    assert runs_as(spec, "DASCS_beta0") == ("DASCS", {
+        "controllers.DASCS.type": "dascs_ablation", "controllers.DASCS.beta": 0.0})
+    assert runs_as(spec, "PID_FF_model_error")[0] == "PID_FF"
+    assert set(families) == {"SMRAC", "DASCS", "DASCS_beta0", "PID", "PID_FF",
+                             "PID_FF_model_error"}
+
+
+def test_the_rerun_s_budgets_are_equal_by_the_rule_and_there_are_no_points_by_hand(rerun):
+    spec = rerun["comparison"]
+    effort = spec["effort"]
+    assert effort["rule"] == "per_parameter"
+    found = candidates(rerun)
+    for family, budget in budgets(spec).items():
+        d = len(spec["families"][family])
+        assert (budget.parameters, budget.samples, budget.evaluations) == (
+            d, effort["samples"] * d, effort["evaluations"] * d)
+        own = [c for c in found if c.controller == family]
+        assert [c.source for c in own] == ["config"] + ["sample"] * budget.samples
+        assert budget.evaluations >= effort["starts"] * (2 * d + 2)
+
+
+def test_an_equal_rule_gives_every_family_the_same_numbers(rerun):
+    spec = copy.deepcopy(rerun["comparison"])
+    spec["effort"].update(rule="equal", evaluations=60)
+    assert {(b.samples, b.evaluations) for b in budgets(spec).values()} == {(6, 60)}
+
+
+def _with_effort(config):
+    cfg = copy.deepcopy(config)
+    spec = cfg["comparison"]
+    for key in ("samples", "samples_by_family", "refine"):
+        spec.pop(key)
+    spec.update(by_hand=[], effort={
+        "rule": "per_parameter", "samples": 2, "evaluations": 12, "starts": 3,
+        "best_starts": 1, "seed": 7, "levels": [[0.001, 1.0]], "objectives": ["ate_mm"],
+        "first_step": 2.0, "last_step": 1.4, "min_gain": 0.02, "max_moves": 5,
+        "check_batch": 2})
+    return cfg
+
+
+@pytest.mark.parametrize("change, message", [
+    (lambda c: c.update(samples=3), "`comparison.samples`: not allowed beside "
+     "`comparison.effort`"),
+    (lambda c: c.update(by_hand=[{"controller": "PID", "note": "",
+                                  "overrides": {"controllers.PID.kp": 1.0}}]),
+     "`comparison.by_hand`: must be empty beside `comparison.effort`"),
+    (lambda c: c.pop("effort"), "give exactly one of `samples`"),
+    (lambda c: c["effort"].update(evaluations=5), "family 'SMRAC' gets 20 points per level, "
+     "fewer than 30 (3 starts x 10 moves of one poll)"),
+    (lambda c: c["effort"].update(best_starts=4), "`comparison.effort.best_starts` = 4"),
+    (lambda c: c.update(variants={"PID": {"controller": "PID", "fixed": {"x": 1}, "note": ""}}),
+     "`comparison.variants.PID`: 'PID' is a controller"),
+    (lambda c: c.update(variants={"V": {"controller": "LQR", "fixed": {"x": 1}, "note": ""}}),
+     "`comparison.variants.V.controller`: 'LQR' is not a controller"),
+    (lambda c: c.update(variants={"V": {"controller": "PID", "note": "",
+                                        "fixed": {"controllers.PID.kp.x": 1.0}}}),
+     "`comparison.variants.V.fixed.controllers.PID.kp.x`"),
+    (lambda c: c["families"].update(W={"kp": {"keys": ["controllers.PID.kp"],
+                                               "range": [1.0, 2.0]}}),
+     "'W' is not a controller of `controllers`"),
+])
+def test_a_bad_effort_or_variant_is_refused_before_any_run(config, change, message):
+    cfg = _with_effort(config)
+    check_comparison(cfg)
+    change(cfg["comparison"])
+    with pytest.raises(ConfigError, match=re.escape(message)):
+        check_comparison(cfg)
+
+
+def test_a_comparison_file_must_hold_one_section(config, tmp_path):
+    (tmp_path / "c.yaml").write_text("comparison: {}\nmargins: {}\n")
+    with pytest.raises(ConfigError, match="must hold one key, `comparison`"):
+        with_comparison(config, tmp_path / "c.yaml")
+
+
+class _Plant:
+    """A synthetic probe: a family's measure is a log-bowl of its parameters; every point
+    holds."""
+
+    def __init__(self, spec, family, measured):
+        self.params = spec["families"][family]
+        self.ranges = {n: tuple(p["range"]) for n, p in self.params.items()}
+        self.measured = measured
+
+    def value(self, point):
+        return 1.0 + sum(math.log(v / math.sqrt(low * high)) ** 2
+                         for v, (low, high) in zip(point.values(), self.ranges.values()))
+
+    def point_of(self, row):
+        given = json.loads(row["overrides"])
+        return {n: given[p["keys"][0]] for n, p in self.params.items()}
+
+    def overrides(self, point):
+        return {k: v for n, v in point.items() for k in self.params[n]["keys"]}
+
+    def errors(self, points):
+        self.measured.extend(points)
+        return [self.value(p) for p in points]
+
+    def holds(self, points):
+        return [True] * len(points)
+
+    def report(self, text):
+        pass
+
+
+def test_every_family_spends_exactly_its_budget_from_three_different_starts(config):
+    """refine_with_effort on the synthetic probe: per family, level and objective, the
+    points measured are the family's budget by the rule, from at least three different
+    starts (the best coarse candidate first, then random ones); each search says where
+    its end meets a range bound (tests/search/test_refinement_multistart.py checks it)."""
+    cfg = _with_effort(config)
+    spec = cfg["comparison"]
+    spec["effort"].update(objectives=["ate_mm", "mte_mm"], levels=[[0.001, 1.0], [0.002, 2.0]])
+    rows = []
+    for c in candidates(cfg):
+        plant = _Plant(spec, c.controller, [])
+        point = plant.point_of(pd.Series({"overrides": json.dumps(c.overrides)})) \
+            if c.overrides else None
+        value = plant.value(point) if point else None
+        rows.append({"controller": c.controller, "candidate": c.index,
+                     "overrides": json.dumps(c.overrides, sort_keys=True), "robust": bool(point),
+                     "ate_mm": value, "mte_mm": value, "delay_margin_s": 0.003,
+                     "gain_margin": 3.0})
+    measured = {}
+    ends, record = refine_with_effort(
+        spec, pd.DataFrame(rows),
+        lambda family, *_: _Plant(spec, family, measured.setdefault(family, [])),
+        lambda *args: None)
+    allotted = budgets(spec)
+    assert len(record) == len(spec["families"]) * 2 * 2 == len(ends)
+    for entry in record:
+        budget = allotted[entry["family"]].evaluations
+        assert entry["used"] == entry["budget"] == budget
+        starts = [json.dumps(s["start"], sort_keys=True) for s in entry["searches"]]
+        assert len(starts) >= 3 and len(set(starts)) == len(starts)
+        assert entry["searches"][0]["origin"].startswith("best coarse")
+        assert all(s["origin"].startswith(("random coarse", "random point"))
+                   for s in entry["searches"][1:])
+        assert all(set(s["on_bound"]) <= set(spec["families"][entry["family"]])
+                   for s in entry["searches"])
+    for family, points in measured.items():
+        assert len(points) == 2 * 2 * allotted[family].evaluations
+
+
+@pytest.mark.acceptance
+def test_a_tiny_equal_effort_comparison_through_the_harness(config, tmp_path):
+    """Two families (the PID on kp, DASCS with beta = 0 on alpha: a variant), one level,
+    ATE and MTE, 0.3 s runs: the table has the MTE front and the effort, the record each
+    family's budget spent exactly, three starts per search, and a refined point is a
+    candidate measured like the others."""
+    cfg = _with_effort(config)
+    cfg["scenarios"]["paper"].update(duration=0.3)
+    cfg["tuning"]["robustness"] = {"nominal": {}, "rest_start": {"initial_condition": "rest"}}
+    cfg["margins"].update(duration=0.3, tolerance=1.0, conditions={"landing": {}})
+    spec = cfg["comparison"]
+    spec.update(verdicts={}, skip_members=["rest_start"], variants={"DASCS_beta0": {
+        "controller": "DASCS", "note": "beta = 0", "fixed": {
+            "controllers.DASCS.type": "dascs_ablation", "controllers.DASCS.beta": 0.0}}},
+        families={"PID": {"kp": spec["families"]["PID"]["kp"]},
+                  "DASCS_beta0": {"alpha": spec["families"]["DASCS"]["alpha"]}})
+    spec["effort"].update(samples=1, objectives=["ate_mm", "mte_mm"], levels=[[0.0005, 1.0]],
+                          last_step=1.9, max_moves=1)
+    check_comparison(cfg)
+    table, record = compare(cfg, workers=2, checkpoint=tmp_path / "c.jsonl")
+    assert list(table.columns) == EFFORT_COLUMNS
+    assert table["effort_hf_n"].notna().all()
+    effort = record["effort"]
+    assert effort["rule"] == "per_parameter"
+    for family, used in effort["families"].items():
+        assert used["parameters"] == 1 and used["samples"] == used["samples_budget"] == 1
+        assert used["by_hand"] == 0 and used["starts"] >= 3
+        assert set(used["evaluations"].values()) == {used["evaluations_budget"]} == {12}
+    for entry in record["refinement"]:
+        label = entry["result"]
+        family, index = label.split("/")
+        row = table[(table["controller"] == family) & (table["candidate"] == int(index))]
+        assert len(row) == 1 and row.iloc[0]["robust"]
+        assert row.iloc[0]["delay_margin_s"] >= 0.0005
+    assert (table["source"] != "by hand").all()
