@@ -42,14 +42,38 @@ def comparison_claims(table: pd.DataFrame, comparison: Mapping, margins: Mapping
             "conditions": (
                 "On the paper scenario; each side's best is its least value among the "
                 "candidates that pass the robustness set (comparison.skip_members left out) "
-                "and have at least the delay margin (the largest first-order actuator lag "
+                f"and have at least the delay margin (the largest {_delay_text(comparison)} "
                 f"survived for {margins['duration']:g} s) and the gain margin (the largest "
                 "factor on the commanded force survived; 1 asks nothing, 2 is the textbook "
                 f"6 dB), each bisected to {margins['tolerance'] * 100:g} %; within "
-                f"{PAR_BAND:.0%} of each other the two are 'on a par'. The candidates are seeded samples of each family, points by "
+                f"{PAR_BAND:.0%} of each other the two are 'on a par'. "
+                + _search_text(comparison))}
+
+
+def _delay_text(comparison: Mapping) -> str:
+    """What the table's delay margin is: the first-order lag of the committed run of
+    issue 24, the transport delay of issue 36 in a run under ``comparison.effort``."""
+    return ("transport delay of the commanded force" if "effort" in comparison
+            else "first-order actuator lag")
+
+
+def _search_text(comparison: Mapping) -> str:
+    """How the candidates were found: the samples and refinement of issue 24, or the
+    equal effort of issue 37 (``comparison.effort``)."""
+    effort = comparison.get("effort")
+    if effort is None:
+        return ("The candidates are seeded samples of each family, points by "
                 "hand and, at the levels of comparison.refine, the ends of a pattern search "
                 "from each family's best there (converged at a factor sqrt(2) on its "
-                "parameters): a front is what the family reached, not a proven optimum.")}
+                "parameters): a front is what the family reached, not a proven optimum.")
+    scale = " per searched parameter" if effort["rule"] == "per_parameter" else ""
+    return (f"Every family had the same effort: {effort['samples']} seeded samples{scale}, "
+            "no point by hand, and at each level of comparison.effort, for each of "
+            f"{' and '.join(m.split('_')[0].upper() for m in effort['objectives'])}, a "
+            f"multistart pattern search of at least {effort['starts']} starts (its best "
+            f"{effort['best_starts']} candidates there, then random ones) within "
+            f"{effort['evaluations']} measured points{scale}: a front is what the family "
+            "reached with that effort, not a proven optimum.")
 
 
 def committed_comparison(config: Mapping, path: str | os.PathLike) -> dict | None:
