@@ -113,6 +113,19 @@ def test_a_bad_effort_or_variant_is_refused_before_any_run(config, change, messa
         check_comparison(cfg)
 
 
+def test_a_variant_s_candidates_run_its_controller_with_its_values(rerun):
+    from dascs_repro.search.comparison import _candidate_run
+    cfg, controller = _candidate_run(rerun, "DASCS_beta0", {"controllers.DASCS.alpha": 7.0})
+    dascs = cfg["controllers"]["DASCS"]
+    assert controller == "DASCS" and (dascs["type"], dascs["beta"], dascs["alpha"]) == (
+        "dascs_ablation", 0.0, 7.0)
+    cfg, controller = _candidate_run(rerun, "PID_FF_model_error", {})
+    assert controller == "PID_FF" and cfg["controllers"]["PID_FF"]["model_error"] == {
+        "platform_mass": 1.2, "platform_inertia": 1.2, "leg_mass": 0.8}
+    cfg, controller = _candidate_run(rerun, "DASCS", {})
+    assert controller == "DASCS" and cfg["controllers"]["DASCS"]["type"] == "dascs"
+
+
 def test_a_comparison_file_must_hold_one_section(config, tmp_path):
     (tmp_path / "c.yaml").write_text("comparison: {}\nmargins: {}\n")
     with pytest.raises(ConfigError, match="must hold one key, `comparison`"):
@@ -191,10 +204,13 @@ def test_every_family_spends_exactly_its_budget_from_three_different_starts(conf
 
 @pytest.mark.acceptance
 def test_a_tiny_equal_effort_comparison_through_the_harness(config, tmp_path):
-    """Two families (the PID on kp, DASCS with beta = 0 on alpha: a variant), one level,
-    ATE and MTE, 0.3 s runs: the table has the MTE front and the effort, the record each
-    family's budget spent exactly, three starts per search, and a refined point is a
-    candidate measured like the others."""
+    """One family, DASCS with beta = 0 on alpha (a variant: its runs are DASCS's with the
+    variant's values), one level, refined for MTE (the ATE path is test_comparison.py's
+    refinement), 0.3 s runs: the table has the MTE front and the effort, the record the
+    family's budget spent exactly from three starts, and the search's end is a candidate
+    measured like the others, with the level's margin and an MTE no worse than its
+    start's. About 20 s on 2 quiet cores (one poll per search, one move checked at a
+    time); the budget rule across families is the synthetic test's above."""
     cfg = _with_effort(config)
     cfg["scenarios"]["paper"].update(duration=0.3)
     cfg["tuning"]["robustness"] = {"nominal": {}, "rest_start": {"initial_condition": "rest"}}
@@ -203,16 +219,15 @@ def test_a_tiny_equal_effort_comparison_through_the_harness(config, tmp_path):
     spec.update(verdicts={}, skip_members=["rest_start"], variants={"DASCS_beta0": {
         "controller": "DASCS", "note": "beta = 0", "fixed": {
             "controllers.DASCS.type": "dascs_ablation", "controllers.DASCS.beta": 0.0}}},
-        families={"PID": {"kp": spec["families"]["PID"]["kp"]},
-                  "DASCS_beta0": {"alpha": spec["families"]["DASCS"]["alpha"]}})
-    spec["effort"].update(samples=1, objectives=["ate_mm", "mte_mm"], levels=[[0.0005, 1.0]],
-                          last_step=1.9, max_moves=1)
+        families={"DASCS_beta0": {"alpha": spec["families"]["DASCS"]["alpha"]}})
+    spec["effort"].update(samples=1, objectives=["mte_mm"], levels=[[0.0005, 1.0]],
+                          last_step=1.9, max_moves=1, check_batch=1)
     check_comparison(cfg)
     table, record = compare(cfg, workers=2, checkpoint=tmp_path / "c.jsonl")
     assert list(table.columns) == EFFORT_COLUMNS
     assert table["effort_hf_n"].notna().all()
     effort = record["effort"]
-    assert effort["rule"] == "per_parameter"
+    assert effort["rule"] == "per_parameter" and list(effort["families"]) == ["DASCS_beta0"]
     for family, used in effort["families"].items():
         assert used["parameters"] == 1 and used["samples"] == used["samples_budget"] == 1
         assert used["by_hand"] == 0 and used["starts"] >= 3
@@ -223,4 +238,7 @@ def test_a_tiny_equal_effort_comparison_through_the_harness(config, tmp_path):
         row = table[(table["controller"] == family) & (table["candidate"] == int(index))]
         assert len(row) == 1 and row.iloc[0]["robust"]
         assert row.iloc[0]["delay_margin_s"] >= 0.0005
+        best = entry["searches"][entry["best"]]
+        assert row.iloc[0]["mte_mm"] == best["mte_mm"] <= best["start_mte_mm"]
+        assert entry["objective"] == "mte_mm" and entry["used"] == entry["budget"]
     assert (table["source"] != "by hand").all()
