@@ -8,7 +8,6 @@ import copy
 import json
 import math
 import re
-from types import SimpleNamespace
 
 import pandas as pd
 import pytest

@@ -2,9 +2,10 @@
 (``harness``: progress and checkpoint; ``executors``), the gain tuning (``tuning``), the
 calibration (``calibration``, what it varies ``calibration_space``) and its margin check
 (``calibration_margin``), the stability margins (``stability_margins``), the fair
-comparison (``comparison``, its local refinement ``refinement``; under equal effort the
-budget rule ``effort``, the multistart ``multistart`` and its phase ``equal_effort``) and
-the solver-step convergence of metrics and margins (``step_convergence``).
+comparison (``comparison``, its config check ``comparison_config``, its local refinement
+``refinement``; under equal effort the budget rule ``effort``, the multistart
+``multistart`` and its phase ``equal_effort``) and the solver-step convergence of
+metrics and margins (``step_convergence``).
 
 May import: config, run, analysis, outputs.
 """
