@@ -201,6 +201,22 @@ def test_every_family_spends_exactly_its_budget_from_three_different_starts(conf
         assert len(points) == 2 * 2 * allotted[family].evaluations
 
 
+def test_the_record_names_each_family_s_budget_use_and_its_ends_on_a_bound(config):
+    from dascs_repro.search.comparison import Candidate, _effort_used
+    spec = _with_effort(config)["comparison"]
+    found = [Candidate("PID", 0, {}, "config"), Candidate("PID", 1, {"x": 1.0}, "sample")]
+    searches = [{"on_bound": []}, {"on_bound": ["kd"]}]
+    refinement = [{"family": "PID", "delay_margin_s": 0.001, "gain_margin": 2.0,
+                   "objective": "mte_mm", "used": 36, "checks": 5, "best": 1,
+                   "searches": searches}]
+    used = _effort_used(spec, found, refinement)["families"]
+    assert used["PID"] == {"parameters": 3, "samples_budget": 6, "samples": 1, "by_hand": 0,
+                           "evaluations_budget": 36, "evaluations": {"1 ms, 2, mte_mm": 36},
+                           "best_on_bound": {"1 ms, 2, mte_mm": ["kd"]}, "checks": 5,
+                           "starts": 2}
+    assert used["SMRAC"]["evaluations"] == {} and used["SMRAC"]["starts"] == 0
+
+
 @pytest.mark.acceptance
 def test_a_tiny_equal_effort_comparison_through_the_harness(config, tmp_path):
     """One family, DASCS with beta = 0 on alpha (a variant: its runs are DASCS's with the
@@ -231,6 +247,8 @@ def test_a_tiny_equal_effort_comparison_through_the_harness(config, tmp_path):
         assert used["parameters"] == 1 and used["samples"] == used["samples_budget"] == 1
         assert used["by_hand"] == 0 and used["starts"] >= 3
         assert set(used["evaluations"].values()) == {used["evaluations_budget"]} == {12}
+        assert set(used["best_on_bound"]) <= set(used["evaluations"])
+        assert all(names == ["alpha"] for names in used["best_on_bound"].values())
     for entry in record["refinement"]:
         label = entry["result"]
         family, index = label.split("/")

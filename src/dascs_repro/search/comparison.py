@@ -267,7 +267,9 @@ def _refine_with_effort(config: dict, table: pd.DataFrame, search: Search,
 
 def _effort_used(spec: dict, found: list[Candidate], refinement: list) -> dict:
     """Per family: its budget by the rule of ``comparison.effort``, the samples it got,
-    the points each multistart measured and checked, and its refined candidates."""
+    the points each multistart measured, the points checked, the fewest starts of its
+    multistarts, and the levels whose best end is on a range bound (its parameters
+    there: widen their ranges)."""
     used = {}
     for family, budget in budgets(spec).items():
         searches = [e for e in refinement if e["family"] == family]
@@ -276,11 +278,19 @@ def _effort_used(spec: dict, found: list[Candidate], refinement: list) -> dict:
             "samples": sum(c.source == "sample" for c in found if c.controller == family),
             "by_hand": sum(c.source == "by hand" for c in found if c.controller == family),
             "evaluations_budget": budget.evaluations,
-            "evaluations": {f"{e['delay_margin_s'] * 1e3:g} ms, {e['gain_margin']:g}, "
-                            f"{e['objective']}": e["used"] for e in searches},
+            "evaluations": {_level(e): e["used"] for e in searches},
+            "best_on_bound": {_level(e): e["searches"][e["best"]]["on_bound"]
+                              for e in searches
+                              if e["best"] is not None and e["searches"][e["best"]]["on_bound"]},
             "checks": sum(e["checks"] for e in searches),
             "starts": min((len(e["searches"]) for e in searches), default=0)}
     return {"rule": spec["effort"]["rule"], "families": used}
+
+
+def _level(entry: dict) -> str:
+    """A multistart's level and objective, as the record names them."""
+    return (f"{entry['delay_margin_s'] * 1e3:g} ms, {entry['gain_margin']:g}, "
+            f"{entry['objective']}")
 
 
 def _refine(config: dict, table: pd.DataFrame, search: Search,

@@ -67,8 +67,8 @@ def refine_with_effort(spec: dict, table: pd.DataFrame, probe: Callable,
                 effort["objectives"].index(measure)]
         starts = itertools.chain(
             coarse_starts(table, family, delay, gain, measure, effort["best_starts"],
-                          p.point_of, seed),
-            random_starts(p.ranges, seed))
+                          p.point_of, [*seed, 0]),
+            random_starts(p.ranges, [*seed, 1]))
         result = multistart(starts, allotted[family].evaluations, effort["starts"],
                             p.ranges, p.errors, p.holds, effort, measure, p.report)
         entry = {"family": family, "delay_margin_s": delay, "gain_margin": gain,
