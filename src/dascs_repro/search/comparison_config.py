@@ -30,9 +30,12 @@ def with_comparison(config: dict, path) -> dict:
 
 def check_comparison(config: dict) -> None:
     """Refuse, before any run, a comparison whose family is not a controller of the
-    config, whose key does not lead to a value of the config, whose range is not
-    low < high, or whose sample counts, verdicts, points by hand or refinement name no
-    family, or whose skipped member is not one of the robustness set."""
+    config nor a variant of one, whose key does not lead to a value of the config, whose
+    range is not low < high, or whose sample counts, verdicts, points by hand or
+    refinement name no family, or whose skipped member is not one of the robustness set;
+    one with both or neither of ``samples`` and ``effort``, an ``effort`` that
+    :func:`~dascs_repro.search.effort.check_effort` refuses, or a variant whose name is
+    a controller's, whose controller is none, or whose fixed keys lead nowhere."""
     for section in ("comparison", "margins", "tuning"):
         if section not in config:
             raise ConfigError(f"the config has no `{section}` section (config/config.yaml "
