@@ -39,3 +39,14 @@ def test_an_equal_effort_table_renders_both_fronts_and_both_picks_with_the_effor
     assert "Each family's least ATE (its MTE in brackets; then its nominal effort" in text
     assert "Each family's least MTE (its ATE first)" in text
     assert "| A | 0.1 (0.9; 5 N), #0 |" in text and "| A | 0.2 (0.4; 7 N), #1 |" in text
+
+
+def test_the_mte_figure_draws_the_mte_front_against_the_transport_delay():
+    from dascs_repro.outputs.comparison_figure import fronts_figure
+    table = _table()
+    table["on_front"], table["on_front_mte"] = front(table), front(table, "mte_mm")
+    ax = fronts_figure(table, 2.0, "mte_mm").axes[0]
+    assert ax.get_ylabel() == "MTE on the paper scenario, mm"
+    assert ax.get_xlabel() == "delay margin: largest transport delay survived, ms"
+    front_line = ax.get_lines()[0]                      # family A's front, by margin
+    assert list(front_line.get_ydata()) == [0.40, 0.95]

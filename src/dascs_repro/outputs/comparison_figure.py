@@ -33,6 +33,11 @@ MEASURES = {"ate_mm": ("ATE", "on_front"), "mte_mm": ("MTE", "on_front_mte")}
 _ONE_POINT = ", front of one point"
 #: Mantissas of the labelled ATE ticks (mm).
 _ATE_TICK_MANTISSAS = (1.0, 2.0, 5.0)
+#: The delay margin's axis: the committed run of issue 24 measured a first-order lag; an
+#: equal-effort table (with ``on_front_mte``, issue 37) comes from the rerun on issue
+#: 36's transport delay.
+_DELAY_LABEL = {False: "delay margin: largest actuator lag survived for 60 s, ms",
+                True: "delay margin: largest transport delay survived, ms"}
 #: Labelled delay margins of the figure, ms.
 _DELAY_TICKS_MS = (0.5, 1, 1.5, 2, 3, 5, 10, 20, 30, 50)
 
@@ -82,7 +87,7 @@ def fronts_figure(table: pd.DataFrame, gain_margin: float = 1.0, measure: str = 
         # 1, 2 and 5 of every decade labelled: the ATEs span 0.02-10 mm
         ax.yaxis.set_major_locator(LogLocator(subs=_ATE_TICK_MANTISSAS))
         ax.set_xticks([t for t in _DELAY_TICKS_MS if t <= 1.1 * shown["delay_margin_s"].max() * 1e3])
-        ax.set_xlabel("delay margin: largest actuator lag survived for 60 s, ms")
+        ax.set_xlabel(_DELAY_LABEL["on_front_mte" in table])
         ax.set_ylabel(f"{measure_name} on the paper scenario, mm")
         ax.grid(True, which="both", alpha=0.3)
         fig.legend(loc="outside lower center", ncols=2, fontsize="small")
