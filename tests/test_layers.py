@@ -311,31 +311,39 @@ def test_at_most_six_top_level_modules_and_at_least_five_layers():
     assert len(list(PACKAGE_DIR.glob("*.py"))) <= 6 and len(LAYERS) >= 5
 
 
-def _blocked_exudyn(tmp_path) -> dict:
-    """An environment in which ``import exudyn`` fails, naming the importer."""
-    fake = tmp_path / "blocked" / "exudyn"
-    fake.mkdir(parents=True)
-    (fake / "__init__.py").write_text('raise ImportError("exudyn imported: this step must not '
-                                      'need the simulator")\n')
+#: What a parse of the workflow must not import: the simulator, and the libraries that cost
+#: most of a second each to load and are needed only by the jobs (plots, tables, solvers).
+PARSE_BLOCKED = ("exudyn", "matplotlib", "pandas", "scipy")
+
+
+def _blocked(tmp_path, packages=("exudyn",)) -> dict:
+    """An environment in which importing any of ``packages`` fails, naming it."""
+    for package in packages:
+        fake = tmp_path / "blocked" / package
+        fake.mkdir(parents=True)
+        (fake / "__init__.py").write_text(f'raise ImportError("{package} imported: this step '
+                                          'must not need it")\n')
     return os.environ | {"PYTHONPATH": os.pathsep.join(filter(None, (
         str(tmp_path / "blocked"), os.environ.get("PYTHONPATH"))))}
 
 
-def test_resolving_and_validating_a_config_import_no_simulator(tmp_path):
+def test_resolving_and_validating_a_config_import_no_simulator_plots_or_tables(tmp_path):
     code = ("from dascs_repro.config.loading import load_config\n"
             "from dascs_repro.config.resolve import run_config\n"
             "from dascs_repro.studies.plan import plan_studies\n"
             f"c = load_config({str(ROOT / 'config' / 'config.yaml')!r})\n"
             "run_config(c, 'paper', 'DASCS'); plan_studies(c)\n")
-    result = subprocess.run([sys.executable, "-c", code], env=_blocked_exudyn(tmp_path),
+    result = subprocess.run([sys.executable, "-c", code], env=_blocked(tmp_path, PARSE_BLOCKED),
                             capture_output=True, text=True)
     assert result.returncode == 0, result.stderr
 
 
 @pytest.mark.workflow
-def test_snakemake_builds_the_dag_without_the_simulator(tmp_path, monkeypatch):
+def test_snakemake_builds_the_dag_without_the_simulator_plots_or_tables(tmp_path, monkeypatch):
+    """Every Snakemake call parses the workflow (each test's, each cluster job's): a parse
+    that loaded matplotlib, pandas or scipy would pay seconds for nothing."""
     repo = make_repo(tmp_path / "repo", short_config())
-    for key, value in _blocked_exudyn(tmp_path).items():
+    for key, value in _blocked(tmp_path, PARSE_BLOCKED).items():
         if key == "PYTHONPATH":
             monkeypatch.setenv(key, value)
     assert "simulate" in snakemake(repo, "-n", "all", "studies").stdout

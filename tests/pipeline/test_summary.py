@@ -20,9 +20,8 @@ import pytest
 from conftest import ROOT
 from dascs_repro.pipeline.front_page import SUMMARY
 from dascs_repro.pipeline.quotes import baseline_contents, cited_verdicts, quoted_blocks
-from dascs_repro.pipeline.studies_overview import (STUDIES_SUMMARY, build_studies_summary,
-                                                   studies_fingerprint)
-from dascs_repro.studies.plan import plan_studies
+from dascs_repro.pipeline.studies_overview import STUDIES_SUMMARY, build_studies_summary
+from dascs_repro.studies.plan import plan_studies, studies_fingerprint
 from dascs_repro.text import value_range
 
 #: Files that may quote a generated summary or cite a verdict.

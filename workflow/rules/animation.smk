@@ -4,8 +4,8 @@
 # `animation.error_magnification` times larger. Not part of `all` (about 25 s): `make
 # animation`; `make report` and `make article` include it. Included before article.smk,
 # which reads ANIMATED and ANIMATION_MAGNIFICATION for the still's caption.
-from dascs_repro.outputs.animation import ANIMATION_STEM, STILL_STEM, error_magnification
-from dascs_repro.pipeline.article_data import HEADLINE as ARTICLE_SCENARIO
+from dascs_repro.outputs.animation_plan import ANIMATION_STEM, STILL_STEM, error_magnification
+from dascs_repro.pipeline.article_plan import HEADLINE as ARTICLE_SCENARIO
 
 # Of the article's scenario: a config without it has no animation (nor article).
 if ARTICLE_SCENARIO in SCENARIOS:

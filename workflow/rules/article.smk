@@ -4,8 +4,8 @@
 # each figure beside ours), the committed calibration records, metadata.yaml and the
 # animation's still (animation.smk).
 # Not part of `all`: `make article`.
-from dascs_repro.outputs.animation import still_time
-from dascs_repro.pipeline.article_data import HEADLINE as ARTICLE_SCENARIO
+from dascs_repro.outputs.animation_plan import still_time
+from dascs_repro.pipeline.article_plan import HEADLINE as ARTICLE_SCENARIO
 
 # A config without the article's scenario has no article.
 if ARTICLE_SCENARIO in SCENARIOS:

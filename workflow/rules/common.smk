@@ -3,7 +3,7 @@
 import json
 from pathlib import Path
 
-from dascs_repro.analysis.comparison_claims import COMMITTED_RUN
+from dascs_repro.analysis.record_paths import COMMITTED_RUN
 from dascs_repro.config.resolve import (
     compares_with_paper,
     context_controllers,
@@ -26,12 +26,12 @@ from dascs_repro.pipeline.resources import (
     SIMULATION_MEM_MB,
     simulation_runtime,
 )
-from dascs_repro.pipeline.studies_overview import studies_fingerprint
 from dascs_repro.search.calibration_space import BASE as CALIBRATED_SCENARIO
 from dascs_repro.search.calibration_space import CONTROLLERS as CALIBRATED_CONTROLLERS
 from dascs_repro.search.calibration_space import STABILITY_FACTOR as CALIBRATION_STABILITY_FACTOR
 from dascs_repro.search.calibration_space import evaluation_count
 from dascs_repro.studies.plan import figure_layout, figure_stems as study_figure_stems, plan_studies
+from dascs_repro.studies.plan import studies_fingerprint
 
 # Reject a bad config before the DAG is built, naming the key, the value and what is
 # allowed (docs/bad_inputs.md); a repeated key in any config file is caught too, which

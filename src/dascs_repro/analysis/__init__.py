@@ -1,10 +1,11 @@
-"""Numbers from runs: the Table 2 metrics of a time series (``metrics``) and its control
+"""Numbers from runs: the Table 2 metrics of a time series (``metrics``; its rows and
+units in ``quantities``) and its control
 effort (``effort_metrics``), when each leg's maximum occurs (``maxima_timing``), the
 whole-run verdict of a margin run (``run_verdict``), a
 run measured from its files and study batches simulated
 and measured (``measure``), probe runs whose failure is the finding (``probe``), and the
 fair comparison's fronts and matched margins (``fronts``), its verdicts as claims
-(``comparison_claims``) and over plant draws as win rates with intervals (``win_rates``); the frequency domain as an independent check of the margins:
+(``comparison_claims``; the committed run's path in ``record_paths``) and over plant draws as win rates with intervals (``win_rates``); the frequency domain as an independent check of the margins:
 the leg-space transfer matrix, its modes and RGA (``frequency``), the plant as the
 solver steps it (``solver_step``), the sampled fixed-gain loop's margins
 (``loop_margins``), the controllers it covers by type (``frequency_families``), the

@@ -13,12 +13,9 @@ from pathlib import Path
 import pandas as pd
 
 from dascs_repro.analysis.fronts import PAR_BAND, verdicts
+from dascs_repro.analysis.record_paths import COMMITTED_RUN
 
 __all__ = ["COMMITTED_RUN", "comparison_claims", "committed_comparison"]
-
-#: The comparison's run behind the README, relative to the repository (make compare
-#: writes results/comparison/comparison_front.csv; docs/comparison.md says how to commit it).
-COMMITTED_RUN = "docs/comparison_front.csv"
 
 
 def comparison_claims(table: pd.DataFrame, comparison: Mapping, margins: Mapping,

@@ -25,6 +25,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from dascs_repro.analysis.quantities import LEGS, QUANTITIES, UNITS
 from dascs_repro.atomic import atomic_output
 
 __all__ = [
@@ -34,16 +35,10 @@ __all__ = [
     "write_metrics", "read_metrics",
 ]
 
-#: Leg numbers, in the ring order of eq. (7).
-LEGS = tuple(range(1, 7))
-#: Reported quantities, in the row order of Table 2.
-QUANTITIES = ("X", "Y", "Z", *(f"qe{i}" for i in LEGS), *(f"eps{i}" for i in LEGS))
 #: Conversion from the time-series unit (m) to the reported unit (mm).
 MM_PER_M = 1000.0
-#: eps (dimensionless) is reported as EPS_SCALE·eps, unit string ``"1e-3"``.
+#: eps (dimensionless) is reported as EPS_SCALE·eps, unit string ``"1e-3"`` (UNITS).
 EPS_SCALE = 1000.0
-#: Unit string of each reported quantity.
-UNITS = {q: ("1e-3" if q.startswith("eps") else "mm") for q in QUANTITIES}
 
 #: Pose errors X, Y, Z: (desired column, actual column) of the time series.
 _POSE_ERRORS = {"X": ("x_d", "x"), "Y": ("y_d", "y"), "Z": ("z_d", "z")}

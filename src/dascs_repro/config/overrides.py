@@ -73,10 +73,16 @@ def variant_scenario(base: Mapping, values: Mapping, where: str) -> dict:
 
 
 def config_for(config: Mapping, scenario: Mapping, where: str = "overrides") -> dict:
-    """The config a scenario's runs use: ``config`` with the scenario's ``overrides``."""
+    """The config a scenario's runs use: ``config`` with the scenario's ``overrides``.
+
+    The sections the overrides set are copies; the others are ``config``'s own, as they
+    all are without overrides (a study plans hundreds of runs: copying its whole config
+    for each was most of a Snakemake parse).
+    """
     overrides = scenario.get("overrides") or {}
+    sections = {str(k).split(".")[0] for k in overrides}
     outside = [k for k in overrides if str(k).split(".")[0] not in CONFIG_SECTIONS]
     if outside:
         raise ConfigError(f"config key `{where}.{outside[0]}`: a scenario may override only "
                           f"values under {', '.join(CONFIG_SECTIONS)}")
-    return apply_overrides(config, overrides, where) if overrides else dict(config)
+    return {**config, **apply_overrides({s: config[s] for s in sections}, overrides, where)}

@@ -35,7 +35,7 @@ from dascs_repro.config.resolve import compares_with_paper, controller_names
 from dascs_repro.config.schema_check import check_schema, config_key, did_you_mean, schema, shown
 from dascs_repro.config.study_points import point_values
 from dascs_repro.control.contract import is_external
-from dascs_repro.control.reference_model import lyapunov_matrix, reference_matrix
+from dascs_repro.control.reference_model import check_lyapunov_inputs, reference_matrix
 from dascs_repro.control.registry import controller_params
 from dascs_repro.errors import ConfigError
 from dascs_repro.model.geometry import condition_number, geometry_from_config, leg_vectors
@@ -148,8 +148,7 @@ def _controller_errors(config):
     common = controllers["common"]
     rm = common["reference_model"]
     try:
-        lyapunov_matrix(reference_matrix(rm["omega"], rm["zeta"]),
-                        np.asarray(common["lyapunov_Q"], dtype=float))
+        check_lyapunov_inputs(reference_matrix(rm["omega"], rm["zeta"]), common["lyapunov_Q"])
     except ValueError:  # the schema makes D Hurwitz (omega, zeta > 0), so Q is at fault
         yield (f"config key `controllers.common.lyapunov_Q` = {shown(common['lyapunov_Q'])}: "
                "must be a symmetric positive definite 2x2 matrix (Q of eq. 24)")

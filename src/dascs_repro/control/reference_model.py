@@ -3,9 +3,8 @@
 from __future__ import annotations
 
 import numpy as np
-from scipy.linalg import solve_continuous_lyapunov
 
-__all__ = ["reference_matrix", "lyapunov_matrix", "omega_weights"]
+__all__ = ["reference_matrix", "check_lyapunov_inputs", "lyapunov_matrix", "omega_weights"]
 
 
 def reference_matrix(omega: float, zeta: float) -> np.ndarray:
@@ -23,6 +22,22 @@ def lyapunov_matrix(D: np.ndarray, Q: np.ndarray) -> np.ndarray:
         no positive definite solution and the adaptation laws of eq. (25) lose their
         Lyapunov guarantee.
     """
+    # scipy here, not at the top: the config's validation, which every Snakemake parse runs,
+    # checks D and Q (check_lyapunov_inputs) without loading it.
+    from scipy.linalg import solve_continuous_lyapunov
+
+    D, Q = check_lyapunov_inputs(D, Q)
+    return solve_continuous_lyapunov(D.T, -Q)
+
+
+def check_lyapunov_inputs(D, Q) -> tuple[np.ndarray, np.ndarray]:
+    """D and Q as arrays, if eq. (24) has a positive definite solution P for them.
+
+    Raises
+    ------
+    ValueError
+        If D is not Hurwitz or Q is not symmetric positive definite.
+    """
     D = np.asarray(D, dtype=float)
     Q = np.asarray(Q, dtype=float)
     if not np.all(np.linalg.eigvals(D).real < 0):
@@ -30,7 +45,7 @@ def lyapunov_matrix(D: np.ndarray, Q: np.ndarray) -> np.ndarray:
                          "(needs omega > 0 and zeta > 0)")
     if not np.allclose(Q, Q.T) or np.any(np.linalg.eigvalsh(0.5 * (Q + Q.T)) <= 0):
         raise ValueError(f"Lyapunov weight Q = {Q.tolist()} is not symmetric positive definite")
-    return solve_continuous_lyapunov(D.T, -Q)
+    return D, Q
 
 
 def omega_weights(omega: float, zeta: float, Q) -> tuple[float, float]:

@@ -29,6 +29,8 @@ from dascs_repro.analysis.metrics import MM_PER_M
 from dascs_repro.atomic import atomic_output
 from dascs_repro.model.geometry import Geometry, geometry_from_config, rotation_zyx
 from dascs_repro.outputs import plotstyle
+from dascs_repro.outputs.animation_plan import (ANIMATION_STEM, STILL_STEM, error_magnification,
+                                               still_time)
 from dascs_repro.run.series import POSE_NAMES, read_series
 
 __all__ = ["ANIMATION_STEM", "STILL_STEM", "FRAME_RATE", "GIF_COLORS", "error_magnification",
@@ -36,9 +38,6 @@ __all__ = ["ANIMATION_STEM", "STILL_STEM", "FRAME_RATE", "GIF_COLORS", "error_ma
            "platform_points", "frame_indices", "still_time", "palette_frames",
            "PlatformAnimation", "write_animation", "write_still", "render_animation"]
 
-#: File stems: the GIF and its still frame (PNG).
-ANIMATION_STEM = "platform_circle"
-STILL_STEM = "platform_circle_still"
 #: Frames per second of simulated time; the GIF plays at real time (12.5 fps: 12.5
 #: frames per turn of the 1 Hz circle, an 80 ms delay, and GIF delays are whole
 #: hundredths of a second; the 10 s paper run is then 125 frames, about 3 MB).
@@ -51,8 +50,6 @@ GIF_COLORS = 128
 _PALETTE_EVERY = 25
 #: How long after the payload's time its landing is named in the frames (s).
 _LANDING_NOTE_S = 0.6
-#: The still: this long after the payload's time (s), while the platform still sags.
-_STILL_AFTER_S = 0.25
 #: How much of the shown path of the platform's centre trails behind it (s): one turn.
 _TRAIL_S = 1.0
 #: Margin around the base in the views (fraction of r_B).
@@ -70,13 +67,6 @@ _VIEW_LABEL_BOX = {"facecolor": "white", "edgecolor": "none", "pad": 1.5, "alpha
 #: Views: (title, index of the horizontal and of the vertical world axis).
 _VIEWS = (("seen from above", 0, 1), ("seen from the side", 0, 2))
 _AXIS_NAMES = "XYZ"
-
-
-def error_magnification(config: Mapping) -> float:
-    """m of the config: ``animation.error_magnification``, when absent the schema's
-    ``default:`` (config/schema.yaml; tests/config/test_schema_defaults.py keeps the two
-    equal), read here only."""
-    return config.get("animation", {}).get("error_magnification", 50)
 
 
 def shown_pose(pose: np.ndarray, desired: np.ndarray, magnification: float) -> np.ndarray:
@@ -301,14 +291,6 @@ def write_still(animation: PlatformAnimation, path: str | os.PathLike, time: flo
     with atomic_output(path) as tmp:
         animation.still(k, tmp)
     return path
-
-
-def still_time(payload: Mapping | None, duration: float) -> float:
-    """The time of the still (s): :data:`_STILL_AFTER_S` after the payload's time, else
-    the middle of a run of ``duration`` s."""
-    if payload is not None:
-        return float(payload["time"]) + _STILL_AFTER_S
-    return 0.5 * float(duration)
 
 
 def render_animation(series_paths: Mapping[str, str | os.PathLike], geometry_config: Mapping,

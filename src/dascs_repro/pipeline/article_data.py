@@ -31,15 +31,13 @@ import yaml
 from dascs_repro.atomic import atomic_output
 from dascs_repro.audit.records import KINDS, SEVERITIES, VERDICTS, format_value
 from dascs_repro.outputs.table2 import STATISTICS
+from dascs_repro.pipeline.article_plan import HEADLINE
 from dascs_repro.text import significant
 
 __all__ = ["HEADLINE", "REPRODUCED", "NOT_REPRODUCED", "TITLE_RULE", "readable", "number",
            "claim_tally",
            "title_prefix", "gather_article_data", "write_article_data"]
 
-#: The scenario that reproduces Section 4.2 (docs/data-contracts.md): the article's
-#: Table 2, figures and title follow it.
-HEADLINE = "paper"
 #: ReScience C's title prefixes of a successful and of a failed reproduction.
 REPRODUCED, NOT_REPRODUCED = "[Re]", "[¬Re]"
 #: The rule :func:`title_prefix` applies, as the article states it.
@@ -148,7 +146,7 @@ def gather_article_data(*, scenario: str, table2: str | os.PathLike,
     animation : mapping, optional
         The animation's still (``results/animation/platform_circle_still.png``): ``still``
         (its path), ``magnification`` (``animation.error_magnification``), ``time`` (s,
-        :func:`~dascs_repro.outputs.animation.still_time`) and ``controllers``; None: the
+        :func:`~dascs_repro.outputs.animation_plan.still_time`) and ``controllers``; None: the
         article has no still.
     root : path
         The repository root; figure paths are written relative to it, as Typst's root

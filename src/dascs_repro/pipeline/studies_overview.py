@@ -16,19 +16,12 @@ import pandas as pd
 
 from dascs_repro.atomic import atomic_output
 from dascs_repro.pipeline.front_page import PAIR
-from dascs_repro.text import markdown_table, sha256_digest, value_range
+from dascs_repro.text import markdown_table, value_range
 
-__all__ = ["STUDIES_SUMMARY", "studies_fingerprint", "build_studies_summary",
-           "write_studies_summary"]
+__all__ = ["STUDIES_SUMMARY", "build_studies_summary", "write_studies_summary"]
 
 #: The generated file the README and docs/ quote.
 STUDIES_SUMMARY = "results/studies/summary.md"
-
-
-def studies_fingerprint(run_configs: Mapping[str, list[dict]]) -> str:
-    """sha256 (12 hex digits) of every study's run configs: what the studies ran."""
-    return sha256_digest({s: list(v) for s, v in sorted(run_configs.items())}, digits=12,
-                         json_options={"sort_keys": True, "default": str})
 
 
 def build_studies_summary(points: Mapping[str, pd.DataFrame], claims: Mapping[str, pd.DataFrame],

@@ -11,7 +11,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
-from dascs_repro.analysis.metrics import QUANTITIES
+from dascs_repro.analysis.quantities import QUANTITIES
 from dascs_repro.config.overrides import variant_scenario
 from dascs_repro.control.adaptive_law import GAIN_NAMES
 

@@ -28,9 +28,10 @@ from dataclasses import dataclass, field
 from dascs_repro.config.overrides import CONFIG_SECTIONS, variant_scenario
 from dascs_repro.config.resolve import run_config
 from dascs_repro.config.study_points import point_values
+from dascs_repro.text import sha256_digest
 
 __all__ = ["StudyPlan", "plan_study", "plan_studies", "value_at", "figure_layout",
-           "figure_stems"]
+           "figure_stems", "studies_fingerprint"]
 
 
 @dataclass
@@ -135,3 +136,10 @@ def figure_stems(layout: str) -> list[str]:
 
 def _is_seed_axis(axis: dict) -> bool:
     return all(key.endswith(".seed") for key in axis)
+
+
+def studies_fingerprint(run_configs) -> str:
+    """sha256 (12 hex digits) of every study's run configs (study -> its run configs):
+    what the studies ran."""
+    return sha256_digest({s: list(v) for s, v in sorted(run_configs.items())}, digits=12,
+                         json_options={"sort_keys": True, "default": str})
