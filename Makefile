@@ -102,8 +102,10 @@ report: reproduce frequency animation
 # long end-to-end checks); `make test-acceptance` runs them; CI runs both. Both run on
 # CORES pytest-xdist workers; the tests of the session's reference run form one group
 # (--dist loadgroup, tests/conftest.py), so that one worker makes it once.
-test: $(STAMP)
-	PYTHONDONTWRITEBYTECODE=1 $(BIN)/python -m pytest -p no:cacheprovider -n $(CORES) --dist loadgroup
+# `make test ACCEPTANCE=1` runs every test, the acceptance ones too, in one session (one
+# collection, one reference run, both workers busy to the end): what CI runs.
+test: $(STAMP) $(if $(ACCEPTANCE),$(ARTICLE_STAMP))
+	PYTHONDONTWRITEBYTECODE=1 $(BIN)/python -m pytest -p no:cacheprovider -n $(CORES) --dist loadgroup $(if $(ACCEPTANCE),-m "")
 
 test-acceptance: $(ARTICLE_STAMP)
 	PYTHONDONTWRITEBYTECODE=1 $(BIN)/python -m pytest -p no:cacheprovider -m acceptance -n $(CORES) --dist loadgroup
