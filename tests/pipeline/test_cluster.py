@@ -32,18 +32,21 @@ TARGET_RULES = {"all", "studies", "metrics_all"}
 SITE_KEYS = re.compile(r"partition|account|qos|reservation|clusters?\b", re.IGNORECASE)
 
 
-def _undeclared(repo) -> dict[str, set[str]]:
-    """Job -> the resources of DECLARED it does not ask for, over every job of the
-    default target, the studies, the baseline check, the calibration, the front page's
-    summary, the article and the frequency check (a dry run from scratch; the short config
-    has no scenario of the paper's experiment, so `all` alone has no summary job), which
-    have a job of every rule but the target rules."""
-    result = snakemake(repo, "-n", "--forceall", "all", "studies", "baselines_check",
-                       "calibration", "summary", "article/article.pdf",
-                       "results/frequency/frequency.json")
-    jobs = parse_jobs(result.stdout).values()
-    rules = set(snakemake(repo, "--list-rules").stdout.split())
-    assert rules - TARGET_RULES <= {job.name.split("[")[0] for job in jobs}
+#: Targets with a job of every rule but the target rules: the default target, the studies,
+#: the baseline check, the calibration, the front page's summary, the article and the
+#: frequency check (the short config has no scenario of the paper's experiment, so `all`
+#: alone has no summary job).
+EVERY_RULE = ("all", "studies", "baselines_check", "calibration", "summary",
+              "article/article.pdf", "results/frequency/frequency.json")
+
+
+def _undeclared(repo, targets=EVERY_RULE) -> dict[str, set[str]]:
+    """Job -> the resources of DECLARED it does not ask for, over every job of ``targets``
+    (a dry run from scratch)."""
+    jobs = parse_jobs(snakemake(repo, "-n", "--forceall", *targets).stdout).values()
+    if targets == EVERY_RULE:
+        rules = set(snakemake(repo, "--list-rules").stdout.split())
+        assert rules - TARGET_RULES <= {job.name.split("[")[0] for job in jobs}
     return {job.name: missing for job in jobs if job.name not in TARGET_RULES
             and (missing := {r for r in DECLARED if r not in job.resources})}
 
@@ -79,7 +82,7 @@ def test_a_rule_without_resources_is_found(tmp_path):
     text, n = re.subn(r"    resources:\n(        .*\n)+", "", rule.read_text())
     assert n == 1
     rule.write_text(text)
-    undeclared = _undeclared(repo)
+    undeclared = _undeclared(repo, ("all",))  # the simulate jobs are among all's
     assert undeclared and all(job.startswith("simulate[") for job in undeclared)
     assert set().union(*undeclared.values()) == set(DECLARED)
 

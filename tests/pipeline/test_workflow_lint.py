@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from workflow_helpers import ROOT, base_config, make_repo, snakemake
+from workflow_helpers import ROOT, base_config, make_repo, short_config, snakemake
 
 ENV_DIR = ROOT / "workflow" / "envs"
 LOCK = ROOT / "requirements.lock"
@@ -37,8 +37,9 @@ def test_snakemake_lint_is_clean(tmp_path):
 
 @pytest.mark.workflow
 def test_lint_fails_on_a_rule_without_environment(tmp_path):
-    """The check above can fail: a rule with a script and no conda environment is a lint."""
-    repo = make_repo(tmp_path / "repo", base_config())
+    """The check above can fail: a rule with a script and no conda environment is a lint
+    (of the short config: the lint reads the rules, and that config parses faster)."""
+    repo = make_repo(tmp_path / "repo", short_config())
     rules = repo / "workflow" / "rules" / "metrics.smk"
     conda = '    conda:\n        "../envs/dascs_repro.yaml"\n'
     rules.write_text(rules.read_text().replace(conda, ""))
