@@ -110,6 +110,70 @@ def test_the_config_runs_the_point_of_the_committed_calibration_record(config, s
     assert config["scenarios"][scenario] == calibrated_scenario(config, record)
 
 
+def _keys(config, points):
+    from dascs_repro.search.calibration import _jobs, _run
+    from dascs_repro.search.harness import Checkpoint
+
+    return [Checkpoint.key(_run, job) for job in _jobs(config, points)]
+
+
+def _points():
+    """Coarse points of the three searches: the ideal legs, the drives, the null model."""
+    from dascs_repro.search.calibration_space import DRIVE_KEY, NULL_DRIVE, space
+
+    drives = _coarse_points(2, 3, space(True))
+    return _coarse_points(2, 3) + drives + [{**p, DRIVE_KEY: NULL_DRIVE}
+                                            for p in _coarse_points(2, 3)]
+
+
+def _edited(config, path, value):
+    import copy
+
+    cfg = copy.deepcopy(config)
+    *parents, last = path.split(".")
+    block = cfg
+    for key in parents:
+        block = block[key]
+    block[last] = value(block[last]) if callable(value) else value
+    return cfg
+
+
+@pytest.mark.parametrize("path, value", [
+    ("animation", {}), ("monte_carlo", {}), ("studies", {}), ("margins", {}),
+    ("comparison", {}), ("tuning.rate_margin", lambda v: 2 * v),
+    ("tuning.robustness", {}), ("scenarios.paper_calibrated.duration", 99.0)])
+def test_an_edit_the_runs_do_not_read_keeps_every_checkpoint_key(config, path, value):
+    """An evaluation's job holds only what its runs read: an edit elsewhere in the config
+    (a new animation, another scenario) replays every checkpointed evaluation."""
+    points = _points()
+    assert _keys(_edited(config, path, value), points) == _keys(config, points)
+
+
+@pytest.mark.parametrize("path, value", [
+    ("plant.platform.mass", lambda v: 1.01 * v),
+    ("controllers.common.initial_gains.k0", lambda v: 1.01 * v),
+    ("controllers.DASCS.alpha", lambda v: 1.01 * v),
+    ("solver", {}),
+    ("metrics.effort_cutoff_hz", lambda v: 2 * v),
+    ("tuning.growth_check", {}),
+    ("scenarios.paper.duration", lambda v: v + 1.0)])
+def test_an_edit_the_runs_read_changes_every_affected_key(config, path, value):
+    """An edit to what an evaluation's runs read (a plant mass, a gain, the solver, the
+    metrics, the growth check, the calibrated scenario) changes its key: the evaluation
+    runs again rather than replaying a result of another model."""
+    points = _points()
+    before, after = _keys(config, points), _keys(_edited(config, path, value), points)
+    assert all(a != b for a, b in zip(after, before))
+
+
+def test_an_evaluation_job_holds_what_its_runs_read(config):
+    from dascs_repro.search.calibration import _jobs
+
+    part, _, _ = _jobs(config, _points()[:1])[0]
+    assert set(part) == {"plant", "solver", "controllers", "metrics", "tuning", "scenarios"}
+    assert list(part["scenarios"]) == ["paper"] and list(part["tuning"]) == ["growth_check"]
+
+
 def test_the_margin_check_changes_one_value_at_a_time(config):
     """Two long runs, then each perturbed value alone, for the controllers it acts on;
     the config it was given is left as it was."""
@@ -138,11 +202,11 @@ def test_the_margin_check_changes_one_value_at_a_time(config):
 def test_an_evaluation_measures_the_scenario_within_a_longer_run(config):
     """The metrics of an evaluation (and where its maxima fall) are those of the
     scenario's own run, bit for bit, although it runs STABILITY_FACTOR times longer to
-    catch a later divergence."""
+    catch a later divergence, and its job holds only the part of the config it reads."""
     import copy
 
     from dascs_repro.outputs.table2 import STATISTICS
-    from dascs_repro.search.calibration import _run
+    from dascs_repro.search.calibration import _run, run_sections
     from dascs_repro.search.calibration_space import STABILITY_FACTOR
     from dascs_repro.analysis.measure import run_metrics
     from dascs_repro.config.resolve import run_config
@@ -153,7 +217,7 @@ def test_an_evaluation_measures_the_scenario_within_a_longer_run(config):
         short["scenarios"]["paper"]["payload"], time=0.5), compare_with_paper=False)
     assert STABILITY_FACTOR > 1
     values = {"controllers.DASCS.beta": 2.0}
-    ours = pd.DataFrame(_run((short, values, "DASCS")))
+    ours = pd.DataFrame(_run((run_sections(short), values, "DASCS")))
     scenario = variant_scenario(short["scenarios"]["paper"], values, "test")
     direct = run_closed_loop(run_config({**short, "scenarios": {"x": scenario}}, "x", "DASCS"))
     expected = run_metrics(*direct, short["metrics"])[["quantity", *STATISTICS.values(),

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from dascs_repro.search.executors import LocalPool
-from dascs_repro.search.harness import Checkpoint, Progress, Search
+from dascs_repro.search.harness import Checkpoint, Progress, Search, config_sections
 from dascs_repro.search.tuning import coordinate_search
 
 
@@ -86,6 +86,28 @@ def test_a_key_keeps_its_form_so_that_old_checkpoints_replay():
     text = json.dumps([f"{_bowl.__module__}.{_bowl.__qualname__}", job], sort_keys=True,
                       default=str)
     assert Checkpoint.key(_bowl, job) == hashlib.sha256(text.encode()).hexdigest()
+
+
+_CONFIG = {"plant": {"mass": 1.0}, "solver": {"step": 1e-3},
+           "tuning": {"growth_check": {"window": 1.0}, "robustness": {"noisy": {}}},
+           "animation": {"fps": 30}, "scenarios": {"paper": {"duration": 10.0},
+                                                   "other": {"duration": 5.0}}}
+
+
+def test_a_job_holds_the_sections_it_names_and_of_the_scenarios_those_named():
+    part = config_sections(_CONFIG, "plant", "tuning.growth_check", scenarios=["paper"])
+    assert part == {"plant": {"mass": 1.0}, "tuning": {"growth_check": {"window": 1.0}},
+                    "scenarios": {"paper": {"duration": 10.0}}}
+    whole = config_sections(_CONFIG, "solver")
+    assert whole == {"solver": {"step": 1e-3}, "scenarios": _CONFIG["scenarios"]}
+
+
+@pytest.mark.parametrize("section, scenarios, named", [
+    ("monte_carlo", None, "monte_carlo"), ("tuning.rate_margin", None, "tuning.rate_margin"),
+    ("plant.mass.x", None, "plant.mass.x"), ("plant", ["missing"], "scenarios.missing")])
+def test_a_section_not_in_the_config_is_named(section, scenarios, named):
+    with pytest.raises(KeyError, match=f"`{named}`"):
+        config_sections(_CONFIG, section, scenarios=scenarios)
 
 
 def test_an_interrupted_search_resumed_from_its_checkpoint_ends_as_an_uninterrupted_one(tmp_path):

@@ -31,6 +31,7 @@ from dascs_repro.search.calibration_space import BASE as CALIBRATED_SCENARIO
 from dascs_repro.search.calibration_space import CONTROLLERS as CALIBRATED_CONTROLLERS
 from dascs_repro.search.calibration_space import STABILITY_FACTOR as CALIBRATION_STABILITY_FACTOR
 from dascs_repro.search.calibration_space import evaluation_count
+from dascs_repro.search.harness import config_sections as job_config_sections
 from dascs_repro.studies.plan import figure_layout, figure_stems as study_figure_stems, plan_studies
 
 # Reject a bad config before the DAG is built, naming the key, the value and what is
@@ -71,12 +72,9 @@ def simulation_job(run_configs):
 def config_sections(*sections, scenarios=None):
     """The sections of the config a script reads, and of `scenarios` only those named
     (all if None), for its params: a config edit reruns the job exactly when it changes
-    what the job reads (Snakemake's params rerun trigger)."""
-    part = {k: config[k] for k in sections}
-    part["scenarios"] = (
-        config["scenarios"] if scenarios is None else {s: config["scenarios"][s] for s in scenarios}
-    )
-    return part
+    what the job reads (Snakemake's params rerun trigger; the searches key their
+    checkpoints by the same function)."""
+    return job_config_sections(config, *sections, scenarios=scenarios)
 
 
 def scenario_controllers(scenario):

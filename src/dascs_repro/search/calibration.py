@@ -66,10 +66,11 @@ from dascs_repro.search.calibration_space import (
     variant_values,
 )
 from dascs_repro.search.executors import open_executor
-from dascs_repro.search.harness import Checkpoint, Progress, Search
+from dascs_repro.search.harness import Checkpoint, Progress, Search, config_sections
 from dascs_repro.search.objective import evaluate, judged_run
 
-__all__ = ["FAILED_RESIDUAL", "residual", "cells_residual", "calibrate", "write_calibration"]
+__all__ = ["FAILED_RESIDUAL", "RUN_READS", "residual", "cells_residual", "run_sections",
+           "calibrate", "write_calibration"]
 
 #: The residual of a point whose run fails (larger than any fit we would keep).
 FAILED_RESIDUAL = 10.0
@@ -110,6 +111,25 @@ def _rms_log(ratios: np.ndarray) -> float:
     return float(np.sqrt(np.mean(logs**2))) if np.all(np.isfinite(logs)) else FAILED_RESIDUAL
 
 
+#: What an evaluation's runs read of the config (:func:`_run`), besides the calibrated
+#: scenario: an evaluation's job, and so its checkpoint key, holds only these.
+RUN_READS = ("plant", "solver", "controllers", "metrics", "tuning.growth_check")
+
+
+def run_sections(config: dict) -> dict:
+    """The part of ``config`` an evaluation reads (:data:`RUN_READS` and the scenario
+    :data:`~dascs_repro.search.calibration_space.BASE`;
+    :func:`~dascs_repro.search.harness.config_sections`)."""
+    return config_sections(config, *RUN_READS, scenarios=[BASE])
+
+
+def _jobs(config: dict, points: list[dict]) -> list[tuple]:
+    """The jobs of :func:`_run` that evaluate ``points``: each point under each of
+    :data:`CONTROLLERS`, with the part of the config it reads (:func:`run_sections`)."""
+    part = run_sections(config)
+    return [(part, variant_values(config, p), c) for p in points for c in CONTROLLERS]
+
+
 def _run(args) -> dict | None:
     """Table 2's statistics (``quantity`` and the columns of
     :data:`~dascs_repro.outputs.table2.STATISTICS`, as lists) of one controller at one
@@ -143,9 +163,7 @@ class _Evaluator:
 
     def many(self, points: list[dict], stage: str, cells=None) -> list[float]:
         """R of each point over ``cells`` (None: all 60; :func:`cells_residual`)."""
-        jobs = [(self.config, variant_values(self.config, p), c) for p in points
-                for c in CONTROLLERS]
-        results = self.search.map(_run, jobs)
+        results = self.search.map(_run, _jobs(self.config, points))
         values = []
         for k, point in enumerate(points):
             metrics = dict(zip(CONTROLLERS, results[2 * k:2 * k + 2]))

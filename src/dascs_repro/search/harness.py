@@ -12,7 +12,9 @@ margin checks submit their evaluations through it.
 * A **progress line** (:class:`Progress`) after each finished unit of work: done of
   total, the best so far and the time left.
 
-:meth:`Search.map` puts the three together.
+:meth:`Search.map` puts the three together. A job that carries a config carries only
+the part its runs read (:func:`config_sections`, the workflow's rule parameters too), so
+that an edit elsewhere in the config keeps its checkpointed evaluations.
 """
 
 from __future__ import annotations
@@ -26,7 +28,35 @@ from pathlib import Path
 
 from dascs_repro.text import sha256_digest
 
-__all__ = ["Checkpoint", "Progress", "Search"]
+__all__ = ["Checkpoint", "Progress", "Search", "config_sections"]
+
+
+def config_sections(config: dict, *sections: str, scenarios=None) -> dict:
+    """The part of ``config`` a job reads: its ``sections``, and of its ``scenarios`` only
+    those named (all if None).
+
+    A section may be dotted (``"tuning.growth_check"``: that value alone, under its
+    path). What a job's checkpoint key (:meth:`Checkpoint.key`) or a rule's parameters
+    (Snakemake's params rerun trigger) are computed from: an edit to the config changes
+    them exactly when it changes what the job reads.
+    """
+    part = {}
+    for name in sections:
+        *parents, last = name.split(".")
+        source, target = config, part
+        for key in parents:
+            source, target = _section(source, key, name), target.setdefault(key, {})
+        target[last] = _section(source, last, name)
+    part["scenarios"] = (config["scenarios"] if scenarios is None
+                         else {s: _section(config["scenarios"], s, f"scenarios.{s}")
+                               for s in scenarios})
+    return part
+
+
+def _section(mapping: dict, key: str, name: str):
+    if not isinstance(mapping, dict) or key not in mapping:
+        raise KeyError(f"config key `{name}`: not in the config")
+    return mapping[key]
 
 
 class Checkpoint:
