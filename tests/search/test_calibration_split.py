@@ -246,3 +246,61 @@ def test_each_evaluation_records_where_its_maxima_fall(monkeypatch, config, pape
     for entry in record["history"]:
         entry.pop("maxima")
     assert payload_maxima_fit(record) == {"evaluations": 0, "with_phases": 0, "best": None}
+
+
+def _split_ratios(stage1, stage2, held):
+    """ours / paper as a history keeps them ({column: {quantity: value}}): the smrac
+    split's stage-1 cells (SMRAC's 30) exp(stage1), its stage-2 cells (DASCS's means)
+    exp(stage2), its held-out cells (DASCS's maxima) exp(held)."""
+    split = SPLITS["smrac"]
+    logs = {**dict.fromkeys(split.stages[0].cells, stage1),
+            **dict.fromkeys(split.stages[1].cells, stage2),
+            **dict.fromkeys(split.held_out(), held)}
+    ratios = {}
+    for (q, column), log in logs.items():
+        ratios.setdefault(column, {})[q] = math.exp(log)
+    return ratios
+
+
+def test_a_held_out_fit_s_stable_fit_ranks_every_point_by_one_objective(monkeypatch,
+                                                                        config):
+    """Each stage of a split records R over its own cells: the stage-2 point below has
+    R 0 over DASCS's means while SMRAC is off by e. The stable fit ranks every point by R
+    over all 45 fitted values instead (and never by the 15 held out), and reports the
+    winner's held-out R and count."""
+    from dascs_repro.search import calibration_margin
+    from dascs_repro.search.calibration import _coarse_points
+
+    split = SPLITS["smrac"]
+    a, b, c, d = _coarse_points(4, 1)
+    record = {"fit_on": "smrac", "split": {
+        "stages": [{"cells": [list(x) for x in stage.cells]} for stage in split.stages],
+        "held_out": [list(x) for x in split.held_out()]}, "history": [
+        {"stage": "local 2", "point": a, "residual": 0.0, "ratios": _split_ratios(1.0, 0.0, 0.0)},
+        {"stage": "local 1", "point": b, "residual": 0.3, "ratios": _split_ratios(0.3, 0.3, 2.0)},
+        {"stage": "best", "point": c, "residual": 0.4 * math.sqrt(45 / 60),
+         "ratios": _split_ratios(0.4, 0.4, 0.0)},
+        {"stage": "coarse", "point": d, "residual": calibration.FAILED_RESIDUAL, "ratios": None}]}
+    checked = []
+    monkeypatch.setattr(calibration_margin, "_passes",
+                        lambda args: checked.append(args) or "")
+    monkeypatch.setattr(calibration_margin, "open_executor",
+                        lambda *a, **k: contextlib.nullcontext(_Serial()))
+    result = calibration_margin.stable_fit(config, record, workers=3,
+                                           stream=open("/dev/null", "w"))
+    assert "45 fitted values" in result["ranked_by"]
+    assert [e["stage"] for e in result["candidates"]] == ["local 1", "best", "local 2"]
+    assert [e["residual"] for e in result["candidates"]] == pytest.approx(
+        [0.3, 0.4, math.sqrt(30 / 45)], rel=1e-6)   # the history's 6 digits
+    assert len(checked) == 3
+    assert result["passed"]["point"] == b
+    assert result["passed"]["held_out"] == {"residual": pytest.approx(2.0, rel=1e-6),
+                                            "cells": 15, "within_goal": 0}
+
+
+def test_a_fit_on_all_sixty_ranks_its_points_by_their_residual():
+    from dascs_repro.search.calibration_margin import ranking
+
+    name, rank = ranking({"history": []})
+    assert name == "R over the 60 Table 2 values"
+    assert rank({"residual": 0.25, "ratios": None}) == 0.25

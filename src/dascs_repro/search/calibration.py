@@ -69,7 +69,8 @@ from dascs_repro.search.executors import open_executor
 from dascs_repro.search.harness import Checkpoint, Progress, Search, config_sections
 from dascs_repro.search.objective import evaluate, judged_run
 
-__all__ = ["FAILED_RESIDUAL", "RUN_READS", "residual", "cells_residual", "run_sections",
+__all__ = ["FAILED_RESIDUAL", "RUN_READS", "residual", "cells_residual", "cells_score",
+           "run_sections",
            "calibrate", "write_calibration"]
 
 #: The residual of a point whose run fails (larger than any fit we would keep).
@@ -275,7 +276,7 @@ def calibrate(config: dict, paper: pd.DataFrame, workers: int = 2, budget: dict 
         best_entry, exact = ev.history[-1], ev.exact[-1]
         scans = {}
         for stage in stages:
-            stage_r = best_r if stage.cells is None else _score(exact, stage.cells)["residual"]
+            stage_r = best_r if stage.cells is None else cells_score(exact, stage.cells)["residual"]
             scans.update(_scans(ev, best, stage_r, budget["scan_per_direction"],
                                 stage.free(parameters), stage.cells))
     final = variant_values(config, best)
@@ -323,7 +324,7 @@ def _optimizer_record(local) -> dict:
 
 def _split_record(name: str, split, ratios: pd.DataFrame | None, locals_, parameters) -> dict:
     """What a held-out fit adds to the record: the split, and R and the count within the
-    goal (:func:`_score`) over its held-out cells, its fitted cells, its reported groups
+    goal (:func:`cells_score`) over its held-out cells, its fitted cells, its reported groups
     and all 60, at the best point (``ratios``: its ours / paper, None if it failed)."""
     return {"fit_on": name,
             "objective": f"RMS of log(ours / paper) over each stage's cells ({name}: "
@@ -334,13 +335,13 @@ def _split_record(name: str, split, ratios: pd.DataFrame | None, locals_, parame
                  "local_optimizer": _optimizer_record(local)}
                 for stage, local in zip(split.stages, locals_)],
                 "held_out": [list(c) for c in split.held_out()]},
-            "held_out": _score(ratios, split.held_out()),
-            "fitted": _score(ratios, split.fitted()),
-            "reported": {k: _score(ratios, cells) for k, cells in split.reported.items()},
-            "all": _score(ratios, table_cells())}
+            "held_out": cells_score(ratios, split.held_out()),
+            "fitted": cells_score(ratios, split.fitted()),
+            "reported": {k: cells_score(ratios, cells) for k, cells in split.reported.items()},
+            "all": cells_score(ratios, table_cells())}
 
 
-def _score(ratios: pd.DataFrame | None, cells) -> dict:
+def cells_score(ratios: pd.DataFrame | None, cells) -> dict:
     """R over ``cells``, how many of them, and how many are within the goal (a failed
     point, ``ratios`` None: :data:`FAILED_RESIDUAL` and none)."""
     if ratios is None:

@@ -9,7 +9,8 @@ run that fails is a result here, recorded with the solver's message and time.
 
 :func:`stable_fit` asks the next question: which of the calibration's evaluated points,
 best residual first, is the first to pass the same check, and how close does it come to
-the paper?
+the paper? A held-out fit's stages score different cells, so its points are ranked by
+one objective, R over every fitted cell (:func:`ranking`), never by the held-out ones.
 """
 
 from __future__ import annotations
@@ -23,6 +24,7 @@ import pandas as pd
 from dascs_repro.atomic import atomic_output
 from dascs_repro.config.resolve import run_config
 from dascs_repro.outputs.table2 import within_goal
+from dascs_repro.search.calibration import cells_residual, cells_score
 from dascs_repro.search.calibration_space import (
     CONTROLLERS,
     RESULT,
@@ -34,7 +36,7 @@ from dascs_repro.search.harness import Progress, Search
 from dascs_repro.search.objective import judged_run
 
 __all__ = ["LONG_FACTOR", "PERTURBATIONS", "PERTURBED", "margin_cases", "margin_check",
-           "stable_fit", "write_margin"]
+           "ranking", "stable_fit", "write_margin"]
 
 #: The long runs last this many times the scenario's duration.
 LONG_FACTOR = 3
@@ -106,15 +108,36 @@ def _passes(args) -> str:
     return ""
 
 
+def ranking(record: dict):
+    """What :func:`stable_fit` ranks a calibration record's evaluated points by: a text
+    naming it, and a function of a history entry.
+
+    A fit on all 60 values: each entry's residual. A held-out fit (the record has a
+    ``split``): each stage's entries hold R over that stage's cells only, so every entry
+    is ranked by R over the union of the stages' cells (from its ratios, which the history
+    keeps to 6 digits), never by the held-out ones.
+    """
+    if "split" not in record:
+        return "R over the 60 Table 2 values", lambda h: h["residual"]
+    cells = list(dict.fromkeys(tuple(c) for stage in record["split"]["stages"]
+                               for c in stage["cells"]))
+    return (f"R over the {len(cells)} fitted values of the held-out fit "
+            f"{record['fit_on']!r}, none held out",
+            lambda h: cells_residual(pd.DataFrame(h["ratios"]), cells))
+
+
 def stable_fit(config: dict, record: dict, candidates: int = 30, workers: int = 2,
                stream=sys.stderr, executor: str = "local") -> dict:
     """The best point of the calibration ``record``'s history that passes the margin
-    check: its evaluated points that ran, best residual first, ``candidates`` at most,
-    each checked (in parallel, ``workers`` at a time) until one passes. Returns every
-    candidate's residual and first failure, and the first that passed (its point, R,
-    the ratios ours / paper and how many of them meet the goal), or None."""
-    ran = sorted((h for h in record["history"] if h["ratios"] is not None),
-                 key=lambda h: h["residual"])
+    check: its evaluated points that ran, best first by one objective (:func:`ranking`),
+    ``candidates`` at most, each checked (in parallel, ``workers`` at a time) until one
+    passes. Returns what they were ranked by, every candidate's residual by it and first
+    failure, and the first that passed (its point, that residual, the ratios ours / paper
+    and how many of them meet the goal; for a held-out fit also R and the count over the
+    held-out values, ``held_out``), or None."""
+    ranked_by, rank = ranking(record)
+    ran = sorted(({**h, "residual": rank(h)} for h in record["history"]
+                  if h["ratios"] is not None), key=lambda h: h["residual"])
     seen, queue = set(), []
     for entry in ran:
         key = json.dumps(entry["point"], sort_keys=True)
@@ -140,12 +163,15 @@ def stable_fit(config: dict, record: dict, candidates: int = 30, workers: int = 
                      + ("none yet" if winner is None else f"{winner['residual']:.4f}"))
             if winner is not None:
                 break
-    result = {"candidates": checked, "passed": None}
+    result = {"ranked_by": ranked_by, "candidates": checked, "passed": None}
     if winner is not None:
         ratios = pd.DataFrame(winner["ratios"])
         result["passed"] = {"point": winner["point"], "residual": winner["residual"],
                             "ratios": winner["ratios"],
                             "within_goal": int(within_goal(ratios).to_numpy().sum())}
+        if "split" in record:
+            result["passed"]["held_out"] = cells_score(
+                ratios, [tuple(c) for c in record["split"]["held_out"]])
     return result
 
 
