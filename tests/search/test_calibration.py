@@ -92,9 +92,27 @@ def test_the_calibrated_scenario_is_the_paper_experiment_with_the_record_values(
     assert smrac["common_gains"]["initial_gains"]["k1"] == point["k1_initial"]
 
 
-@pytest.mark.parametrize("scenario, record", [
-    ("paper_calibrated", "calibration_record.json"),
-    ("paper_drives_calibrated", "calibration_drives_record.json")])
+#: Each calibrated scenario of config/config.yaml -> its committed record under docs/.
+RECORDS = {"paper_calibrated": "calibration_record.json",
+           "paper_drives_calibrated": "calibration_drives_record.json"}
+
+
+def test_every_calibrated_scenario_of_the_config_has_its_committed_record(config):
+    """The config's scenarios named as a calibration's result (any of its searches:
+    ideal legs, drives, the null model, a held-out fit) are those of :data:`RECORDS`, and
+    every record committed under docs/ is one of them: a calibrated scenario added
+    without its record (or a record without its scenario) fails here."""
+    from conftest import ROOT
+    from dascs_repro.search.calibration_space import RESULT, RESULT_DRIVES, RESULT_NULL, SPLITS
+
+    results = {RESULT, RESULT_DRIVES, RESULT_NULL}
+    results |= {f"{r}_fit_on_{name}" for r in set(results) for name in SPLITS}
+    assert {s for s in config["scenarios"] if s in results} == set(RECORDS)
+    committed = {p.name for p in (ROOT / "docs").glob("calibration*record*.json")}
+    assert committed == set(RECORDS.values())
+
+
+@pytest.mark.parametrize("scenario, record", RECORDS.items())
 def test_the_config_runs_the_point_of_the_committed_calibration_record(config, scenario,
                                                                        record):
     """config/config.yaml's paper_calibrated (paper_drives_calibrated) is
