@@ -154,6 +154,24 @@ def test_progress_says_done_of_total_the_best_and_the_time_left(monkeypatch):
     assert third == "[  3.0 min] stage 2 grid: 1/3, ~2.0 min left in this part"
 
 
+def test_a_resumed_part_s_time_left_counts_only_the_units_it_ran(monkeypatch):
+    """Replayed units took no time: 200 of 210 replayed, 10 run in 10 min, 290 to go is
+    ~290 min, not the ~14 min that a mean over all 210 would say."""
+    clock = iter([0.0, 600.0])
+    monkeypatch.setattr(time, "perf_counter", lambda: next(clock))
+    stream = io.StringIO()
+    Progress(stream)("calibration", 210, 500, replayed=200)
+    assert stream.getvalue().endswith("210/500, ~290.0 min left in this part\n")
+
+
+def test_a_part_replayed_so_far_gives_no_time_left(monkeypatch):
+    clock = iter([0.0, 1.0])
+    monkeypatch.setattr(time, "perf_counter", lambda: next(clock))
+    stream = io.StringIO()
+    Progress(stream)("calibration", 200, 500, replayed=200)
+    assert stream.getvalue() == "[  0.0 min] calibration: 200/500\n"
+
+
 def test_checkpoint_lines_are_json(tmp_path):
     path = tmp_path / "c.jsonl"
     Search(_Serial(), Checkpoint(path)).map(_bowl, [(1.0, 1.0, 0.0), (2.0, 1.0, 0.0)])

@@ -182,7 +182,8 @@ class _Evaluator:
             values.append(value)
         best = min(h["residual"] for h in self.history)
         self.progress("calibration (then the robustness check)", len(self.history), self.total,
-                      f"best R {best:.4f} ({stage})")
+                      f"best R {best:.4f} ({stage})",
+                      replayed=self.search.replayed // len(CONTROLLERS))
         return values
 
 

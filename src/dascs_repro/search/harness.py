@@ -107,7 +107,9 @@ class Progress:
         [  3.2 min] stage 1 pass 2, coordinate: 5/19, best J 0.1402 mm, ~4.1 min left in this part
 
     A part is a run of calls with the same ``part`` label; its time left extrapolates the
-    mean time per unit since the part began. ``total`` None gives "5 done".
+    mean time per unit since the part began, over the units run: ``replayed`` of the
+    ``done`` came from a checkpoint (a resumed search) and took no time. ``total`` None
+    gives "5 done".
     """
 
     def __init__(self, stream=sys.stderr):
@@ -115,7 +117,8 @@ class Progress:
         self.start = self._last = time.perf_counter()
         self._part, self._part_start = None, self.start
 
-    def __call__(self, part: str, done: int, total: int | None, best: str = "") -> None:
+    def __call__(self, part: str, done: int, total: int | None, best: str = "",
+                 replayed: int = 0) -> None:
         now = time.perf_counter()
         if part != self._part:
             self._part, self._part_start = part, self._last
@@ -123,8 +126,8 @@ class Progress:
         text += f"{done}/{total}" if total else f"{done} done"
         if best:
             text += f", {best}"
-        if total and done:
-            left = (now - self._part_start) / done * max(total - done, 0)
+        if total and done > replayed:
+            left = (now - self._part_start) / (done - replayed) * max(total - done, 0)
             text += f", ~{left / 60:.1f} min left in this part"
         self.stream.write(text + "\n")
         self.stream.flush()
