@@ -70,8 +70,7 @@ from dascs_repro.search.harness import Checkpoint, Progress, Search, config_sect
 from dascs_repro.search.objective import evaluate, judged_run
 
 __all__ = ["FAILED_RESIDUAL", "RUN_READS", "residual", "cells_residual", "cells_score",
-           "run_sections",
-           "calibrate", "write_calibration"]
+           "run_sections", "calibrate", "write_calibration"]
 
 #: The residual of a point whose run fails (larger than any fit we would keep).
 FAILED_RESIDUAL = 10.0

@@ -53,12 +53,6 @@ def config_sections(config: dict, *sections: str, scenarios=None) -> dict:
     return part
 
 
-def _section(mapping: dict, key: str, name: str):
-    if not isinstance(mapping, dict) or key not in mapping:
-        raise KeyError(f"config key `{name}`: not in the config")
-    return mapping[key]
-
-
 class Checkpoint:
     """Finished evaluations of a search in a JSON-lines file, one ``{"key", "value"}``
     per line, ``key`` the sha256 of the evaluating function's name and its job.
@@ -179,3 +173,9 @@ class Search:
             if on_result is not None:
                 on_result(i, results[i])
         return results
+
+
+def _section(mapping: dict, key: str, name: str):
+    if not isinstance(mapping, dict) or key not in mapping:
+        raise KeyError(f"config key `{name}`: not in the config")
+    return mapping[key]
