@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from dascs_repro.search.executors import LocalPool
-from dascs_repro.search.harness import Checkpoint, Progress, Search
+from dascs_repro.search.harness import Checkpoint, Progress, Search, config_sections
 from dascs_repro.search.tuning import coordinate_search
 
 
@@ -88,6 +88,28 @@ def test_a_key_keeps_its_form_so_that_old_checkpoints_replay():
     assert Checkpoint.key(_bowl, job) == hashlib.sha256(text.encode()).hexdigest()
 
 
+_CONFIG = {"plant": {"mass": 1.0}, "solver": {"step": 1e-3},
+           "tuning": {"growth_check": {"window": 1.0}, "robustness": {"noisy": {}}},
+           "animation": {"fps": 30}, "scenarios": {"paper": {"duration": 10.0},
+                                                   "other": {"duration": 5.0}}}
+
+
+def test_a_job_holds_the_sections_it_names_and_of_the_scenarios_those_named():
+    part = config_sections(_CONFIG, "plant", "tuning.growth_check", scenarios=["paper"])
+    assert part == {"plant": {"mass": 1.0}, "tuning": {"growth_check": {"window": 1.0}},
+                    "scenarios": {"paper": {"duration": 10.0}}}
+    whole = config_sections(_CONFIG, "solver")
+    assert whole == {"solver": {"step": 1e-3}, "scenarios": _CONFIG["scenarios"]}
+
+
+@pytest.mark.parametrize("section, scenarios, named", [
+    ("monte_carlo", None, "monte_carlo"), ("tuning.rate_margin", None, "tuning.rate_margin"),
+    ("plant.mass.x", None, "plant.mass.x"), ("plant", ["missing"], "scenarios.missing")])
+def test_a_section_not_in_the_config_is_named(section, scenarios, named):
+    with pytest.raises(KeyError, match=f"`{named}`"):
+        config_sections(_CONFIG, section, scenarios=scenarios)
+
+
 def test_an_interrupted_search_resumed_from_its_checkpoint_ends_as_an_uninterrupted_one(tmp_path):
     whole_executor = _Serial()
     whole = _search_bowl(Search(whole_executor))
@@ -130,6 +152,24 @@ def test_progress_says_done_of_total_the_best_and_the_time_left(monkeypatch):
     assert first == "[  1.0 min] stage 1 pass 1, coordinate: 1/4, best J 0.5 mm, ~3.0 min left in this part"
     assert second.endswith("2/4, best J 0.4 mm, ~2.0 min left in this part")
     assert third == "[  3.0 min] stage 2 grid: 1/3, ~2.0 min left in this part"
+
+
+def test_a_resumed_part_s_time_left_counts_only_the_units_it_ran(monkeypatch):
+    """Replayed units took no time: 200 of 210 replayed, 10 run in 10 min, 290 to go is
+    ~290 min, not the ~14 min that a mean over all 210 would say."""
+    clock = iter([0.0, 600.0])
+    monkeypatch.setattr(time, "perf_counter", lambda: next(clock))
+    stream = io.StringIO()
+    Progress(stream)("calibration", 210, 500, replayed=200)
+    assert stream.getvalue().endswith("210/500, ~290.0 min left in this part\n")
+
+
+def test_a_part_replayed_so_far_gives_no_time_left(monkeypatch):
+    clock = iter([0.0, 1.0])
+    monkeypatch.setattr(time, "perf_counter", lambda: next(clock))
+    stream = io.StringIO()
+    Progress(stream)("calibration", 200, 500, replayed=200)
+    assert stream.getvalue() == "[  0.0 min] calibration: 200/500\n"
 
 
 def test_checkpoint_lines_are_json(tmp_path):

@@ -66,10 +66,11 @@ from dascs_repro.search.calibration_space import (
     variant_values,
 )
 from dascs_repro.search.executors import open_executor
-from dascs_repro.search.harness import Checkpoint, Progress, Search
+from dascs_repro.search.harness import Checkpoint, Progress, Search, config_sections
 from dascs_repro.search.objective import evaluate, judged_run
 
-__all__ = ["FAILED_RESIDUAL", "residual", "cells_residual", "calibrate", "write_calibration"]
+__all__ = ["FAILED_RESIDUAL", "RUN_READS", "residual", "cells_residual", "cells_score",
+           "run_sections", "calibrate", "write_calibration"]
 
 #: The residual of a point whose run fails (larger than any fit we would keep).
 FAILED_RESIDUAL = 10.0
@@ -110,6 +111,25 @@ def _rms_log(ratios: np.ndarray) -> float:
     return float(np.sqrt(np.mean(logs**2))) if np.all(np.isfinite(logs)) else FAILED_RESIDUAL
 
 
+#: What an evaluation's runs read of the config (:func:`_run`), besides the calibrated
+#: scenario: an evaluation's job, and so its checkpoint key, holds only these.
+RUN_READS = ("plant", "solver", "controllers", "metrics", "tuning.growth_check")
+
+
+def run_sections(config: dict) -> dict:
+    """The part of ``config`` an evaluation reads (:data:`RUN_READS` and the scenario
+    :data:`~dascs_repro.search.calibration_space.BASE`;
+    :func:`~dascs_repro.search.harness.config_sections`)."""
+    return config_sections(config, *RUN_READS, scenarios=[BASE])
+
+
+def _jobs(config: dict, points: list[dict]) -> list[tuple]:
+    """The jobs of :func:`_run` that evaluate ``points``: each point under each of
+    :data:`CONTROLLERS`, with the part of the config it reads (:func:`run_sections`)."""
+    part = run_sections(config)
+    return [(part, variant_values(config, p), c) for p in points for c in CONTROLLERS]
+
+
 def _run(args) -> dict | None:
     """Table 2's statistics (``quantity`` and the columns of
     :data:`~dascs_repro.outputs.table2.STATISTICS`, as lists) of one controller at one
@@ -143,9 +163,7 @@ class _Evaluator:
 
     def many(self, points: list[dict], stage: str, cells=None) -> list[float]:
         """R of each point over ``cells`` (None: all 60; :func:`cells_residual`)."""
-        jobs = [(self.config, variant_values(self.config, p), c) for p in points
-                for c in CONTROLLERS]
-        results = self.search.map(_run, jobs)
+        results = self.search.map(_run, _jobs(self.config, points))
         values = []
         for k, point in enumerate(points):
             metrics = dict(zip(CONTROLLERS, results[2 * k:2 * k + 2]))
@@ -163,7 +181,8 @@ class _Evaluator:
             values.append(value)
         best = min(h["residual"] for h in self.history)
         self.progress("calibration (then the robustness check)", len(self.history), self.total,
-                      f"best R {best:.4f} ({stage})")
+                      f"best R {best:.4f} ({stage})",
+                      replayed=self.search.replayed // len(CONTROLLERS))
         return values
 
 
@@ -257,7 +276,7 @@ def calibrate(config: dict, paper: pd.DataFrame, workers: int = 2, budget: dict 
         best_entry, exact = ev.history[-1], ev.exact[-1]
         scans = {}
         for stage in stages:
-            stage_r = best_r if stage.cells is None else _score(exact, stage.cells)["residual"]
+            stage_r = best_r if stage.cells is None else cells_score(exact, stage.cells)["residual"]
             scans.update(_scans(ev, best, stage_r, budget["scan_per_direction"],
                                 stage.free(parameters), stage.cells))
     final = variant_values(config, best)
@@ -305,7 +324,7 @@ def _optimizer_record(local) -> dict:
 
 def _split_record(name: str, split, ratios: pd.DataFrame | None, locals_, parameters) -> dict:
     """What a held-out fit adds to the record: the split, and R and the count within the
-    goal (:func:`_score`) over its held-out cells, its fitted cells, its reported groups
+    goal (:func:`cells_score`) over its held-out cells, its fitted cells, its reported groups
     and all 60, at the best point (``ratios``: its ours / paper, None if it failed)."""
     return {"fit_on": name,
             "objective": f"RMS of log(ours / paper) over each stage's cells ({name}: "
@@ -316,13 +335,13 @@ def _split_record(name: str, split, ratios: pd.DataFrame | None, locals_, parame
                  "local_optimizer": _optimizer_record(local)}
                 for stage, local in zip(split.stages, locals_)],
                 "held_out": [list(c) for c in split.held_out()]},
-            "held_out": _score(ratios, split.held_out()),
-            "fitted": _score(ratios, split.fitted()),
-            "reported": {k: _score(ratios, cells) for k, cells in split.reported.items()},
-            "all": _score(ratios, table_cells())}
+            "held_out": cells_score(ratios, split.held_out()),
+            "fitted": cells_score(ratios, split.fitted()),
+            "reported": {k: cells_score(ratios, cells) for k, cells in split.reported.items()},
+            "all": cells_score(ratios, table_cells())}
 
 
-def _score(ratios: pd.DataFrame | None, cells) -> dict:
+def cells_score(ratios: pd.DataFrame | None, cells) -> dict:
     """R over ``cells``, how many of them, and how many are within the goal (a failed
     point, ``ratios`` None: :data:`FAILED_RESIDUAL` and none)."""
     if ratios is None:

@@ -12,7 +12,9 @@ margin checks submit their evaluations through it.
 * A **progress line** (:class:`Progress`) after each finished unit of work: done of
   total, the best so far and the time left.
 
-:meth:`Search.map` puts the three together.
+:meth:`Search.map` puts the three together. A job that carries a config carries only
+the part its runs read (:func:`config_sections`, the workflow's rule parameters too), so
+that an edit elsewhere in the config keeps its checkpointed evaluations.
 """
 
 from __future__ import annotations
@@ -26,7 +28,29 @@ from pathlib import Path
 
 from dascs_repro.text import sha256_digest
 
-__all__ = ["Checkpoint", "Progress", "Search"]
+__all__ = ["Checkpoint", "Progress", "Search", "config_sections"]
+
+
+def config_sections(config: dict, *sections: str, scenarios=None) -> dict:
+    """The part of ``config`` a job reads: its ``sections``, and of its ``scenarios`` only
+    those named (all if None).
+
+    A section may be dotted (``"tuning.growth_check"``: that value alone, under its
+    path). What a job's checkpoint key (:meth:`Checkpoint.key`) or a rule's parameters
+    (Snakemake's params rerun trigger) are computed from: an edit to the config changes
+    them exactly when it changes what the job reads.
+    """
+    part = {}
+    for name in sections:
+        *parents, last = name.split(".")
+        source, target = config, part
+        for key in parents:
+            source, target = _section(source, key, name), target.setdefault(key, {})
+        target[last] = _section(source, last, name)
+    part["scenarios"] = (config["scenarios"] if scenarios is None
+                         else {s: _section(config["scenarios"], s, f"scenarios.{s}")
+                               for s in scenarios})
+    return part
 
 
 class Checkpoint:
@@ -77,7 +101,9 @@ class Progress:
         [  3.2 min] stage 1 pass 2, coordinate: 5/19, best J 0.1402 mm, ~4.1 min left in this part
 
     A part is a run of calls with the same ``part`` label; its time left extrapolates the
-    mean time per unit since the part began. ``total`` None gives "5 done".
+    mean time per unit since the part began, over the units run: ``replayed`` of the
+    ``done`` came from a checkpoint (a resumed search) and took no time. ``total`` None
+    gives "5 done".
     """
 
     def __init__(self, stream=sys.stderr):
@@ -85,7 +111,8 @@ class Progress:
         self.start = self._last = time.perf_counter()
         self._part, self._part_start = None, self.start
 
-    def __call__(self, part: str, done: int, total: int | None, best: str = "") -> None:
+    def __call__(self, part: str, done: int, total: int | None, best: str = "",
+                 replayed: int = 0) -> None:
         now = time.perf_counter()
         if part != self._part:
             self._part, self._part_start = part, self._last
@@ -93,8 +120,8 @@ class Progress:
         text += f"{done}/{total}" if total else f"{done} done"
         if best:
             text += f", {best}"
-        if total and done:
-            left = (now - self._part_start) / done * max(total - done, 0)
+        if total and done > replayed:
+            left = (now - self._part_start) / (done - replayed) * max(total - done, 0)
             text += f", ~{left / 60:.1f} min left in this part"
         self.stream.write(text + "\n")
         self.stream.flush()
@@ -146,3 +173,9 @@ class Search:
             if on_result is not None:
                 on_result(i, results[i])
         return results
+
+
+def _section(mapping: dict, key: str, name: str):
+    if not isinstance(mapping, dict) or key not in mapping:
+        raise KeyError(f"config key `{name}`: not in the config")
+    return mapping[key]
