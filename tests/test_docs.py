@@ -97,13 +97,18 @@ def test_the_readme_quotes_the_measured_test_runs():
 
 def default_selection(request) -> tuple[int, int]:
     """How many tests `make test` runs and how many acceptance tests it leaves out: this
-    session's own counts if it is that selection, else those of two collections (which
-    run no test)."""
+    session's own counts if it is that selection or every test (`make test ACCEPTANCE=1`,
+    CI's), else those of two collections (which run no test)."""
     config = request.config
-    if (config.args_source is pytest.Config.ArgsSource.TESTPATHS and not config.option.keyword
-            and not config.option.deselect and config.option.markexpr == "not acceptance"):
+    whole = (config.args_source is pytest.Config.ArgsSource.TESTPATHS
+             and not config.option.keyword and not config.option.deselect)
+    if whole and config.option.markexpr == "not acceptance":
         reporter = config.pluginmanager.get_plugin("terminalreporter")
         return len(request.session.items), len(reporter.stats.get("deselected", []))
+    if whole and config.option.markexpr == "":
+        acceptance = sum(1 for item in request.session.items
+                         if item.get_closest_marker("acceptance"))
+        return len(request.session.items) - acceptance, acceptance
     return time_tests.collected("not acceptance"), time_tests.collected("acceptance")
 
 

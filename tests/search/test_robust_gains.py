@@ -32,7 +32,10 @@ def test_config_gains_survive_the_robustness_set_and_long_runs(config):
     scenarios = member_scenarios(config) | {name: {**base, **overrides}
                                             for name, overrides in EXTRA.items()}
     controllers = base["controllers"]
-    jobs = [(config, name, scenario, c) for c in controllers for name, scenario in scenarios.items()]
+    # The longest runs first, so that neither worker is left with a long one at the end.
+    jobs = sorted(((config, name, scenario, c) for c in controllers
+                   for name, scenario in scenarios.items()),
+                  key=lambda job: -job[2]["duration"])
     with ProcessPoolExecutor(max_workers=2) as pool:
         results = list(pool.map(_run, jobs))
     failed = [f"{c} {r.name}: {r.failure}" for (_, _, _, c), r in zip(jobs, results) if not r.ok]
