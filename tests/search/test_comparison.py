@@ -44,6 +44,28 @@ def test_candidates_are_the_config_point_then_seeded_samples_inside_the_log_rang
     assert node == overrides[key] and cfg["plant"] == config["plant"]
 
 
+
+@pytest.mark.parametrize("section, edit, kept", [
+    ("monte_carlo", lambda c: c["monte_carlo"].update(draws=7), True),
+    ("animation", lambda c: c["animation"].update(fps=99), True),
+    ("comparison", lambda c: c["comparison"].update(samples=3), True),
+    ("another scenario", lambda c: c["scenarios"]["paper_drives"].update(duration=2.0), True),
+    ("plant", lambda c: c["plant"]["platform"].update(mass=c["plant"]["platform"]["mass"] + 1),
+     False),
+    ("margins", lambda c: c["margins"].update(duration=30.0), False),
+    ("the tuning's scenario", lambda c: c["scenarios"][c["tuning"]["scenario"]].update(
+        duration=5.0), False),
+])
+def test_a_candidate_s_job_changes_exactly_with_what_its_runs_read(config, section, edit, kept):
+    """Its checkpoint key (harness.Checkpoint.key) is of its config: hours of a comparison
+    survive an edit to a section its runs never read, and no edit to one they read."""
+    overrides = candidates(config)[1].overrides
+    edited = copy.deepcopy(config)
+    edit(edited)
+    same = (json.dumps(candidate_config(config, overrides), sort_keys=True)
+            == json.dumps(candidate_config(edited, overrides), sort_keys=True))
+    assert same is kept, section
+
 def test_points_by_hand_follow_their_family_samples(config):
     cfg = copy.deepcopy(config)
     point = {"controllers.PID.kp": 1.0e6, "controllers.PID.kd": 3.5e3}

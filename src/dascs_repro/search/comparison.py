@@ -49,7 +49,7 @@ from dascs_repro.search.comparison_config import check_comparison, with_comparis
 from dascs_repro.search.effort import budgets
 from dascs_repro.search.equal_effort import refine_with_effort
 from dascs_repro.search.executors import open_executor
-from dascs_repro.search.harness import Checkpoint, Progress, Search
+from dascs_repro.search.harness import Checkpoint, Progress, Search, config_sections
 from dascs_repro.search.objective import judged_run, member_scenarios, run_member
 from dascs_repro.search.refinement import pattern_search
 from dascs_repro.search.stability_margins import (MARGINS, bisect_margins, margin_settings,
@@ -117,17 +117,18 @@ def candidates(config: dict) -> list[Candidate]:
     return found
 
 
-#: Config sections a candidate's runs never read: left out of its jobs, so that editing
-#: them (a study, the comparison's own sample count) keeps the checkpoint valid.
-UNUSED_SECTIONS = ("studies", "comparison", "study_batch_size")
+#: The config sections a candidate's runs read (phase 1's nominal run and robustness set,
+#: the margins' runs): its jobs hold these and no more, so that editing any other (a
+#: study, the Monte Carlo, the comparison's own sample count) keeps the checkpoint valid.
+RUN_READS = ("plant", "solver", "controllers", "metrics", "tuning", "margins")
 
 
 def candidate_config(config: dict, overrides: dict) -> dict:
-    """The config a candidate runs with: ``config`` with its overrides, and of the
-    scenarios only those its runs vary (``tuning.scenario``, ``margins.scenario``)."""
+    """The config a candidate runs with: of ``config`` the sections :data:`RUN_READS`
+    and the scenarios its runs vary (``tuning.scenario``, ``margins.scenario``)
+    (:func:`~dascs_repro.search.harness.config_sections`), with its overrides."""
     used = {config["tuning"]["scenario"], config["margins"]["scenario"]}
-    lean = {k: v for k, v in config.items() if k not in UNUSED_SECTIONS}
-    lean["scenarios"] = {name: config["scenarios"][name] for name in sorted(used)}
+    lean = config_sections(config, *RUN_READS, scenarios=sorted(used))
     return apply_overrides(lean, overrides, "comparison.candidate")
 
 
