@@ -14,7 +14,11 @@ source tests/cluster/slurm_node.sh
 PARTITION=ci
 #: Bound of the pytest run (s); the test's own Snakemake calls are bounded tighter.
 RUN_TIMEOUT_S=600
-PYTHON=.venv/bin/python
+#: The venv it runs in, with the slurm extra added: the project's own by default;
+#: DASCS_CLUSTER_VENV names another (CI runs this test beside the other tests, whose venv
+#: must not get the executor plugin while they run: it imports pandas at every parse).
+VENV_DIR=${DASCS_CLUSTER_VENV:-.venv}
+PYTHON=$VENV_DIR/bin/python
 
 if [[ $(id -u) != 0 ]]; then
     # A CI runner that is not root but may sudo without a password (GitHub's): go again
@@ -57,7 +61,7 @@ trap on_exit EXIT
 trap on_signal INT TERM
 
 start=$SECONDS
-make --no-print-directory .venv/.installed-slurm
+make --no-print-directory VENV="$VENV_DIR" "$VENV_DIR/.installed-slurm"
 slurm_install
 slurm_configure "$SCRATCH/slurm" "$PARTITION"
 slurm_start "$SCRATCH/slurm"

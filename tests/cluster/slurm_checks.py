@@ -28,6 +28,7 @@ import re
 import shutil
 import signal
 import subprocess
+import sys
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -304,7 +305,7 @@ def calibrate(config: Path, out: Path, executor: str) -> subprocess.Popen:
     env = os.environ | {f"DASK_JOBQUEUE__SLURM__{k}": v for k, v in DASK_SLURM.items()}
     env["DASK_JOBQUEUE__SLURM__LOG_DIRECTORY"] = str(out.parent / "worker-logs")
     return subprocess.Popen(
-        [str(ROOT / ".venv" / "bin" / "dascs-repro"), "calibrate", "--config", str(config),
+        [str(Path(sys.executable).with_name("dascs-repro")), "calibrate", "--config", str(config),
          "--paper", str(ROOT / "config" / "paper" / "table2.csv"), "--budget", SEARCH_BUDGET,
          "--executor", executor, "--workers", str(SEARCH_WORKERS), "--out", str(out)],
         cwd=ROOT, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
