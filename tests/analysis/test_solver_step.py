@@ -1,12 +1,18 @@
 """The plant as the solver steps it (analysis.solver_step) against Exudyn's own
-generalized-alpha on a point mass, and its effect on a loop's gain margin."""
+generalized-alpha on a point mass, its convergence to the exact hold as the solver
+substeps a sample, and its effect on a loop's gain margin."""
 import control as ct
 import exudyn as exu
 import numpy as np
 import pytest
 
 from dascs_repro.analysis.loop_margins import pid_controller, sampled_loop, simultaneous_gain_margin
-from dascs_repro.analysis.solver_step import generalized_alpha_plant
+from dascs_repro.analysis.frequency import plant_system
+from dascs_repro.analysis.solver_step import (
+    generalized_alpha_parameters,
+    generalized_alpha_plant,
+    held_over_sample,
+)
 from dascs_repro.model.linearization import LegSpaceModel
 from dascs_repro.model.solver import simulation_settings
 
@@ -15,9 +21,9 @@ FORCES = np.array([1.0, 0, 0, -0.5, 0, 0, 0, 0, 0, 0, 0, 0])
 MASS = 2.0
 
 
-def _exudyn_point_mass(solver_cfg):
+def _exudyn_point_mass(solver_cfg, forces=FORCES):
     """Position and velocity at the start of each step of a free point mass under
-    FORCES, set in the pre-step as the plant's actuators are."""
+    ``forces`` (one a step), set in the pre-step as the plant's actuators are."""
     h = solver_cfg["step"]
     mbs = exu.SystemContainer().AddSystem()
     body = mbs.CreateMassPoint(referencePosition=[0, 0, 0], mass=MASS)
@@ -30,12 +36,12 @@ def _exudyn_point_mass(solver_cfg):
         k = int(round(t / h)) - 1
         states.append([mbs.GetNodeOutput(node, exu.OutputVariableType.Position)[0],
                        mbs.GetNodeOutput(node, exu.OutputVariableType.Velocity)[0]])
-        mbs.SetLoadParameter(load, "loadVector", [FORCES[k] if k < len(FORCES) else 0.0, 0, 0])
+        mbs.SetLoadParameter(load, "loadVector", [forces[k] if k < len(forces) else 0.0, 0, 0])
         return True
 
     mbs.SetPreStepUserFunction(pre_step)
-    mbs.SolveDynamic(simulation_settings(solver_cfg, len(FORCES) * h))
-    return np.array(states[:len(FORCES)])
+    mbs.SolveDynamic(simulation_settings(solver_cfg, len(forces) * h))
+    return np.array(states[:len(forces)])
 
 
 @pytest.mark.exudyn
@@ -64,3 +70,95 @@ def test_the_solvers_step_lowers_the_kd_limited_gain_margin():
         model, controller, plant=generalized_alpha_plant(model, 1e-3, 0.8)))
     assert exact == pytest.approx(3.75, abs=0.005)
     assert stepped == pytest.approx(2.97, abs=0.005)
+
+
+@pytest.mark.exudyn
+def test_substeps_step_a_point_mass_as_exudyn_does_with_the_force_held(config):
+    """Four solver steps a sample, the force held over the sample: the lifted plant's
+    state at each sample is Exudyn's at every fourth step."""
+    n, solver = 4, {**config["solver"], "step": config["solver"]["step"] / 4}
+    expected = _exudyn_point_mass(solver, np.repeat(FORCES, n))[::n]
+    model = LegSpaceModel(np.zeros(6), 0.0, MASS * np.eye(6), np.zeros((6, 6)), np.zeros((6, 6)))
+    plant = generalized_alpha_plant(model, solver["step"], solver["spectral_radius"], n)
+    u = np.zeros((6, len(FORCES)))
+    u[0] = FORCES
+    _, y = ct.forced_response(plant, U=u)
+    for modelled, exudyn in ((y[0], expected[:, 0]), (y[6], expected[:, 1])):
+        np.testing.assert_allclose(modelled, exudyn, atol=1e-9 * np.abs(exudyn).max())
+
+
+def _oscillator(mass=3.3, damping=30.0, stiffness=2e4) -> LegSpaceModel:
+    """Six uncoupled mass-spring-dampers (kg, N s/m, N/m)."""
+    eye = np.eye(6)
+    return LegSpaceModel(np.zeros(6), 0.0, mass * eye, damping * eye, stiffness * eye)
+
+
+def _one_step_plant_as_written(model, h, rho):
+    """generalized_alpha_plant before substeps existed (its code as of f097e86)."""
+    p = generalized_alpha_parameters(rho)
+    eye, zero = np.eye(6), np.zeros((6, 6))
+    alpha_m, alpha_f, gamma, beta = p["alpha_m"], p["alpha_f"], p["gamma"], p["beta"]
+    c1 = (1 - alpha_f) / (1 - alpha_m)
+    a_rest = np.hstack([zero, zero, -alpha_m * eye, alpha_f * eye]) / (1 - alpha_m)
+    q_acc, v_acc = h * h * beta * c1, h * gamma * c1
+    q_rest = np.hstack([eye, h * eye, h * h * (0.5 - beta) * eye, zero]) + h * h * beta * a_rest
+    v_rest = np.hstack([zero, eye, h * (1 - gamma) * eye, zero]) + h * gamma * a_rest
+    solve = np.linalg.inv(model.mass + v_acc * model.damping + q_acc * model.stiffness)
+    acc_state = -solve @ (model.damping @ v_rest + model.stiffness @ q_rest)
+    a = np.vstack([q_rest + q_acc * acc_state, v_rest + v_acc * acc_state,
+                   a_rest + c1 * acc_state, acc_state])
+    b = np.vstack([q_acc * solve, v_acc * solve, c1 * solve, solve])
+    return a, b
+
+
+def test_one_substep_is_the_one_step_plant_exactly():
+    """substeps=1 (and the default) give the matrices of the one-step plant bit for bit."""
+    model = _oscillator()
+    a, b = _one_step_plant_as_written(model, 1e-3, 0.8)
+    for plant in (generalized_alpha_plant(model, 1e-3, 0.8),
+                  generalized_alpha_plant(model, 1e-3, 0.8, substeps=1)):
+        assert np.array_equal(plant.A, a) and np.array_equal(plant.B, b)
+        assert np.array_equal(plant.C, np.hstack([np.eye(12), np.zeros((12, 12))]))
+        assert np.array_equal(plant.D, np.zeros((12, 6))) and plant.dt == 1e-3
+
+
+def test_substeps_lift_the_step_over_the_sample():
+    """n steps at h with the input held: A^n, sum A^k B; 24 states, 6 in, 12 out,
+    dt = n h."""
+    model, h, n = _oscillator(), 2.5e-4, 4
+    one = generalized_alpha_plant(model, h, 0.8)
+    lifted = generalized_alpha_plant(model, h, 0.8, substeps=n)
+    assert lifted.A.shape == (24, 24) and lifted.B.shape == (24, 6)
+    assert lifted.C.shape == (12, 24) and lifted.dt == pytest.approx(n * h, rel=1e-15)
+    np.testing.assert_allclose(lifted.A, np.linalg.matrix_power(one.A, n), rtol=1e-12, atol=1e-15)
+    x = np.zeros(24)
+    for _ in range(n):
+        x = one.A @ x + one.B[:, 0]
+    np.testing.assert_allclose(lifted.B[:, 0], x, rtol=1e-12, atol=1e-18)
+
+
+@pytest.mark.parametrize("substeps", [0, -1, 2.5])
+def test_substeps_must_be_a_whole_number_of_at_least_one(substeps):
+    with pytest.raises(ValueError, match="substeps"):
+        held_over_sample(generalized_alpha_plant(_oscillator(), 1e-3, 0.8), substeps)
+
+
+def test_substeps_converge_to_the_exact_hold_at_first_order():
+    """On a mass-spring-damper at T_s = 1 ms the response at 10, 100, 500 rad/s tends to
+    the exact zero-order hold's as h -> 0, halving as h halves: first order, not second,
+    because the held force steps at every sample and the method's algorithmic
+    acceleration lags the step (trapezoidal rho_inf = 1 does the same). Its leading term
+    is a delay of h / 2: without it the rest is under 5 % of the error."""
+    model, ts, rho = _oscillator(), 1e-3, 0.8
+    z = np.exp(1j * np.array([10.0, 100.0, 500.0]) * ts)
+    exact = ct.sample_system(plant_system(model, rates=True), ts, method="zoh")(z)[0, 0]
+    errors = []
+    for n in (2, 4, 8, 16, 32):
+        stepped = generalized_alpha_plant(model, ts / n, rho, n)(z)[0, 0]
+        errors.append(np.abs(stepped - exact) / np.abs(exact))
+        if n == 8:
+            half_step = exact * np.exp(-1j * np.angle(z) / (2 * n))
+            assert np.all(np.abs(stepped - half_step) / np.abs(exact) < 0.05 * errors[-1])
+    ratios = np.array(errors[:-1]) / np.array(errors[1:])
+    assert np.all((ratios > 1.9) & (ratios < 2.1)), ratios
+    assert np.all(errors[-1] < 0.01)

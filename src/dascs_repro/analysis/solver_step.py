@@ -1,5 +1,6 @@
-"""The linearised plant as the project's solver steps it: generalized-alpha at one solver
-step per sample, instead of the exact zero-order hold.
+"""The linearised plant as the project's solver steps it: generalized-alpha at a solver
+step h, ``substeps`` steps a sample (T_s = substeps h), instead of the exact zero-order
+hold.
 
 Exudyn's implicit generalized-alpha (Arnold & Bruels 2007), with the force set in the
 pre-step and held over the step, maps the state x_n = (q, q', a, q'') (a the algorithmic
@@ -16,6 +17,9 @@ Exudyn 1.13.6 this reproduces the solver's positions and velocities to the last 
 digit (tests/analysis/test_solver_step.py). It responds later than the exact hold: one
 step after a force step a mass has moved half as far, which lowers a stiff loop's
 margins (issue 36: up to 21 % in gain margin, x2.6 in lag margin on one modal mass).
+With the force held over the sample and the plant stepped ``substeps`` times within it
+(:func:`held_over_sample`), the plant tends to the exact hold as h -> 0, the error
+falling as h^2 (generalized-alpha is second order).
 """
 
 from __future__ import annotations
@@ -25,7 +29,7 @@ import numpy as np
 
 from dascs_repro.model.linearization import LegSpaceModel
 
-__all__ = ["generalized_alpha_parameters", "generalized_alpha_plant"]
+__all__ = ["generalized_alpha_parameters", "generalized_alpha_plant", "held_over_sample"]
 
 
 def generalized_alpha_parameters(spectral_radius: float) -> dict:
@@ -37,24 +41,26 @@ def generalized_alpha_parameters(spectral_radius: float) -> dict:
             "beta": 0.25 * (gamma + 0.5) ** 2}
 
 
-def generalized_alpha_plant(model: LegSpaceModel, step: float, spectral_radius: float
-                            ) -> ct.StateSpace:
-    """The leg-space plant stepped by generalized-alpha at ``step`` (s), one step a
-    sample.
+def generalized_alpha_plant(model: LegSpaceModel, step: float, spectral_radius: float,
+                            substeps: int = 1) -> ct.StateSpace:
+    """The leg-space plant stepped by generalized-alpha at ``step`` (s), ``substeps``
+    steps a sample.
 
     Parameters
     ----------
     model : LegSpaceModel
     step : float
-        h = T_s, s.
+        The solver step h, s.
     spectral_radius : float
         rho_inf (``solver.spectral_radius``).
+    substeps : int
+        Solver steps per sample, >= 1: T_s = substeps h (``sample_period / solver.step``).
 
     Returns
     -------
     control.StateSpace
-        Discrete (dt = h), 24 states (q, q', a, q''), 6 inputs (the leg forces held over
-        the step, N), 12 outputs (q, q' at the start of the step: m, m/s), as
+        Discrete (dt = T_s), 24 states (q, q', a, q''), 6 inputs (the leg forces held over
+        the sample, N), 12 outputs (q, q' at the start of the sample: m, m/s), as
         :func:`~dascs_repro.analysis.loop_margins.sampled_loop` takes it.
     """
     p = generalized_alpha_parameters(spectral_radius)
@@ -74,4 +80,24 @@ def generalized_alpha_plant(model: LegSpaceModel, step: float, spectral_radius: 
                    a_rest + c1 * acc_state, acc_state])
     b = np.vstack([q_acc * solve, v_acc * solve, c1 * solve, solve])
     c = np.hstack([np.eye(12), np.zeros((12, 12))])
-    return ct.ss(a, b, c, np.zeros((12, 6)), step)
+    one_step = ct.ss(a, b, c, np.zeros((12, 6)), step)
+    return one_step if substeps == 1 else held_over_sample(one_step, substeps)
+
+
+def held_over_sample(system: ct.StateSpace, substeps: int) -> ct.StateSpace:
+    """A discrete system at the solver step h, its input held over ``substeps`` steps
+    and its output read at their start: x_k+1 = A^n x_k + (sum_j<n A^j) B u_k, the same C
+    and D, dt = n h (the sample, T_s).
+
+    ValueError unless ``substeps`` is a whole number >= 1.
+    """
+    if int(substeps) != substeps or substeps < 1:
+        raise ValueError(f"substeps = {substeps!r}: solver steps per sample must be a whole "
+                         "number >= 1")
+    n = int(substeps)
+    a, b = np.asarray(system.A), np.asarray(system.B)
+    power, total = np.eye(a.shape[0]), np.zeros_like(b)
+    for _ in range(n):
+        total = total + power @ b
+        power = power @ a
+    return ct.ss(power, total, system.C, system.D, n * system.dt)
