@@ -207,6 +207,42 @@ def _solver_step(args) -> None:
     print(f"wrote {args.out} and {args.doc}")
 
 
+def _solver_step_frequency(args) -> None:
+    from dascs_repro.analysis.step_margins import (
+        beside_time_domain,
+        check_substeps,
+        comparison_rows,
+        step_margin_record,
+    )
+    from dascs_repro.atomic import atomic_output
+    from dascs_repro.outputs.solver_step_doc import solver_step_frequency_markdown
+    from dascs_repro.search.harness import Progress
+
+    config = load_config(args.config)
+    if args.from_record:
+        record = json.loads(Path(args.out).read_text())
+    else:
+        try:
+            rows = comparison_rows(config, args.front, args.rows)
+            substeps = check_substeps(args.substeps)
+        except (KeyError, ValueError) as err:
+            raise ConfigError(f"--rows/--substeps: {err.args[0]}") from None
+        progress = Progress()
+        record = step_margin_record(config, rows, n_poses=args.poses, substeps=substeps,
+                                    progress=lambda d, t, r:
+                                    progress("rows' margins at every step", d, t, r))
+        with atomic_output(args.out) as tmp:
+            tmp.write_text(json.dumps(record, indent=2, allow_nan=False) + "\n")
+    beside = beside_time_domain(record, json.loads(Path(args.time_domain).read_text()))
+    with atomic_output(args.doc) as tmp:
+        tmp.write_text(solver_step_frequency_markdown(record, beside, " ".join(
+            ["dascs-repro solver-step-frequency --rows", *record["rows"], "--poses",
+             str(record["settings"]["n_poses"]), "--substeps",
+             *map(str, record["settings"]["substeps"])])))
+    print(f"adopted: {record['adopted']}; wrote {args.doc}"
+          + ("" if args.from_record else f" and {args.out}"))
+
+
 def _compare(args) -> None:
     from dascs_repro.atomic import atomic_output
     from dascs_repro.outputs.comparison_figure import matched_markdown, verdicts_markdown
@@ -448,6 +484,27 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--checkpoint", default="results/solver_step/evaluations.jsonl",
                    help="finished runs, replayed by a rerun")
     p.set_defaults(func=_solver_step)
+
+    p = sub.add_parser("solver-step-frequency", help="the fixed-gain rows' margins at "
+                       "1-16 solver steps a sample and with the exact hold, in the frequency "
+                       "domain (docs/solver_step_frequency.md; dascs_repro.analysis."
+                       "step_margins)")
+    p.add_argument("--config", default="config/config.yaml")
+    p.add_argument("--front", default="docs/comparison_front.csv")
+    p.add_argument("--rows", nargs="+", default=["PID/37", "PID_FF/4", "PID/4", "PID_FF/35",
+                                                 "PID/13"], help="FAMILY/candidate rows of "
+                   "--front, fixed-gain families")
+    p.add_argument("--poses", type=int, default=4, help="poses along the circle, each "
+                   "without and with the payload (as `frequency`)")
+    p.add_argument("--substeps", nargs="+", type=int, default=[1, 2, 4, 8, 16],
+                   help="solver steps a sample compared, increasing")
+    p.add_argument("--time-domain", default="docs/solver_step.json",
+                   help="the time-domain margins set beside (`solver-step`'s record)")
+    p.add_argument("--out", default="docs/solver_step_frequency.json")
+    p.add_argument("--doc", default="docs/solver_step_frequency.md")
+    p.add_argument("--from-record", action="store_true", help="write the page from --out "
+                   "as it is (no computation)")
+    p.set_defaults(func=_solver_step_frequency)
 
     p = sub.add_parser("frequency", help="the frequency-domain check of the margins: the "
                        "linearised plant's modes and coupling, the fixed-gain loops' "

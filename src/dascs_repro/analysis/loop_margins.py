@@ -29,7 +29,7 @@ from dascs_repro.model.linearization import LegSpaceModel
 
 __all__ = ["pid_controller", "sampled_loop", "first_order_lag", "loop_at_a_time",
            "classical_margins", "frequencies", "disk_margins", "simultaneous_gain_margin",
-           "simultaneous_lag_margin", "simultaneous_margins"]
+           "simultaneous_lag_margin", "simultaneous_margins", "stability_boundary"]
 
 #: Bisection: relative width at which a simultaneous margin is taken as found.
 BISECTION_TOLERANCE = 1e-4
@@ -162,7 +162,7 @@ def simultaneous_gain_margin(loop: ct.StateSpace) -> float:
     """The factor on all six actuators' forces at once at which the loop loses
     stability (closed-loop poles on the unit circle, by bisection); what the
     time-domain gain margin (``plant.actuator_gain``) measures."""
-    return _bisect(lambda k: _stable(k * loop), 1.0, MAX_GAIN_MARGIN)
+    return stability_boundary(lambda k: k * loop, 1.0, MAX_GAIN_MARGIN)
 
 
 def simultaneous_lag_margin(model: LegSpaceModel, controller: ct.StateSpace,
@@ -172,9 +172,9 @@ def simultaneous_lag_margin(model: LegSpaceModel, controller: ct.StateSpace,
     :func:`sampled_loop` takes it); what the time-domain "delay margin"
     (``plant.actuator_time_constant``) measures."""
     ts = controller.dt
-    return _bisect(lambda tau: _stable(sampled_loop(model, controller,
-                                                    first_order_lag(tau, ts), plant)),
-                   ts * 1e-3, largest)
+    return stability_boundary(
+        lambda tau: sampled_loop(model, controller, first_order_lag(tau, ts), plant),
+        ts * 1e-3, largest)
 
 
 def simultaneous_margins(model: LegSpaceModel, controller: ct.StateSpace,
@@ -184,6 +184,13 @@ def simultaneous_margins(model: LegSpaceModel, controller: ct.StateSpace,
     return {"simultaneous_gain_margin": simultaneous_gain_margin(
                 sampled_loop(model, controller, plant=plant)),
             "simultaneous_lag_margin_s": simultaneous_lag_margin(model, controller, plant=plant)}
+
+
+def stability_boundary(loop_at, low: float, high: float) -> float:
+    """The value x at which the loop ``loop_at(x)`` (6 x 6, closed with negative unit
+    feedback) loses stability, by bisection between ``low`` (assumed stable) and
+    ``high`` to :data:`BISECTION_TOLERANCE`; inf if it is stable at ``high``."""
+    return _bisect(lambda x: _stable(loop_at(x)), low, high)
 
 
 def _stable(loop: ct.StateSpace) -> bool:

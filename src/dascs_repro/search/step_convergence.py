@@ -27,6 +27,8 @@ import sys
 
 import pandas as pd
 
+from dascs_repro.analysis.convergence import CONVERGENCE_TOLERANCE
+from dascs_repro.analysis.convergence import converged_step as _converged_step
 from dascs_repro.analysis.measure import run_metrics
 from dascs_repro.config.resolve import run_config
 from dascs_repro.errors import SimulationError
@@ -42,42 +44,13 @@ __all__ = ["STEP_DIVISORS", "CONVERGENCE_TOLERANCE", "converged_step", "with_sol
 
 #: The solver steps compared: h = T_s / divisor.
 STEP_DIVISORS = (1, 2, 4)
-#: A number is converged at a step when it and the number at every finer step are within
-#: this fraction of the number at the finest step.
-CONVERGENCE_TOLERANCE = 0.05
-
 _QE = [f"qe{i}" for i in range(1, 7)]
 
 
 def converged_step(values, divisors=STEP_DIVISORS, tolerance: float = CONVERGENCE_TOLERANCE):
-    """The coarsest step (its divisor) at which ``values`` are converged.
-
-    Parameters
-    ----------
-    values : sequence of float or None
-        One number per step of ``divisors``, coarsest first (None: the run or the
-        bisection gave none).
-    divisors : sequence of int
-        h = T_s / divisor, increasing (coarsest first).
-    tolerance : float
-        Relative: the value at the step and at every finer one within this fraction of
-        the value at the finest step.
-
-    Returns
-    -------
-    int or None
-        The divisor; None when only the finest step is within (nothing finer to judge it
-        by), or a value is missing or zero at the finest step.
-    """
-    reference = values[-1]
-    if reference is None or reference == 0:
-        return None
-    coarsest = None
-    for divisor, value in reversed(list(zip(divisors[:-1], values[:-1]))):
-        if value is None or abs(value - reference) > tolerance * abs(reference):
-            break
-        coarsest = divisor
-    return coarsest
+    """:func:`dascs_repro.analysis.convergence.converged_step`, at :data:`STEP_DIVISORS`
+    unless told."""
+    return _converged_step(values, divisors, tolerance)
 
 
 def with_solver_step(config: dict, scenario: str, divisor: int) -> dict:
