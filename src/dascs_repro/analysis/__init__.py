@@ -11,7 +11,9 @@ solver steps it (``solver_step``), the sampled fixed-gain loop's margins
 (``loop_margins``), the controllers it covers by type (``frequency_families``), the
 adaptive ones frozen at a run's gains (``frozen_gains``), the report over poses and
 payloads (``frequency_report``) and its comparison with the time-domain margins of the
-committed comparison (``margin_comparison``).
+committed comparison (``margin_comparison``); the margins against the solver step
+(``step_margins``) and the rule judging a number's convergence in the step
+(``convergence``).
 
 May import: run (and what it imports).
 """
