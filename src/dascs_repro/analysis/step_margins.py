@@ -50,9 +50,10 @@ from dascs_repro.config.resolve import run_config
 from dascs_repro.model.actuators import WHOLE_STEP_TOLERANCE
 from dascs_repro.model.linearization import LegSpaceModel
 
-__all__ = ["SUBSTEPS", "EXACT", "MARGINS", "LARGEST_LAG", "LARGEST_DELAY", "stepped_plant",
-           "lagged_plant", "delayed_plant", "step_margins", "margins_against_step",
-           "verdicts", "check_substeps", "comparison_rows", "step_margin_record", "beside_time_domain"]
+__all__ = ["SUBSTEPS", "EXACT", "MARGINS", "LARGEST_LAG", "LARGEST_DELAY", "AGREEMENT",
+           "TIME_DOMAIN", "stepped_plant", "lagged_plant", "delayed_plant", "step_margins",
+           "margins_against_step", "verdicts", "check_substeps", "comparison_rows",
+           "step_margin_record", "beside_time_domain"]
 
 #: Solver steps per sample compared (h = T_s / substeps).
 SUBSTEPS = (1, 2, 4, 8, 16)

@@ -9,6 +9,7 @@ at each solver step and with the exact hold, beside the time-domain ones."""
 
 from __future__ import annotations
 
+from dascs_repro.analysis.step_margins import TIME_DOMAIN
 from dascs_repro.text import markdown_table, significant
 
 __all__ = ["solver_step_markdown", "solver_step_frequency_markdown"]
@@ -222,8 +223,8 @@ def solver_step_frequency_markdown(record: dict, beside: list[dict], command: st
         "", *markdown_table(
             ["row", "margin", "step", "time domain", "frequency domain", "ratio",
              "within 10 %"],
-            [[b["row"], _FREQUENCY_MARGINS[{"lag": "lag_s", "delay": "delay_s"}.get(
-                b["margin"], b["margin"])][0], _step(str(b["substeps"])),
+            [[b["row"], _FREQUENCY_MARGINS[TIME_DOMAIN[b["margin"]]][0],
+              _step(str(b["substeps"])),
               ("≥ " if b["beyond_range"] else "")
               + _value(b["time_domain"], _UNITS[b["margin"]][1]) + _UNITS[b["margin"]][0],
               _value(b["frequency_domain"], _UNITS[b["margin"]][1]) + _UNITS[b["margin"]][0],
