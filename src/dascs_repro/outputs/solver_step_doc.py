@@ -60,6 +60,8 @@ def solver_step_markdown(record: dict, command: str) -> str:
         "resolved: the margin is the largest value seen to survive, ≥ means nothing "
         "tried failed.", "",
         *(_margin_table(record, steps, heads) if record["margins"] else ["None measured."]),
+        "", "The fixed-gain rows' margins in the frequency domain, at 1 to 16 solver steps a "
+        "sample and with the exact hold: [solver_step_frequency.md](solver_step_frequency.md).",
         "",
         "## At the default step (h = T_s)", "",
         *_at_default(record, steps, tol), ""]
