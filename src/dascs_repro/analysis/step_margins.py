@@ -110,8 +110,8 @@ def delayed_plant(model: LegSpaceModel, sample_period: float, spectral_radius: f
     """
     if substeps == EXACT:
         a, b, c = _continuous(model)
-        samples = _whole_and_fraction(delay / sample_period)
-        whole, late = samples[0], samples[1] * sample_period
+        whole, fraction = _whole_and_fraction(delay / sample_period)
+        late = fraction * sample_period
         gammas = {whole: _integral(a, b, sample_period - late)}
         if late:
             gammas[whole + 1] = expm(a * (sample_period - late)) @ _integral(a, b, late)
