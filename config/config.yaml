@@ -664,6 +664,33 @@ monte_carlo:
     velocity_ratio: 1000.0         # 1/s: 3 mm/s at 3 um, as that member and paper_calibrated
   # plant.actuator_delay as a fraction of the level's delay margin: anywhere inside it
   actuator_delay_fraction: [0.0, 1.0]
+  # The verdicts (`dascs-repro verdicts`; docs/verdicts.md): each family's pick at each
+  # matched level also runs on these variants of config scenarios, as configured (no
+  # delay added): `set` takes dotted values as a study's or a margin condition's.
+  # No config scenario has a second trajectory or a start at rest with the paper's
+  # controllers' gains (paper_drives_calibrated starts at rest, at a calibrated fit), so
+  # those two are variants of `paper`.
+  scenarios:
+    paper: {base: paper}
+    paper_drives: {base: paper_drives}
+    # the circle with a slow heave of 5 cm (z = 0.5 + 0.05 sin(pi t)): a vertical load
+    # swing the circle has not, one period every 2 s
+    helix:
+      base: paper
+      set: {trajectory.type: helix, trajectory.vertical_amplitude: 0.05,
+            trajectory.vertical_frequency: 0.5}
+    rest: {base: paper, set: {initial_condition: rest}}   # at the desired pose, at rest
+  # The pairs [first, other] the verdicts compare (families of the comparison record).
+  pairs:
+    - [DASCS, SMRAC]               # the paper's claim
+    - [DASCS, DASCS_beta0]         # synchronization (beta) against alpha alone
+    - [DASCS, PID_FF]              # against the exact-model upper bound
+    - [DASCS, PID_FF_model_error]  # against a model-based baseline without an oracle
+    - [DASCS, PID]
+    - [SMRAC, PID]
+  # The matched levels [delay margin s, gain margin] to run; null: every matched level
+  # of the record (matched_delay_margins x matched_gain_margins).
+  levels: null
 
 # Studies: where the paper's claims hold (`snakemake --cores 2 studies`; not part of `all`;
 # docs/studies.md). A key is a dotted path into the config (under

@@ -713,6 +713,33 @@ properties:
           position_std: {$ref: "#/$defs/range", description: "[low, high] of the standard deviation on q, m"}
           velocity_ratio: {$ref: "#/$defs/nonnegative", description: "velocity_std / position_std, 1/s"}
       actuator_delay_fraction: {$ref: "#/$defs/range", description: "[low, high] of plant.actuator_delay as a fraction of the level's delay margin, within [0, 1]"}
+      scenarios:
+        description: "optional: the named scenarios each pick of the verdicts runs on, name -> {base: a scenario of `scenarios`, set: dotted values of its variant}"
+        type: object
+        default:
+          paper: {base: paper}
+          paper_drives: {base: paper_drives}
+          helix: {base: paper, set: {trajectory.type: helix, trajectory.vertical_amplitude: 0.05, trajectory.vertical_frequency: 0.5}}
+          rest: {base: paper, set: {initial_condition: rest}}
+        additionalProperties:
+          type: object
+          additionalProperties: false
+          required: [base]
+          properties:
+            base: {type: string, description: "the scenario varied"}
+            set: {type: object, default: {}, description: "optional, default none: dotted keys of the scenario or the config -> values"}
+      pairs:
+        description: "optional: the pairs [first, other] of families of the comparison record the verdicts compare"
+        type: array
+        default: [[DASCS, SMRAC], [DASCS, DASCS_beta0], [DASCS, PID_FF], [DASCS, PID_FF_model_error], [DASCS, PID], [SMRAC, PID]]
+        items: {type: array, items: {type: string}, minItems: 2, maxItems: 2}
+        minItems: 1
+      levels:
+        description: "optional, default null (every matched level of the record): the matched levels [delay margin s, gain margin] the verdicts run"
+        default: null
+        anyOf:
+          - {type: "null"}
+          - {type: array, minItems: 1, items: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 2, maxItems: 2}}
   study_batch_size:
     description: "optional, default 10: runs of a study simulated by one job (its metrics too)"
     type: integer

@@ -231,6 +231,29 @@ def _compare(args) -> None:
           "report")
 
 
+def _verdicts(args) -> None:
+    from dascs_repro.analysis.verdict_tables import scenario_ratio_table, win_rate_table
+    from dascs_repro.outputs.verdicts_report import verdicts_markdown, write_verdicts
+    from dascs_repro.search.verdicts import read_record, run_verdicts
+
+    config = load_config(args.config)
+    for key, value in (("pairs", args.pairs), ("levels", args.levels), ("draws", args.draws)):
+        if value is not None:
+            config["monte_carlo"] = {**config.get("monte_carlo", {}), key: value}
+    table, record = read_record(args.comparison_record)
+    out = Path(args.out)
+    draws, scenarios, settings = run_verdicts(config, table, record, args.workers,
+                                              args.executor, out / "runs.evaluations.jsonl")
+    seed = config["monte_carlo"]["seed"]
+    wins = win_rate_table(draws, settings["pairs"], seed)
+    ratios = scenario_ratio_table(scenarios, settings["pairs"])
+    write_verdicts(draws, scenarios, wins, ratios,
+                   {"settings": {**settings, "comparison_record": str(args.comparison_record)}},
+                   out)
+    print(verdicts_markdown(wins, ratios))
+    print(f"wrote {out}/draws.csv, scenarios.csv, verdicts.json, verdicts.md, win_rates.png")
+
+
 def _validate(args) -> None:
     load_config(args.config)
     print(f"{args.config}: valid")
@@ -473,6 +496,22 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--comparison", help="a YAML file whose `comparison` section replaces "
                    "the config's (config/comparison_equal_effort.yaml: issue 37's rerun)")
     p.set_defaults(func=_compare)
+
+    p = sub.add_parser("verdicts", help="each family's pick of a comparison record run on "
+                       "the scenarios and the Monte Carlo draws of config `monte_carlo`: win "
+                       "rates with intervals (dascs_repro.search.verdicts; docs/verdicts.md)")
+    p.add_argument("--config", default="config/config.yaml")
+    _executor_arguments(p)
+    p.add_argument("--comparison-record", default="docs/comparison_front.csv",
+                   help="the comparison's table (its .json beside it)")
+    p.add_argument("--out", default="results/verdicts")
+    p.add_argument("--pairs", type=lambda text: [p.split(":") for p in text.split(",")],
+                   help="FIRST:OTHER,...: replaces monte_carlo.pairs")
+    p.add_argument("--levels", type=lambda text: [list(map(float, x.split(":")))
+                                                  for x in text.split(",")],
+                   help="DELAY_S:GAIN,...: replaces monte_carlo.levels")
+    p.add_argument("--draws", type=_positive_int, help="replaces monte_carlo.draws")
+    p.set_defaults(func=_verdicts)
 
     p = sub.add_parser("validate", help="check a config file and exit")
     p.add_argument("--config", default="config/config.yaml")
