@@ -75,7 +75,17 @@ def test_the_schema_states_the_defaults_the_descriptions_give():
         "plant.actuator": None,
         "scenarios.*.trajectory.phase_deg": 0, "scenarios.*.sensor_noise": None,
         "scenarios.*.record_failure": False, "scenarios.*.compare_with_paper": False,
-        "animation": {}, "animation.error_magnification": 50, "study_batch_size": 10}
+        "animation": {}, "animation.error_magnification": 50, "study_batch_size": 10,
+        "monte_carlo.scenarios": {
+            "paper": {"base": "paper"}, "paper_drives": {"base": "paper_drives"},
+            "helix": {"base": "paper", "set": {"trajectory.type": "helix",
+                                               "trajectory.vertical_amplitude": 0.05,
+                                               "trajectory.vertical_frequency": 0.5}},
+            "rest": {"base": "paper", "set": {"initial_condition": "rest"}}},
+        "monte_carlo.scenarios.*.set": {},
+        "monte_carlo.pairs": [["DASCS", "SMRAC"], ["DASCS", "DASCS_beta0"], ["DASCS", "PID_FF"],
+                              ["DASCS", "PID_FF_model_error"], ["DASCS", "PID"], ["SMRAC", "PID"]],
+        "monte_carlo.levels": None}
 
 
 @pytest.mark.parametrize("path", DEFAULTS)

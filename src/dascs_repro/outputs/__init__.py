@@ -3,8 +3,9 @@
 (``plotstyle``), the mechanism (``mechanism``) and its animation on the circle
 (``animation``, what the workflow plans of it in ``animation_plan``), the fair comparison's fronts
 (``comparison_figure``) and the legs' coupling in the frequency domain
-(``coupling_figure``), the files of the frequency-domain check (``frequency_check``) and
-the solver-step convergence page (``solver_step_doc``).
+(``coupling_figure``), the files of the frequency-domain check (``frequency_check``),
+the solver-step convergence page (``solver_step_doc``) and the verdicts' figure and tables
+(``verdicts_report``).
 
 May import: analysis.
 """

@@ -4,8 +4,9 @@ calibration (``calibration``, what it varies ``calibration_space``) and its marg
 (``calibration_margin``), the stability margins (``stability_margins``), the fair
 comparison (``comparison``, its config check ``comparison_config``, its local refinement
 ``refinement``; under equal effort the budget rule ``effort``, the multistart
-``multistart`` and its phase ``equal_effort``) and the solver-step convergence of
-metrics and margins (``step_convergence``).
+``multistart`` and its phase ``equal_effort``), the solver-step convergence of
+metrics and margins (``step_convergence``) and the verdicts over plants: each pick of a
+comparison run on scenarios and Monte Carlo draws (``verdicts``).
 
 May import: config, run, analysis, outputs.
 """

@@ -42,7 +42,6 @@ from dascs_repro.analysis.run_verdict import run_failure
 from dascs_repro.config.overrides import variant_scenario
 from dascs_repro.config.plant_draws import base_problems, plant_draws, range_problems
 from dascs_repro.config.resolve import run_config
-from dascs_repro.config.schema_check import schema
 from dascs_repro.errors import ConfigError
 from dascs_repro.run.effort import high_frequency
 from dascs_repro.search.comparison import runs_as
@@ -86,14 +85,23 @@ def read_record(csv_path) -> tuple[pd.DataFrame, dict]:
 
 
 def verdict_settings(config: dict) -> dict:
-    """The config's ``monte_carlo`` section with the schema's defaults of the verdicts'
-    keys (``scenarios``, ``pairs``, ``levels``) where it leaves them."""
+    """The config's ``monte_carlo`` section with the verdicts' keys (``scenarios``,
+    ``pairs``, ``levels``) at their schema defaults where it leaves them."""
     if "monte_carlo" not in config:
         raise ConfigError("the config has no `monte_carlo` section (config/config.yaml "
                           "shows one)")
-    keys = schema()["properties"]["monte_carlo"]["properties"]
-    defaults = {k: keys[k]["default"] for k in ("scenarios", "pairs", "levels")}
-    return {**defaults, **config["monte_carlo"]}
+    spec = config["monte_carlo"]
+    return {**spec,
+            "scenarios": spec.get("scenarios", {
+                "paper": {"base": "paper"}, "paper_drives": {"base": "paper_drives"},
+                "helix": {"base": "paper", "set": {"trajectory.type": "helix",
+                                                   "trajectory.vertical_amplitude": 0.05,
+                                                   "trajectory.vertical_frequency": 0.5}},
+                "rest": {"base": "paper", "set": {"initial_condition": "rest"}}}),
+            "pairs": spec.get("pairs", [["DASCS", "SMRAC"], ["DASCS", "DASCS_beta0"],
+                                        ["DASCS", "PID_FF"], ["DASCS", "PID_FF_model_error"],
+                                        ["DASCS", "PID"], ["SMRAC", "PID"]]),
+            "levels": spec.get("levels")}
 
 
 def check_verdicts(config: dict, table: pd.DataFrame, record: dict) -> list[tuple]:
