@@ -24,7 +24,7 @@ EXECUTOR ?= local
 WORKERS  ?= 2
 SEARCH  = --executor $(EXECUTOR) --workers $(WORKERS)
 
-.PHONY: reproduce article animation test test-acceptance lint baselines-check baselines-update benchmark report tune calibrate calibrate-drives calibration-margin compare margins frequency solver-step studies study studies-list docs docs-check clean cluster-test mutation
+.PHONY: reproduce article animation test test-acceptance lint baselines-check baselines-update benchmark report tune calibrate calibrate-drives calibration-margin compare verdicts margins frequency solver-step studies study studies-list docs docs-check clean cluster-test mutation
 
 # Measured on fresh clones (2 shared cores, pip's cache warm): 33 s idle, 62 s busy.
 $(STAMP): requirements.lock pyproject.toml
@@ -161,6 +161,13 @@ mutation: $(VENV)/.mutation-installed
 # alike (hours on 2 cores; progress on the terminal; resumes from its checkpoint).
 compare: $(STAMP)
 	$(BIN)/dascs-repro compare --config config/config.yaml $(SEARCH) --out results/comparison/comparison_front.csv
+
+# The verdicts over plants (docs/verdicts.md): each family's pick of the comparison record
+# RECORD on the scenarios and draws of config `monte_carlo` (hours; resumes from its
+# checkpoint).
+RECORD ?= docs/comparison_front.csv
+verdicts: $(STAMP)
+	$(BIN)/dascs-repro verdicts --config config/config.yaml $(SEARCH) --comparison-record $(RECORD) --out results/verdicts
 
 tune: $(STAMP)
 	$(BIN)/dascs-repro tune --config config/config.yaml $(SEARCH) --out results/tuning/tuning.json

@@ -6,6 +6,7 @@ from __future__ import annotations
 import copy
 import io
 import json
+import re
 
 import pandas as pd
 import yaml
@@ -16,6 +17,7 @@ from dascs_repro.errors import ConfigError
 from dascs_repro.search.harness import Checkpoint
 from dascs_repro.search.verdicts import (DRAW_COLUMNS, SCENARIO_COLUMNS, check_verdicts,
                                          picks, run_job, run_verdicts, verdict_run)
+from workflow_helpers import ROOT
 
 
 def _table() -> pd.DataFrame:
@@ -165,3 +167,11 @@ def test_the_cli_writes_the_verdicts(config, tmp_path):
     record = json.loads((tmp_path / "out" / "verdicts.json").read_text())
     assert {r["measure"] for r in record["win_rates"]} == {"ATE", "MTE"}
     assert all(r["draws"] == 2 for r in record["win_rates"])
+
+
+def test_the_draws_columns_are_the_documented_ones_in_order():
+    """docs/data-contracts.md's table of draws.csv names DRAW_COLUMNS, in order."""
+    section = (ROOT / "docs" / "data-contracts.md").read_text().split(
+        "## Verdicts over plants")[1].split("\n## ")[0]
+    cells = [line.split("|")[1] for line in section.splitlines() if line.startswith("| `")]
+    assert [name for cell in cells for name in re.findall(r"`([^`]+)`", cell)] == DRAW_COLUMNS
