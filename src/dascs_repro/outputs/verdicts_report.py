@@ -47,9 +47,9 @@ def win_rate_figure(wins: pd.DataFrame):
             ax.set_ylim(-0.03, 1.03)
             ax.set_ylabel(f"win rate, {measure}")
             ax.grid(True, axis="y", alpha=0.3)
-        axes[-1].set_xticks(range(len(levels)),
-                            [f"{d * 1e3:g} ms\n×{g:g}" for d, g in levels])
-        axes[-1].set_xlabel("matched level: delay margin ≥, gain margin ≥")
+        axes[-1].set_xticks(range(len(levels)), [f"{d * 1e3:g} ms\n{g:g}" for d, g in levels])
+        axes[-1].set_xlim(-0.5, len(levels) - 0.5)
+        axes[-1].set_xlabel("matched level: delay margin ≥ (ms), gain margin ≥")
         fig.legend(loc="outside lower center", ncols=2, fontsize="small")
     return fig
 

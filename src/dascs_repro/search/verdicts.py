@@ -221,8 +221,8 @@ def run_verdicts(config: dict, table: pd.DataFrame, record: dict, workers: int =
                 "scenarios": spec["scenarios"], "runs": len(jobs),
                 "judged_by": "analysis.run_verdict.run_failure, config margins.judge",
                 "judge": config["margins"]["judge"]}
-    return (_columns(frames["draws"], DRAW_COLUMNS),
-            _columns(frames["scenarios"], SCENARIO_COLUMNS), settings)
+    return (frames["draws"].reindex(columns=DRAW_COLUMNS),
+            frames["scenarios"].reindex(columns=SCENARIO_COLUMNS), settings)
 
 
 def _pick_values(table: pd.DataFrame, record: dict, pick: dict) -> tuple[str, dict]:
@@ -268,8 +268,4 @@ def _draw_columns(draw: dict, base: dict) -> dict:
             "noise_position_std_m": noise["position_std"],
             "noise_velocity_std_m_per_s": noise["velocity_std"],
             "noise_seed": noise["seed"],
-            "actuator_delay_s": draw.get("plant.actuator_delay", 0.0)}
-
-
-def _columns(frame: pd.DataFrame, columns: list[str]) -> pd.DataFrame:
-    return frame.reindex(columns=columns)
+            "actuator_delay_s": draw["plant.actuator_delay"]}
