@@ -175,3 +175,17 @@ def test_the_draws_columns_are_the_documented_ones_in_order():
         "## Verdicts over plants")[1].split("\n## ")[0]
     cells = [line.split("|")[1] for line in section.splitlines() if line.startswith("| `")]
     assert [name for cell in cells for name in re.findall(r"`([^`]+)`", cell)] == DRAW_COLUMNS
+
+
+@pytest.mark.acceptance
+def test_a_pick_on_paper_gives_the_record_s_own_errors(config):
+    """The committed record's DASCS 12 run by the verdicts on `paper` (tuning.scenario)
+    has the ATE and MTE the comparison measured on it, to the last bit: the two define
+    them alike."""
+    table = pd.read_csv(ROOT / "docs" / "comparison_front.csv")
+    row = table[(table["controller"] == "DASCS") & (table["candidate"] == 12)].iloc[0]
+    values = json.loads(row["overrides"])
+    scenario = {**config["scenarios"]["paper"], "overrides": values}
+    outcome = verdict_run(run_job(config, scenario, "paper-DASCS-12", "DASCS"))
+    assert (outcome["ate_mm"], outcome["mte_mm"]) == (row["ate_mm"], row["mte_mm"])
+    assert not outcome["failed"]
