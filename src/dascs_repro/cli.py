@@ -62,6 +62,7 @@ def _calibrate(args) -> None:
     result = calibrate(config, read_paper_table2(args.paper), workers=args.workers,
                        executor=args.executor, budget=args.budget, drives=args.drives,
                        seed=args.seed, fit_on=args.fit_on, null_model=args.null_model,
+                       robust=args.robust,
                        checkpoint=Path(args.out).with_suffix(".evaluations.jsonl"))
     write_calibration(result, args.out)
     name = result["result"]
@@ -135,6 +136,33 @@ def _calibration_maxima(args) -> None:
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     with atomic_output(args.out) as tmp:
         tmp.write_text(json.dumps(report, indent=2) + "\n")
+
+
+def _calibration_profile(args) -> None:
+    from dascs_repro.outputs.calibration_profile_figure import profile_figure
+    from dascs_repro.outputs.plotstyle import save
+    from dascs_repro.outputs.table2 import read_paper_table2
+    from dascs_repro.search.calibration import write_calibration
+    from dascs_repro.search.calibration_profile import check_profile, profile, profile_grid
+
+    try:
+        low, high = check_profile(args.profile, args.points, args.range, args.evaluations)
+    except ValueError as err:
+        raise ConfigError(str(err)) from None
+    config, record = load_config(args.config), json.loads(Path(args.record).read_text())
+    try:
+        result = profile(config, read_paper_table2(args.paper), record, args.profile,
+                         profile_grid(low, high, args.points), args.evaluations,
+                         workers=args.workers, executor=args.executor, robust=args.robust,
+                         checkpoint=Path(args.out).with_suffix(".evaluations.jsonl"))
+    except ValueError as err:
+        raise ConfigError(str(err)) from None
+    write_calibration({**result, "record": args.record}, args.out)
+    save(profile_figure(result), Path(args.out).with_suffix(""))
+    for point in result["points"]:
+        print(f"{args.profile} = {point['value']:.4g}: R = {point['residual']:.4f}"
+              + (" (failed)" if point["failed"] else "")
+              + "".join(f", {k} on its {v} bound" for k, v in point["on_bound"].items()))
 
 
 def _margins(args) -> None:
@@ -325,6 +353,15 @@ def _positive_int(text: str) -> int:
     return int(text)
 
 
+def _range(text: str) -> tuple[float, float]:
+    """--range LOW,HIGH: two numbers."""
+    try:
+        low, high = (float(v) for v in text.split(","))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r}: expected LOW,HIGH, two numbers") from None
+    return low, high
+
+
 def _budget(text: str) -> dict:
     """--budget coarse=N,local=N,scan_per_direction=N: the calibration's stages."""
     from dascs_repro.search.calibration_space import BUDGET
@@ -384,9 +421,35 @@ def _parser() -> argparse.ArgumentParser:
                    help="the null model (issue 38): the gains and run settings searched "
                         "over the catalog drive of scenario paper_drives, fixed (the "
                         "result is paper_drives_null_calibrated; not with --drives)")
+    p.add_argument("--robust", action="store_true",
+                   help="a robust fit (issue 38): a point failing a member of the tuning's "
+                        "robustness set (tuning.robustness) counts as failed; each point "
+                        "that runs also runs every member under both controllers")
     _executor_arguments(p)
     p.add_argument("--out", default="results/calibration/calibration.json")
     p.set_defaults(func=_calibrate)
+
+    p = sub.add_parser("calibration-profile", help="R against beta or the reflected mass, "
+                       "the other parameters refitted at each value (issue 38; "
+                       "dascs_repro.search.calibration_profile)")
+    p.add_argument("--config", default="config/config.yaml")
+    p.add_argument("--paper", default="config/paper/table2.csv")
+    p.add_argument("--record", default="docs/calibration_drives_record.json",
+                   help="the calibration record whose best point each refit starts from")
+    p.add_argument("--profile", required=True, metavar="NAME",
+                   help="the profiled parameter: beta or reflected_mass")
+    p.add_argument("--points", type=int, default=9, help="grid values, log-spaced (>= 2)")
+    p.add_argument("--range", type=_range, default=None, metavar="LOW,HIGH",
+                   help="the grid's range (default: "
+                        "dascs_repro.search.calibration_profile.PROFILED's)")
+    p.add_argument("--evaluations", type=int, default=30,
+                   help="Nelder-Mead evaluations per grid value (the refit's budget)")
+    p.add_argument("--robust", action="store_true",
+                   help="refit under the robustness set as a constraint (as calibrate's)")
+    _executor_arguments(p)
+    p.add_argument("--out", default="results/calibration/profile.json",
+                   help="the record (JSON); its figure beside it (.pdf, .png)")
+    p.set_defaults(func=_calibration_profile)
 
     p = sub.add_parser("calibration-margin", help="how far paper_calibrated lies from "
                        "divergence: longer runs, values changed by 0.1 %% "

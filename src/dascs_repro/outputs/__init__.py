@@ -4,7 +4,8 @@
 (``animation``, what the workflow plans of it in ``animation_plan``), the fair comparison's fronts
 (``comparison_figure``) and the legs' coupling in the frequency domain
 (``coupling_figure``), the files of the frequency-domain check (``frequency_check``) and
-the solver-step convergence page (``solver_step_doc``).
+the solver-step convergence page (``solver_step_doc``) and a calibration profile's
+figure (``calibration_profile_figure``).
 
 May import: analysis.
 """

@@ -26,7 +26,8 @@ The search is staged, with a stated budget (:data:`BUDGET`):
 Issue 38 asks the fit to be a test as well: a held-out fit (``fit_on``, a split of
 :data:`~dascs_repro.search.calibration_space.SPLITS`) takes R over part of Table 2 only,
 in stages, and reports it on the rest; the null model (``null_model``) fixes the catalog
-drive; and every evaluation records where its leg maxima fall.
+drive; a robust fit (``robust``) counts a point that fails the tuning's robustness set
+as failed; and every evaluation records where its leg maxima fall.
 """
 
 from __future__ import annotations
@@ -69,8 +70,9 @@ from dascs_repro.search.executors import open_executor
 from dascs_repro.search.harness import Checkpoint, Progress, Search, config_sections
 from dascs_repro.search.objective import evaluate, judged_run
 
-__all__ = ["FAILED_RESIDUAL", "RUN_READS", "residual", "cells_residual", "cells_score",
-           "run_sections", "calibrate", "write_calibration"]
+__all__ = ["FAILED_RESIDUAL", "RUN_READS", "ROBUST_READS", "residual", "cells_residual",
+           "cells_score", "run_sections", "robust_sections", "Evaluator", "local_fit",
+           "calibrate", "write_calibration"]
 
 #: The residual of a point whose run fails (larger than any fit we would keep).
 FAILED_RESIDUAL = 10.0
@@ -152,38 +154,102 @@ def _run(args) -> dict | None:
     return metrics[["quantity", *STATISTICS.values(), "t_max_phase"]].to_dict("list")
 
 
-class _Evaluator:
-    """R of points, both controllers in parallel; every evaluation kept."""
+class Evaluator:
+    """R of points, both controllers in parallel; every evaluation kept.
 
-    def __init__(self, config, paper, search, progress, total):
+    ``robust``: a point that runs is also run on the tuning's robustness set
+    (:func:`_robust_run`), and counts as failed if a member fails under either
+    controller; its history entry says which (``robust``: controller -> the first
+    failing member and why, empty if none).
+    """
+
+    def __init__(self, config, paper, search, progress, total, robust=False,
+                 label="calibration (then the robustness check)"):
         self.config, self.paper, self.search = config, paper, search
-        self.progress, self.total = progress, total
+        self.progress, self.total, self.robust, self.label = progress, total, robust, label
         self.history = []
         self.exact = []   # each history entry's ours / paper, unrounded (None if failed)
+        self.checked = 0  # points run on the robustness set
 
     def many(self, points: list[dict], stage: str, cells=None) -> list[float]:
         """R of each point over ``cells`` (None: all 60; :func:`cells_residual`)."""
         results = self.search.map(_run, _jobs(self.config, points))
-        values = []
-        for k, point in enumerate(points):
+        scored = []
+        for k in range(len(points)):
             metrics = dict(zip(CONTROLLERS, results[2 * k:2 * k + 2]))
             if any(m is None for m in metrics.values()):
-                value, ratio = FAILED_RESIDUAL, None
-            else:
-                value, ratio = residual({c: pd.DataFrame(m) for c, m in metrics.items()},
-                                        self.paper)
-                if cells is not None:
-                    value = cells_residual(ratio, cells)
-            self.history.append({"stage": stage, "point": point, "residual": value,
-                                 "ratios": None if ratio is None else ratio.round(6).to_dict(),
-                                 "maxima": _maxima(metrics)})
+                scored.append((metrics, FAILED_RESIDUAL, None))
+                continue
+            value, ratio = residual({c: pd.DataFrame(m) for c, m in metrics.items()},
+                                    self.paper)
+            scored.append((metrics, value if cells is None else cells_residual(ratio, cells),
+                           ratio))
+        verdicts = self._robustness(points, [ratio is not None for _, _, ratio in scored])
+        values = []
+        for point, (metrics, value, ratio), verdict in zip(points, scored, verdicts):
+            entry = {"stage": stage, "point": point, "residual": value,
+                     "ratios": None if ratio is None else ratio.round(6).to_dict(),
+                     "maxima": _maxima(metrics)}
+            if self.robust:
+                entry["robust"] = verdict
+                if verdict and any(verdict.values()):
+                    value = entry["residual"] = FAILED_RESIDUAL
+            self.history.append(entry)
             self.exact.append(ratio)
             values.append(value)
         best = min(h["residual"] for h in self.history)
-        self.progress("calibration (then the robustness check)", len(self.history), self.total,
-                      f"best R {best:.4f} ({stage})",
+        cost = ""
+        if self.robust:
+            members = len(self.config["tuning"]["robustness"])
+            cost = (f"; robust: each point that runs adds {members} members x "
+                    f"{len(CONTROLLERS)} controllers, {self.checked} points checked")
+        self.progress(self.label, len(self.history), self.total,
+                      f"best R {best:.4f} ({stage}){cost}",
                       replayed=self.search.replayed // len(CONTROLLERS))
         return values
+
+    def _robustness(self, points: list[dict], ran: list[bool]) -> list[dict | None]:
+        """Per point, controller -> its first failing member of the robustness set (empty
+        if none), for the points that ``ran``; None for the others (or without robust)."""
+        if not self.robust or not any(ran):
+            return [None] * len(points)
+        checked = [p for p, r in zip(points, ran) if r]
+        failures = iter(self.search.map(_robust_run, _robust_jobs(self.config, checked)))
+        self.checked += len(checked)
+        return [dict(zip(CONTROLLERS, (next(failures) for _ in CONTROLLERS))) if r else None
+                for r in ran]
+
+
+#: What a robustness job reads besides :data:`RUN_READS`: the tuning's set and the
+#: scenario it varies (which must be :data:`~dascs_repro.search.calibration_space.BASE`).
+ROBUST_READS = RUN_READS + ("tuning.scenario", "tuning.robustness")
+
+
+def robust_sections(config: dict) -> dict:
+    """The part of ``config`` a robustness job reads (:data:`ROBUST_READS` and the
+    scenario :data:`~dascs_repro.search.calibration_space.BASE`); an error naming
+    ``tuning.scenario`` if the set varies another scenario than the calibration's."""
+    if config["tuning"]["scenario"] != BASE:
+        raise ValueError(f"config key `tuning.scenario` = {config['tuning']['scenario']!r}: "
+                         f"a robust calibration varies the scenario {BASE!r}, and its "
+                         "robustness set must vary that scenario too")
+    return config_sections(config, *ROBUST_READS, scenarios=[BASE])
+
+
+def _robust_jobs(config: dict, points: list[dict]) -> list[tuple]:
+    """The jobs of :func:`_robust_run` for ``points``, each under each controller."""
+    part = robust_sections(config)
+    return [(part, variant_values(config, p), c) for p in points for c in CONTROLLERS]
+
+
+def _robust_run(args) -> str:
+    """The first member of the tuning's robustness set (config ``tuning.robustness``,
+    :func:`~dascs_repro.search.objective.evaluate`, which stops there) that one controller
+    fails at one point, with its failure; empty if it passes every member."""
+    config, values, controller = args
+    scenario = variant_scenario(config["scenarios"][BASE], values, "calibration")
+    _, results = evaluate({**config, "scenarios": {BASE: scenario}}, controller)
+    return next((f"{r.name}: {r.failure}" for r in results if not r.ok), "")
 
 
 def _maxima(metrics: dict) -> dict | None:
@@ -220,7 +286,7 @@ def _from_log(x: np.ndarray, fixed: dict, parameters) -> dict:
 def calibrate(config: dict, paper: pd.DataFrame, workers: int = 2, budget: dict = BUDGET,
               stream=sys.stderr, checkpoint=None, executor: str = "local",
               drives: bool = False, seed: int | None = None, fit_on: str | None = None,
-              null_model: bool = False) -> dict:
+              null_model: bool = False, robust: bool = False) -> dict:
     """Run the four stages; return the best point, its ratios, the scans and the record.
 
     ``seed``: of the coarse pass's samples (None: :data:`SEED`, the committed records'),
@@ -243,6 +309,14 @@ def calibrate(config: dict, paper: pd.DataFrame, workers: int = 2, budget: dict 
     held-out cells (``"held_out"``), on the fitted ones and on all 60; its
     ``best_residual`` is then R over all 60. None: the fit on all 60 values.
 
+    ``robust``: a robust fit (issue 38 item 6): the tuning's robustness set (config
+    ``tuning.robustness``, the set the gains were tuned on) as a constraint. Every point
+    whose runs succeed is also run on each member under both controllers
+    (:func:`_robust_run`; 5 members, 2 of them 60 s and 90 s long, about 12 times the
+    runs of an evaluation, for each point that runs), and a point that fails a member
+    counts as failed (:data:`FAILED_RESIDUAL`); the history says which member failed,
+    and the result is named ``..._robust``.
+
     ``checkpoint``: a file of finished evaluations (:class:`~dascs_repro.search.harness.
     Checkpoint`); an interrupted calibration rerun with it continues where it stopped.
     ``executor``, ``workers``: where the evaluations run
@@ -252,6 +326,8 @@ def calibrate(config: dict, paper: pd.DataFrame, workers: int = 2, budget: dict 
     if drives and null_model:
         raise ValueError("a calibration searches the drive (drives) or fixes it "
                          "(null_model), not both")
+    if robust:
+        robust_sections(config)
     seed = SEED if seed is None else seed
     split = None if fit_on is None else SPLITS[fit_on]
     stages = (Stage(None),) if split is None else split.stages
@@ -259,8 +335,8 @@ def calibrate(config: dict, paper: pd.DataFrame, workers: int = 2, budget: dict 
     with open_executor(executor, workers) as pool:
         search = Search(pool, Checkpoint(checkpoint))
         parameters = space(drives)
-        ev = _Evaluator(config, paper, search, Progress(stream),
-                        evaluation_count(budget, drives, split))
+        ev = Evaluator(config, paper, search, Progress(stream),
+                        evaluation_count(budget, drives, split), robust)
         coarse = _coarse_points(budget["coarse"], seed, parameters)
         if null_model:
             coarse = [{**p, DRIVE_KEY: NULL_DRIVE} for p in coarse]
@@ -269,7 +345,7 @@ def calibrate(config: dict, paper: pd.DataFrame, workers: int = 2, budget: dict 
         best = coarse[int(np.argmin(coarse_r))]
         locals_ = []
         for k, stage in enumerate(stages):
-            best, local = _local(ev, best, stage, stage.free(parameters), budget["local"],
+            best, local = local_fit(ev, best, stage, stage.free(parameters), budget["local"],
                                  "local" if split is None else f"local {k + 1}")
             locals_.append(local)
         best_r = ev.many([best], "best")[0]
@@ -282,7 +358,7 @@ def calibrate(config: dict, paper: pd.DataFrame, workers: int = 2, budget: dict 
     final = variant_values(config, best)
     robust_cfg = {**config, "scenarios": {**config["scenarios"], BASE: variant_scenario(
         config["scenarios"][BASE], final, "calibration")}}
-    robust = {c: evaluate(robust_cfg, c)[1] for c in CONTROLLERS}
+    checks = {c: evaluate(robust_cfg, c)[1] for c in CONTROLLERS}
     record = {"objective": "RMS over the 60 Table 2 values of log(ours / paper), eps as 1000 eps",
               "stability_factor": STABILITY_FACTOR,
               "budget": budget, "seed": seed,
@@ -297,15 +373,19 @@ def calibrate(config: dict, paper: pd.DataFrame, workers: int = 2, budget: dict 
               "identifiability": scans,
               "robustness": {c: [{"member": r.name, "rms_mm": r.rms_mm if r.ok else None,
                                   "failure": r.failure} for r in results]
-                             for c, results in robust.items()},
+                             for c, results in checks.items()},
               "history": ev.history, "wall_time_s": time.perf_counter() - start}
     if split is not None:
         record.update(_split_record(fit_on, split, exact, locals_, parameters))
         record["result"] = f"{record['result']}_fit_on_{fit_on}"
+    if robust:
+        record.update(robust=True, result=f"{record['result']}_robust",
+                      objective=f"{record['objective']}; a point failing a member of the "
+                                "robustness set (tuning.robustness) counts as failed")
     return record
 
 
-def _local(ev: _Evaluator, best: dict, stage: Stage, free, budget: int, label: str):
+def local_fit(ev: Evaluator, best: dict, stage: Stage, free, budget: int, label: str):
     """Nelder-Mead on the log-values of ``free`` from ``best``, the rest of it fixed, R
     over the stage's cells; the best point and scipy's result."""
     fixed = {k: v for k, v in best.items() if k not in {p.name for p in free}}
@@ -356,7 +436,7 @@ def _simplex(x0: np.ndarray) -> np.ndarray:
     return np.vstack([x0] + [x0 + math.log(2.0) * np.eye(len(x0))[k] for k in range(len(x0))])
 
 
-def _scans(ev: _Evaluator, best: dict, best_r: float, per_direction: int, parameters,
+def _scans(ev: Evaluator, best: dict, best_r: float, per_direction: int, parameters,
            cells=None) -> dict:
     """For each continuous parameter: the factors it can move by, down and up, while R
     (over ``cells``, None: all 60) stays within 10 % of the best (``None``: even the
