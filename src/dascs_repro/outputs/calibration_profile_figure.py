@@ -16,7 +16,8 @@ def profile_figure(record: dict):
     """R at each grid value of a profile ``record`` (log abscissa): the points that ran
     as filled circles joined by a line, those whose refit ends with a parameter on its
     range's bound as open circles named in the legend, those that failed as crosses at
-    the top; the calibration's own point as a star.
+    the top; the calibration record's point as a star, at its record's R (that of the
+    config it was fitted on).
 
     Returns
     -------
@@ -42,7 +43,7 @@ def profile_figure(record: dict):
                     transform=ax.get_xaxis_transform(), clip_on=False,
                     label=f"failed ({len(failed)})")
         ax.plot([record["start"][name]], [record["start_residual"]], "*", color="#d62728",
-                markersize=9, label=f"{record['start_result']}")
+                markersize=9, label=f"{record['start_result']} (R of its record)")
         ax.set_xlabel(LABELS.get(name, name))
         ax.set_ylabel("R (RMS log ours / paper)")
         robust = ", robust" if record["robust"] else ""
