@@ -165,6 +165,34 @@ def _calibration_profile(args) -> None:
               + "".join(f", {k} on its {v} bound" for k, v in point["on_bound"].items()))
 
 
+def _calibration_spread(args) -> None:
+    from dascs_repro.search.calibration import write_calibration
+    from dascs_repro.search.calibration_spread import null_share, seed_spread
+
+    if not (args.records or args.null):
+        raise ConfigError("give --records (fits from several seeds) or --null (the null "
+                          "model's record), or both")
+    records = {p: json.loads(Path(p).read_text())
+               for p in [*args.records, args.null, args.plain, args.drives] if p}
+    try:
+        report = {"seeds": seed_spread([records[p] for p in args.records])} if args.records \
+            else {}
+        if args.null:
+            report["null_model"] = null_share(records[args.plain], records[args.null],
+                                              records[args.drives])
+    except ValueError as err:
+        raise ConfigError(str(err)) from None
+    write_calibration(report, args.out)
+    if "seeds" in report:
+        for name, p in report["seeds"]["parameters"].items():
+            print(f"{name}: x{p['ratio']:.3g} across the seeds, {p['on_bound']} on a bound")
+        print("R from {:.4f} to {:.4f}".format(*report["seeds"]["residual_range"]))
+    if "null_model" in report:
+        share = report["null_model"]["catalog_share"]
+        print("the catalog drive's share of the drive fit's gain in R: "
+              + ("none to share" if share is None else f"{share:.2f}"))
+
+
 def _margins(args) -> None:
     from dascs_repro.atomic import atomic_output
     from dascs_repro.config.resolve import controller_names
@@ -450,6 +478,19 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--out", default="results/calibration/profile.json",
                    help="the record (JSON); its figure beside it (.pdf, .png)")
     p.set_defaults(func=_calibration_profile)
+
+    p = sub.add_parser("calibration-spread", help="do the calibration's fits agree: the "
+                       "spread of fits from several seeds, the null model's share (issue "
+                       "38; dascs_repro.search.calibration_spread)")
+    p.add_argument("--records", nargs="*", default=[], metavar="RECORD",
+                   help="calibration records of one search from different seeds")
+    p.add_argument("--null", default=None, help="the null model's record")
+    p.add_argument("--plain", default="docs/calibration_record.json",
+                   help="with --null: the fit without drives")
+    p.add_argument("--drives", default="docs/calibration_drives_record.json",
+                   help="with --null: the drive fit")
+    p.add_argument("--out", default="results/calibration/spread.json")
+    p.set_defaults(func=_calibration_spread)
 
     p = sub.add_parser("calibration-margin", help="how far paper_calibrated lies from "
                        "divergence: longer runs, values changed by 0.1 %% "

@@ -1,7 +1,8 @@
 """Searches over the config: the robust objective (``objective``), one search harness
 (``harness``: progress and checkpoint; ``executors``), the gain tuning (``tuning``), the
 calibration (``calibration``, what it varies ``calibration_space``), its margin check
-(``calibration_margin``) and its profiles (``calibration_profile``), the stability margins (``stability_margins``), the fair
+(``calibration_margin``), its profiles (``calibration_profile``) and how its fits agree
+(``calibration_spread``), the stability margins (``stability_margins``), the fair
 comparison (``comparison``, its config check ``comparison_config``, its local refinement
 ``refinement``; under equal effort the budget rule ``effort``, the multistart
 ``multistart`` and its phase ``equal_effort``) and the solver-step convergence of
