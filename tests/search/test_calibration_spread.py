@@ -35,7 +35,10 @@ def test_the_seeds_spread_per_parameter():
 @pytest.mark.parametrize("records, match", [
     ([_slim(DRIVES)], "at least 2"),
     ([_slim(DRIVES), _slim(PLAIN, seed=7)], "different searches"),
-    ([_slim(DRIVES), _slim(DRIVES)], "repeat")])
+    ([_slim(DRIVES), _slim(DRIVES)], "repeat"),
+    ([_slim(DRIVES), _slim(DRIVES, seed=7, budget={"coarse": 128, "local": 320,
+                                                   "scan_per_direction": 4})],
+     "different budgets")])
 def test_a_spread_of_other_fits_is_refused(records, match):
     with pytest.raises(ValueError, match=match):
         seed_spread(records)

@@ -18,8 +18,8 @@ __all__ = ["seed_spread", "null_share"]
 
 
 def seed_spread(records: list[dict]) -> dict:
-    """The fits of ``records`` (at least two, of one search: the same result and
-    parameters, different seeds) side by side: per fit its seed, R and count within the
+    """The fits of ``records`` (at least two, of one search: the same result,
+    parameters and budget, different seeds) side by side: per fit its seed, R and count within the
     goal; R's least and largest; per continuous parameter its values (in the order of
     ``records``), their largest over their smallest and how many sit on a bound of its
     range (:func:`~dascs_repro.search.calibration_profile.on_bound`)."""
@@ -30,6 +30,9 @@ def seed_spread(records: list[dict]) -> dict:
         if (_result(r), r["parameters"]) != (_result(first), first["parameters"]):
             raise ValueError(f"--records: fits of different searches ({_result(first)!r} "
                              f"and {_result(r)!r}, or other parameter ranges)")
+        if r["budget"] != first["budget"]:
+            raise ValueError(f"--records: fits of different budgets ({first['budget']} and "
+                             f"{r['budget']}): the seeds compare at one budget")
     seeds = [r["seed"] for r in records]
     if len(set(seeds)) < len(seeds):
         raise ValueError(f"--records: seeds {seeds} repeat: the same fit twice")
