@@ -176,8 +176,8 @@ def test_an_unrelated_edit_keeps_a_profile_s_checkpoint_keys(monkeypatch, config
 
 def test_an_edit_the_runs_read_changes_a_profile_s_checkpoint_keys(monkeypatch, config,
                                                                   tmp_path):
-    plant = {**config["plant"], "platform": {**config["plant"]["platform"],
-                                             "mass": 1.01 * config["plant"]["platform"]["mass"]}}
+    platform = config["plant"]["platform"]
+    plant = {**config["plant"], "platform": {**platform, "mass": 1.01 * platform["mass"]}}
     _profile(monkeypatch, config, tmp_path / "a.jsonl")
     _profile(monkeypatch, _edited(config, "plant", plant), tmp_path / "b.jsonl")
     assert not set(_keys(tmp_path / "a.jsonl")) & set(_keys(tmp_path / "b.jsonl"))

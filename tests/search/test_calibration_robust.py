@@ -79,7 +79,8 @@ def test_a_point_failing_a_member_counts_as_failed(monkeypatch, config, paper_ta
     assert len(calls) == 4 and ev.checked == 2
     assert {tuple(c[2]) for c in calls} == {tuple(sorted(config["tuning"]["robustness"]))}
     members = len(config["tuning"]["robustness"])
-    assert f"robust: each point that runs adds {members} members x 2 controllers" in out.getvalue()
+    assert (f"robust: each point that runs adds {members} members x 2 controllers"
+            in out.getvalue())
 
 
 def test_without_robust_the_set_is_never_run(monkeypatch, config, paper_table):

@@ -312,8 +312,8 @@ def calibrate(config: dict, paper: pd.DataFrame, workers: int = 2, budget: dict 
     ``robust``: a robust fit (issue 38 item 6): the tuning's robustness set (config
     ``tuning.robustness``, the set the gains were tuned on) as a constraint. Every point
     whose runs succeed is also run on each member under both controllers
-    (:func:`_robust_run`; 5 members, 2 of them 60 s and 90 s long, about 12 times the
-    runs of an evaluation, for each point that runs), and a point that fails a member
+    (:func:`_robust_run`; today 5 members, 180 s of simulated time against an
+    evaluation's 15 s, for each point that runs; the progress line says so), and a point that fails a member
     counts as failed (:data:`FAILED_RESIDUAL`); the history says which member failed,
     and the result is named ``..._robust``.
 
@@ -336,7 +336,7 @@ def calibrate(config: dict, paper: pd.DataFrame, workers: int = 2, budget: dict 
         search = Search(pool, Checkpoint(checkpoint))
         parameters = space(drives)
         ev = Evaluator(config, paper, search, Progress(stream),
-                        evaluation_count(budget, drives, split), robust)
+                       evaluation_count(budget, drives, split), robust)
         coarse = _coarse_points(budget["coarse"], seed, parameters)
         if null_model:
             coarse = [{**p, DRIVE_KEY: NULL_DRIVE} for p in coarse]
@@ -345,8 +345,9 @@ def calibrate(config: dict, paper: pd.DataFrame, workers: int = 2, budget: dict 
         best = coarse[int(np.argmin(coarse_r))]
         locals_ = []
         for k, stage in enumerate(stages):
-            best, local = local_fit(ev, best, stage, stage.free(parameters), budget["local"],
-                                 "local" if split is None else f"local {k + 1}")
+            best, local = local_fit(ev, best, stage, stage.free(parameters),
+                                    budget["local"],
+                                    "local" if split is None else f"local {k + 1}")
             locals_.append(local)
         best_r = ev.many([best], "best")[0]
         best_entry, exact = ev.history[-1], ev.exact[-1]

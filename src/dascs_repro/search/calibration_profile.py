@@ -168,9 +168,8 @@ def profile(config: dict, paper: pd.DataFrame, record: dict, name: str, grid,
             "robust": robust, "start": record["best"],
             "start_residual": record["best_residual"], "start_result": record["result"],
             "refit_ranges": {p.name: [p.low, p.high] for p in free},
-            "widened": {p.name: [record["parameters"][p.name][0],
-                                 record["parameters"][p.name][1]]
-                        for p in free if (p.low, p.high) != tuple(record["parameters"][p.name][:2])},
+            "widened": {p.name: record["parameters"][p.name][:2] for p in free
+                        if [p.low, p.high] != record["parameters"][p.name][:2]},
             "points": points,
             "on_bound_anywhere": sorted({k for p in points for k in p["on_bound"]}),
             "history": ev.history, "wall_time_s": time.perf_counter() - start_time}

@@ -19,10 +19,10 @@ __all__ = ["seed_spread", "null_share"]
 
 def seed_spread(records: list[dict]) -> dict:
     """The fits of ``records`` (at least two, of one search: the same result,
-    parameters and budget, different seeds) side by side: per fit its seed, R and count within the
-    goal; R's least and largest; per continuous parameter its values (in the order of
-    ``records``), their largest over their smallest and how many sit on a bound of its
-    range (:func:`~dascs_repro.search.calibration_profile.on_bound`)."""
+    parameters and budget, different seeds) side by side: per fit its seed, R and count
+    within the goal; R's least and largest; per continuous parameter its values (in the
+    order of ``records``), their largest over their smallest and how many sit on a bound
+    of its range (:func:`~dascs_repro.search.calibration_profile.on_bound`)."""
     if len(records) < 2:
         raise ValueError(f"--records: {len(records)} given, a spread needs at least 2")
     first = records[0]
