@@ -9,7 +9,6 @@ import pytest
 from dascs_repro.analysis.loop_margins import pid_controller, sampled_loop, simultaneous_gain_margin
 from dascs_repro.analysis.frequency import plant_system
 from dascs_repro.analysis.solver_step import (
-    generalized_alpha_parameters,
     generalized_alpha_plant,
     held_over_sample,
 )
@@ -93,33 +92,31 @@ def _oscillator(mass=3.3, damping=30.0, stiffness=2e4) -> LegSpaceModel:
     return LegSpaceModel(np.zeros(6), 0.0, mass * eye, damping * eye, stiffness * eye)
 
 
-def _one_step_plant_as_written(model, h, rho):
-    """generalized_alpha_plant before substeps existed (its code as of f097e86)."""
-    p = generalized_alpha_parameters(rho)
-    eye, zero = np.eye(6), np.zeros((6, 6))
-    alpha_m, alpha_f, gamma, beta = p["alpha_m"], p["alpha_f"], p["gamma"], p["beta"]
-    c1 = (1 - alpha_f) / (1 - alpha_m)
-    a_rest = np.hstack([zero, zero, -alpha_m * eye, alpha_f * eye]) / (1 - alpha_m)
-    q_acc, v_acc = h * h * beta * c1, h * gamma * c1
-    q_rest = np.hstack([eye, h * eye, h * h * (0.5 - beta) * eye, zero]) + h * h * beta * a_rest
-    v_rest = np.hstack([zero, eye, h * (1 - gamma) * eye, zero]) + h * gamma * a_rest
-    solve = np.linalg.inv(model.mass + v_acc * model.damping + q_acc * model.stiffness)
-    acc_state = -solve @ (model.damping @ v_rest + model.stiffness @ q_rest)
-    a = np.vstack([q_rest + q_acc * acc_state, v_rest + v_acc * acc_state,
-                   a_rest + c1 * acc_state, acc_state])
-    b = np.vstack([q_acc * solve, v_acc * solve, c1 * solve, solve])
-    return a, b
-
-
 def test_one_substep_is_the_one_step_plant_exactly():
-    """substeps=1 (and the default) give the matrices of the one-step plant bit for bit."""
+    """substeps=1 is the default, one solver step a sample: the 24-state plant, 6 inputs,
+    12 outputs (q, q'), dt = h."""
     model = _oscillator()
-    a, b = _one_step_plant_as_written(model, 1e-3, 0.8)
-    for plant in (generalized_alpha_plant(model, 1e-3, 0.8),
-                  generalized_alpha_plant(model, 1e-3, 0.8, substeps=1)):
-        assert np.array_equal(plant.A, a) and np.array_equal(plant.B, b)
-        assert np.array_equal(plant.C, np.hstack([np.eye(12), np.zeros((12, 12))]))
-        assert np.array_equal(plant.D, np.zeros((12, 6))) and plant.dt == 1e-3
+    default = generalized_alpha_plant(model, 1e-3, 0.8)
+    plant = generalized_alpha_plant(model, 1e-3, 0.8, substeps=1)
+    assert np.array_equal(plant.A, default.A) and np.array_equal(plant.B, default.B)
+    assert np.array_equal(plant.C, np.hstack([np.eye(12), np.zeros((12, 12))]))
+    assert np.array_equal(plant.D, np.zeros((12, 6))) and plant.dt == 1e-3
+
+
+@pytest.mark.parametrize("substeps", [1, 3])
+def test_a_free_mass_under_a_constant_force_moves_as_f_t2_over_2m(substeps):
+    """Generalized-alpha integrates a constant acceleration exactly (from a consistent
+    start: both accelerations F/m): after N samples q = F t^2 / (2 m), q' = F t / m."""
+    mass, force, h, n = 3.3, np.arange(1.0, 7.0), 2.5e-4, 40
+    model = LegSpaceModel(np.zeros(6), 0.0, mass * np.eye(6), np.zeros((6, 6)),
+                          np.zeros((6, 6)))
+    plant = generalized_alpha_plant(model, h, 0.8, substeps=substeps)
+    x = np.concatenate([np.zeros(12), force / mass, force / mass])
+    for _ in range(n):
+        x = plant.A @ x + plant.B @ force
+    t = n * substeps * h
+    assert np.allclose(x[:6], force * t ** 2 / (2 * mass), rtol=1e-9, atol=0)
+    assert np.allclose(x[6:12], force * t / mass, rtol=1e-9, atol=0)
 
 
 def test_substeps_lift_the_step_over_the_sample():

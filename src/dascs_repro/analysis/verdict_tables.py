@@ -37,20 +37,15 @@ def win_rate_table(draws: pd.DataFrame, pairs, seed: int) -> pd.DataFrame:
     failure rates and the median first / other (rows of :data:`WIN_COLUMNS`; a pair with a
     family without a pick at the level has ``draws`` 0 and NaN values)."""
     rows = []
-    for (d, g), level in draws.groupby(["delay_margin_s", "gain_margin"], sort=False):
-        for first, other in pairs:
-            for measure, column in MEASURES.items():
-                picked_by = _picked_by(level, column)
-                a, b = (_values(level, f, picked_by, column, "draw") for f in (first, other))
-                both = a.index.intersection(b.index)
-                row = {"delay_margin_s": d, "gain_margin": g, "first": first, "other": other,
-                       "measure": measure, "picked_by": picked_by, "draws": len(both)}
-                if len(both):
-                    found = win_rate(a[both].to_numpy(), b[both].to_numpy(), seed)
-                    row.update(win_rate=found.win_rate, low=found.low, high=found.high,
-                               failure_first=found.failure_a, failure_other=found.failure_b,
-                               median_ratio=found.median_ratio)
-                rows.append(row)
+    for key, _, a, b in _comparisons(draws, pairs, "draw"):
+        both = a.index.intersection(b.index)
+        row = {**key, "draws": len(both)}
+        if len(both):
+            found = win_rate(a[both].to_numpy(), b[both].to_numpy(), seed)
+            row.update(win_rate=found.win_rate, low=found.low, high=found.high,
+                       failure_first=found.failure_a, failure_other=found.failure_b,
+                       median_ratio=found.median_ratio)
+        rows.append(row)
     return pd.DataFrame(rows).reindex(columns=WIN_COLUMNS)
 
 
@@ -58,20 +53,28 @@ def scenario_ratio_table(scenarios: pd.DataFrame, pairs) -> pd.DataFrame:
     """Per level, pair, measure and named scenario: each side's value (NaN: failed, or no
     pick) and the ratio first / other (rows of :data:`SCENARIO_RATIO_COLUMNS`)."""
     rows = []
-    for (d, g), level in scenarios.groupby(["delay_margin_s", "gain_margin"], sort=False):
+    for key, level, a, b in _comparisons(scenarios, pairs, "scenario"):
+        for name in dict.fromkeys(level["scenario"]):
+            x, y = a.get(name, np.nan), b.get(name, np.nan)
+            rows.append({**key, "scenario": name, "first_mm": x, "other_mm": y,
+                         "first_failed": _failed(level, key["first"], key["picked_by"], name),
+                         "other_failed": _failed(level, key["other"], key["picked_by"], name),
+                         "ratio": x / y})
+    return pd.DataFrame(rows).reindex(columns=SCENARIO_RATIO_COLUMNS)
+
+
+def _comparisons(outcomes: pd.DataFrame, pairs, index: str):
+    """Per level, pair ``[first, other]`` and measure: the row's key columns, the level's
+    outcomes, and first's and other's values per ``index`` (draw or scenario), NaN where
+    failed (:func:`_values`)."""
+    for (d, g), level in outcomes.groupby(["delay_margin_s", "gain_margin"], sort=False):
         for first, other in pairs:
             for measure, column in MEASURES.items():
                 picked_by = _picked_by(level, column)
-                a, b = (_values(level, f, picked_by, column, "scenario") for f in (first, other))
-                for name in dict.fromkeys(level["scenario"]):
-                    x, y = a.get(name, np.nan), b.get(name, np.nan)
-                    rows.append({"delay_margin_s": d, "gain_margin": g, "first": first,
-                                 "other": other, "measure": measure, "picked_by": picked_by,
-                                 "scenario": name, "first_mm": x, "other_mm": y,
-                                 "first_failed": _failed(level, first, picked_by, name),
-                                 "other_failed": _failed(level, other, picked_by, name),
-                                 "ratio": x / y})
-    return pd.DataFrame(rows).reindex(columns=SCENARIO_RATIO_COLUMNS)
+                key = {"delay_margin_s": d, "gain_margin": g, "first": first, "other": other,
+                       "measure": measure, "picked_by": picked_by}
+                yield key, level, *(_values(level, f, picked_by, column, index)
+                                    for f in (first, other))
 
 
 def _picked_by(level: pd.DataFrame, column: str) -> str:
