@@ -37,20 +37,19 @@ import math
 import sys
 from typing import NamedTuple
 
-import numpy as np
 import pandas as pd
 from scipy.stats import qmc
 
 from dascs_repro.analysis.fronts import best_candidate, front
 from dascs_repro.config.overrides import apply_overrides
 from dascs_repro.config.resolve import run_config
-from dascs_repro.run.effort import high_frequency
 from dascs_repro.search.comparison_config import check_comparison, with_comparison
 from dascs_repro.search.effort import budgets
 from dascs_repro.search.equal_effort import refine_with_effort
 from dascs_repro.search.executors import open_executor
 from dascs_repro.search.harness import Checkpoint, Progress, Search, config_sections
-from dascs_repro.search.objective import judged_run, member_scenarios, run_member
+from dascs_repro.search.objective import (effort_n, judged_run, member_scenarios, run_member,
+                                         tracking_errors_mm)
 from dascs_repro.search.refinement import pattern_search
 from dascs_repro.search.stability_margins import (MARGINS, bisect_margins, margin_settings,
                                                   survives)
@@ -68,7 +67,6 @@ EFFORT_COLUMNS = COLUMNS + ["on_front_mte", "effort_hf_n"]
 #: The front check: each front candidate rerun at these factors on its delay margin
 #: should survive (below 1) and fail (above 1), if the margin is an edge and not a gap.
 FRONT_CHECK_FACTORS = (0.8, 1.25)
-_QE = [f"qe{i}" for i in range(1, 7)]
 
 
 class Candidate(NamedTuple):
@@ -155,12 +153,12 @@ def nominal_and_robust(args) -> dict:
     run = judged_run(rc, growth["window"], growth, config["metrics"]["effort_cutoff_hz"])
     if run.series is None:
         return {"robust": False, "failure": f"nominal: {run.failure}"}
-    qe = np.abs(run.series[_QE].to_numpy()) * 1000.0
-    after = run.series["t"].to_numpy() >= (rc["payload"] or {}).get("time", math.inf)
-    errors = {"ate_mm": float(qe.mean(axis=0).mean()), "mte_mm": float(qe.max()),
-              "ate_after_mm": float(qe[after].mean(axis=0).mean()) if after.any() else None,
-              "mte_after_mm": float(qe[after].max()) if after.any() else None,
-              "effort_hf_n": _effort_n(run.series, config["metrics"]["effort_cutoff_hz"])}
+    whole = tracking_errors_mm(run.series)
+    after = tracking_errors_mm(run.series, (rc["payload"] or {}).get("time", math.inf))
+    errors = {"ate_mm": whole[0], "mte_mm": whole[1],
+              "ate_after_mm": None if after is None else after[0],
+              "mte_after_mm": None if after is None else after[1],
+              "effort_hf_n": effort_n(run.series, config["metrics"]["effort_cutoff_hz"])}
     failure = f"nominal: {run.failure}" if run.failure else ""
     for name, scenario in member_scenarios(config).items():
         if failure:
@@ -169,14 +167,6 @@ def nominal_and_robust(args) -> dict:
             result = run_member(config, name, scenario, controller)
             failure = f"{name}: {result.failure}" if result.failure else ""
     return {**errors, "robust": not failure, "failure": failure}
-
-
-def _effort_n(series: pd.DataFrame, cutoff_hz: float) -> float:
-    """The largest leg's RMS of the force above ``cutoff_hz`` over the run, N."""
-    t = series["t"].to_numpy()
-    force = series[[f"force{i}" for i in range(1, 7)]].to_numpy()
-    return float(np.sqrt(np.mean(high_frequency(force, t[1] - t[0], cutoff_hz) ** 2,
-                                 axis=0)).max())
 
 
 def compare(config: dict, workers: int = 2, executor: str = "local", checkpoint=None,

@@ -25,7 +25,8 @@ from dascs_repro.run.closed_loop import run_closed_loop
 from dascs_repro.run.effort import high_frequency, window_means, window_rms, windows
 
 __all__ = ["GAIN_DRIFT_WINDOWS", "JudgedRun", "MemberResult", "member_scenarios",
-           "mean_leg_rms_mm", "window_maxima_mm", "effort_windows_n", "gain_windows",
+           "mean_leg_rms_mm", "tracking_errors_mm", "effort_n", "window_maxima_mm",
+           "effort_windows_n", "gain_windows",
            "growth_failure", "judged_run", "run_member", "evaluate"]
 
 _QE = [f"qe{i}" for i in range(1, 7)]
@@ -61,6 +62,27 @@ def mean_leg_rms_mm(series) -> float:
     """Mean over the six legs of RMS(q_e), mm (the objective of one run)."""
     qe = series[_QE].to_numpy() * 1000.0
     return float(np.mean(np.sqrt(np.mean(qe**2, axis=0))))
+
+
+def tracking_errors_mm(series, since: float | None = None) -> tuple[float, float] | None:
+    """ATE (mean over the legs of mean |q_e|) and MTE (max over the legs of max |q_e|), mm,
+    as the comparison and the verdicts measure a run; from t >= ``since`` if given (None if
+    no sample is that late)."""
+    qe = np.abs(series[_QE].to_numpy()) * 1000.0
+    if since is not None:
+        qe = qe[series["t"].to_numpy() >= since]
+        if not len(qe):
+            return None
+    return float(qe.mean(axis=0).mean()), float(qe.max())
+
+
+def effort_n(series, cutoff_hz: float) -> float:
+    """The largest leg's RMS of the force above ``cutoff_hz`` over the run, N (issue 23's
+    effort of a nominal run)."""
+    t = series["t"].to_numpy()
+    force = series[_FORCE].to_numpy()
+    return float(np.sqrt(np.mean(high_frequency(force, t[1] - t[0], cutoff_hz) ** 2,
+                                 axis=0)).max())
 
 
 def window_maxima_mm(series, window: float) -> list[float]:

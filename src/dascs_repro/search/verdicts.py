@@ -34,7 +34,6 @@ import math
 import sys
 from pathlib import Path
 
-import numpy as np
 import pandas as pd
 
 from dascs_repro.analysis.fronts import matched
@@ -43,11 +42,10 @@ from dascs_repro.config.overrides import variant_scenario
 from dascs_repro.config.plant_draws import base_problems, plant_draws, range_problems
 from dascs_repro.config.resolve import run_config
 from dascs_repro.errors import ConfigError
-from dascs_repro.run.effort import high_frequency
 from dascs_repro.search.comparison import runs_as
 from dascs_repro.search.executors import open_executor
 from dascs_repro.search.harness import Checkpoint, Progress, Search, config_sections
-from dascs_repro.search.objective import judged_run
+from dascs_repro.search.objective import effort_n, judged_run, tracking_errors_mm
 
 __all__ = ["RUN_READS", "OBJECTIVES", "DRAW_COLUMNS", "SCENARIO_COLUMNS", "read_record",
            "verdict_settings", "check_verdicts", "picks", "run_job", "verdict_run",
@@ -69,8 +67,6 @@ DRAW_COLUMNS = ["delay_margin_s", "gain_margin", "objective", "family", "candida
 #: The columns of scenarios.csv: the level, the pick, the scenario and the outcome.
 SCENARIO_COLUMNS = ["delay_margin_s", "gain_margin", "objective", "family", "candidate",
                     "scenario", *OUTCOME]
-_QE = [f"qe{i}" for i in range(1, 7)]
-_FORCE = [f"force{i}" for i in range(1, 7)]
 
 
 def read_record(csv_path) -> tuple[pd.DataFrame, dict]:
@@ -175,12 +171,10 @@ def verdict_run(job: dict) -> dict:
     if run.series is None:
         return {"ate_mm": None, "mte_mm": None, "effort_hf_n": None, "failed": True,
                 "failure": run.failure}
-    qe = np.abs(run.series[_QE].to_numpy()) * 1000.0
-    t, force = run.series["t"].to_numpy(), run.series[_FORCE].to_numpy()
-    effort = np.sqrt(np.mean(high_frequency(force, t[1] - t[0], cutoff) ** 2, axis=0)).max()
+    ate, mte = tracking_errors_mm(run.series)
     failure = run_failure(run.series, run.meta.get("gains"), judge, cutoff)
-    return {"ate_mm": float(qe.mean(axis=0).mean()), "mte_mm": float(qe.max()),
-            "effort_hf_n": float(effort), "failed": bool(failure), "failure": failure}
+    return {"ate_mm": ate, "mte_mm": mte, "effort_hf_n": effort_n(run.series, cutoff),
+            "failed": bool(failure), "failure": failure}
 
 
 def run_verdicts(config: dict, table: pd.DataFrame, record: dict, workers: int = 2,
