@@ -198,15 +198,16 @@ def test_a_prepare_that_raises_is_reported_before_the_first_sample(config, tmp_p
 
 @pytest.mark.exudyn
 def test_a_controller_that_needs_its_plan_closes_the_loop(config, needs_plan):
-    """The run prepares it as the check did: its forces are the plan's nominal forces."""
+    """The run prepares it as the check does (with :func:`motion_plan`, the test above):
+    its forces are the plan's nominal forces. (The run's plan is the last one given: the
+    check's, cached per process, may or may not have run in this one.)"""
     from dascs_repro.run.closed_loop import run_closed_loop
 
     cfg = _with_own(needs_plan, 0.02)
     validate_config(cfg)
     rc = run_config(cfg, "paper", "Own")
     series, _ = run_closed_loop(rc)
-    plans = sys.modules["needs_plan_controller"].PLANS
-    assert len(plans) == 2   # the check's and the run's
-    np.testing.assert_array_equal(plans[1].nominal_forces, plans[0].nominal_forces)
+    run_plan = sys.modules["needs_plan_controller"].PLANS[-1]
+    np.testing.assert_array_equal(run_plan.nominal_forces, motion_plan(rc).nominal_forces)
     np.testing.assert_array_equal(series[[f"force{i}" for i in range(1, 7)]].to_numpy(),
-                                  plans[1].nominal_forces)
+                                  run_plan.nominal_forces)
