@@ -12,6 +12,7 @@ import jsonschema
 import numpy as np
 import pytest
 
+from dascs_repro.config import plugins
 from dascs_repro.config.motion_plan import motion_plan
 from dascs_repro.config.plugins import (contract_problems, controller_source, load_class,
                                         output_problems)
@@ -58,6 +59,9 @@ def needs_plan(tmp_path, monkeypatch):
     (tmp_path / "needs_plan_controller.py").write_text(NEEDS_PLAN)
     monkeypatch.syspath_prepend(tmp_path)
     monkeypatch.delitem(sys.modules, "needs_plan_controller", raising=False)
+    # The pre-run check is cached per process by type and run: a session that ran these
+    # tests before (mutmut reruns them in one process) would skip this module's check.
+    plugins._output_problems.cache_clear()
     return "python:needs_plan_controller:NeedsPlan"
 
 
@@ -118,6 +122,7 @@ def test_the_module_file_hash_follows_its_bytes(tmp_path, monkeypatch):
     """A module of the working directory (the repository root) is found, and an edit of
     its file moves its hash, which reruns its runs (run_config carries it)."""
     monkeypatch.chdir(tmp_path)
+    monkeypatch.delitem(sys.modules, "hash_probe_controller", raising=False)  # an earlier run's
     module = tmp_path / "hash_probe_controller.py"
     module.write_text(textwrap.dedent("""
         import numpy as np
