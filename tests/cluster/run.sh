@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The cluster test (issue #15; `make cluster-test`, also the last step of .ci/run): from
+# The cluster test (issue #15; `make cluster-test`, also run by .ci/run, in the background beside its tests): from
 # scratch, a real one-node SLURM from Debian's packages, then tests/cluster/slurm_checks.py
 # sends a small study and a failing run through `--executor slurm` with the project's
 # profile. Every daemon it started is stopped by PID when it ends, also on failure.
