@@ -74,6 +74,13 @@ solver:                            # Exudyn implicit generalized-alpha, fixed st
   # 7.1 iterations per step on the circle; 0.05 takes 4.4 with 10x more Jacobian updates
   # and is 20 % faster (benchmarks/); results move by < 3e-10 m.
   modified_newton_contractivity: 0.05
+  # restart_each_step (default false): restart the integrator at every step with
+  # accelerations consistent with the force just set. One generalized-alpha run instead
+  # carries its algorithmic acceleration across the force's steps and so blends each new
+  # force with the last (about a third of a step of lag); the nominal metrics do not
+  # notice (< 2 % from T_s to T_s/4), the margins of stiff loops do: restarted, the
+  # sampled loop's margins are the exact zero-order hold's at h = T_s (docs/solver_step.md).
+  # It costs 2.5-4x a run.
 
 controllers:
   # Gains shared by every controller, so the comparison is fair: DASCS adds only alpha

@@ -240,6 +240,8 @@ properties:
       modified_newton: {type: boolean, description: "reuse the Jacobian while Newton contracts"}
       modified_newton_contractivity: {type: number, exclusiveMinimum: 0, maximum: 1,
                                       description: "contraction per Newton iteration required before the Jacobian is updated"}
+      restart_each_step: {type: boolean, default: false,
+                          description: "restart the integrator at every step, accelerations consistent with the new force: the held force then acts as a zero-order hold (model/solver.py)"}
   controllers:
     description: "`common`: gains shared by every controller; every other key names a controller."
     type: object

@@ -248,6 +248,8 @@ def _solver_step(args) -> None:
     try:
         margins = margin_rows(args.margin, args.rows)
         config = load_config(args.config)
+        if args.restart_each_step:
+            config = {**config, "solver": {**config["solver"], "restart_each_step": True}}
         rows = front_rows(pd.read_csv(args.front), {r for rs in margins.values() for r in rs})
     except KeyError as err:
         raise ConfigError(err.args[0]) from None
@@ -259,7 +261,9 @@ def _solver_step(args) -> None:
     with atomic_output(args.doc) as tmp:
         tmp.write_text(solver_step_markdown(record, " ".join(
             ["dascs-repro solver-step --rows", *args.rows, "--margin", *args.margin,
-             "--margin-duration", f"{args.margin_duration:g}"])))
+             "--margin-duration", f"{args.margin_duration:g}",
+             *(["--restart-each-step", "--out", args.out, "--doc", args.doc]
+               if args.restart_each_step else [])])))
     print(f"wrote {args.out} and {args.doc}")
 
 
@@ -286,7 +290,8 @@ def _solver_step_frequency(args) -> None:
         progress = Progress()
         record = step_margin_record(config, rows, n_poses=args.poses, substeps=substeps,
                                     progress=lambda d, t, r:
-                                    progress("rows' margins at every step", d, t, r))
+                                    progress("rows' margins at every step", d, t, r),
+                                    restart=args.restart_each_step)
         with atomic_output(args.out) as tmp:
             tmp.write_text(json.dumps(record, indent=2, allow_nan=False) + "\n")
     beside = beside_time_domain(record, json.loads(Path(args.time_domain).read_text()))
@@ -294,7 +299,9 @@ def _solver_step_frequency(args) -> None:
         tmp.write_text(solver_step_frequency_markdown(record, beside, " ".join(
             ["dascs-repro solver-step-frequency --rows", *record["rows"], "--poses",
              str(record["settings"]["n_poses"]), "--substeps",
-             *map(str, record["settings"]["substeps"])])))
+             *map(str, record["settings"]["substeps"]),
+             *(["--restart-each-step", "--time-domain", args.time_domain, "--out", args.out,
+                "--doc", args.doc] if record["settings"].get("restart_each_step") else [])])))
     print(f"adopted: {record['adopted']}; wrote {args.doc}"
           + ("" if args.from_record else f" and {args.out}"))
 
@@ -606,6 +613,9 @@ def _parser() -> argparse.ArgumentParser:
                    help="s, the margin runs' length (default 10: margins.duration, 60 s, "
                    "costs 6 times as much)")
     _executor_arguments(p)
+    p.add_argument("--restart-each-step", action="store_true",
+                   help="every run with solver.restart_each_step (the integrator restarted "
+                        "at each step: the held force a zero-order hold)")
     p.add_argument("--out", default="docs/solver_step.json")
     p.add_argument("--doc", default="docs/solver_step.md")
     p.add_argument("--checkpoint", default="results/solver_step/evaluations.jsonl",
@@ -627,6 +637,8 @@ def _parser() -> argparse.ArgumentParser:
                    help="solver steps a sample compared, increasing")
     p.add_argument("--time-domain", default="docs/solver_step.json",
                    help="the time-domain margins set beside (`solver-step`'s record)")
+    p.add_argument("--restart-each-step", action="store_true",
+                   help="the solver restarted at every step (solver.restart_each_step)")
     p.add_argument("--out", default="docs/solver_step_frequency.json")
     p.add_argument("--doc", default="docs/solver_step_frequency.md")
     p.add_argument("--from-record", action="store_true", help="write the page from --out "

@@ -1,6 +1,9 @@
 """The plant as the solver steps it (analysis.solver_step) against Exudyn's own
 generalized-alpha on a point mass, its convergence to the exact hold as the solver
-substeps a sample, and its effect on a loop's gain margin."""
+substeps a sample, and its effect on a loop's gain margin; the same with the solver
+restarted at every step (``solver.restart_each_step``): a zero-order hold."""
+from types import SimpleNamespace
+
 import control as ct
 import exudyn as exu
 import numpy as np
@@ -13,16 +16,17 @@ from dascs_repro.analysis.solver_step import (
     held_over_sample,
 )
 from dascs_repro.model.linearization import LegSpaceModel
-from dascs_repro.model.solver import simulation_settings
+from dascs_repro.model.solver import simulation_settings, solve
 
 #: A force pulse and a step back, over a dozen steps (enough for alpha_m's transient).
 FORCES = np.array([1.0, 0, 0, -0.5, 0, 0, 0, 0, 0, 0, 0, 0])
 MASS = 2.0
 
 
-def _exudyn_point_mass(solver_cfg, forces=FORCES):
+def _exudyn_point_mass(solver_cfg, forces=FORCES, restart_each_step=False):
     """Position and velocity at the start of each step of a free point mass under
-    ``forces`` (one a step), set in the pre-step as the plant's actuators are."""
+    ``forces`` (one a step), set in the pre-step as the plant's actuators are, solved as
+    the runs solve (``model.solver.solve``)."""
     h = solver_cfg["step"]
     mbs = exu.SystemContainer().AddSystem()
     body = mbs.CreateMassPoint(referencePosition=[0, 0, 0], mass=MASS)
@@ -38,8 +42,8 @@ def _exudyn_point_mass(solver_cfg, forces=FORCES):
         mbs.SetLoadParameter(load, "loadVector", [forces[k] if k < len(forces) else 0.0, 0, 0])
         return True
 
-    mbs.SetPreStepUserFunction(pre_step)
-    mbs.SolveDynamic(simulation_settings(solver_cfg, len(forces) * h))
+    assert solve(SimpleNamespace(mbs=mbs), simulation_settings(solver_cfg, len(forces) * h),
+                 pre_step, restart_each_step)
     return np.array(states[:len(forces)])
 
 
@@ -159,3 +163,57 @@ def test_substeps_converge_to_the_exact_hold_at_first_order():
     ratios = np.array(errors[:-1]) / np.array(errors[1:])
     assert np.all((ratios > 1.9) & (ratios < 2.1)), ratios
     assert np.all(errors[-1] < 0.01)
+
+
+@pytest.mark.exudyn
+def test_restarted_exudyn_moves_a_point_mass_as_the_zero_order_hold(config):
+    """Restarted at every step, Exudyn integrates a free mass under a force held over
+    each step exactly: q_k+1 = q_k + h q'_k + F_k h^2 / 2m, q'_k+1 = q'_k + F_k h / m (to
+    1e-9 of the scale); one generalized-alpha run does not (it lags the force's steps:
+    off by 7 % of the scale in position, 49 % in velocity)."""
+    solver, h = config["solver"], config["solver"]["step"]
+    q, v, exact = 0.0, 0.0, []
+    for force in FORCES:
+        exact.append([q, v])
+        q, v = q + h * v + force * h * h / (2 * MASS), v + force * h / MASS
+    exact = np.array(exact)
+    scale = np.abs(exact).max(axis=0)
+    restarted = _exudyn_point_mass(solver, restart_each_step=True)
+    np.testing.assert_allclose(restarted, exact, rtol=0, atol=1e-9 * scale.min())
+    blended = _exudyn_point_mass(solver)
+    assert np.all(np.abs(blended - exact).max(axis=0) > 0.05 * scale)
+
+
+@pytest.mark.exudyn
+def test_the_restarted_model_steps_a_point_mass_as_restarted_exudyn_does(config):
+    solver = config["solver"]
+    expected = _exudyn_point_mass(solver, restart_each_step=True)
+    model = LegSpaceModel(np.zeros(6), 0.0, MASS * np.eye(6), np.zeros((6, 6)), np.zeros((6, 6)))
+    plant = generalized_alpha_plant(model, solver["step"], solver["spectral_radius"],
+                                    restart=True)
+    u = np.zeros((6, len(FORCES)))
+    u[0] = FORCES
+    _, y = ct.forced_response(plant, U=u)
+    for modelled, exudyn in ((y[0], expected[:, 0]), (y[6], expected[:, 1])):
+        np.testing.assert_allclose(modelled, exudyn, atol=1e-9 * np.abs(exudyn).max())
+
+
+def test_restarted_at_one_step_a_sample_the_plant_is_the_exact_hold():
+    """On the mass-spring-damper at T_s = h = 1 ms the restarted plant's response at 10,
+    100, 500 rad/s is within 0.4 % of the exact hold's (a restart of generalized-alpha at
+    rho_inf < 1 from a = q'' leaves an O(h^2) error a step), more than ten times closer
+    than one generalized-alpha run's; PID 13's gain margin on the lightest modal mass is
+    the exact hold's 3.75 (2.97 blended)."""
+    model, ts, rho = _oscillator(), 1e-3, 0.8
+    z = np.exp(1j * np.array([10.0, 100.0, 500.0]) * ts)
+    exact = ct.sample_system(plant_system(model, rates=True), ts, method="zoh")(z)[0, 0]
+    restarted = generalized_alpha_plant(model, ts, rho, restart=True)(z)[0, 0]
+    blended = generalized_alpha_plant(model, ts, rho)(z)[0, 0]
+    error = np.abs(restarted - exact) / np.abs(exact)
+    assert np.all(error < 0.004), error
+    assert np.all(np.abs(blended - exact) / np.abs(exact) > 10 * error)
+    mass = LegSpaceModel(np.zeros(6), 0.0, 3.30 * np.eye(6), np.zeros((6, 6)), np.zeros((6, 6)))
+    controller = pid_controller(645438.9719241725, 419080.3613104406, 1761.74892522073, 1e-3)
+    margin = simultaneous_gain_margin(sampled_loop(
+        mass, controller, plant=generalized_alpha_plant(mass, 1e-3, 0.8, restart=True)))
+    assert margin == pytest.approx(3.75, abs=0.005)

@@ -125,6 +125,33 @@ def test_columns_and_metadata_are_their_definitions(config, solver_step, time_co
     assert np.asarray(record["values"]).shape == (len(record["t"]), 6, 6)
 
 
+def _leg_errors(config, solver_step, restart_each_step):
+    cfg = copy.deepcopy(config)
+    cfg["solver"]["restart_each_step"] = restart_each_step
+    rc, series, meta, _, _, _ = _run(cfg, solver_step, None)
+    assert rc["solver"]["restart_each_step"] is restart_each_step
+    n = int(round(rc["duration"] / rc["sample_period"]))
+    assert len(series) == n and np.isfinite(series.to_numpy(dtype=float)).all()
+    assert meta["solver_statistics"]["steps"] == int(round(rc["duration"] / solver_step)) + 1
+    return series[[f"qe{i}" for i in LEGS]].to_numpy()
+
+
+def test_the_restarted_solver_is_converged_at_the_sample_period(config):
+    """``solver.restart_each_step`` on DASCS's loop through a payload landing: at
+    h = T_s the legs' errors are those at T_s/8 restarted within 0.1 % of their largest
+    value (measured 0.04 %), while one generalized-alpha run at T_s is 5 % or more off
+    (measured 10.6 %) and at T_s/8 still nearer the restarted T_s than its own T_s
+    (first-order convergence to the same solution, issue 36)."""
+    reference = _leg_errors(config, 0.001 / 8, True)
+    scale = np.abs(reference).max()
+    restarted = np.abs(_leg_errors(config, 0.001, True) - reference).max()
+    blended = np.abs(_leg_errors(config, 0.001, False) - reference).max()
+    blended_fine = np.abs(_leg_errors(config, 0.001 / 8, False) - reference).max()
+    assert restarted < 1e-3 * scale
+    assert blended > 0.05 * scale
+    assert blended_fine < 0.25 * blended
+
+
 def test_run_config_applies_the_scenario_s_layout_and_names_bad_overrides(config):
     cfg = copy.deepcopy(config)
     cfg["scenarios"]["paper"]["joint_layout"] = "literal"
@@ -179,12 +206,15 @@ def _recorded_states():
         yield states
 
 
-def test_force_limit_failure_names_the_leg_and_its_force(config):
+@pytest.mark.parametrize("restart_each_step", [False, True])
+def test_force_limit_failure_names_the_leg_and_its_force(config, restart_each_step):
     """With a 1 N limit the run fails at the first sample whose force exceeds it; the
     message names the leg whose force is largest in magnitude and that force, both
-    recomputed here by replaying the same controller on the states the plant reported."""
+    recomputed here by replaying the same controller on the states the plant reported.
+    The restarted solver stops on the pre-step's False as one run does."""
     cfg = copy.deepcopy(config)
     cfg["plant"]["actuator_force_limit"] = 1.0
+    cfg["solver"]["restart_each_step"] = restart_each_step
     cfg["scenarios"]["paper"]["duration"] = 0.01
     rc = run_config(cfg, "paper", "SMRAC")
     with _recorded_states() as states, pytest.raises(SimulationError) as failure:

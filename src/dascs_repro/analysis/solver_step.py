@@ -18,8 +18,14 @@ digit (tests/analysis/test_solver_step.py). It responds later than the exact hol
 step after a force step a mass has moved half as far, which lowers a stiff loop's
 margins (issue 36: up to 21 % in gain margin, x2.6 in lag margin on one modal mass).
 With the force held over the sample and the plant stepped ``substeps`` times within it
-(:func:`held_over_sample`), the plant tends to the exact hold as h -> 0, the error
-falling as h^2 (generalized-alpha is second order).
+(:func:`held_over_sample`), the plant tends to the exact hold as h -> 0, but at first
+order only: the held force steps at every sample, and the algorithmic acceleration
+carried across the step blends the new force with the last.
+
+Restarted at every step (``solver.restart_each_step``, ``restart=True``), the step begins
+with a = q'' = M^-1 (F - D q' - K q) for the force just set, so the force is constant over
+the step and the step second order: the sampled loop's margins are then the exact hold's
+at one step a sample (``docs/solver_step_frequency.md``).
 """
 
 from __future__ import annotations
@@ -42,7 +48,7 @@ def generalized_alpha_parameters(spectral_radius: float) -> dict:
 
 
 def generalized_alpha_plant(model: LegSpaceModel, step: float, spectral_radius: float,
-                            substeps: int = 1) -> ct.StateSpace:
+                            substeps: int = 1, restart: bool = False) -> ct.StateSpace:
     """The leg-space plant stepped by generalized-alpha at ``step`` (s), ``substeps``
     steps a sample.
 
@@ -55,6 +61,8 @@ def generalized_alpha_plant(model: LegSpaceModel, step: float, spectral_radius: 
         rho_inf (``solver.spectral_radius``).
     substeps : int
         Solver steps per sample, >= 1: T_s = substeps h (``sample_period / solver.step``).
+    restart : bool
+        Each step preceded by the restart of ``solver.restart_each_step`` (module notes).
 
     Returns
     -------
@@ -79,6 +87,8 @@ def generalized_alpha_plant(model: LegSpaceModel, step: float, spectral_radius: 
     a = np.vstack([q_rest + q_acc * acc_state, v_rest + v_acc * acc_state,
                    a_rest + c1 * acc_state, acc_state])
     b = np.vstack([q_acc * solve, v_acc * solve, c1 * solve, solve])
+    if restart:
+        a, b = _restarted(model, a, b)
     c = np.hstack([np.eye(12), np.zeros((12, 12))])
     one_step = ct.ss(a, b, c, np.zeros((12, 6)), step)
     return one_step if substeps == 1 else held_over_sample(one_step, substeps)
@@ -101,3 +111,14 @@ def held_over_sample(system: ct.StateSpace, substeps: int) -> ct.StateSpace:
         total = total + power @ b
         power = power @ a
     return ct.ss(power, total, system.C, system.D, n * system.dt)
+
+
+def _restarted(model: LegSpaceModel, a: np.ndarray, b: np.ndarray):
+    """The step (a, b) on x = (q, q', a, q'') preceded by the restart: q, q' kept, a and
+    q'' set to M^-1 (F - D q' - K q), F the force of the step."""
+    inverse = np.linalg.inv(model.mass)
+    consistent = np.hstack([-inverse @ model.stiffness, -inverse @ model.damping,
+                            np.zeros((6, 12))])
+    state = np.vstack([np.hstack([np.eye(12), np.zeros((12, 12))]), consistent, consistent])
+    force = np.vstack([np.zeros((12, 6)), inverse, inverse])
+    return a @ state, a @ force + b

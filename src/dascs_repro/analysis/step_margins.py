@@ -73,16 +73,18 @@ TIME_DOMAIN = {"gain": "gain", "lag": "lag_s", "delay": "delay_s"}
 
 
 def stepped_plant(model: LegSpaceModel, sample_period: float, spectral_radius: float,
-                  substeps: int | str) -> ct.StateSpace:
-    """G_d at T_s: generalized-alpha at h = T_s / ``substeps``, or the exact hold
-    (``substeps`` = :data:`EXACT`)."""
+                  substeps: int | str, restart: bool = False) -> ct.StateSpace:
+    """G_d at T_s: generalized-alpha at h = T_s / ``substeps`` (``restart``: restarted at
+    every step, ``solver.restart_each_step``), or the exact hold (``substeps`` =
+    :data:`EXACT`)."""
     if substeps == EXACT:
         return ct.sample_system(plant_system(model, rates=True), sample_period, method="zoh")
-    return generalized_alpha_plant(model, sample_period / substeps, spectral_radius, substeps)
+    return generalized_alpha_plant(model, sample_period / substeps, spectral_radius, substeps,
+                                   restart)
 
 
 def lagged_plant(model: LegSpaceModel, sample_period: float, spectral_radius: float,
-                 substeps: int | str, time_constant: float) -> ct.StateSpace:
+                 substeps: int | str, time_constant: float, restart: bool = False) -> ct.StateSpace:
     """The first-order lag tau (s) on all six legs, then G, at T_s: the lag advanced at
     each solver step (:func:`~dascs_repro.analysis.loop_margins.first_order_lag` at h)
     and the plant stepped with it, or both continuous and held exactly
@@ -93,12 +95,12 @@ def lagged_plant(model: LegSpaceModel, sample_period: float, spectral_radius: fl
         return ct.sample_system(plant_system(model, rates=True) * lag, sample_period,
                                 method="zoh")
     h = sample_period / substeps
-    return held_over_sample(generalized_alpha_plant(model, h, spectral_radius)
+    return held_over_sample(generalized_alpha_plant(model, h, spectral_radius, restart=restart)
                             * first_order_lag(time_constant, h), substeps)
 
 
 def delayed_plant(model: LegSpaceModel, sample_period: float, spectral_radius: float,
-                  substeps: int | str, delay: float) -> ct.StateSpace:
+                  substeps: int | str, delay: float, restart: bool = False) -> ct.StateSpace:
     """The command ``delay`` s late on all six legs, then G, at T_s, as the solver steps
     it (module notes) or held exactly (:data:`EXACT`).
 
@@ -117,7 +119,7 @@ def delayed_plant(model: LegSpaceModel, sample_period: float, spectral_radius: f
             gammas[whole + 1] = expm(a * (sample_period - late)) @ _integral(a, b, late)
         return _with_history(expm(a * sample_period), gammas, c, sample_period)
     n = int(substeps)
-    one = generalized_alpha_plant(model, sample_period / n, spectral_radius)
+    one = generalized_alpha_plant(model, sample_period / n, spectral_radius, restart=restart)
     a, b = np.asarray(one.A), np.asarray(one.B)
     whole, fraction = _whole_and_fraction(delay * n / sample_period)
     gammas, power = {}, np.eye(a.shape[0])
@@ -131,28 +133,31 @@ def delayed_plant(model: LegSpaceModel, sample_period: float, spectral_radius: f
 
 
 def step_margins(model: LegSpaceModel, controller: ct.StateSpace, spectral_radius: float,
-                 substeps: int | str) -> dict:
+                 substeps: int | str, restart: bool = False) -> dict:
     """The margins of :data:`MARGINS` (s for the times) of ``controller`` (discrete at
     T_s, as :func:`~dascs_repro.analysis.loop_margins.pid_controller`) on ``model``,
-    the plant stepped ``substeps`` times a sample or held exactly (:data:`EXACT`)."""
+    the plant stepped ``substeps`` times a sample (``restart``: restarted at every step)
+    or held exactly (:data:`EXACT`)."""
     ts = controller.dt
     args = (model, ts, spectral_radius, substeps)
-    loop = sampled_loop(model, controller, plant=stepped_plant(*args))
+    loop = sampled_loop(model, controller, plant=stepped_plant(*args, restart))
     return {
         "gain": simultaneous_gain_margin(loop),
         "lag_s": stability_boundary(lambda tau: sampled_loop(
-            model, controller, plant=lagged_plant(*args, tau)), ts * 1e-3, LARGEST_LAG),
+            model, controller, plant=lagged_plant(*args, tau, restart)), ts * 1e-3, LARGEST_LAG),
         "delay_s": stability_boundary(lambda d: sampled_loop(
-            model, controller, plant=delayed_plant(*args, d)), ts * 1e-3, LARGEST_DELAY),
+            model, controller, plant=delayed_plant(*args, d, restart)), ts * 1e-3, LARGEST_DELAY),
         "classical_delay_s": min(classical_margins(loop_at_a_time(loop, leg))["delay_margin_s"]
                                  for leg in range(6)),
     }
 
 
 def margins_against_step(models: list[LegSpaceModel], controller: ct.StateSpace,
-                         spectral_radius: float, substeps=SUBSTEPS) -> dict:
+                         spectral_radius: float, substeps=SUBSTEPS,
+                         restart: bool = False) -> dict:
     """Each margin's least over the operating conditions ``models`` at each of
-    ``substeps`` and with the exact hold.
+    ``substeps`` (``restart``: the solver restarted at every step) and with the exact
+    hold.
 
     Returns
     -------
@@ -162,7 +167,7 @@ def margins_against_step(models: list[LegSpaceModel], controller: ct.StateSpace,
     """
     out = {key: {} for key in MARGINS}
     for n in [*substeps, EXACT]:
-        found = [step_margins(m, controller, spectral_radius, n) for m in models]
+        found = [step_margins(m, controller, spectral_radius, n, restart) for m in models]
         for key in MARGINS:
             least = int(np.argmin([f[key] for f in found]))
             value = float(found[least][key])
@@ -215,7 +220,7 @@ def comparison_rows(config: dict, front, labels) -> dict:
 
 
 def step_margin_record(config: dict, rows: dict, scenario: str = "paper", n_poses: int = 4,
-                       substeps=SUBSTEPS, progress=None) -> dict:
+                       substeps=SUBSTEPS, progress=None, restart: bool = False) -> dict:
     """The margins of fixed-gain comparison rows against the solver step.
 
     Parameters
@@ -230,6 +235,8 @@ def step_margin_record(config: dict, rows: dict, scenario: str = "paper", n_pose
         operating_conditions`: ``n_poses`` poses, each without and with the payload).
     progress : callable, optional
         ``progress(done, total, label)`` after each row.
+    restart : bool
+        The solver restarted at every step (``solver.restart_each_step``).
 
     Returns
     -------
@@ -249,7 +256,7 @@ def step_margin_record(config: dict, rows: dict, scenario: str = "paper", n_pose
         gains = row_gains(config, row)
         margins = margins_against_step(models[row["controller"]],
                                        pid_controller(gains["kp"], gains["ki"], gains["kd"], ts),
-                                       rho, substeps)
+                                       rho, substeps, restart)
         out[label] = {"margins": margins, "converged": verdicts(margins, substeps)}
         if progress:
             progress(done, len(rows), label)
@@ -259,6 +266,7 @@ def step_margin_record(config: dict, rows: dict, scenario: str = "paper", n_pose
         adopted[rule] = None if None in found else max(found)
     return {"settings": {"scenario": scenario, "n_poses": n_poses, "sample_period_s": ts,
                          "spectral_radius": rho, "substeps": list(substeps),
+                         "restart_each_step": restart,
                          "tolerance": CONVERGENCE_TOLERANCE, "margins": MARGINS,
                          "largest_lag_s": LARGEST_LAG, "largest_delay_s": LARGEST_DELAY},
             "rows": out, "adopted": adopted}

@@ -97,7 +97,8 @@ def run_closed_loop(rc: dict) -> tuple[pd.DataFrame, dict]:
     settings = simulation_settings(rc["solver"], rc["duration"])
     wall = time.perf_counter()
     try:
-        finished = solve(loop.plant, settings, loop.pre_step)
+        finished = solve(loop.plant, settings, loop.pre_step,
+                         rc["solver"].get("restart_each_step", False))
     except Exception as err:  # Exudyn raises on Newton failure ("SolveDynamic terminated")
         finished = False
         loop.stop(f"solver failure ({type(err).__name__}: {err}) after t = "

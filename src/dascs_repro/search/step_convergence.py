@@ -156,6 +156,7 @@ def _settings(config: dict, scenario: str, spec: dict, margins) -> dict:
     return {"scenario": scenario, "sample_period_s": config["scenarios"][scenario]["sample_period"],
             "divisors": list(STEP_DIVISORS), "tolerance": CONVERGENCE_TOLERANCE,
             "spectral_radius": config["solver"]["spectral_radius"],
+            "restart_each_step": config["solver"].get("restart_each_step", False),
             "configured_duration_s": config["margins"]["duration"],
             "margins": margin_settings(spec, margins)}
 
