@@ -428,6 +428,13 @@ properties:
     properties:
       scenario: {type: string, description: "the scenario each margin's runs vary"}
       duration: {$ref: "#/$defs/positive", description: "s, every margin run (judged over its whole length by `judge`)"}
+      solver:
+        description: "the margin runs' solver settings, over `solver`"
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          restart_each_step: {type: boolean, description: "as solver.restart_each_step"}
       tolerance: {type: number, exclusiveMinimum: 0, maximum: 1,
                   description: "the bisection stops when the failing value is within this fraction above the surviving one"}
       delay:

@@ -124,6 +124,7 @@ def condition_failure(config: dict, controller: str, key: str, value: float,
                                 f"margins.conditions.{condition}")
     label = f"{spec['scenario']}-margin-{condition}"
     rc = run_config({**config, "scenarios": {label: scenario}}, label, controller)
+    rc = {**rc, "solver": {**rc["solver"], **spec.get("solver", {})}}
     run = judged_run(rc, spec["judge"]["window"])
     if run.series is None:
         return run.failure
@@ -180,6 +181,7 @@ def stability_margins(config: dict, controllers, margins=tuple(MARGINS), workers
 def margin_settings(spec: dict, margins) -> dict:
     """What a margin record was measured with (config ``margins``)."""
     return {"scenario": spec["scenario"], "duration_s": spec["duration"],
+            "solver": spec.get("solver", {}),
             "tolerance": spec["tolerance"], "keys": {m: MARGINS[m] for m in margins},
             "conditions": spec["conditions"], "reported": "the least over the conditions",
             "judged_by": "analysis.run_verdict over the whole run", "judge": spec["judge"]}
