@@ -89,7 +89,8 @@ def open_loop_replay(rc: dict, forces: np.ndarray):
             plant.set_leg_forces(forces[k])
         return True
 
-    solve(plant, simulation_settings(rc["solver"], rc["duration"]), pre_step)
+    solve(plant, simulation_settings(rc["solver"], rc["duration"]), pre_step,
+          rc["solver"].get("restart_each_step", False))
     return plant
 
 

@@ -53,6 +53,10 @@ VARIANTS = {
                     {}, {"linearSolver.solverType": "EigenDense"}, {}),
     "fast_build": ("Exudyn's build without range checks (EXUDYN_MODULE=fast)",
                    {}, {}, {"EXUDYN_MODULE": "fast"}),
+    "restart_each_step": ("the integrator restarted at every step, the held force a "
+                          "zero-order hold (solver.restart_each_step; its error is the "
+                          "blend of one run that it removes, not Newton's)",
+                          {"restart_each_step": True}, {}, {}),
 }
 
 

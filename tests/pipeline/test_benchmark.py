@@ -119,10 +119,15 @@ _spec_settings.loader.exec_module(solver_settings)
 
 def test_every_solver_variant_names_settings_that_exist(config):
     """Each candidate of benchmarks/solver_settings.py changes a key of the config's
-    solver block or an existing Exudyn setting (a typo would time the configured solver)."""
+    solver block (one the schema allows, if optional) or an existing Exudyn setting (a
+    typo would time the configured solver)."""
     import exudyn as exu
+
+    from dascs_repro.config.schema_check import schema
+    keys = set(schema()["properties"]["solver"]["properties"])
+    assert set(config["solver"]) <= keys
     for name, (_, overrides, direct, _) in solver_settings.VARIANTS.items():
-        assert set(overrides) <= set(config["solver"]), name
+        assert set(overrides) <= keys, name
         for path in direct:
             target = exu.SimulationSettings()
             *parents, leaf = path.split(".")

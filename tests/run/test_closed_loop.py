@@ -136,6 +136,8 @@ def _leg_errors(config, solver_step, restart_each_step):
     return series[[f"qe{i}" for i in LEGS]].to_numpy()
 
 
+@pytest.mark.slow
+@pytest.mark.acceptance
 def test_the_restarted_solver_is_converged_at_the_sample_period(config):
     """``solver.restart_each_step`` on DASCS's loop through a payload landing: at
     h = T_s the legs' errors are those at T_s/8 restarted within 0.1 % of their largest
