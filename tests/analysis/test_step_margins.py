@@ -144,3 +144,33 @@ def test_rows_are_read_from_the_comparison_and_must_be_fixed_gain(config):
 def test_substeps_must_increase_from_one_on(substeps):
     with pytest.raises(ValueError, match="substeps"):
         sm.check_substeps(substeps)
+
+
+def test_the_mean_over_step_lag_is_the_actuators_own():
+    """first_order_lag(mean_over_step=True) responds to a command sequence as
+    ActuatorLag(mean_over_step=True) applies it (the restarted solver's lag), to
+    rounding."""
+    from dascs_repro.analysis.loop_margins import first_order_lag
+    from dascs_repro.model.actuators import ActuatorLag
+    tau, h = 2e-3, 1e-4
+    commands = np.random.default_rng(1).normal(size=50)
+    lag = ActuatorLag(tau, h, mean_over_step=True)
+    lag.apply(np.zeros(6))  # starts at its first command, as the model's zero state
+    applied = [lag.apply(np.full(6, u))[0] for u in commands]
+    u = np.zeros((6, len(commands)))
+    u[0] = commands
+    modelled = _response(first_order_lag(tau, h, mean_over_step=True), u)[0]
+    np.testing.assert_allclose(modelled, applied, rtol=0, atol=1e-12)
+
+
+def test_restarted_the_lag_margin_tends_to_the_continuous_lag_s():
+    """PID 13 on the lightest modal mass: with the solver restarted and the lag's mean
+    applied over each step, the simultaneous lag margin is the exact hold's of the
+    continuous lag (1.638 ms) within 3 % at one step a sample (1.682) and 1 % at two
+    (1.649)."""
+    model, controller = _mass(), pid_controller(*PID_13, TS)
+    exact, one, two = (stability_boundary(lambda tau: sampled_loop(
+        model, controller, plant=sm.lagged_plant(model, TS, RHO, n, tau, restart=True)),
+        TS * 1e-3, sm.LARGEST_LAG) for n in (sm.EXACT, 1, 2))
+    assert exact == pytest.approx(1.638e-3, rel=1e-3)
+    assert abs(one / exact - 1) < 0.03 and abs(two / exact - 1) < 0.01

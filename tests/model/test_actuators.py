@@ -42,6 +42,23 @@ def test_a_step_of_the_command_is_the_exact_exponential_response():
     assert math.isclose(lag.keep, math.exp(-h / tau))
 
 
+def test_over_a_step_the_lag_can_apply_its_exact_mean():
+    """``mean_over_step`` (the restarted solver's): the force over each step is the mean of
+    the continuous response 100 (1 - exp(-t / tau)) over the step (the exact impulse,
+    here against the closed-form integral), while the lag's state follows the same
+    exponential as without it, and the gain scales the mean."""
+    tau, h, gain = 2e-3, 1e-4, 1.25
+    lag, end = ActuatorLag(tau, h, gain, mean_over_step=True), ActuatorLag(tau, h)
+    lag.apply(np.zeros(6))
+    end.apply(np.zeros(6))
+    t0 = h * np.arange(100)
+    mean = 100.0 * (1.0 - tau * (np.exp(-t0 / tau) - np.exp(-(t0 + h) / tau)) / h)
+    for k in range(100):
+        np.testing.assert_allclose(lag.apply(np.full(6, 100.0)), gain * mean[k], rtol=1e-12)
+        end.apply(np.full(6, 100.0))
+        np.testing.assert_array_equal(lag.force, end.force)
+
+
 def test_the_first_command_is_applied_at_once():
     lag = ActuatorLag(5e-3, 1e-3)
     np.testing.assert_array_equal(lag.apply(np.full(6, 42.0)), np.full(6, 42.0))

@@ -64,11 +64,17 @@ def pid_controller(kp: float, ki: float, kd: float, sample_period: float) -> ct.
                  np.hstack([(kp + ki * sample_period / 2) * eye, kd * eye]), sample_period)
 
 
-def first_order_lag(time_constant: float, sample_period: float) -> ct.StateSpace:
+def first_order_lag(time_constant: float, sample_period: float,
+                    mean_over_step: bool = False) -> ct.StateSpace:
     """The actuators' lag of :class:`~dascs_repro.model.actuators.ActuatorLag` at one
-    solver step per sample: (1 - a) z / (z - a) per leg, a = exp(-T_s / tau), 6 x 6."""
+    solver step per sample, 6 x 6, a = exp(-T_s / tau): its value at the step's end,
+    (1 - a) z / (z - a) per leg, or with ``mean_over_step`` its mean over the step,
+    (1 - c) + c (1 - a) / (z - a), c = tau (1 - a) / T_s."""
     a = np.exp(-sample_period / time_constant)
     eye = np.eye(6)
+    if mean_over_step:
+        c = time_constant * (1 - a) / sample_period
+        return ct.ss(a * eye, (1 - a) * eye, c * eye, (1 - c) * eye, sample_period)
     return ct.ss(a * eye, eye, a * (1 - a) * eye, (1 - a) * eye, sample_period)
 
 

@@ -96,7 +96,8 @@ def lagged_plant(model: LegSpaceModel, sample_period: float, spectral_radius: fl
                                 method="zoh")
     h = sample_period / substeps
     return held_over_sample(generalized_alpha_plant(model, h, spectral_radius, restart=restart)
-                            * first_order_lag(time_constant, h), substeps)
+                            * first_order_lag(time_constant, h, mean_over_step=restart),
+                            substeps)
 
 
 def delayed_plant(model: LegSpaceModel, sample_period: float, spectral_radius: float,

@@ -86,6 +86,13 @@ class ActuatorLag:
         Applied over commanded force (``plant.actuator_gain``; absent: 1, exact drives).
     delay : float or None
         d, s (``plant.actuator_delay``, :class:`TransportDelay`); None or 0: none.
+    mean_over_step : bool
+        The lag's force over a step: its mean over the step (the exact impulse of the
+        continuous lag), for a solver that holds each step's force as a zero-order hold
+        (``solver.restart_each_step``); False: its value at the step's end, as one
+        generalized-alpha run wants it (the run's blend of each force with the last
+        delays it by about half a step, so that the pair is near the continuous lag;
+        docs/solver_step_frequency.md).
 
     Attributes
     ----------
@@ -95,9 +102,12 @@ class ActuatorLag:
     """
 
     def __init__(self, time_constant: float | None, step: float, gain: float = 1.0,
-                 delay: float | None = None):
+                 delay: float | None = None, mean_over_step: bool = False):
         self.lagged = bool(time_constant)
         self.keep = math.exp(-step / float(time_constant)) if self.lagged else 0.0
+        # the mean over a step of u + (F - u) exp(-t/tau) is u + (F - u) * start_weight
+        self.start_weight = (float(time_constant) * (1.0 - self.keep) / step
+                             if self.lagged and mean_over_step else None)
         self.delay = TransportDelay(delay, step) if delay else None
         self.ideal = not self.lagged and self.delay is None
         self.gain = float(gain)
@@ -106,7 +116,8 @@ class ActuatorLag:
     def apply(self, command: np.ndarray) -> np.ndarray:
         """The force applied over the coming step, N: gain F with
         F <- u + (F - u) exp(-h/tau), u the command (delayed, if a delay is set: its mean
-        over the step is the command the lag holds over it).
+        over the step is the command the lag holds over it); with ``mean_over_step``,
+        gain (u + (F - u) tau (1 - exp(-h/tau)) / h), F the value at the step's start.
 
         The first call starts the lag at its command (no force step at t = 0).
         """
@@ -114,6 +125,10 @@ class ActuatorLag:
             command = self.delay.apply(command)
         if not self.lagged or self.force is None:
             self.force = np.array(command, dtype=float)
+            applied = self.force
         else:
-            self.force = command + (self.force - command) * self.keep
-        return self.force if self.gain == 1.0 else self.gain * self.force
+            start = self.force
+            self.force = command + (start - command) * self.keep
+            applied = (self.force if self.start_weight is None
+                       else command + (start - command) * self.start_weight)
+        return applied if self.gain == 1.0 else self.gain * applied

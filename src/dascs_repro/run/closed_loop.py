@@ -97,8 +97,7 @@ def run_closed_loop(rc: dict) -> tuple[pd.DataFrame, dict]:
     settings = simulation_settings(rc["solver"], rc["duration"])
     wall = time.perf_counter()
     try:
-        finished = solve(loop.plant, settings, loop.pre_step,
-                         rc["solver"].get("restart_each_step", False))
+        finished = solve(loop.plant, settings, loop.pre_step, loop.restart_each_step)
     except Exception as err:  # Exudyn raises on Newton failure ("SolveDynamic terminated")
         finished = False
         loop.stop(f"solver failure ({type(err).__name__}: {err}) after t = "
@@ -133,9 +132,11 @@ class SampleLoop:
         self.controller = prepared(make_controller(rc["controller_config"], rc["common_gains"],
                                                    self.ts, load=load_class), rc)
         self.sensors = LegSensors(rc.get("sensor_noise"), n)
+        self.restart_each_step = rc["solver"].get("restart_each_step", False)
         self.actuators = ActuatorLag(rc["plant"].get("actuator_time_constant"), self.h,
                                      rc["plant"].get("actuator_gain") or 1.0,
-                                     rc["plant"].get("actuator_delay"))
+                                     rc["plant"].get("actuator_delay"),
+                                     mean_over_step=self.restart_each_step)
         self.payload = rc.get("payload") or None
         self.force_limit = rc["plant"].get("actuator_force_limit")
         self.stroke = (rc["plant"]["leg"]["min_length"], rc["plant"]["leg"]["max_length"])
