@@ -253,15 +253,20 @@ def _solver_step(args) -> None:
         rows = front_rows(pd.read_csv(args.front), {r for rs in margins.values() for r in rs})
     except KeyError as err:
         raise ConfigError(err.args[0]) from None
-    record = step_convergence(config, args.scenario, args.controllers, rows, margins,
-                              args.margin_duration, workers=args.workers,
-                              executor=args.executor, checkpoint=args.checkpoint)
+    try:
+        record = step_convergence(config, args.scenario, args.controllers, rows, margins,
+                                  args.margin_duration, workers=args.workers,
+                                  executor=args.executor, checkpoint=args.checkpoint,
+                                  divisors=args.divisors)
+    except ValueError as err:
+        raise ConfigError(f"--divisors: {err}") from None
     with atomic_output(args.out) as tmp:
         tmp.write_text(json.dumps(record, indent=2) + "\n")
     with atomic_output(args.doc) as tmp:
         tmp.write_text(solver_step_markdown(record, " ".join(
             ["dascs-repro solver-step --rows", *args.rows, "--margin", *args.margin,
              "--margin-duration", f"{args.margin_duration:g}",
+             *(["--divisors", *map(str, args.divisors)] if args.divisors != [1, 2, 4] else []),
              *(["--restart-each-step", "--out", args.out, "--doc", args.doc]
                if args.restart_each_step else [])])))
     print(f"wrote {args.out} and {args.doc}")
@@ -301,7 +306,8 @@ def _solver_step_frequency(args) -> None:
              str(record["settings"]["n_poses"]), "--substeps",
              *map(str, record["settings"]["substeps"]),
              *(["--restart-each-step", "--time-domain", args.time_domain, "--out", args.out,
-                "--doc", args.doc] if record["settings"].get("restart_each_step") else [])])))
+                "--doc", args.doc] if record["settings"].get("restart_each_step") else [])]),
+            Path(args.time_domain).with_suffix(".md").name))
     print(f"adopted: {record['adopted']}; wrote {args.doc}"
           + ("" if args.from_record else f" and {args.out}"))
 
@@ -613,6 +619,8 @@ def _parser() -> argparse.ArgumentParser:
                    help="s, the margin runs' length (default 10: margins.duration, 60 s, "
                    "costs 6 times as much)")
     _executor_arguments(p)
+    p.add_argument("--divisors", nargs="+", type=int, default=[1, 2, 4],
+                   help="the solver steps T_s / n compared (default 1 2 4)")
     p.add_argument("--restart-each-step", action="store_true",
                    help="every run with solver.restart_each_step (the integrator restarted "
                         "at each step: the held force a zero-order hold)")

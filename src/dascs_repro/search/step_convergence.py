@@ -102,9 +102,10 @@ def front_rows(front: pd.DataFrame, labels) -> dict:
 
 def step_convergence(config: dict, scenario: str, controllers, rows: dict, margins: dict,
                      margin_duration: float | None = None, workers: int = 2,
-                     executor: str = "local", checkpoint=None, stream=sys.stderr) -> dict:
+                     executor: str = "local", checkpoint=None, stream=sys.stderr,
+                     divisors=STEP_DIVISORS) -> dict:
     """The nominal metrics of ``controllers`` on ``scenario`` and margins of ``rows``
-    (:func:`front_rows`) at every step of :data:`STEP_DIVISORS`.
+    (:func:`front_rows`) at every step T_s / n of ``divisors`` (increasing, at least two).
 
     ``margins``: ``{margin: [row, ...]}``, each margin of
     :data:`~dascs_repro.search.stability_margins.MARGINS` measured for the rows listed
@@ -121,17 +122,21 @@ def step_convergence(config: dict, scenario: str, controllers, rows: dict, margi
         :func:`converged_step` of each ATE, MTE and margin, and of the Table 2 numbers
         (``table2``: the least converged's step, its name, and every number's step).
     """
+    divisors = tuple(divisors)
+    if len(divisors) < 2 or list(divisors) != sorted(set(divisors)) or min(divisors) < 1:
+        raise ValueError(f"divisors = {list(divisors)}: at least two whole numbers >= 1, "
+                         "increasing")
     spec = dict(config["margins"])
     if margin_duration is not None:
         spec["duration"] = float(margin_duration)
     progress = Progress(stream)
-    steps = [str(n) for n in STEP_DIVISORS]
+    steps = [str(n) for n in divisors]
     by_row = {label: {} for label in rows}
     with open_executor(executor, workers) as pool:
         search = Search(pool, Checkpoint(checkpoint))
         jobs = [(with_solver_step(config, scenario, n), scenario, c)
-                for c in controllers for n in STEP_DIVISORS]
-        names = [f"{c} at T_s/{n}" for c in controllers for n in STEP_DIVISORS]
+                for c in controllers for n in divisors]
+        names = [f"{c} at T_s/{n}" for c in controllers for n in divisors]
         runs = search.map(nominal_metrics, jobs, on_result=lambda i, _: progress(
             "nominal runs", i + 1, len(jobs), names[i]))
         nominal = {c: dict(zip(steps, runs[k * len(steps):])) for k, c in enumerate(controllers)}
@@ -139,7 +144,7 @@ def step_convergence(config: dict, scenario: str, controllers, rows: dict, margi
             subjects = {}
             for label in labels:
                 base = candidate_config({**config, "margins": spec}, rows[label])
-                for n in STEP_DIVISORS:
+                for n in divisors:
                     subjects[f"{label} T_s/{n}"] = (
                         with_solver_step(base, spec["scenario"], n), label.split("/")[0])
             found = bisect_margins(subjects, (margin,), spec, search, progress,
@@ -147,36 +152,37 @@ def step_convergence(config: dict, scenario: str, controllers, rows: dict, margi
             for label in labels:
                 by_row[label][margin] = {n: found[f"{label} T_s/{n}"][margin] for n in steps}
     by_row = {label: found for label, found in by_row.items() if found}
-    return {"settings": _settings(config, scenario, spec, list(margins)),
+    return {"settings": _settings(config, scenario, spec, list(margins), divisors),
             "nominal": nominal, "margins": by_row,
-            "converged": _verdicts(nominal, by_row)}
+            "converged": _verdicts(nominal, by_row, divisors)}
 
 
-def _settings(config: dict, scenario: str, spec: dict, margins) -> dict:
+def _settings(config: dict, scenario: str, spec: dict, margins, divisors) -> dict:
     return {"scenario": scenario, "sample_period_s": config["scenarios"][scenario]["sample_period"],
-            "divisors": list(STEP_DIVISORS), "tolerance": CONVERGENCE_TOLERANCE,
+            "divisors": list(divisors), "tolerance": CONVERGENCE_TOLERANCE,
             "spectral_radius": config["solver"]["spectral_radius"],
             "restart_each_step": config["solver"].get("restart_each_step", False),
             "configured_duration_s": config["margins"]["duration"],
             "margins": margin_settings(spec, margins)}
 
 
-def _verdicts(nominal: dict, margins: dict) -> dict:
+def _verdicts(nominal: dict, margins: dict, divisors) -> dict:
     """:func:`converged_step` of every number of the record."""
-    steps = [str(n) for n in STEP_DIVISORS]
+    steps = [str(n) for n in divisors]
     out = {"nominal": {}, "margins": {}}
     for controller, runs in nominal.items():
-        verdict = {key: converged_step([runs[n].get(key) for n in steps])
+        verdict = {key: converged_step([runs[n].get(key) for n in steps], divisors)
                    for key in ("ate_mm", "mte_mm")}
         if all("table2" in runs[n] for n in steps):
-            each = {name: converged_step([runs[n]["table2"][name] for n in steps])
+            each = {name: converged_step([runs[n]["table2"][name] for n in steps],
+                                         divisors)
                     for name in runs[steps[0]]["table2"]}
             worst = min(each, key=lambda name: _rank(each[name]))
             verdict["table2"] = {"step": each[worst], "decided_by": worst, "each": each}
         out["nominal"][controller] = verdict
     for row, found in margins.items():
-        out["margins"][row] = {m: converged_step([found[m][n]["margin"] for n in steps])
-                               for m in found}
+        out["margins"][row] = {m: converged_step([found[m][n]["margin"] for n in steps],
+                                                 divisors) for m in found}
     return out
 
 
