@@ -484,6 +484,12 @@ margins:
   scenario: paper
   duration: 60.0      # s, the long-horizon lag member's length
   tolerance: 0.05     # the failing value within 5 % of the surviving one
+  # The margin runs' solver, over `solver`: restarted at every step, so that the held
+  # force acts as a zero-order hold. One generalized-alpha run blends each new force with
+  # the last, and its gain margins were converged at none of 1-16 steps a sample
+  # (PID 37: 1.56 at T_s, 2.01 at T_s/16, 1.87 held exactly); restarted, every margin of
+  # five fixed-gain rows is converged at T_s (docs/frequency.md). 2.5-4x a run.
+  solver: {restart_each_step: true}
   delay: {start: 0.0005}  # s (plant.actuator_delay; an independent sampled-loop model
                           # puts the delay margin at 0.4-0.65 x the lag margin, issue 36)
   lag: {start: 0.001}     # s (plant.actuator_time_constant)

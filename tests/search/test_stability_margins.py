@@ -98,6 +98,29 @@ def test_a_value_survives_only_if_it_survives_every_condition(config, monkeypatc
     assert survives((*job, "payload_from_start")) == "max |q_e| above the bound"
 
 
+@pytest.mark.parametrize("solver", [{}, {"restart_each_step": True}])
+def test_a_margin_run_takes_the_margins_solver_over_the_config_s(config, monkeypatch, solver):
+    """``margins.solver`` (the config's: the integrator restarted) reaches the margin
+    run's solver settings over ``solver``, and only there: the config is not changed."""
+    seen = []
+
+    class Stop(Exception):
+        pass
+
+    def judged(rc, window):
+        seen.append(rc["solver"])
+        raise Stop
+
+    monkeypatch.setattr(sm, "judged_run", judged)
+    cfg = copy.deepcopy(config)
+    cfg["margins"]["solver"] = solver
+    before = copy.deepcopy(cfg["solver"])
+    with pytest.raises(Stop):
+        sm.condition_failure(cfg, "PID", "plant.actuator_gain", 2.0, "no_payload")
+    assert seen == [{**before, **solver}] and cfg["solver"] == before
+    assert config["margins"]["solver"] == {"restart_each_step": True}
+
+
 @pytest.mark.exudyn
 @pytest.mark.acceptance
 def test_the_pid_has_a_gain_margin_and_fails_above_it_by_its_whole_run(config):
