@@ -248,8 +248,10 @@ def _solver_step(args) -> None:
     try:
         margins = margin_rows(args.margin, args.rows)
         config = load_config(args.config)
-        if args.restart_each_step:
-            config = {**config, "solver": {**config["solver"], "restart_each_step": True}}
+        # every run of the record, the margin runs too, with the solver asked for
+        restart = {"restart_each_step": args.restart_each_step}
+        config = {**config, "solver": {**config["solver"], **restart},
+                  "margins": {**config["margins"], "solver": restart}}
         rows = front_rows(pd.read_csv(args.front), {r for rs in margins.values() for r in rs})
     except KeyError as err:
         raise ConfigError(err.args[0]) from None
@@ -622,8 +624,9 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--divisors", nargs="+", type=int, default=[1, 2, 4],
                    help="the solver steps T_s / n compared (default 1 2 4)")
     p.add_argument("--restart-each-step", action="store_true",
-                   help="every run with solver.restart_each_step (the integrator restarted "
-                        "at each step: the held force a zero-order hold)")
+                   help="every run, the margin runs too, with solver.restart_each_step (the "
+                        "integrator restarted at each step: the held force a zero-order "
+                        "hold); without it, none (margins.solver overridden)")
     p.add_argument("--out", default="docs/solver_step.json")
     p.add_argument("--doc", default="docs/solver_step.md")
     p.add_argument("--checkpoint", default="results/solver_step/evaluations.jsonl",

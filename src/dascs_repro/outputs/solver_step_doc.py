@@ -65,7 +65,9 @@ def solver_step_markdown(record: dict, command: str) -> str:
         "tried failed.", "",
         *(_margin_table(record, steps, heads) if record["margins"] else ["None measured."]),
         "", "The fixed-gain rows' margins in the frequency domain, at 1 to 16 solver steps a "
-        "sample and with the exact hold: [solver_step_frequency.md](solver_step_frequency.md).",
+        "sample and with the exact hold: [solver_step_frequency.md](solver_step_frequency.md)"
+        + ("; restarted: [solver_step_frequency_restart.md](solver_step_frequency_restart.md)"
+           if s.get("restart_each_step") else "") + ".",
         "",
         "## At the default step (h = T_s)", "",
         *_at_default(record, steps, tol), ""]
@@ -228,7 +230,7 @@ def solver_step_frequency_markdown(record: dict, beside: list[dict], command: st
         f"{_converged(record['adopted']['converged_to_exact'])} within {tol} of the exact "
         "hold.", "",
         "## Beside the time-domain margins", "",
-        "Each margin of solver_step.md (runs of the multibody plant, bisected to 5 %: "
+        f"Each margin of {time_domain_page} (runs of the multibody plant, bisected to 5 %: "
         "the largest value that survived) beside the frequency-domain one at the same "
         f"step; ratio = frequency / time domain. {agree} of {len(beside)} agree within 10 %.",
         "", *markdown_table(
