@@ -22,7 +22,7 @@ NO_DEFAULT = {
         "$defs.built_in_controller.ki", "$defs.built_in_controller.kd"],
     "absent: the base config's value, unchanged": [
         "scenarios.*.joint_layout", "scenarios.*.overrides", "studies.*.controllers",
-        "studies.*.fixed", "comparison.samples_by_family"],
+        "studies.*.fixed", "comparison.samples_by_family", "margins.solver.restart_each_step"],
     "absent: the feature is off (its command or rule refuses to run, naming the key)": [
         "tuning", "margins", "comparison", "studies", "monte_carlo", "comparison.baseline_pick",
         "comparison.refine", "comparison.verdicts", "comparison.by_hand", "comparison.variants"],

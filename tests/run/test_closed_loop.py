@@ -352,12 +352,12 @@ def test_a_solver_stop_with_the_loop_calm_is_a_numerical_failure(config, monkeyp
     import dascs_repro.run.closed_loop as closed_loop
     solve = closed_loop.solve
 
-    def stopping_solve(plant, settings, pre_step):
+    def stopping_solve(plant, settings, pre_step, *how):
         def pre_step_until(mbs, t_end):
             if t_end > 1.5:
                 raise RuntimeError("SolveDynamic terminated")
             return pre_step(mbs, t_end)
-        return solve(plant, settings, pre_step_until)
+        return solve(plant, settings, pre_step_until, *how)
 
     monkeypatch.setattr(closed_loop, "solve", stopping_solve)
     cfg = copy.deepcopy(config)
