@@ -77,10 +77,12 @@ solver:                            # Exudyn implicit generalized-alpha, fixed st
   # restart_each_step (default false): restart the integrator at every step with
   # accelerations consistent with the force just set. One generalized-alpha run instead
   # carries its algorithmic acceleration across the force's steps and so blends each new
-  # force with the last (about a third of a step of lag); the nominal metrics do not
-  # notice (< 2 % from T_s to T_s/4), the margins of stiff loops do: restarted, the
-  # sampled loop's margins are the exact zero-order hold's at h = T_s (docs/solver_step.md).
-  # It costs 2.5-4x a run.
+  # force with the last (about a third of a step of lag). The nominal ATE and MTE barely
+  # notice (< 2 % from T_s to T_s/4), four of DASCS's Table 2 maxima do (12-16 %), and the
+  # margins of stiff loops do most: restarted, they are converged at h = T_s and the
+  # exact zero-order hold's within 5 % (docs/frequency.md). Off for the nominal runs (the
+  # baselines), on for the margin runs (margins.solver). It costs 3.5x the solver's time
+  # (benchmarks/solver_settings.py).
 
 controllers:
   # Gains shared by every controller, so the comparison is fair: DASCS adds only alpha
@@ -488,7 +490,7 @@ margins:
   # force acts as a zero-order hold. One generalized-alpha run blends each new force with
   # the last, and its gain margins were converged at none of 1-16 steps a sample
   # (PID 37: 1.56 at T_s, 2.01 at T_s/16, 1.87 held exactly); restarted, every margin of
-  # five fixed-gain rows is converged at T_s (docs/frequency.md). 2.5-4x a run.
+  # five fixed-gain rows is converged at T_s (docs/frequency.md). 3.5x a run's solver.
   solver: {restart_each_step: true}
   delay: {start: 0.0005}  # s (plant.actuator_delay; an independent sampled-loop model
                           # puts the delay margin at 0.4-0.65 x the lag margin, issue 36)

@@ -75,11 +75,12 @@ def _solve_restarting(mbs, settings: exu.SimulationSettings, pre_step) -> bool:
     Within a step the force is then constant and the step second-order accurate, so the
     plant sees the held force as a zero-order hold (issue 36: on the linearised plant the
     sampled loop's margins equal the exact hold's at one step a sample,
-    ``analysis.solver_step.restarted_plant``). Without it, the algorithmic acceleration
-    carried over from the last step blends the old force into the new one, a lag of about
-    a third of a step that converges only at first order as the step shrinks. It costs
-    about 2.5-4x a run (a consistent-acceleration solve and a fresh Jacobian every step;
-    ``make benchmark``). ``settings`` is restored on return.
+    ``analysis.solver_step.generalized_alpha_plant(restart=True)``). Without it, the
+    algorithmic acceleration carried over from the last step blends the old force into
+    the new one, a lag of about a third of a step that converges only at first order as
+    the step shrinks. It costs about 3.5x the solver's time (a consistent-acceleration
+    solve and a fresh Jacobian every step; ``benchmarks/solver_settings.py``).
+    ``settings`` is restored on return.
     """
     ti = settings.timeIntegration
     start, end, n = ti.startTime, ti.endTime, int(ti.numberOfSteps)
