@@ -48,13 +48,16 @@ def _exudyn_point_mass(solver_cfg, forces=FORCES, restart_each_step=False):
 
 
 @pytest.mark.exudyn
-def test_the_model_steps_a_point_mass_as_exudyn_does(config):
+@pytest.mark.parametrize("restart", [False, True])
+def test_the_model_steps_a_point_mass_as_exudyn_does(config, restart):
     """Same positions and velocities to 1e-9 of their scale (Newton's tolerance on a
-    linear step is far below it)."""
+    linear step is far below it), in one generalized-alpha run and restarted at every
+    step (``solver.restart_each_step``)."""
     solver = config["solver"]
-    expected = _exudyn_point_mass(solver)
+    expected = _exudyn_point_mass(solver, restart_each_step=restart)
     model = LegSpaceModel(np.zeros(6), 0.0, MASS * np.eye(6), np.zeros((6, 6)), np.zeros((6, 6)))
-    plant = generalized_alpha_plant(model, solver["step"], solver["spectral_radius"])
+    plant = generalized_alpha_plant(model, solver["step"], solver["spectral_radius"],
+                                    restart=restart)
     u = np.zeros((6, len(FORCES)))
     u[0] = FORCES
     _, y = ct.forced_response(plant, U=u)
@@ -182,20 +185,6 @@ def test_restarted_exudyn_moves_a_point_mass_as_the_zero_order_hold(config):
     np.testing.assert_allclose(restarted, exact, rtol=0, atol=1e-9 * scale.min())
     blended = _exudyn_point_mass(solver)
     assert np.all(np.abs(blended - exact).max(axis=0) > 0.05 * scale)
-
-
-@pytest.mark.exudyn
-def test_the_restarted_model_steps_a_point_mass_as_restarted_exudyn_does(config):
-    solver = config["solver"]
-    expected = _exudyn_point_mass(solver, restart_each_step=True)
-    model = LegSpaceModel(np.zeros(6), 0.0, MASS * np.eye(6), np.zeros((6, 6)), np.zeros((6, 6)))
-    plant = generalized_alpha_plant(model, solver["step"], solver["spectral_radius"],
-                                    restart=True)
-    u = np.zeros((6, len(FORCES)))
-    u[0] = FORCES
-    _, y = ct.forced_response(plant, U=u)
-    for modelled, exudyn in ((y[0], expected[:, 0]), (y[6], expected[:, 1])):
-        np.testing.assert_allclose(modelled, exudyn, atol=1e-9 * np.abs(exudyn).max())
 
 
 def test_restarted_at_one_step_a_sample_the_plant_is_the_exact_hold():
