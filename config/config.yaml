@@ -492,6 +492,12 @@ margins:
   # (PID 37: 1.56 at T_s, 2.01 at T_s/16, 1.87 held exactly); restarted, every margin of
   # five fixed-gain rows is converged at T_s (docs/frequency.md). 3.5x a run's solver.
   solver: {restart_each_step: true}
+  # Where the fixed-gain loops' bisections start: around their frequency-domain margins
+  # (the sampled loop on the plant linearised at 4 poses, stepped as the restarted solver
+  # steps it; within 2-5 % of these runs, docs/solver_step_frequency_restart.md), so that
+  # a right prediction is bracketed in two runs instead of about seven. It moves only the
+  # values tried, not the rule; the adaptive loops start at <margin>.start below.
+  start_from_frequency_domain: {poses: 4}
   delay: {start: 0.0005}  # s (plant.actuator_delay; an independent sampled-loop model
                           # puts the delay margin at 0.4-0.65 x the lag margin, issue 36)
   lag: {start: 0.001}     # s (plant.actuator_time_constant)

@@ -435,6 +435,13 @@ properties:
         default: {}
         properties:
           restart_each_step: {type: boolean, description: "as solver.restart_each_step"}
+      start_from_frequency_domain:
+        description: "optional: the fixed-gain loops' bisections start around their frequency-domain margins (dascs_repro.search.margin_starts); absent: every bisection starts at <margin>.start"
+        type: object
+        additionalProperties: false
+        required: [poses]
+        properties:
+          poses: {type: integer, minimum: 1, description: "poses of the circle the plant is linearised at (the least margin over them)"}
       tolerance: {type: number, exclusiveMinimum: 0, maximum: 1,
                   description: "the bisection stops when the failing value is within this fraction above the surviving one"}
       delay:

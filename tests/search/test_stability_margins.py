@@ -129,12 +129,14 @@ def test_the_pid_has_a_gain_margin_and_fails_above_it_by_its_whole_run(config):
     the 5 mm bound in its first window (measured: 13.6 mm; 17.4 x, which the old rule
     of the last two windows credited, has 16 mm; 19 x stops, its forces oscillating at
     231 Hz): a finite gain margin, found to 5 %, and every run above it fails. Measured
-    with one generalized-alpha run (``margins.solver`` {}): restarted, the loop above its
-    margin stops on a 500 Hz oscillation before its error reaches the bound."""
+    with one generalized-alpha run (``margins.solver`` {}) from ``margins.gain.start``:
+    restarted, the loop above its margin stops on a 500 Hz oscillation before its error
+    reaches the bound."""
     cfg = copy.deepcopy(config)
     cfg["controllers"]["PID"].update(kp=111330.0, ki=111330.0, kd=354.0)
     cfg["margins"].update(duration=1.0, conditions={"no_payload": {"payload": None}},
                           solver={})
+    del cfg["margins"]["start_from_frequency_domain"]  # the path measured: from gain.start
     result = stability_margins(cfg, ["PID"], ["gain"], workers=2, stream=io.StringIO())
     found = result["margins"]["PID"]["gain"]
     low, high = found["bracket"]

@@ -10,12 +10,12 @@ from __future__ import annotations
 import copy
 import json
 
-from dascs_repro.config.overrides import config_for
+from dascs_repro.config.overrides import config_for, variant_scenario
 from dascs_repro.config.plugins import controller_source
 from dascs_repro.control.contract import is_external, is_paper_type
 
-__all__ = ["run_config", "controller_names", "compares_with_paper", "context_controllers",
-           "with_joint_layout"]
+__all__ = ["run_config", "margin_run_config", "controller_names", "compares_with_paper",
+           "context_controllers", "with_joint_layout"]
 
 
 def run_config(config: dict, scenario: str, controller: str) -> dict:
@@ -53,6 +53,22 @@ def run_config(config: dict, scenario: str, controller: str) -> dict:
         "record_failure": sc.get("record_failure", False),
         **source,
     }
+
+
+def margin_run_config(config: dict, controller: str, condition: str,
+                         changes: dict | None = None) -> dict:
+    """The resolved run config of ``controller`` on ``margins.scenario`` under
+    ``condition`` of ``margins.conditions``, ``margins.duration`` long, with the dotted
+    scenario keys of ``changes`` (a margin's plant key and value) and the margin runs'
+    solver (``margins.solver`` over ``solver``)."""
+    spec = config["margins"]
+    scenario = variant_scenario(config["scenarios"][spec["scenario"]],
+                                {**spec["conditions"][condition], **(changes or {}),
+                                 "duration": spec["duration"]},
+                                f"margins.conditions.{condition}")
+    label = f"{spec['scenario']}-margin-{condition}"
+    rc = run_config({**config, "scenarios": {label: scenario}}, label, controller)
+    return {**rc, "solver": {**rc["solver"], **spec.get("solver", {})}}
 
 
 def controller_names(config: dict) -> list[str]:

@@ -12,8 +12,10 @@ checkpointed, with a progress line):
    passes the robustness set of the tuning (``tuning.robustness`` judged by
    ``tuning.growth_check``) but ``comparison.skip_members`` (the actuator-lag member,
    whose place the delay margin takes);
-2. the delay margin of each robust candidate, 3. its gain margin
-   (:func:`~dascs_repro.search.stability_margins.bisect_margins`, config ``margins``);
+2. the delay margin of each robust candidate, 3. its gain margin, and its lag margin
+   (:func:`~dascs_repro.search.stability_margins.bisect_margins`, config ``margins``; the
+   fixed-gain loops' bisections start around their frequency-domain margins,
+   :mod:`dascs_repro.search.margin_starts`; the lag is kept in the record);
 4. if the config has ``comparison.refine``: each of its families' best at each of its
    levels (a delay and a gain margin) refined by a pattern search
    (:mod:`dascs_repro.search.refinement`); each refined point is a candidate (source
@@ -48,6 +50,7 @@ from dascs_repro.search.effort import budgets
 from dascs_repro.search.equal_effort import refine_with_effort
 from dascs_repro.search.executors import open_executor
 from dascs_repro.search.harness import Checkpoint, Progress, Search, config_sections
+from dascs_repro.search.margin_starts import predicted_margins
 from dascs_repro.search.objective import (effort_n, judged_run, member_scenarios, run_member,
                                          tracking_errors_mm)
 from dascs_repro.search.refinement import pattern_search
@@ -64,6 +67,10 @@ COLUMNS = ["controller", "candidate", "overrides", "robust", "ate_mm", "mte_mm",
 #: ... and under ``comparison.effort``: the MTE front and the nominal run's effort (the
 #: largest leg's RMS force above ``metrics.effort_cutoff_hz``, N; issue 23's effort).
 EFFORT_COLUMNS = COLUMNS + ["on_front_mte", "effort_hf_n"]
+#: The margins measured of every robust candidate, in this order: the delay and the gain
+#: margin, the fronts' and the verdicts' axes, then the lag margin, a second column
+#: (issue 36) that the record keeps.
+MEASURED_MARGINS = ("delay", "gain", "lag")
 #: The front check: each front candidate rerun at these factors on its delay margin
 #: should survive (below 1) and fail (above 1), if the margin is an edge and not a gap.
 FRONT_CHECK_FACTORS = (0.8, 1.25)
@@ -197,9 +204,10 @@ def compare(config: dict, workers: int = 2, executor: str = "local", checkpoint=
         margins = {label: {} for label in robust}
 
         def measure(subjects):
-            for margin in ("delay", "gain"):
+            for margin in MEASURED_MARGINS:
                 done = bisect_margins(subjects, (margin,), config["margins"], search,
-                                      progress, f"{margin} margins of the robust candidates")
+                                      progress, f"{margin} margins of the robust candidates",
+                                      predicted_margins(subjects, (margin,)))
                 for label, result in done.items():
                     margins.setdefault(label, {})[margin] = result[margin]
 
@@ -220,7 +228,8 @@ def compare(config: dict, workers: int = 2, executor: str = "local", checkpoint=
                                runs, search, progress)
     table = _table(found, rows, margins)
     record = {"settings": {"comparison": spec,
-                           "margins": margin_settings(config["margins"], ("delay", "gain")),
+                           "margins": margin_settings(config["margins"], MEASURED_MARGINS,
+                                                      predicted=True),
                            "robustness": config["tuning"]["robustness"]},
               "margins": margins, "front_check": checked, "refinement": refinement}
     if "effort" not in spec:

@@ -20,7 +20,13 @@ record keeps each condition's bisection.
 Each margin is found on a log scale from ``margins.<margin>.start``: the bracket widens by
 :data:`BRACKET_FACTOR` until one value survives and the next does not (at most
 :data:`MAX_BRACKET_STEPS` steps each way), then bisects (geometric mean) until the two
-values are within ``margins.tolerance`` of each other. A condition's margin is the largest
+values are within ``margins.tolerance`` of each other. A bisection may instead start
+around a predicted margin (:meth:`Bisection.around`; the fixed-gain loops' frequency-domain
+margins, :mod:`dascs_repro.search.margin_starts`): its first values straddle the prediction
+by the tolerance, and each further bracket step squares the factor up to
+:data:`BRACKET_FACTOR`, over the same range as from ``start``. A prediction changes which
+values are run, not the rule: the margin is still the largest value seen to survive, with a
+failing one within the tolerance. A condition's margin is the largest
 value seen to survive; the record keeps the bracket and every run's verdict. Every
 bisection of every (controller, margin, condition) advances in the same round, so that a
 round is one batch of the search harness (parallel, checkpointed, with a progress line).
@@ -33,15 +39,15 @@ import sys
 from dataclasses import dataclass, field
 
 from dascs_repro.analysis.run_verdict import run_failure
-from dascs_repro.config.overrides import variant_scenario
-from dascs_repro.config.resolve import run_config
+from dascs_repro.config.resolve import margin_run_config
 from dascs_repro.search.executors import open_executor
 from dascs_repro.search.harness import Checkpoint, Progress, Search
+from dascs_repro.search.margin_starts import predicted_margins
 from dascs_repro.search.objective import judged_run
 
 __all__ = ["MARGINS", "BRACKET_FACTOR", "MAX_BRACKET_STEPS", "Bisection", "survives",
-           "condition_failure", "least_margin", "bisect_margins", "stability_margins",
-           "margin_settings"]
+           "condition_failure", "least_margin", "bisect_margins",
+           "stability_margins", "margin_settings"]
 
 #: margin name -> the plant key it moves.
 MARGINS = {"delay": "plant.actuator_delay", "lag": "plant.actuator_time_constant",
@@ -51,6 +57,9 @@ BRACKET_FACTOR = 2.0
 #: Steps of the bracket search in either direction before the margin is reported as
 #: beyond (or below) the range tried.
 MAX_BRACKET_STEPS = 6
+#: The range (largest over smallest value) a bracket search spans before it gives up:
+#: that of :data:`MAX_BRACKET_STEPS` values a factor :data:`BRACKET_FACTOR` apart.
+_REACH = BRACKET_FACTOR ** (MAX_BRACKET_STEPS - 1)
 
 
 @dataclass
@@ -60,25 +69,37 @@ class Bisection:
 
     start: float
     tolerance: float
+    factor: float = BRACKET_FACTOR    # the first bracket step's factor
+    predicted: float | None = None    # the margin the start was placed around, if any
     survived: float | None = None     # largest value seen to survive
     failed: float | None = None       # smallest value seen to fail
     runs: list = field(default_factory=list)   # (value, failure or "")
     steps: int = 0
 
+    @classmethod
+    def around(cls, predicted: float, tolerance: float) -> "Bisection":
+        """A bisection whose first two values straddle ``predicted`` by ``tolerance``
+        (a right prediction is bracketed in two runs)."""
+        return cls(predicted / math.sqrt(1.0 + tolerance), tolerance, 1.0 + tolerance,
+                   predicted)
+
     @property
     def done(self) -> bool:
         if self.survived is not None and self.failed is not None:
-            return self.failed / self.survived <= 1.0 + self.tolerance
-        return self.steps >= MAX_BRACKET_STEPS and bool(self.runs) and (
-            self.failed is None or self.survived is None)
+            # (within rounding: a bracket made by one step of the factor 1 + tolerance)
+            return self.failed / self.survived <= (1.0 + self.tolerance) * (1.0 + 1e-12)
+        values = [v for v, _ in self.runs]
+        return bool(values) and max(values) / min(values) >= _REACH * (1.0 - 1e-12)
 
     def next_value(self) -> float:
         if not self.runs:
             return self.start
+        # the k-th bracket step's factor: factor ** (2 ** (k - 1)), at most BRACKET_FACTOR
+        step = min(self.factor ** (2.0 ** (self.steps - 1)), BRACKET_FACTOR)
         if self.failed is None:
-            return self.survived * BRACKET_FACTOR
+            return self.survived * step
         if self.survived is None:
-            return self.failed / BRACKET_FACTOR
+            return self.failed / step
         return math.sqrt(self.survived * self.failed)
 
     def record(self, value: float, failure: str) -> None:
@@ -92,10 +113,12 @@ class Bisection:
 
     def result(self) -> dict:
         """The margin (None: even the smallest value tried failed), the bracket, whether
-        the range tried ended the search (``beyond``: nothing tried failed), and the runs."""
-        return {"margin": self.survived, "bracket": [self.survived, self.failed],
-                "beyond_range": self.failed is None,
-                "runs": [{"value": v, "failure": f} for v, f in self.runs]}
+        the range tried ended the search (``beyond``: nothing tried failed), the runs, and
+        the prediction the search started around (``predicted``, if any)."""
+        found = {"margin": self.survived, "bracket": [self.survived, self.failed],
+                 "beyond_range": self.failed is None,
+                 "runs": [{"value": v, "failure": f} for v, f in self.runs]}
+        return found if self.predicted is None else {**found, "predicted": self.predicted}
 
 
 def survives(args) -> str:
@@ -118,14 +141,8 @@ def condition_failure(config: dict, controller: str, key: str, value: float,
     stop, or :func:`~dascs_repro.analysis.run_verdict.run_failure` of its whole run);
     empty if it holds."""
     spec = config["margins"]
-    scenario = variant_scenario(config["scenarios"][spec["scenario"]],
-                                {**spec["conditions"][condition], key: value,
-                                 "duration": spec["duration"]},
-                                f"margins.conditions.{condition}")
-    label = f"{spec['scenario']}-margin-{condition}"
-    rc = run_config({**config, "scenarios": {label: scenario}}, label, controller)
-    rc = {**rc, "solver": {**rc["solver"], **spec.get("solver", {})}}
-    run = judged_run(rc, spec["judge"]["window"])
+    run = judged_run(margin_run_config(config, controller, condition, {key: value}),
+                     spec["judge"]["window"])
     if run.series is None:
         return run.failure
     return run_failure(run.series, run.meta.get("gains"), spec["judge"],
@@ -143,13 +160,17 @@ def least_margin(by_condition: dict) -> dict:
 
 
 def bisect_margins(subjects: dict, margins, spec: dict, search: Search, progress: Progress,
-                   part: str = "margin searches finished") -> dict:
+                   part: str = "margin searches finished", predicted: dict | None = None
+                   ) -> dict:
     """Every margin of ``margins`` for each subject ``{label: (config, controller)}``:
     ``{label: {margin: least_margin(...)}}`` over the conditions of ``spec`` (the config's
-    ``margins`` block). All bisections advance together, one round one batch of
+    ``margins`` block). A bisection with a ``predicted`` margin (``{(label, margin,
+    condition): value}``) starts around it (:meth:`Bisection.around`), the others at
+    ``spec[margin]["start"]``. All bisections advance together, one round one batch of
     ``search``."""
-    conditions = list(spec["conditions"])
-    searches = {(s, m, c): Bisection(spec[m]["start"], spec["tolerance"])
+    conditions, predicted = list(spec["conditions"]), predicted or {}
+    searches = {(s, m, c): Bisection.around(predicted[(s, m, c)], spec["tolerance"])
+                if (s, m, c) in predicted else Bisection(spec[m]["start"], spec["tolerance"])
                 for s in subjects for m in margins for c in conditions}
     rounds = 0
     while active := [k for k, b in searches.items() if not b.done]:
@@ -173,15 +194,20 @@ def stability_margins(config: dict, controllers, margins=tuple(MARGINS), workers
     {margin: least_margin(...)}}``, and the settings they were measured with."""
     spec = config["margins"]
     with open_executor(executor, workers) as pool:
-        found = bisect_margins({c: (config, c) for c in controllers}, margins, spec,
-                               Search(pool, Checkpoint(checkpoint)), Progress(stream))
-    return {"settings": margin_settings(spec, margins), "margins": found}
+        subjects = {c: (config, c) for c in controllers}
+        found = bisect_margins(subjects, margins, spec, Search(pool, Checkpoint(checkpoint)),
+                               Progress(stream), predicted=predicted_margins(subjects, margins))
+    return {"settings": margin_settings(spec, margins, predicted=True), "margins": found}
 
 
-def margin_settings(spec: dict, margins) -> dict:
-    """What a margin record was measured with (config ``margins``)."""
+def margin_settings(spec: dict, margins, predicted: bool = False) -> dict:
+    """What a margin record was measured with (config ``margins``; with ``predicted``,
+    the fixed-gain loops' bisections started around their frequency-domain margins where
+    ``margins.start_from_frequency_domain`` is set)."""
+    starts = {"start_from_frequency_domain": spec["start_from_frequency_domain"]} \
+        if predicted and "start_from_frequency_domain" in spec else {}
     return {"scenario": spec["scenario"], "duration_s": spec["duration"],
-            "solver": spec.get("solver", {}),
+            "solver": spec.get("solver", {}), **starts,
             "tolerance": spec["tolerance"], "keys": {m: MARGINS[m] for m in margins},
             "conditions": spec["conditions"], "reported": "the least over the conditions",
             "judged_by": "analysis.run_verdict over the whole run", "judge": spec["judge"]}
