@@ -149,7 +149,8 @@ def test_a_tiny_comparison_measures_every_candidate_and_the_margins_of_the_robus
     cfg["scenarios"]["paper"].update(duration=0.4)
     cfg["tuning"]["robustness"] = {"nominal": {}, "rest_start": {"initial_condition": "rest"}}
     # one payload condition: the worst of several is tests/search/test_stability_margins.py's
-    cfg["margins"].update(duration=0.4, tolerance=0.5, conditions={"landing": {}})
+    cfg["margins"].update(duration=0.4, tolerance=0.5, conditions={"landing": {}},
+                          start_from_frequency_domain={"poses": 1})
     sliding = {"k": {"keys": ["controllers.SlidingMode.k"], "range": [300.0, 3000.0]}}
     families = {"PID": cfg["comparison"]["families"]["PID"], "SlidingMode": sliding}
     refine = {"families": ["PID"], "levels": [[0.0005, 1.0]], "first_step": 2.0,
@@ -186,6 +187,22 @@ def test_a_tiny_comparison_measures_every_candidate_and_the_margins_of_the_robus
     assert table["source"].tolist() == ["config", "sample"] * 2
     for verdicts in record["front_check"].values():
         assert set(verdicts) == {"0.8", "1.25"}
+    # the replay: every front candidate at its delay and gain margin as credited
+    assert set(record["replay"]) == set(record["front_check"])
+    by_label = table.set_index(table["controller"] + "/" + table["candidate"].astype(str))
+    for label, replay in record["replay"].items():
+        if label not in by_label.index:
+            continue  # a refined candidate, dropped from `table` above
+        assert set(replay) == {"delay", "gain"}
+        for margin, column in (("delay", "delay_margin_s"), ("gain", "gain_margin")):
+            [(condition, run)] = replay[margin].items()
+            assert condition == "landing" and run["value"] == by_label.loc[label, column]
+            assert isinstance(run["failure"], str)
+            assert run["max_error_mm"] is None or run["max_error_mm"] > 0
+    # the PIDs' bisections started around their frequency-domain margins, the others not
+    for label in robust["controller"] + "/" + robust["candidate"].astype(str):
+        found = record["margins"][label]["delay"]["conditions"]["landing"]
+        assert ("predicted" in found) == label.startswith("PID/"), (label, found)
     again, _ = compare(cfg, workers=1, checkpoint=tmp_path / "c.jsonl")
     pd.testing.assert_frame_equal(table, again[again["source"] != "refined"]
                                   .reset_index(drop=True))

@@ -19,7 +19,9 @@ checkpointed, with a progress line):
 4. if the config has ``comparison.refine``: each of its families' best at each of its
    levels (a delay and a gain margin) refined by a pattern search
    (:mod:`dascs_repro.search.refinement`); each refined point is a candidate (source
-   "refined") measured as the others, 5. the front check.
+   "refined") measured as the others, 5. the front check, and the replay: every front
+   candidate rerun at its delay and at its gain margin as credited, under every
+   condition (issue 36).
 
 With ``comparison.effort`` (issue 37) instead of ``samples``, ``samples_by_family``,
 ``by_hand`` and ``refine``: every family's samples come from the budget rule of
@@ -55,7 +57,7 @@ from dascs_repro.search.objective import (effort_n, judged_run, member_scenarios
                                          tracking_errors_mm)
 from dascs_repro.search.refinement import pattern_search
 from dascs_repro.search.stability_margins import (MARGINS, bisect_margins, margin_settings,
-                                                  survives)
+                                                  replayed, survives)
 
 __all__ = ["COLUMNS", "EFFORT_COLUMNS", "Candidate", "check_comparison", "candidates",
            "runs_as", "with_comparison", "candidate_config", "nominal_and_robust", "compare"]
@@ -71,6 +73,9 @@ EFFORT_COLUMNS = COLUMNS + ["on_front_mte", "effort_hf_n"]
 #: margin, the fronts' and the verdicts' axes, then the lag margin, a second column
 #: (issue 36) that the record keeps.
 MEASURED_MARGINS = ("delay", "gain", "lag")
+#: The replay (issue 36): each front candidate rerun at each of these margins as credited
+#: (its table column), under every condition of ``margins.conditions``.
+REPLAYED = {"delay": "delay_margin_s", "gain": "gain_margin"}
 #: The front check: each front candidate rerun at these factors on its delay margin
 #: should survive (below 1) and fail (above 1), if the margin is an edge and not a gap.
 FRONT_CHECK_FACTORS = (0.8, 1.25)
@@ -224,14 +229,17 @@ def compare(config: dict, workers: int = 2, executor: str = "local", checkpoint=
         rows += search.map(nominal_and_robust, [(*runs[c.label], skipped) for c in refined])
         measure({c.label: runs[c.label] for c, r in zip(found, rows)
                  if c.label in new and r["robust"]})
-        checked = _front_check(_table(found, rows, margins), [c.label for c in found],
-                               runs, search, progress)
+        labels = [c.label for c in found]
+        checked = _front_check(_table(found, rows, margins), labels, runs, search, progress)
+        replay = _replay(_table(found, rows, margins), labels, runs,
+                         config["margins"]["conditions"], search, progress)
     table = _table(found, rows, margins)
     record = {"settings": {"comparison": spec,
                            "margins": margin_settings(config["margins"], MEASURED_MARGINS,
                                                       predicted=True),
                            "robustness": config["tuning"]["robustness"]},
-              "margins": margins, "front_check": checked, "refinement": refinement}
+              "margins": margins, "front_check": checked, "replay": replay,
+              "refinement": refinement}
     if "effort" not in spec:
         return table[COLUMNS], record
     table["on_front_mte"] = front(table, "mte_mm")
@@ -431,3 +439,22 @@ def _front_check(table, labels, runs, search, progress) -> dict:
     n = len(FRONT_CHECK_FACTORS)
     return {label: {f"{f:g}": verdicts[k * n + j] for j, f in enumerate(FRONT_CHECK_FACTORS)}
             for k, (label, _) in enumerate(on)}
+
+
+def _replay(table, labels, runs, conditions, search, progress) -> dict:
+    """Every front candidate (``runs``: label -> its config and controller) rerun at each
+    margin of :data:`REPLAYED` as credited, under each of ``conditions``: ``{label:
+    {margin: {condition: {value, failure, max_error_mm}}}}``
+    (:func:`~dascs_repro.search.stability_margins.replayed`)."""
+    jobs = [(label, margin, condition, float(row[column]))
+            for label, (_, row) in zip(labels, table.iterrows()) if row["on_front"]
+            for margin, column in REPLAYED.items() if pd.notna(row[column])
+            for condition in conditions]
+    found = search.map(replayed, [(*runs[label], MARGINS[margin], value, condition)
+                                  for label, margin, condition, value in jobs])
+    out = {}
+    for (label, margin, condition, value), result in zip(jobs, found):
+        out.setdefault(label, {}).setdefault(margin, {})[condition] = {"value": value,
+                                                                       **result}
+    progress("replay of the front at its margins", len(out), len(out))
+    return out

@@ -43,10 +43,10 @@ from dascs_repro.config.resolve import margin_run_config
 from dascs_repro.search.executors import open_executor
 from dascs_repro.search.harness import Checkpoint, Progress, Search
 from dascs_repro.search.margin_starts import predicted_margins
-from dascs_repro.search.objective import judged_run
+from dascs_repro.search.objective import judged_run, tracking_errors_mm
 
 __all__ = ["MARGINS", "BRACKET_FACTOR", "MAX_BRACKET_STEPS", "Bisection", "survives",
-           "condition_failure", "least_margin", "bisect_margins",
+           "condition_failure", "replayed", "least_margin", "bisect_margins",
            "stability_margins", "margin_settings"]
 
 #: margin name -> the plant key it moves.
@@ -140,13 +140,29 @@ def condition_failure(config: dict, controller: str, key: str, value: float,
     """Why ``controller`` fails with ``key`` = ``value`` under ``condition`` (the run's
     stop, or :func:`~dascs_repro.analysis.run_verdict.run_failure` of its whole run);
     empty if it holds."""
+    return _judged(config, controller, key, value, condition)[1]
+
+
+def replayed(args) -> dict:
+    """One margin run, ``args`` = (config, controller, the plant key of :data:`MARGINS`,
+    its value, condition), as a replay reports it: ``failure``
+    (:func:`condition_failure`'s verdict, empty if the loop holds) and ``max_error_mm``,
+    the largest |q_e| of the whole run, its start included: the largest of every window's
+    (mm; None for a run that stopped)."""
+    run, failure = _judged(*args)
+    return {"failure": failure, "max_error_mm": None if run.series is None
+            else tracking_errors_mm(run.series)[1]}
+
+
+def _judged(config: dict, controller: str, key: str, value: float, condition: str):
+    """The margin run (:class:`~dascs_repro.search.objective.JudgedRun`) and its verdict."""
     spec = config["margins"]
     run = judged_run(margin_run_config(config, controller, condition, {key: value}),
                      spec["judge"]["window"])
     if run.series is None:
-        return run.failure
-    return run_failure(run.series, run.meta.get("gains"), spec["judge"],
-                       config["metrics"]["effort_cutoff_hz"])
+        return run, run.failure
+    return run, run_failure(run.series, run.meta.get("gains"), spec["judge"],
+                            config["metrics"]["effort_cutoff_hz"])
 
 
 def least_margin(by_condition: dict) -> dict:
