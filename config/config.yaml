@@ -548,6 +548,14 @@ margins:
     # and at least 0.9 x the one before (an exponential approach with a time constant
     # below 47 s moves less and less, e^(-5/47) = 0.9; a ramp or a runaway does not).
     drift: {window: 5.0, windows: 3, max_drift: 0.02, keep: 0.9}
+    # A run whose beginning already fails a bound or a growth fails at its end too (the
+    # same windows), so it stops there: checked every 2 s of the run, in the windows that
+    # end 1 s or more before the check (the forces' zero-phase high-pass sees the record's
+    # end; its edge transient lasts about 0.08 s). Measured on the PID's margins: runs
+    # failing on 866 N of oscillating force at 1.1 s went on to 60 s; a failing run is
+    # about half of a bisection's runs. The drift is not checked early: its scale is the
+    # whole run's.
+    stop_early: {every: 2.0, guard: 1.0}
 
 # The fair comparison (`make compare`, `dascs-repro compare`; docs/comparison.md; issue 24):
 # every family (a controller of the config) at its best for the same robustness. Its

@@ -490,6 +490,14 @@ properties:
               windows: {type: integer, minimum: 1, description: "consecutive rises"}
               max_growth: {$ref: "#/$defs/positive", description: "rise per window, a fraction"}
               floor: {type: number, minimum: 0, maximum: 1, description: "the share of the bound the last window must reach"}
+          stop_early:
+            description: "optional: a margin run stops once its beginning settles a failure (dascs_repro.search.stability_margins.early_stop); absent: every run goes to its end"
+            type: object
+            additionalProperties: false
+            required: [every, guard]
+            properties:
+              every: {$ref: "#/$defs/positive", description: "s of simulated time between two checks"}
+              guard: {$ref: "#/$defs/nonnegative", description: "s, a failure counts only in windows that end this long before the check (the forces' zero-phase filter's edge)"}
           drift:
             description: "an integrating state drifts, and the run fails, when its mean over `window` s moves the same way in each of `windows` consecutive windows by more than max_drift of its largest mean, each move at least `keep` times the one before"
             type: object

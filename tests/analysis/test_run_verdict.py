@@ -7,7 +7,7 @@ import copy
 import numpy as np
 import pytest
 
-from dascs_repro.analysis.run_verdict import run_failure
+from dascs_repro.analysis.run_verdict import early_failure, run_failure
 from synthetic_series import make_series, uniform_time
 
 #: Sample period (s): the controller's; the 50 Hz cut-off lies below its 500 Hz Nyquist.
@@ -137,3 +137,42 @@ def test_a_run_shorter_than_a_window_is_judged_as_one(judge):
     short["qe2"] = 0.01
     assert run_failure(short, None, judge, CUTOFF_HZ).startswith(
         "max |q_e| 10 mm above the 5 mm bound in the window at t = 0.1-0.4 s")
+
+
+def _columns(series, upto: float):
+    """The t, q_e and force columns of ``series`` before ``upto`` s (a run so far)."""
+    part = series[series["t"] < upto - 1e-9]
+    return (part["t"].to_numpy(), part[[f"qe{i}" for i in range(1, 7)]].to_numpy(),
+            part[[f"force{i}" for i in range(1, 7)]].to_numpy())
+
+
+@pytest.mark.parametrize("kind", ["bound", "growth", "force"])
+def test_a_failure_is_settled_early_once_its_window_ends_before_the_guard(judge, kind):
+    """early_failure on a run so far (up to 4 s, 6 s, 8 s, the guard 1 s): nothing before
+    the failing window ends before the guard, then the whole run's verdict, named by the
+    same window (its 'largest' is the run's so far)."""
+    if kind == "bound":  # 7 mm from 3.3 s
+        qe, oscillation = np.where(T >= 3.3, 7e-3, 0.0) + _calm_error(), 0.0
+    elif kind == "growth":
+        qe, oscillation = _calm_error() + 2e-5 * np.exp(0.45 * T) * np.sin(
+            2 * np.pi * OSCILLATION_HZ * T), 0.0
+    else:  # a limit cycle of forces from 3.3 s
+        qe = _calm_error()
+        oscillation = np.where(T >= 3.3, 2e3, 0.0) * np.sin(2 * np.pi * OSCILLATION_HZ * T)
+    series = _series(qe, oscillation)
+    whole = run_failure(series, None, judge, CUTOFF_HZ)
+    assert whole
+    settled = {}
+    for upto in (4.0, 6.0, 8.0, DURATION):
+        early = early_failure(*_columns(series, upto), judge, CUTOFF_HZ, upto - 1.0)
+        settled[upto] = early
+        if early:
+            assert early.split(" (largest")[0] == whole.split(" (largest")[0], (early, whole)
+    first = next(upto for upto, early in settled.items() if early)
+    assert first == {"bound": 6.0, "growth": 10.0, "force": 6.0}[kind], settled
+
+
+def test_a_run_that_holds_is_never_settled_early(judge):
+    series = _series(_calm_error())
+    for upto in (2.0, 5.0, DURATION):
+        assert early_failure(*_columns(series, upto), judge, CUTOFF_HZ, upto - 1.0) == ""

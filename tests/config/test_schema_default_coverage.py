@@ -25,7 +25,8 @@ NO_DEFAULT = {
         "studies.*.fixed", "comparison.samples_by_family", "margins.solver.restart_each_step"],
     "absent: the feature is off (its command or rule refuses to run, naming the key)": [
         "tuning", "margins", "comparison", "studies", "monte_carlo", "comparison.baseline_pick",
-        "comparison.refine", "comparison.verdicts", "comparison.by_hand", "comparison.variants"],
+        "comparison.refine", "comparison.verdicts", "comparison.by_hand", "comparison.variants",
+        "margins.start_from_frequency_domain", "margins.judge.stop_early"],
     "one of the comparison's protocols: exactly one of samples and effort is given": [
         "comparison.samples", "comparison.effort"],
     "one of a study's axis kinds: exactly one is given": [

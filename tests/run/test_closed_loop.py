@@ -25,6 +25,7 @@ import time
 from importlib import metadata
 
 import numpy as np
+import pandas as pd
 import pytest
 
 from dascs_repro.config.resolve import run_config
@@ -34,7 +35,7 @@ from dascs_repro.errors import SimulationError
 from dascs_repro.model.geometry import geometry_from_config, leg_lengths
 from dascs_repro.model.plant import StewartPlant
 from dascs_repro.model.trajectories import desired_leg_motion, desired_pose
-from dascs_repro.run.closed_loop import (GAIN_RECORD_PERIOD, RECORDED_PACKAGES,
+from dascs_repro.run.closed_loop import (GAIN_RECORD_PERIOD, RECORDED_PACKAGES, Watch,
                                          apply_payload_if_due, initial_plant, run_closed_loop)
 from dascs_repro.run.series import TIME_SERIES_COLUMNS
 
@@ -291,6 +292,33 @@ def test_a_controller_that_raises_stops_the_run_naming_its_exception(config, mon
         run_closed_loop(run_config(cfg, "paper", "SMRAC"))
     assert str(failure.value) == ("scenario 'paper', controller 'SMRAC': controller step "
                                   "raised ZeroDivisionError: no room left at t = 0.0020 s")
+
+
+def test_a_watch_sees_the_samples_so_far_and_its_answer_stops_the_run(config):
+    """A watch is called every ``every`` s on the samples so far (their q_e and forces
+    those of the series); one that never answers leaves the run as it is, one that
+    answers stops it there, naming the time and its answer (no diagnosis)."""
+    cfg = copy.deepcopy(config)
+    cfg["scenarios"]["paper"]["duration"] = 0.3
+    rc = run_config(cfg, "paper", "PID")
+    plain, _ = run_closed_loop(rc)
+    seen = []
+
+    def silent(t, qe, force):
+        seen.append((t.copy(), qe.copy(), force.copy()))
+        return ""
+
+    watched, _ = run_closed_loop(rc, Watch(0.1, silent))
+    pd.testing.assert_frame_equal(watched, plain)
+    assert [len(t) for t, _, _ in seen] == [100, 200]  # not at the run's last sample
+    t, qe, force = seen[-1]
+    assert t.tolist() == plain["t"][:200].tolist()
+    assert qe.tolist() == plain[[f"qe{i}" for i in LEGS]][:200].to_numpy().tolist()
+    assert force.tolist() == plain[[f"force{i}" for i in LEGS]][:200].to_numpy().tolist()
+    with pytest.raises(SimulationError) as stopped:
+        run_closed_loop(rc, Watch(0.1, lambda t, qe, force: "too late" if t[-1] > 0.15 else ""))
+    assert str(stopped.value) == ("scenario 'paper', controller 'PID': stopped at "
+                                  "t = 0.1990 s: too late")
 
 
 @pytest.fixture(scope="module")

@@ -7,6 +7,7 @@ import copy
 import io
 import math
 
+import numpy as np
 import pytest
 
 from dascs_repro.search import stability_margins as sm
@@ -107,7 +108,7 @@ def test_a_margin_run_takes_the_margins_solver_over_the_config_s(config, monkeyp
     class Stop(Exception):
         pass
 
-    def judged(rc, window):
+    def judged(rc, window, **kwargs):
         seen.append(rc["solver"])
         raise Stop
 
@@ -147,3 +148,21 @@ def test_the_pid_has_a_gain_margin_and_fails_above_it_by_its_whole_run(config):
     assert all(r["failure"] for r in found["runs"] if r["value"] > low)
     assert result["settings"]["keys"] == {"gain": "plant.actuator_gain"}
     assert result["settings"]["conditions"] == {"no_payload": {"payload": None}}
+
+
+def test_a_margin_run_stops_once_its_beginning_settles_a_failure(config):
+    """``margins.judge.stop_early``: the watch of every margin run answers with the
+    failure of the windows ending ``guard`` s before its last sample, and not before;
+    without the key, the runs go to their end."""
+    judge = config["margins"]["judge"]
+    watch = sm.early_stop(judge, config["metrics"]["effort_cutoff_hz"])
+    assert watch.every == judge["stop_early"]["every"] == 2.0
+    t = np.arange(0.0, 6.0, 1e-3)
+    qe = np.repeat(np.where(t >= 3.3, 7e-3, 1e-5)[:, None], 6, axis=1)
+    force = np.full((len(t), 6), 300.0)
+    settled = watch.check(t, qe, force)
+    assert settled.startswith("max |q_e| 7 mm above the 5 mm bound in the window at "
+                              "t = 3.1-3.6 s"), settled
+    early = t < 4.0  # the failing window ends 0.6 s before the last sample, within the guard
+    assert watch.check(t[early], qe[early], force[early]) == ""
+    assert sm.early_stop({k: v for k, v in judge.items() if k != "stop_early"}, 50.0) is None

@@ -35,7 +35,7 @@ import pandas as pd
 from dascs_repro.analysis.metrics import LEGS
 from dascs_repro.run.effort import high_frequency, window_means, window_rms, windows
 
-__all__ = ["run_failure"]
+__all__ = ["run_failure", "early_failure"]
 
 
 def run_failure(series: pd.DataFrame, gains: dict | None, judge: dict,
@@ -59,14 +59,39 @@ def run_failure(series: pd.DataFrame, gains: dict | None, judge: dict,
     t = series["t"].to_numpy(float)
     qe = series[[f"qe{i}" for i in LEGS]].to_numpy(float)
     force = series[[f"force{i}" for i in LEGS]].to_numpy(float)
+    found = _window_failures(t, qe, force, judge, cutoff_hz)
+    if found and found[0][0] == -np.inf:  # not finite: whatever else fails
+        return found[0][1]
+    found += [f for f in [_drift_failure(gains, judge["start_transient"], judge["drift"])] if f]
+    return min(found, key=lambda f: f[0])[1] if found else ""
+
+
+def early_failure(t: np.ndarray, qe: np.ndarray, force: np.ndarray, judge: dict,
+                  cutoff_hz: float, before: float) -> str:
+    """The verdict of :func:`run_failure` that a run's beginning already settles: the first
+    failure of a bound or a growth, or a value not finite, in the windows that end by
+    ``before`` (s), empty if none. Those windows are the same in the whole run, so a run
+    that fails here fails :func:`run_failure` too (for the forces' zero-phase high-pass,
+    ``before`` should lie a second or so before the record's end, where its edge
+    transient has died out). The drift is left out: its scale is the state's largest
+    window mean over the whole run. ``t``, ``qe`` (m) and ``force`` (N) are the series'
+    columns so far."""
+    found = [f for f in _window_failures(t, qe, force, judge, cutoff_hz)
+             if f[0] + judge["window"] <= before]
+    return min(found, key=lambda f: f[0])[1] if found else ""
+
+
+def _window_failures(t, qe, force, judge: dict, cutoff_hz: float) -> list[tuple]:
+    """Every (window's start, text) of the first failure of each bound and growth rule,
+    or [(-inf, text)] for values not finite."""
     for name, values in (("q_e", qe), ("forces", force)):
         bad = ~np.all(np.isfinite(values), axis=1)
         if bad.any():
-            return f"{name} not finite from t = {t[np.argmax(bad)]:.4g} s"
+            return [(-np.inf, f"{name} not finite from t = {t[np.argmax(bad)]:.4g} s")]
     window, start = judge["window"], judge["start_transient"]
     after = t >= start - 1e-9
     if after.sum() < 2:
-        return ""
+        return []
     window = min(window, t[-1] + (t[1] - t[0]) - t[after][0])  # a shorter run: one window
     index, whole = windows(t[after], window)
     error = np.array([np.abs(qe[after][index == k]).max() for k in range(whole)]) * 1e3
@@ -79,8 +104,7 @@ def run_failure(series: pd.DataFrame, gains: dict | None, judge: dict,
                                judge["max_effort_n"])):
         found += [quantity.bound_failure(begins, window),
                   quantity.growth_failure(begins, window, judge["growth"])]
-    found = [f for f in (*found, _drift_failure(gains, start, judge["drift"])) if f]
-    return min(found, key=lambda f: f[0])[1] if found else ""
+    return [f for f in found if f]
 
 
 class _Quantity:

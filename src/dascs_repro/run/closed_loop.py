@@ -13,7 +13,7 @@ import math
 import platform as _platform
 import time
 from importlib import metadata as _metadata
-from typing import NamedTuple
+from typing import Callable, NamedTuple
 
 import numpy as np
 import pandas as pd
@@ -33,7 +33,7 @@ from dascs_repro.model.trajectories import angular_velocity, desired_leg_motion,
 from dascs_repro.run.diagnosis import diagnose
 from dascs_repro.run.series import LEGS, POSE_NAMES, TIME_SERIES_COLUMNS
 
-__all__ = ["RECORDED_PACKAGES", "GAIN_RECORD_PERIOD", "GainTrace", "SampleLoop",
+__all__ = ["RECORDED_PACKAGES", "GAIN_RECORD_PERIOD", "Watch", "GainTrace", "SampleLoop",
            "package_versions", "initial_plant", "apply_payload_if_due", "run_closed_loop"]
 
 #: Packages whose versions are recorded with every run (they can move the numbers).
@@ -67,8 +67,19 @@ def apply_payload_if_due(plant, payload: dict | None, t_sample: float, step: flo
         plant.add_payload(payload["mass"], payload["inertia"])
 
 
-def run_closed_loop(rc: dict) -> tuple[pd.DataFrame, dict]:
-    """Simulate one resolved run config (:func:`~dascs_repro.config.resolve.run_config`).
+class Watch(NamedTuple):
+    """A check of a run while it runs: every ``every`` s of simulated time,
+    ``check(t, qe, force)`` on the samples so far (s; q_d - q, m; N, one row a sample); a
+    non-empty answer stops the run with it (a margin run whose verdict is already settled,
+    :func:`dascs_repro.analysis.run_verdict.early_failure`)."""
+
+    every: float
+    check: Callable[[np.ndarray, np.ndarray, np.ndarray], str]
+
+
+def run_closed_loop(rc: dict, watch: Watch | None = None) -> tuple[pd.DataFrame, dict]:
+    """Simulate one resolved run config (:func:`~dascs_repro.config.resolve.run_config`),
+    checked by ``watch`` while it runs, if given (a stop of the run when it answers).
 
     Returns
     -------
@@ -86,14 +97,14 @@ def run_closed_loop(rc: dict) -> tuple[pd.DataFrame, dict]:
     ------
     SimulationError
         Solver failure, non-finite state or force, forces of a shape other than (6,),
-        a leg outside its stroke (``plant.leg`` min/max length) or a force above
-        ``plant.actuator_force_limit``; the message names scenario, controller, time and
+        a leg outside its stroke (``plant.leg`` min/max length), a force above
+        ``plant.actuator_force_limit`` or the ``watch``'s answer; the message names scenario, controller, time and
         cause, and for a failure that does not name itself (a limit, the controller's
         contract), what the record shows of why
         (:func:`~dascs_repro.run.diagnosis.diagnose`: the loop went unstable, a gain ran
         away, or a numerical failure with the loop calm).
     """
-    loop = SampleLoop(rc)
+    loop = SampleLoop(rc, watch)
     settings = simulation_settings(rc["solver"], rc["duration"])
     wall = time.perf_counter()
     try:
@@ -118,7 +129,7 @@ class SampleLoop:
     :meth:`raise_if_stopped` then turns into the run's :class:`SimulationError`.
     """
 
-    def __init__(self, rc: dict):
+    def __init__(self, rc: dict, watch: Watch | None = None):
         self.label = f"scenario {rc['scenario']!r}, controller {rc['controller']!r}"
         self.rc = rc
         self.geometry = geometry_from_config(rc["plant"]["geometry"])
@@ -150,6 +161,8 @@ class SampleLoop:
         self.failure: str | None = None  # the first stop's cause
         self.named = False               # a stop that names its own cause (limit, contract)
         self.k_done = -1                 # the last sample logged
+        self.watch = watch
+        self.watch_samples = max(1, int(round(watch.every / self.ts))) if watch else 0
 
     def pre_step(self, mbs, t_end) -> bool:
         """Read the state, run the controller, apply and log its force (every sample);
@@ -181,7 +194,18 @@ class SampleLoop:
         self.position[k], self.rotation[k] = state.position, state.rotation
         self.q[k], self.q_dot[k], self.force[k] = state.q, state.q_dot, out
         self.k_done = k
-        return True
+        return self._watched(k + 1)
+
+    def _watched(self, m: int) -> bool:
+        """False (the watch's answer a named stop) if the watch, due after ``m`` samples,
+        answers on them."""
+        if not self.watch_samples or m % self.watch_samples or m >= self.n:
+            return True
+        answer = self.watch.check(self.desired.t[:m], self.desired.q[:m] - self.q[:m],
+                                  self.force[:m])
+        if answer:
+            self.stop(f"stopped at t = {self.desired.t[m - 1]:.4f} s: {answer}", named=True)
+        return not answer
 
     def stop(self, cause: str, named: bool = False) -> None:
         """Record a stop: its cause (the first one stays) and whether it names itself."""

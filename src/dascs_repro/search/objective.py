@@ -21,7 +21,7 @@ import pandas as pd
 from dascs_repro.config.overrides import variant_scenario
 from dascs_repro.config.resolve import run_config
 from dascs_repro.errors import SimulationError
-from dascs_repro.run.closed_loop import run_closed_loop
+from dascs_repro.run.closed_loop import Watch, run_closed_loop
 from dascs_repro.run.effort import high_frequency, window_means, window_rms, windows
 
 __all__ = ["GAIN_DRIFT_WINDOWS", "JudgedRun", "MemberResult", "member_scenarios",
@@ -168,12 +168,13 @@ class JudgedRun:
 
 
 def judged_run(rc: dict, window: float, growth: dict | None = None,
-               cutoff_hz: float | None = None) -> JudgedRun:
-    """Simulate a resolved run config and judge it: failed, grown (with a ``growth``
-    check, config ``tuning.growth_check``, and the effort's ``cutoff_hz``:
-    :func:`growth_failure`) or ok; max |q_e| is reported per ``window`` s."""
+               cutoff_hz: float | None = None, watch: Watch | None = None) -> JudgedRun:
+    """Simulate a resolved run config (checked by ``watch`` while it runs, if given) and
+    judge it: failed, grown (with a ``growth`` check, config ``tuning.growth_check``, and
+    the effort's ``cutoff_hz``: :func:`growth_failure`) or ok; max |q_e| is reported per
+    ``window`` s."""
     try:
-        series, meta = run_closed_loop(rc)
+        series, meta = run_closed_loop(rc, watch)
     except SimulationError as err:
         return JudgedRun(None, None, str(err))
     grown = "" if growth is None else growth_failure(series, meta, growth, cutoff_hz, _noisy(rc))

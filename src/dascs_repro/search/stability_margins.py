@@ -38,15 +38,16 @@ import math
 import sys
 from dataclasses import dataclass, field
 
-from dascs_repro.analysis.run_verdict import run_failure
+from dascs_repro.analysis.run_verdict import early_failure, run_failure
 from dascs_repro.config.resolve import margin_run_config
+from dascs_repro.run.closed_loop import Watch
 from dascs_repro.search.executors import open_executor
 from dascs_repro.search.harness import Checkpoint, Progress, Search
 from dascs_repro.search.margin_starts import predicted_margins
 from dascs_repro.search.objective import judged_run, tracking_errors_mm
 
 __all__ = ["MARGINS", "BRACKET_FACTOR", "MAX_BRACKET_STEPS", "Bisection", "survives",
-           "condition_failure", "replayed", "least_margin", "bisect_margins",
+           "condition_failure", "replayed", "early_stop", "least_margin", "bisect_margins",
            "stability_margins", "margin_settings"]
 
 #: margin name -> the plant key it moves.
@@ -155,14 +156,33 @@ def replayed(args) -> dict:
 
 
 def _judged(config: dict, controller: str, key: str, value: float, condition: str):
-    """The margin run (:class:`~dascs_repro.search.objective.JudgedRun`) and its verdict."""
+    """The margin run (:class:`~dascs_repro.search.objective.JudgedRun`) and its verdict;
+    with ``margins.judge.stop_early``, the run stops as soon as its beginning settles a
+    failure (:func:`early_stop`)."""
     spec = config["margins"]
     run = judged_run(margin_run_config(config, controller, condition, {key: value}),
-                     spec["judge"]["window"])
+                     spec["judge"]["window"],
+                     watch=early_stop(spec["judge"], config["metrics"]["effort_cutoff_hz"]))
     if run.series is None:
         return run, run.failure
     return run, run_failure(run.series, run.meta.get("gains"), spec["judge"],
                             config["metrics"]["effort_cutoff_hz"])
+
+
+def early_stop(judge: dict, cutoff_hz: float) -> Watch | None:
+    """The watch of a margin run under config ``margins.judge`` (None without its
+    ``stop_early``): every ``stop_early.every`` s of the run, the failure that the windows
+    ending ``stop_early.guard`` s or more before its last sample already settle
+    (:func:`~dascs_repro.analysis.run_verdict.early_failure`: a bound, a growth, a value
+    not finite); the run fails then as it would at its end, and stops."""
+    stop = judge.get("stop_early")
+    if not stop:
+        return None
+
+    def check(t, qe, force):
+        return early_failure(t, qe, force, judge, cutoff_hz, t[-1] - stop["guard"])
+
+    return Watch(stop["every"], check)
 
 
 def least_margin(by_condition: dict) -> dict:
