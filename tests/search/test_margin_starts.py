@@ -3,15 +3,13 @@ Bisection.around): a right prediction is bracketed in two runs, a wrong one stil
 tolerance and over the default start's range; the predictions are the fixed-gain loops'
 frequency-domain margins over the plants each condition's run sees."""
 import copy
-import io
 import math
 
 import pytest
 
-from dascs_repro.search.harness import Progress
 from dascs_repro.search.margin_starts import predicted_margins
 from dascs_repro.search.stability_margins import (BRACKET_FACTOR, MAX_BRACKET_STEPS, Bisection,
-                                                  bisect_margins, margin_settings)
+                                                  margin_settings)
 
 
 def _run(b: Bisection, edge: float) -> Bisection:
@@ -54,34 +52,6 @@ def test_a_prediction_reaches_as_far_as_the_default_start():
         assert len(default.runs) == MAX_BRACKET_STEPS
     assert _run(Bisection.around(1.0, 0.05), math.inf).result()["beyond_range"]
     assert _run(Bisection.around(1.0, 0.05), 0.0).result()["margin"] is None
-
-
-class _Edges:
-    """A search whose loop survives every value below ``edge`` (no run)."""
-
-    def __init__(self, edge: float):
-        self.edge, self.jobs = edge, []
-
-    def map(self, fn, jobs):
-        jobs = list(jobs)
-        self.jobs += jobs
-        return ["" if job[3] < self.edge else "unstable" for job in jobs]
-
-
-def test_only_the_predicted_bisections_start_around_their_prediction(config):
-    spec = config["margins"]
-    search = _Edges(2.0)
-    found = bisect_margins({"A": (config, "PID")}, ("gain",), spec, search,
-                           Progress(io.StringIO()),
-                           predicted={("A", "gain", "landing"): 2.02})["A"]["gain"]
-    first = {}
-    for job in search.jobs:
-        first.setdefault(job[4], job[3])
-    assert first["landing"] == pytest.approx(2.02 / math.sqrt(1 + spec["tolerance"]))
-    assert first["no_payload"] == first["payload_from_start"] == spec["gain"]["start"]
-    assert found["conditions"]["landing"]["predicted"] == 2.02
-    assert "predicted" not in found["conditions"]["no_payload"]
-    assert len(found["conditions"]["landing"]["runs"]) == 2
 
 
 def test_the_record_names_the_predicted_starts_only_where_they_were_used(config):

@@ -75,6 +75,22 @@ def test_each_condition_is_bisected_and_the_least_is_the_margin(config):
     assert {job[2] for job in search.jobs} == {"plant.actuator_time_constant"}
 
 
+def test_only_the_predicted_bisections_start_around_their_prediction(config):
+    spec = config["margins"]
+    search = _Edges({c: 2.0 for c in spec["conditions"]})
+    found = bisect_margins({"A": (config, "PID")}, ("gain",), spec, search,
+                           Progress(io.StringIO()),
+                           predicted={("A", "gain", "landing"): 2.02})["A"]["gain"]
+    first = {}
+    for job in search.jobs:
+        first.setdefault(job[4], job[3])
+    assert first["landing"] == pytest.approx(2.02 / math.sqrt(1 + spec["tolerance"]))
+    assert first["no_payload"] == first["payload_from_start"] == spec["gain"]["start"]
+    assert found["conditions"]["landing"]["predicted"] == 2.02
+    assert "predicted" not in found["conditions"]["no_payload"]
+    assert len(found["conditions"]["landing"]["runs"]) == 2
+
+
 def test_a_condition_where_even_the_smallest_value_fails_has_the_least_margin(config):
     edges = {"no_payload": 0.0, "payload_from_start": 5.0e-3, "landing": 1.3e-3}
     found = bisect_margins({"A": (config, "PID")}, ("lag",), config["margins"],
