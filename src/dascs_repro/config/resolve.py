@@ -56,7 +56,7 @@ def run_config(config: dict, scenario: str, controller: str) -> dict:
 
 
 def margin_run_config(config: dict, controller: str, condition: str,
-                         changes: dict | None = None) -> dict:
+                      changes: dict | None = None) -> dict:
     """The resolved run config of ``controller`` on ``margins.scenario`` under
     ``condition`` of ``margins.conditions``, ``margins.duration`` long, with the dotted
     scenario keys of ``changes`` (a margin's plant key and value) and the margin runs'

@@ -98,9 +98,9 @@ def run_closed_loop(rc: dict, watch: Watch | None = None) -> tuple[pd.DataFrame,
     SimulationError
         Solver failure, non-finite state or force, forces of a shape other than (6,),
         a leg outside its stroke (``plant.leg`` min/max length), a force above
-        ``plant.actuator_force_limit`` or the ``watch``'s answer; the message names scenario, controller, time and
-        cause, and for a failure that does not name itself (a limit, the controller's
-        contract), what the record shows of why
+        ``plant.actuator_force_limit`` or the ``watch``'s answer; the message names
+        scenario, controller, time and cause, and for a failure that does not name itself
+        (a limit, the controller's contract, the watch), what the record shows of why
         (:func:`~dascs_repro.run.diagnosis.diagnose`: the loop went unstable, a gain ran
         away, or a numerical failure with the loop calm).
     """

@@ -209,10 +209,11 @@ def compare(config: dict, workers: int = 2, executor: str = "local", checkpoint=
         margins = {label: {} for label in robust}
 
         def measure(subjects):
+            predicted = predicted_margins(subjects, MEASURED_MARGINS)
             for margin in MEASURED_MARGINS:
                 done = bisect_margins(subjects, (margin,), config["margins"], search,
                                       progress, f"{margin} margins of the robust candidates",
-                                      predicted_margins(subjects, (margin,)))
+                                      predicted)
                 for label, result in done.items():
                     margins.setdefault(label, {})[margin] = result[margin]
 
