@@ -182,3 +182,23 @@ def test_a_margin_run_stops_once_its_beginning_settles_a_failure(config):
     early = t < 4.0  # the failing window ends 0.6 s before the last sample, within the guard
     assert watch.check(t[early], qe[early], force[early]) == ""
     assert sm.early_stop({k: v for k, v in judge.items() if k != "stop_early"}, 50.0) is None
+
+
+@pytest.mark.exudyn
+@pytest.mark.acceptance
+def test_a_failing_margin_run_stops_early_with_its_whole_run_s_verdict(config):
+    """The config's PID at a 1.5 ms delay, one generalized-alpha run (its margin there is
+    below 1.5 ms; restarted it is 1.81 ms), 4.5 s without a payload: its forces oscillate
+    above the bound from the window at 1.6 s. With ``stop_early`` the run stops at its
+    check at 4 s with the verdict the whole run gets at its end, the same window and
+    values (its 'largest' is the run's so far)."""
+    cfg = copy.deepcopy(config)
+    cfg["margins"].update(duration=4.5, solver={})
+    job = (cfg, "PID", "plant.actuator_delay", 0.0015, "no_payload")
+    stopped = sm.condition_failure(*job)
+    del cfg["margins"]["judge"]["stop_early"]
+    whole = sm.condition_failure(*job)
+    assert whole.startswith("the forces' RMS above 50 Hz") and "at t = 1.6-2.1 s" in whole
+    head = "scenario 'paper-margin-no_payload', controller 'PID': stopped at t = 3.9990 s: "
+    assert stopped.startswith(head), stopped
+    assert stopped[len(head):].split(" (largest")[0] == whole.split(" (largest")[0]
