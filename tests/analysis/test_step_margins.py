@@ -95,6 +95,9 @@ def test_on_one_mass_the_margins_tend_to_the_exact_holds():
         assert abs(fine[key] - exact[key]) < abs(coarse[key] - exact[key]), key
     for found in (fine, exact):
         assert found["delay_s"] == pytest.approx(found["classical_delay_s"], rel=0.01)
+    # asked for some margins, it computes those alone, to the same values
+    assert sm.step_margins(model, controller, RHO, 1, margins=("gain",)) == {
+        "gain": coarse["gain"]}
 
 
 def _margins(values: dict) -> dict:

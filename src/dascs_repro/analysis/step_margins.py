@@ -134,23 +134,25 @@ def delayed_plant(model: LegSpaceModel, sample_period: float, spectral_radius: f
 
 
 def step_margins(model: LegSpaceModel, controller: ct.StateSpace, spectral_radius: float,
-                 substeps: int | str, restart: bool = False) -> dict:
-    """The margins of :data:`MARGINS` (s for the times) of ``controller`` (discrete at
-    T_s, as :func:`~dascs_repro.analysis.loop_margins.pid_controller`) on ``model``,
-    the plant stepped ``substeps`` times a sample (``restart``: restarted at every step)
-    or held exactly (:data:`EXACT`)."""
+                 substeps: int | str, restart: bool = False, margins=tuple(MARGINS)) -> dict:
+    """The margins ``margins`` (keys of :data:`MARGINS`, all by default; s for the times)
+    of ``controller`` (discrete at T_s, as
+    :func:`~dascs_repro.analysis.loop_margins.pid_controller`) on ``model``, the plant
+    stepped ``substeps`` times a sample (``restart``: restarted at every step) or held
+    exactly (:data:`EXACT`)."""
     ts = controller.dt
     args = (model, ts, spectral_radius, substeps)
     loop = sampled_loop(model, controller, plant=stepped_plant(*args, restart))
-    return {
-        "gain": simultaneous_gain_margin(loop),
-        "lag_s": stability_boundary(lambda tau: sampled_loop(
+    found = {
+        "gain": lambda: simultaneous_gain_margin(loop),
+        "lag_s": lambda: stability_boundary(lambda tau: sampled_loop(
             model, controller, plant=lagged_plant(*args, tau, restart)), ts * 1e-3, LARGEST_LAG),
-        "delay_s": stability_boundary(lambda d: sampled_loop(
+        "delay_s": lambda: stability_boundary(lambda d: sampled_loop(
             model, controller, plant=delayed_plant(*args, d, restart)), ts * 1e-3, LARGEST_DELAY),
-        "classical_delay_s": min(classical_margins(loop_at_a_time(loop, leg))["delay_margin_s"]
-                                 for leg in range(6)),
+        "classical_delay_s": lambda: min(
+            classical_margins(loop_at_a_time(loop, leg))["delay_margin_s"] for leg in range(6)),
     }
+    return {key: found[key]() for key in margins}
 
 
 def margins_against_step(models: list[LegSpaceModel], controller: ct.StateSpace,

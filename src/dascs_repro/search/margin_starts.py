@@ -82,4 +82,4 @@ def _loop_margins(rc: dict, model) -> dict:
     controller = pid_controller(gains["kp"], gains["ki"], gains["kd"], ts)
     substeps = int(round(ts / float(solver["step"])))
     return step_margins(model, controller, float(solver["spectral_radius"]), substeps,
-                        bool(solver.get("restart_each_step", False)))
+                        bool(solver.get("restart_each_step", False)), STEP_MARGIN.values())
