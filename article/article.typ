@@ -154,6 +154,8 @@ The major ones:
 A verdict speaks of this reproduction, not of the paper: it is measured under the
 conditions of its scenario (@method for #raw(d.scenario)) and, for a settling claim,
 under each settling rule. Ratios are SMRAC / DASCS per row where the claim reads one.
+Each verdict's evidence row by row is in Part 2 of the audit's report
+(#raw("results/audit/paper_audit.md")).
 
 #if d.claims.all(c => c.verdicts.len() == 0) [
   No claim was tested in this run (no scenario reproduces the paper's experiment).
@@ -161,9 +163,9 @@ under each settling rule. Ratios are SMRAC / DASCS per row where the claim reads
 #for c in d.claims.filter(c => c.verdicts.len() > 0) [
   *#c.id*: #c.statement
   #table(columns: (auto, auto, auto, 1fr),
-    table.header([*scenario*], [*settling rule*], [*verdict*], [*evidence*]),
+    table.header([*scenario*], [*settling rule*], [*verdict*], [*what the runs show*]),
     ..c.verdicts.map(v => ([#raw(v.scenario)], [#v.rule], verdict(v.verdict),
-      [#v.detail #if v.ratios.len() > 0 [ Ratios: #v.ratios.join(", ").]])).flatten())
+      [#v.brief#if v.ratios.len() > 0 [: #v.ratios.join(", ")]])).flatten())
 ]
 
 = The fair comparison

@@ -261,6 +261,17 @@ def test_the_comparison_verdicts_carry_their_margins_and_ratios(results):
     assert (row["gain_margin"], row["delay_margin_ms"]) == ("1.00", "0.500")
     assert row["cells"][0] == {"verdict": "better", "ratio": "1.42",
                                "first": "0.0335 (DASCS)", "other": "0.0477 (SMRAC)"}
+    # the delay margins after it with the same cells join its row; one that differs not
+    path = results / "results" / "claims.json"
+    claims = json.loads(path.read_text())
+    verdicts = claims["comparison"]["pairs"]["DASCS against SMRAC"]["verdicts"]
+    for delay, ratio in ((0.001, 1.42365), (0.002, 1.42365), (0.003, 2.0)):
+        verdicts += [{**v, "delay_margin_s": delay, "ratio": ratio if i == 0 else v["ratio"]}
+                     for i, v in enumerate(verdicts[:2])]
+    path.write_text(json.dumps(claims))
+    (pair,) = gather(results)["comparison"]["pairs"]
+    assert [r["delay_margin_ms"] for r in pair["rows"]] == ["0.500–2.00", "3.00"]
+    assert pair["rows"][1]["cells"][0]["ratio"] == "2.00"
 
 
 def test_without_a_comparison_run_there_is_no_comparison(results):

@@ -32,6 +32,7 @@ from dascs_repro.atomic import atomic_output
 from dascs_repro.audit.records import KINDS, SEVERITIES, VERDICTS, format_value
 from dascs_repro.outputs.table2 import STATISTICS
 from dascs_repro.pipeline.article_plan import HEADLINE
+from dascs_repro.pipeline.front_page import delay_runs, rows_brief
 from dascs_repro.text import significant
 
 __all__ = ["HEADLINE", "REPRODUCED", "NOT_REPRODUCED", "TITLE_RULE", "readable", "number",
@@ -315,13 +316,15 @@ def _first_sentence(text: str) -> str:
 
 def _claim(claim: Mapping) -> dict:
     """A claim of the paper, its verdict on the paper's own Table 2 and each verdict in
-    our runs with the ratio rows it read."""
+    our runs: what its rows show, briefly, as the front page says it
+    (:func:`~dascs_repro.pipeline.front_page.rows_brief`; the row-by-row evidence is the
+    audit report's), and the ratio rows it read."""
     return {
         "id": claim["id"], "statement": claim["statement"],
         "location": readable(claim["location"]),
         "paper_verdict": claim["paper_verdict"],
         "verdicts": [{"scenario": v["scenario"], "rule": v["settling_rule"] or "–",
-                      "verdict": v["verdict"], "detail": v["detail"],
+                      "verdict": v["verdict"], "brief": rows_brief(v) or "–",
                       "ratios": [f"{r['quantity']} {format_value(r['ours']['ratio'])}"
                                  for r in v["rows"] if "ratio" in r.get("ours", {})]}
                      for v in claim["verdicts"]],
@@ -345,8 +348,10 @@ def _not_reproduced(claims: Mapping, scenario: str) -> dict:
 
 
 def _comparison(comparison: Mapping | None) -> dict | None:
-    """The fair comparison's verdicts per pair: one row per gain and delay margin, one
-    cell (verdict, ratio) per measure; None without a committed comparison run."""
+    """The fair comparison's verdicts per pair: one row per gain margin and run of delay
+    margins with the same cells (:func:`~dascs_repro.pipeline.front_page.delay_runs`, as
+    the front page has them), one cell (verdict, ratio) per measure; None without a
+    committed comparison run."""
     if not comparison:
         return None
     pairs = []
@@ -360,10 +365,13 @@ def _comparison(comparison: Mapping | None) -> dict | None:
                 "ratio": "–" if v["ratio"] is None else number(v["ratio"]),
                 "first": f"{number(v['first_best_mm'])} ({v['first_family']})",
                 "other": f"{number(v['other_best_mm'])} ({v['other_family']})"}
+        keyed = [(key, [cells.get(m) for m in measures]) for key, cells in rows.items()]
         pairs.append({"name": name, "measures": measures, "rows": [
-            {"gain_margin": number(g), "delay_margin_ms": number(1000 * d),
-             "cells": [cells.get(m) for m in measures]}
-            for (g, d), cells in rows.items()]})
+            {"gain_margin": number(g),
+             "delay_margin_ms": number(1000 * first) + (
+                 f"–{number(1000 * last)}" if last != first else ""),
+             "cells": cells}
+            for g, first, last, cells in delay_runs(keyed)]})
     return {"conditions": comparison["conditions"], "source": str(comparison["source"]),
             "caveat": COMPARISON_CAVEAT,
             "pairs": pairs}

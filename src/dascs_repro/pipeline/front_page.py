@@ -25,7 +25,8 @@ from dascs_repro.audit.records import KINDS, SEVERITIES, VERDICTS
 from dascs_repro.outputs.table2 import STATISTICS, within_goal
 from dascs_repro.text import PLAIN, markdown_table, significant, value_range
 
-__all__ = ["SUMMARY", "PAIR", "build_summary", "write_summary", "summary_of_baselines"]
+__all__ = ["SUMMARY", "PAIR", "build_summary", "write_summary", "summary_of_baselines",
+           "rows_brief", "delay_runs"]
 
 #: The generated file the README and docs/ quote.
 SUMMARY = "results/summary.md"
@@ -185,9 +186,10 @@ def _headline_table(tables: Mapping[str, pd.DataFrame]) -> list[str]:
     return markdown_table(header, body)
 
 
-def _rows_text(verdict: Mapping) -> str:
-    """What a verdict's rows say, briefly: the range of a ratio, the settling times, or
-    the rows that fail."""
+def rows_brief(verdict: Mapping) -> str:
+    """What a claim's verdict's rows say, briefly (the front page's and the article's
+    words): the range of a ratio, the settling times, or the rows that fail; "" when
+    every row simply holds."""
     rows = verdict.get("rows", [])
     ours = [r.get("ours", {}) for r in rows]
     if ours and all("ratio" in o for o in ours):
@@ -220,7 +222,7 @@ def _verdict_cell(verdicts: list[Mapping]) -> str:
     parts = []
     for v in verdicts:
         text = _SHORT_VERDICT[v["verdict"]]
-        rows = _rows_text(v)
+        rows = rows_brief(v)
         if rows:
             text += f" ({rows})"
         parts.append(f"{v['settling_rule']}: {text}" if v.get("settling_rule") else text)
@@ -245,27 +247,38 @@ def _audit_sentence(findings: list[Mapping], passed: int) -> str:
             f"It also passes {passed} checks.")
 
 
+def delay_runs(keyed_cells) -> list[tuple]:
+    """``[((gain margin, delay margin), cells), ...]`` in order, as
+    ``[(gain margin, first delay margin, last delay margin, cells), ...]``: each run of
+    consecutive delay margins at one gain margin whose cells are equal is one row (the
+    comparison's tables, where the lower delay levels often bind no family)."""
+    rows = []
+    for (g, d), cells in keyed_cells:
+        if rows and rows[-1][0] == g and rows[-1][3] == cells:
+            rows[-1][2] = d
+        else:
+            rows.append([g, d, d, cells])
+    return [tuple(row) for row in rows]
+
+
 def _comparison_lines(comparison: Mapping) -> list[str]:
     """The fair comparison's verdicts (Part 4 of the audit): per pair, one row per matched
-    gain margin and run of delay margins with the same cells, one column per measure,
-    each cell the verdict and the ratio of the other side's best to the first's (above 1:
-    the first is better)."""
+    gain margin and run of delay margins with the same cells (:func:`delay_runs`), one
+    column per measure, each cell the verdict and the ratio of the other side's best to
+    the first's (above 1: the first is better)."""
     lines = ["This reproduction's claims at equal robustness (Part 4 of "
              "`results/audit/paper_audit.md`, from the committed run "
              f"`{comparison['source']}`; ×: the other side's best / the first's):", ""]
     for name, pair in comparison["pairs"].items():
         measures = list(dict.fromkeys(v["measure"] for v in pair["verdicts"]))
-        rows = []   # [gain margin, first and last delay margin, cells]
-        for g, d in dict.fromkeys((v["gain_margin"], v["delay_margin_s"]) for v in pair["verdicts"]):
-            cells = [v["verdict"] if v["ratio"] is None
-                     else f"{v['verdict']} ×{significant(v['ratio'], **PLAIN)}"
-                     for v in pair["verdicts"] if (v["gain_margin"], v["delay_margin_s"]) == (g, d)]
-            if rows and rows[-1][0] == g and rows[-1][3] == cells:
-                rows[-1][2] = d
-            else:
-                rows.append([g, d, d, cells])
+        keyed = [((g, d), [v["verdict"] if v["ratio"] is None
+                           else f"{v['verdict']} ×{significant(v['ratio'], **PLAIN)}"
+                           for v in pair["verdicts"]
+                           if (v["gain_margin"], v["delay_margin_s"]) == (g, d)])
+                 for g, d in dict.fromkeys((v["gain_margin"], v["delay_margin_s"])
+                                           for v in pair["verdicts"])]
         table = []
-        for g, first, last, cells in rows:
+        for g, first, last, cells in delay_runs(keyed):
             delays = f"{first * 1e3:g}" + (f"–{last * 1e3:g}" if last != first else "")
             table.append([f"{g:g}, {delays} ms", *cells])
         lines += markdown_table([f"{name}: gain margin ≥, delay margin ≥", *measures],
