@@ -542,6 +542,28 @@ def test_study_point_outside_the_schema_is_rejected_with_its_message(study):
     assert str(err.value) == message
 
 
+@pytest.mark.parametrize("key, valid, other, message", [
+    (("comparison", "seed"), 1, True, "`comparison.seed` = true: must be"),
+    (("comparison", "matched_gain_margins"), [1.0, 2.0], (1.0, 2.0),
+     "`comparison.matched_gain_margins` = [1.0, 2.0]: must be a list"),
+])
+def test_a_remembered_section_is_checked_again_for_a_value_of_another_type(key, valid, other,
+                                                                           message):
+    """The sections' remembered messages are keyed by type as well as content: the valid
+    seed 1 does not let true (== 1 in Python) through, nor the valid list its tuple (the
+    same as JSON); the schema refuses both."""
+    config = base_config()
+    *parents, last = key
+    node = config
+    for name in parents:
+        node = node[name]
+    node[last] = valid
+    validate_config(config, step_controllers=False)  # its sections' checks are remembered
+    node[last] = other
+    with pytest.raises(ConfigError, match=re.escape(message)):
+        validate_config(config, step_controllers=False)
+
+
 def test_doc_table_lists_every_case():
     """The table of docs/bad_inputs.md has exactly one row per case, as the test states it."""
     lines = DOC.read_text(encoding="utf-8").splitlines()

@@ -8,6 +8,7 @@ import difflib
 import functools
 import json
 import math
+import pickle
 from pathlib import Path
 
 import jsonschema
@@ -109,14 +110,12 @@ def _section_messages(name: str, value) -> list[str]:
     return list(_SECTION_MESSAGES[key])
 
 
-def _fingerprint(value):
-    """A hashable key equal for two values only if they have the same types and the same
-    contents in the same order (``1``, ``1.0`` and ``True`` differ, as for the schema)."""
-    if isinstance(value, dict):
-        return dict, tuple((_fingerprint(k), _fingerprint(v)) for k, v in value.items())
-    if isinstance(value, (list, tuple)):
-        return type(value), tuple(map(_fingerprint, value))
-    return type(value), repr(value)
+def _fingerprint(value) -> bytes:
+    """A key equal for two values only if they have the same types and the same contents
+    in the same order (``1``, ``1.0`` and ``True`` differ, as for the schema; so do a list
+    and a tuple): their pickle. Two equal values may still get two keys (pickle marks an
+    object met twice in one value), which only costs a second check."""
+    return pickle.dumps(value, protocol=5)
 
 
 def _schema_messages(error: jsonschema.ValidationError, root: dict, validator) -> list[str]:
