@@ -12,8 +12,8 @@ import pytest
 
 from dascs_repro.errors import ConfigError
 from dascs_repro.analysis.fronts import front, matched
-from dascs_repro.search.comparison import (COLUMNS, Candidate, candidate_config, candidates,
-                                           check_comparison, compare)
+from dascs_repro.search.comparison import (COLUMNS, Candidate, _Refinement, candidate_config,
+                                           candidates, check_comparison, compare)
 
 
 def test_candidates_are_the_config_point_then_seeded_samples_inside_the_log_ranges(config):
@@ -207,6 +207,35 @@ def test_a_tiny_comparison_measures_every_candidate_and_the_margins_of_the_robus
     pd.testing.assert_frame_equal(table, again[again["source"] != "refined"]
                                   .reset_index(drop=True))
     assert not math.isnan(table.loc[0, "ate_mm"])
+
+
+class _RecordingSearch:
+    """A search that answers from ``robust`` and ``failing`` (sets of kp values: the
+    points that pass the robustness set, and whose delay margin run fails) and records
+    each batch it is given."""
+
+    def __init__(self, robust, failing):
+        self.robust, self.failing, self.batches = robust, failing, []
+
+    def map(self, fn, jobs):
+        jobs = list(jobs)
+        self.batches.append((fn.__name__, [job[0]["controllers"]["PID"]["kp"] for job in jobs]))
+        if fn.__name__ == "nominal_and_robust":
+            return [{"robust": job[0]["controllers"]["PID"]["kp"] in self.robust}
+                    for job in jobs]
+        return ["too late" if job[0]["controllers"]["PID"]["kp"] in self.failing
+                and job[2] == "plant.actuator_delay" else "" for job in jobs]
+
+
+def test_a_move_runs_its_margins_only_if_it_passes_the_robustness_set(config):
+    """Phase 4's check of a move: the robustness set first, then the level's delay and
+    gain margin runs of the points that passed it, and a point holds if it passed all."""
+    search = _RecordingSearch(robust={1.0, 3.0}, failing={3.0})
+    refinement = _Refinement(config, search, "PID", 0.001, 2.0, lambda *a: None, (0, 1))
+    points = [{"kp": kp, "ki": 1e5, "kd": 3e3} for kp in (1.0, 2.0, 3.0)]
+    assert refinement.holds(points) == [True, False, False]
+    assert search.batches == [("nominal_and_robust", [1.0, 2.0, 3.0]),
+                              ("survives", [1.0, 1.0, 3.0, 3.0])]
 
 
 def test_the_outputs_render_from_the_table_alone(tmp_path):

@@ -385,16 +385,18 @@ class _Refinement:
                 for r in self.search.map(nominal_and_robust, jobs)]
 
     def holds(self, points: list[dict]) -> list[bool]:
-        """Whether each point passes the robustness set and survives both margins."""
+        """Whether each point passes the robustness set and survives both margins; the
+        margin runs, the costly ones (60 s each under every condition), only for the
+        points that pass the set."""
         cfgs = [self._config(p) for p in points]
-        lasting = self.search.map(survives, [
-            (c, self.controller, MARGINS[m], v) for c in cfgs
-            for m, v in (("delay", self.delay), ("gain", self.gain))])
         skipped = tuple(self.config["comparison"]["skip_members"])
-        robust = self.search.map(nominal_and_robust, [(c, self.controller, skipped)
-                                                      for c in cfgs])
-        return [not lasting[2 * k] and not lasting[2 * k + 1] and r["robust"]
-                for k, r in enumerate(robust)]
+        robust = [k for k, r in enumerate(self.search.map(
+            nominal_and_robust, [(c, self.controller, skipped) for c in cfgs])) if r["robust"]]
+        failures = self.search.map(survives, [
+            (cfgs[k], self.controller, MARGINS[m], v) for k in robust
+            for m, v in (("delay", self.delay), ("gain", self.gain))])
+        held = {k for i, k in enumerate(robust) if not failures[2 * i] and not failures[2 * i + 1]}
+        return [k in held for k in range(len(points))]
 
     def report(self, text: str) -> None:
         """The progress line of a step of this search."""
