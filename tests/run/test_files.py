@@ -8,7 +8,10 @@ same bytes."""
 
 import gzip
 import json
+import subprocess
+import sys
 import time
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -16,6 +19,8 @@ import pytest
 
 from dascs_repro.run.files import failed_run, write_run
 from dascs_repro.run.series import CSV_FLOAT_FORMAT, TIME_SERIES_COLUMNS
+
+ROOT = Path(__file__).resolve().parents[2]
 
 
 def _frame(rng, n=200):
@@ -85,3 +90,23 @@ def test_unserializable_metadata_is_named(run, tmp_path):
     series, _ = run
     with pytest.raises(TypeError, match="not JSON serializable: object"):
         write_run(series, {"x": object()}, tmp_path / "run.csv.gz", tmp_path / "run.json")
+
+
+@pytest.mark.exudyn
+def test_a_run_that_does_not_fail_never_loads_the_filters(tmp_path):
+    """A simulation job writes its run without importing scipy.signal (0.9 s of each
+    job's start): the high-pass of :mod:`dascs_repro.run.effort` is loaded only by the
+    diagnosis of a failed run and by the jobs that measure the effort."""
+    code = ("import sys\n"
+            "from dascs_repro.config.loading import load_config\n"
+            "from dascs_repro.config.resolve import run_config\n"
+            "from dascs_repro.run.files import simulate_to_files\n"
+            f"rc = run_config(load_config({str(ROOT / 'config' / 'config.yaml')!r}), "
+            "'paper', 'SMRAC')\n"
+            "rc['duration'] = 0.05\n"
+            f"simulate_to_files(rc, {str(tmp_path / 'run.csv.gz')!r}, "
+            f"{str(tmp_path / 'run.json')!r})\n"
+            "assert 'scipy.signal' not in sys.modules, 'scipy.signal was loaded'\n")
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert result.returncode == 0, result.stderr
+    assert (tmp_path / "run.json").exists()

@@ -14,7 +14,6 @@ Arrays have the samples on the first axis and the six legs on the last.
 from __future__ import annotations
 
 import numpy as np
-from scipy.signal import butter, sosfiltfilt
 
 __all__ = ["FILTER_ORDER", "high_frequency", "windows", "window_rms", "window_means",
            "dominant_frequency"]
@@ -27,6 +26,10 @@ FILTER_ORDER = 4
 def high_frequency(values: np.ndarray, sample_period: float, cutoff_hz: float) -> np.ndarray:
     """The part of ``values`` (shape (n, ...)) above ``cutoff_hz``, zero phase; zeros for a
     series too short to filter."""
+    # Imported here, not at the top: scipy.signal takes 0.9 s to load, which a simulation
+    # job that never filters (any run that does not fail) should not pay.
+    from scipy.signal import butter, sosfiltfilt
+
     values = np.asarray(values, dtype=float)
     nyquist = 0.5 / sample_period
     if not 0.0 < cutoff_hz < nyquist:
