@@ -39,6 +39,9 @@ CODE_SPAN = re.compile(r"`((?:[^`\n]|\n(?!\s*\n))+)`")
 TRACKED_PATH = re.compile(r"(?<![\w/.-])((?:%s)/[\w./{},*<>…-]*)"
                           % "|".join(re.escape(t) for t in TRACKED))
 LINKED = re.compile(r"\]\(([^)\s]+)\)")
+#: A command's output argument: the file it writes need not exist before it runs, nor
+#: where a later command of the same block reads it.
+OUTPUT_ARGUMENT = re.compile(r"--out[ =](\S+)")
 #: Placeholders of a cited pattern: ``{scenario}``, ``{csv,md,tex}``, ``<name>``, ``…``.
 PLACEHOLDER = re.compile(r"\{[^}]*\}|<[^>]*>|…")
 #: The tool that measures `make test` and `make test-acceptance`, records them in
@@ -51,7 +54,8 @@ def cited_paths(text: str, folder: Path) -> list[str]:
     """Paths the Markdown ``text`` of a doc in ``folder`` cites, relative to the
     repository root."""
     code = [*FENCE.findall(text), *CODE_SPAN.findall(FENCE.sub("", text))]
-    paths = [p.rstrip(".,") for block in code for p in TRACKED_PATH.findall(block)]
+    paths = [p.rstrip(".,") for block in code for p in TRACKED_PATH.findall(block)
+             if p not in OUTPUT_ARGUMENT.findall(block)]
     for target in LINKED.findall(text):
         target = target.split("#")[0]
         if target and "://" not in target and not target.startswith("mailto:"):
@@ -75,11 +79,14 @@ def test_every_path_a_doc_cites_exists(doc):
 
 
 def test_a_stale_path_is_found():
-    """The check above can fail: a test file that moved and a link to a missing doc; a
-    generated file is not checked."""
-    text = "see `tests/test_config.py` and [this](missing.md), not `results/x.csv`\n"
+    """The check above can fail: a test file that moved and a link to a missing doc, a
+    missing input of a command; a generated file and a command's output are not checked."""
+    text = ("see `tests/test_config.py` and [this](missing.md), not `results/x.csv`;\n"
+            "```\ndascs-repro calibrate --record docs/gone.json --out docs/new.json\n"
+            "dascs-repro calibration-spread --records docs/new.json --out results/s.json\n"
+            "```\n")
     assert [p for p in cited_paths(text, ROOT / "docs") if not exists(p)] == [
-        "tests/test_config.py", "docs/missing.md"]
+        "docs/gone.json", "tests/test_config.py", "docs/missing.md"]
 
 
 def test_config_readme_names_every_section_of_the_config():
