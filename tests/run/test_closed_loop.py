@@ -35,8 +35,9 @@ from dascs_repro.errors import SimulationError
 from dascs_repro.model.geometry import geometry_from_config, leg_lengths
 from dascs_repro.model.plant import StewartPlant
 from dascs_repro.model.trajectories import desired_leg_motion, desired_pose
-from dascs_repro.run.closed_loop import (GAIN_RECORD_PERIOD, RECORDED_PACKAGES, Watch,
-                                         apply_payload_if_due, initial_plant, run_closed_loop)
+from dascs_repro.run.closed_loop import (GAIN_RECORD_PERIOD, RECORDED_PACKAGES, GainTrace,
+                                         Watch, apply_payload_if_due, initial_plant,
+                                         run_closed_loop)
 from dascs_repro.run.series import TIME_SERIES_COLUMNS
 
 pytestmark = pytest.mark.exudyn
@@ -124,6 +125,28 @@ def test_columns_and_metadata_are_their_definitions(config, solver_step, time_co
     every = int(round(GAIN_RECORD_PERIOD / rc["sample_period"]))
     assert record["t"] == series["t"].to_numpy()[::every].tolist()
     assert np.asarray(record["values"]).shape == (len(record["t"]), 6, 6)
+
+
+class _OneGain:
+    def gains(self):
+        return {"k0": 2.0}
+
+
+@pytest.mark.parametrize("sample_period, n, every", [
+    (0.001, 1, 1),     # one sample: no period to read from the samples
+    (0.001, 2, 100),   # two: the period from the first two
+    (0.2, 5, 1),       # samples sparser than the record's period: every one
+    (0.05, 6, 2),
+])
+def test_the_gain_record_takes_a_sample_every_period_even_of_a_short_or_sparse_run(
+        sample_period, n, every):
+    trace = GainTrace(_OneGain(), n)
+    for k in range(n):
+        trace.take(k)
+    t = np.arange(n) * sample_period
+    record = trace.record(t)
+    assert record["names"] == ["k0"] and record["t"] == t[::every].tolist()
+    assert np.asarray(record["values"]).tolist() == [[[2.0] * 6]] * len(record["t"])
 
 
 def _leg_errors(config, solver_step, restart_each_step):
