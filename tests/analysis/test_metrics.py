@@ -321,5 +321,5 @@ def test_tail_undefined_when_it_does_not_fit(t, payload, span):
     (dict(transient_window=math.inf), "transient_window"),
 ])
 def test_bad_trend_and_band_settings(t, settings, key):
-    with pytest.raises(ValueError, match=key):
+    with pytest.raises(ValueError, match=f"^{key} must be"):  # the message opens with the key
         compute(make_series(t), PAYLOAD, 0.1, 0.5, **settings)

@@ -77,14 +77,15 @@ def test_zero_hold_is_allowed_and_needs_the_last_sample_inside(t, last_inside, s
 def test_one_sample_is_a_series_and_none_is_not(t):
     one = _compute(make_series(t[:1], {"qe6": 2e-3}), None, 0.1, HOLD)
     assert _row(one, "qe6")["max_abs"] == pytest.approx(2.0)
-    with pytest.raises(m.SeriesError, match="time series has no samples"):
+    with pytest.raises(m.SeriesError, match="^time series has no samples$"):
         _compute(make_series(t[:0]), None, 0.1, HOLD)
 
 
 def test_a_repeated_sample_time_is_rejected(t):
     series = make_series(t)
     series.loc[3, "t"] = series.loc[2, "t"]
-    with pytest.raises(m.SeriesError, match="strictly increasing"):
+    with pytest.raises(m.SeriesError,
+                       match="^time series column t must be finite and strictly increasing$"):
         _compute(series, PAYLOAD, 0.1, HOLD)
 
 
