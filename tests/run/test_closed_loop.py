@@ -112,6 +112,7 @@ def test_columns_and_metadata_are_their_definitions(config, solver_step, time_co
                                qe / qd - np.roll(qe / qd, -1, axis=1), rtol=0, atol=1e-15)
     assert np.abs(states[0].q_dot).max() > 0.05  # m/s: on the circle from t = 0
 
+    assert meta["status"] == "ok"  # what the metrics and the log lines read (failed: run.files)
     assert meta["run_config"] == rc and meta["payload"] == rc["payload"]
     assert meta["sensor_noise"] == rc["sensor_noise"] and meta["legs"] == rc["plant"]["leg"]
     assert meta["versions"] == {"python": meta["versions"]["python"],
