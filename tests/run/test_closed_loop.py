@@ -128,9 +128,12 @@ def test_columns_and_metadata_are_their_definitions(config, solver_step, time_co
     assert np.asarray(record["values"]).shape == (len(record["t"]), 6, 6)
 
 
-class _OneGain:
+class _Gains:
+    """A controller whose ``gains()`` are a scalar (one value for the six legs) and a
+    value per leg: the ragged case of ``_per_leg_rows``."""
+
     def gains(self):
-        return {"k0": 2.0}
+        return {"k0": 2.0, "k1": np.arange(6.0)}
 
 
 @pytest.mark.parametrize("sample_period, n, every", [
@@ -141,13 +144,14 @@ class _OneGain:
 ])
 def test_the_gain_record_takes_a_sample_every_period_even_of_a_short_or_sparse_run(
         sample_period, n, every):
-    trace = GainTrace(_OneGain(), n)
+    trace = GainTrace(_Gains(), n)
     for k in range(n):
         trace.take(k)
     t = np.arange(n) * sample_period
     record = trace.record(t)
-    assert record["names"] == ["k0"] and record["t"] == t[::every].tolist()
-    assert np.asarray(record["values"]).tolist() == [[[2.0] * 6]] * len(record["t"])
+    assert record["names"] == ["k0", "k1"] and record["t"] == t[::every].tolist()
+    assert np.asarray(record["values"]).tolist() == [[[2.0] * 6, list(np.arange(6.0))]] * len(
+        record["t"])
 
 
 def _leg_errors(config, solver_step, restart_each_step):
