@@ -17,8 +17,24 @@ RUN_TIMEOUT_S=600
 #: The venv it runs in, with the slurm extra added: the project's own by default;
 #: DASCS_CLUSTER_VENV names another (CI runs this test beside the other tests, whose venv
 #: must not get the executor plugin while they run: it imports pandas at every parse).
+#: That one is layered on the project's (see layer_venv).
 VENV_DIR=${DASCS_CLUSTER_VENV:-.venv}
 PYTHON=$VENV_DIR/bin/python
+
+# layer_venv DIR: a venv in DIR that sees .venv's packages (a .pth file runs
+# site.addsitedir on .venv's site-packages, so .venv's own .pth files count too) and holds
+# only what pip adds to it: the slurm extra's few packages, about 5 s of CPU where a full
+# install of the lock takes about a minute, while the tests beside it need both cores.
+# .venv stays as it was. Nothing to do if DIR has a Python already.
+layer_venv() {
+    local dir=$1 site base
+    [[ -x $dir/bin/python ]] && return 0
+    .venv/bin/python -m venv --without-pip "$dir"
+    site=$("$dir/bin/python" -c 'import sysconfig; print(sysconfig.get_path("purelib"))')
+    base=$(.venv/bin/python -c 'import sysconfig; print(sysconfig.get_path("purelib"))')
+    echo "import site; site.addsitedir('$base')" >"$site/dascs-base-venv.pth"
+    touch "$dir/.installed"  # the Makefile's stamp of a full venv: .venv's packages are in it
+}
 
 if [[ $(id -u) != 0 ]]; then
     # A CI runner that is not root but may sudo without a password (GitHub's): go again
@@ -61,6 +77,7 @@ trap on_exit EXIT
 trap on_signal INT TERM
 
 start=$SECONDS
+[[ $VENV_DIR == .venv ]] || layer_venv "$VENV_DIR"
 make --no-print-directory VENV="$VENV_DIR" "$VENV_DIR/.installed-slurm"
 slurm_install
 slurm_configure "$SCRATCH/slurm" "$PARTITION"
