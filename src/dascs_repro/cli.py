@@ -115,6 +115,12 @@ def _calibration_maxima(args) -> None:
     from dascs_repro.atomic import atomic_output
     from dascs_repro.search.calibration_space import CONTROLLERS
 
+    if args.records:
+        report = _record_maxima(args.records)
+        Path(args.out).parent.mkdir(parents=True, exist_ok=True)
+        with atomic_output(args.out) as tmp:
+            tmp.write_text(json.dumps(report, indent=2) + "\n")
+        return
     config = load_config(args.config)
     unknown = [s for s in args.scenarios if s not in config["scenarios"]]
     if unknown:
@@ -136,6 +142,37 @@ def _calibration_maxima(args) -> None:
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     with atomic_output(args.out) as tmp:
         tmp.write_text(json.dumps(report, indent=2) + "\n")
+
+
+def _record_maxima(paths: list[str]) -> dict:
+    """``calibration-maxima --records``: per record, where its best point's leg maxima
+    fall and its evaluations whose q_e maxima come at the payload (issue 38 item 5),
+    printed and returned."""
+    from dascs_repro.audit.calibration_record import best_point_maxima, payload_maxima_fit
+
+    report = {}
+    for path in paths:
+        record = json.loads(Path(path).read_text())
+        found = payload_maxima_fit(record)
+        report[path] = {"best_point": best_point_maxima(record), **found}
+        phases = report[path]["best_point"]
+        where = ("not recorded" if phases is None else "; ".join(
+            f"{controller} q_e " + ", ".join(f"{n} {phase}" for phase, n in
+                                            sorted(kinds.get("qe", {}).items()))
+            for controller, kinds in phases.items()))
+        print(f"{path}: best point R = {record['best_residual']:.4f}, its leg maxima: "
+              f"{where}")
+        print(f"  {found['evaluations']} of {found['with_phases']} evaluations with phases "
+              "have every q_e maximum at the payload"
+              + (f"; the best, R = {found['best']['residual']:.4f}"
+                 f" ({found['best']['within_goal']} of 60 within the goal)"
+                 if found["best"] else ""))
+        closest = found["closest"]
+        if closest:
+            print(f"  the closest: {closest['at_payload']} of {closest['maxima']} at the "
+                  f"payload, R = {closest['residual']:.4f} ({closest['within_goal']} of 60 "
+                  f"within the goal; {closest['stage']})")
+    return report
 
 
 def _calibration_profile(args) -> None:
@@ -591,6 +628,10 @@ def _parser() -> argparse.ArgumentParser:
                    default=["paper", "paper_calibrated", "paper_drives_calibrated"])
     p.add_argument("--metrics-dir", default="results/metrics", help="the pipeline's "
                    "metrics, read where present (else the runs are simulated here)")
+    p.add_argument("--records", nargs="+", default=[], metavar="RECORD",
+                   help="instead of the scenarios' runs: calibration records, read only; "
+                   "where each best point's maxima fall and the best evaluation whose "
+                   "q_e maxima all come at the payload, with the closest one")
     p.add_argument("--out", default="results/calibration/maxima_timing.json")
     p.set_defaults(func=_calibration_maxima)
 

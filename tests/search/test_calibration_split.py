@@ -2,6 +2,7 @@
 objective: the search runs in this process, each point's Table 2 a smooth function of
 its parameters, so that what the fit sees can be changed cell by cell."""
 import contextlib
+import json
 import math
 
 import numpy as np
@@ -242,10 +243,39 @@ def test_each_evaluation_records_where_its_maxima_fall(monkeypatch, config, pape
     assert found["best"]["point"] == best["point"]
     assert found["best"]["residual"] == pytest.approx(
         _rms_log(pd.DataFrame(best["ratios"]).to_numpy()), rel=1e-12)
+    assert found["closest"] == {**found["best"], "at_payload": 12, "maxima": 12}
+    # one leg of DASCS's each at the start instead: none has all at the payload, and the
+    # closest is the best of those with 11 of 12
+    for entry in payload:
+        entry["maxima"]["DASCS"]["qe"] = {"payload": 5, "start": 1}
+    found = payload_maxima_fit(record)
+    assert (found["evaluations"], found["best"]) == (0, None)
+    assert (found["closest"]["point"], found["closest"]["at_payload"]) == (best["point"], 11)
     # a record without phases (older checkpoints, or the committed records) finds none
     for entry in record["history"]:
         entry.pop("maxima")
-    assert payload_maxima_fit(record) == {"evaluations": 0, "with_phases": 0, "best": None}
+    assert payload_maxima_fit(record) == {"evaluations": 0, "with_phases": 0, "best": None,
+                                          "closest": None}
+
+
+def test_the_command_line_reads_where_a_records_maxima_fall(monkeypatch, config, paper_table,
+                                                             tmp_path, capsys):
+    """`calibration-maxima --records`: per record, its best point's phases and the
+    evaluations at the payload, read from the record alone (no run)."""
+    from dascs_repro.cli import main
+
+    record = _calibrate(monkeypatch, config, paper_table, _fake_run(paper_table))
+    path, out = tmp_path / "record.json", tmp_path / "maxima.json"
+    path.write_text(json.dumps(record))
+    monkeypatch.setattr(calibration, "calibrate", lambda *a, **kw: 1 / 0)
+    assert main(["calibration-maxima", "--records", str(path), "--out", str(out)]) in (0, None)
+    report = json.loads(out.read_text())[str(path)]
+    best = next(e for e in record["history"] if e["point"] == record["best"])
+    assert report["best_point"] == best["maxima"]
+    assert report["evaluations"] > 0 and report["closest"]["at_payload"] == 12
+    printed = capsys.readouterr().out
+    assert f"best point R = {record['best_residual']:.4f}" in printed
+    assert f"{report['evaluations']} of {len(record['history'])} evaluations" in printed
 
 
 def _split_ratios(stage1, stage2, held):

@@ -18,7 +18,8 @@ from dascs_repro.analysis.metrics import LEGS
 from dascs_repro.audit.records import format_number
 from dascs_repro.outputs.table2 import within_goal
 
-__all__ = ["scan_steps", "choice_outcomes", "failed_meaning", "payload_maxima_fit"]
+__all__ = ["scan_steps", "choice_outcomes", "failed_meaning", "payload_maxima_fit",
+           "best_point_maxima"]
 
 
 def scan_steps(record: dict) -> dict[str, list[tuple[float, float | None]]]:
@@ -64,18 +65,49 @@ def payload_maxima_fit(record: dict, kinds=("qe",)) -> dict:
     (``"qe"``, ``"eps"``), of every controller, falls at the payload (history
     ``maxima``: :func:`dascs_repro.analysis.maxima_timing.phase_tally`), as the paper's
     text describes them (issue 38): ``{"evaluations": how many, "with_phases": how many
-    evaluations record their phases, "best": the one of lowest R or None}``, ``best``
-    being ``{stage, point, residual, within_goal}`` with R over all 60 values from its
-    ratios (to their 6 decimals), whatever the stage fitted."""
+    evaluations record their phases, "best": the one of lowest R or None, "closest": the
+    evaluation with the most of those maxima at the payload, the lowest R among equals,
+    or None}``. ``best`` is ``{stage, point, residual, within_goal}`` with R over all 60
+    values from its ratios (to their 6 decimals), whatever the stage fitted; ``closest``
+    adds ``at_payload`` and ``maxima`` (how many of the ``kinds`` maxima there are)."""
     timed = [e for e in record["history"] if e.get("maxima") and e["ratios"] is not None]
-    at_payload = [e for e in timed if all(
-        phases.get(kind, {}) == {"payload": len(LEGS)} for phases in e["maxima"].values()
-        for kind in kinds)]
-    best = None
-    for entry in at_payload:
-        ratios = pd.DataFrame(entry["ratios"])
-        residual = float(np.sqrt(np.mean(np.log(ratios.to_numpy(float)) ** 2)))
-        if best is None or residual < best["residual"]:
-            best = {"stage": entry["stage"], "point": entry["point"], "residual": residual,
-                    "within_goal": int(within_goal(ratios).to_numpy().sum())}
-    return {"evaluations": len(at_payload), "with_phases": len(timed), "best": best}
+    scored = [(e, _at_payload(e, kinds), _residual(e)) for e in timed]
+    everyone = [item for item in scored if item[1] == _maxima_count(item[0], kinds)]
+    best = min(everyone, key=lambda item: item[2], default=None)
+    closest = min(scored, key=lambda item: (-item[1], item[2]), default=None)
+    return {"evaluations": len(everyone), "with_phases": len(timed),
+            "best": best and _summary(best[0], best[2]),
+            "closest": closest and {**_summary(closest[0], closest[2]),
+                                    "at_payload": closest[1],
+                                    "maxima": _maxima_count(closest[0], kinds)}}
+
+
+def best_point_maxima(record: dict) -> dict | None:
+    """Where the leg maxima of the record's best point fall (its evaluation's history
+    ``maxima``), or None if that evaluation did not record them."""
+    entry = next((e for e in record["history"] if e["point"] == record["best"]), None)
+    return entry and entry.get("maxima")
+
+
+def _at_payload(entry: dict, kinds) -> int:
+    """How many leg maxima of the row kinds ``kinds`` of ``entry`` fall at the payload,
+    over its controllers."""
+    return sum(phases.get(kind, {}).get("payload", 0) for phases in entry["maxima"].values()
+               for kind in kinds)
+
+
+def _maxima_count(entry: dict, kinds) -> int:
+    """How many leg maxima of the row kinds ``kinds`` ``entry`` has: six per kind and
+    controller."""
+    return len(LEGS) * len(kinds) * len(entry["maxima"])
+
+
+def _residual(entry: dict) -> float:
+    """R over all 60 values of an evaluation, from its ratios."""
+    ratios = pd.DataFrame(entry["ratios"]).to_numpy(float)
+    return float(np.sqrt(np.mean(np.log(ratios) ** 2)))
+
+
+def _summary(entry: dict, residual: float) -> dict:
+    return {"stage": entry["stage"], "point": entry["point"], "residual": residual,
+            "within_goal": int(within_goal(pd.DataFrame(entry["ratios"])).to_numpy().sum())}
