@@ -115,8 +115,10 @@ def _calibration_maxima(args) -> None:
     from dascs_repro.atomic import atomic_output
     from dascs_repro.search.calibration_space import CONTROLLERS
 
+    if args.run_best and not args.records:
+        raise ConfigError("--run-best runs the best points of --records: give them")
     if args.records:
-        report = _record_maxima(args.records)
+        report = _record_maxima(args.records, load_config(args.config) if args.run_best else None)
         Path(args.out).parent.mkdir(parents=True, exist_ok=True)
         with atomic_output(args.out) as tmp:
             tmp.write_text(json.dumps(report, indent=2) + "\n")
@@ -144,11 +146,14 @@ def _calibration_maxima(args) -> None:
         tmp.write_text(json.dumps(report, indent=2) + "\n")
 
 
-def _record_maxima(paths: list[str]) -> dict:
+def _record_maxima(paths: list[str], config: dict | None) -> dict:
     """``calibration-maxima --records``: per record, where its best point's leg maxima
     fall and its evaluations whose q_e maxima come at the payload (issue 38 item 5),
-    printed and returned."""
+    printed and returned; with a ``config`` (``--run-best``), the best point run again
+    in it, each leg maximum's time and phase (``best_point_legs``)."""
+    from dascs_repro.analysis.maxima_timing import maxima_timing, phase_counts, scenario_metrics
     from dascs_repro.audit.calibration_record import best_point_maxima, payload_maxima_fit
+    from dascs_repro.search.calibration_space import CONTROLLERS, calibrated_scenario
 
     report = {}
     for path in paths:
@@ -172,6 +177,14 @@ def _record_maxima(paths: list[str]) -> dict:
             print(f"  the closest: {closest['at_payload']} of {closest['maxima']} at the "
                   f"payload, R = {closest['residual']:.4f} ({closest['within_goal']} of 60 "
                   f"within the goal; {closest['stage']})")
+        if config is not None:
+            name = "best_point"
+            scenarios = {**config["scenarios"], name: calibrated_scenario(config, record)}
+            timing = maxima_timing(scenario_metrics({**config, "scenarios": scenarios}, name,
+                                                    CONTROLLERS))
+            report[path]["best_point_legs"] = timing.to_dict("records")
+            print("  its best point run again (leg maxima per phase, their times in s):")
+            print(phase_counts(timing).to_string(index=False, float_format=lambda v: f"{v:.3f}"))
     return report
 
 
@@ -632,6 +645,9 @@ def _parser() -> argparse.ArgumentParser:
                    help="instead of the scenarios' runs: calibration records, read only; "
                    "where each best point's maxima fall and the best evaluation whose "
                    "q_e maxima all come at the payload, with the closest one")
+    p.add_argument("--run-best", action="store_true", help="with --records: run each "
+                   "record's best point again in --config, each leg maximum's time and "
+                   "phase (seconds to a minute per record)")
     p.add_argument("--out", default="results/calibration/maxima_timing.json")
     p.set_defaults(func=_calibration_maxima)
 

@@ -334,3 +334,38 @@ def test_a_fit_on_all_sixty_ranks_its_points_by_their_residual():
     name, rank = ranking({"history": []})
     assert name == "R over the 60 Table 2 values"
     assert rank({"residual": 0.25, "ratios": None}) == 0.25
+
+
+def test_the_command_line_runs_a_records_best_point_again(monkeypatch, config, paper_table,
+                                                          tmp_path, capsys):
+    """`calibration-maxima --records R --run-best` runs R's best point as its calibrated
+    scenario (the one the record becomes) and reports each leg's maximum; without
+    --records, --run-best is refused."""
+    from conftest import ROOT
+    from dascs_repro.analysis import maxima_timing
+    from dascs_repro.cli import main
+    from dascs_repro.search.calibration_space import calibrated_scenario
+
+    record = _calibrate(monkeypatch, config, paper_table, _fake_run(paper_table))
+    path, out = tmp_path / "record.json", tmp_path / "maxima.json"
+    path.write_text(json.dumps(record))
+    asked = []
+
+    def metrics(cfg, scenario, controllers, metrics_dir=None):
+        asked.append((cfg["scenarios"][scenario], list(controllers), metrics_dir))
+        rows = list(maxima_timing.LEG_ROWS)
+        return {c: pd.DataFrame({"quantity": rows, "max_abs": 1.0, "t_max": 0.1,
+                                 "t_max_phase": "start", "max_abs_before": 1.0,
+                                 "max_abs_after": 0.5}) for c in controllers}
+
+    monkeypatch.setattr(maxima_timing, "scenario_metrics", metrics)
+    args = ["calibration-maxima", "--config", str(ROOT / "config" / "config.yaml"),
+            "--records", str(path), "--run-best", "--out", str(out)]
+    assert main(args) in (0, None)
+    assert asked == [(calibrated_scenario(config, record), list(CONTROLLERS), None)]
+    legs = json.loads(out.read_text())[str(path)]["best_point_legs"]
+    assert len(legs) == len(CONTROLLERS) * 12
+    assert "its best point run again (leg maxima per phase" in capsys.readouterr().out
+    assert main(["calibration-maxima", "--run-best", "--out", str(out)]) == 2
+    assert "--run-best runs the best points of --records" in capsys.readouterr().err
+
