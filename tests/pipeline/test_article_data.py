@@ -132,7 +132,7 @@ def results(tmp_path):
     (folder / "audit.json").write_text(json.dumps(findings))
     (folder / "calibration.json").write_text(json.dumps({
         "objective": "RMS of log(ours / paper)", "best_residual": 0.93997369,
-        "within_goal": 23, "goal": {"max": 2.0, "mean": 1.5}, "history": [{}, {}, {}],
+        "within_goal": 23, "goal": {"max": 2.0, "mean": 1.5}, "history": [{}, {}, {}], "seed": 7,
         "ratios": {"DASCS_max": {"X": 2.8, "Y": 0.5}, "SMRAC_max": {"X": 1.0}},
         "best": {"alpha": 2.1476636, "initial_condition": "desired"}}))
     figure = tmp_path / "paper_figures" / "paper" / "fig08_sync_errors_both.png"
@@ -284,9 +284,10 @@ def test_without_a_comparison_run_there_is_no_comparison(results):
 
 def test_the_calibration_record(results):
     (record,) = gather(results)["calibrations"]
-    assert {k: record[k] for k in ("name", "residual", "within_goal", "values", "evaluations")} \
+    assert {k: record[k] for k in ("name", "residual", "within_goal", "values", "evaluations",
+                                   "seed")} \
         == {"name": "tables", "residual": "0.940", "within_goal": "23", "values": "3",
-            "evaluations": "3"}
+            "evaluations": "3", "seed": "7"}
     assert record["goal"] == {"max": "2.00", "mean": "1.50"}
     assert record["best"][0] == {"key": "alpha", "value": "2.148"}
 

@@ -22,7 +22,11 @@ if ARTICLE_SCENARIO in SCENARIOS:
                 if f.endswith(".png") and Path(f).stem in FIGURE_STEMS
             ],
             metadata="metadata.yaml",
-            calibrations=["docs/calibration_record.json", "docs/calibration_drives_record.json"],
+            calibrations=[
+                "docs/calibration_record.json",
+                "docs/calibration_drives_record.json",
+                "docs/calibration_seeds/drives_seed2.json",
+            ],
             still=f"results/animation/{STILL_STEM}.png",
         output:
             pdf="article/article.pdf",
@@ -36,7 +40,7 @@ if ARTICLE_SCENARIO in SCENARIOS:
         params:
             code=CODE["pipeline"],
             compared_with_paper=compares_with_paper(config["scenarios"][ARTICLE_SCENARIO]),
-            calibration_names=["tables", "drives"],
+            calibration_names=["tables", "drives", "drives_seed2"],
             # what the still's caption prints (workflow/rules/animation.smk)
             animation={
                 "magnification": ANIMATION_MAGNIFICATION,

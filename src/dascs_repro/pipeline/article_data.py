@@ -7,7 +7,8 @@ verdicts, from ``results/audit/paper_audit_claims.json``; the paper's inconsiste
 from ``results/audit/paper_audit.json``; the paper's figure captions and the sentences
 that describe them, each beside what our figure shows in the headline run, from the
 claims file's ``figure_descriptions`` (:mod:`dascs_repro.audit.figure_descriptions`); the calibration from its committed
-records (``docs/calibration_record.json``, ``docs/calibration_drives_record.json``); the
+records (``docs/calibration_record.json``, ``docs/calibration_drives_record.json``, the
+drive search from another seed, ``docs/calibration_seeds/drives_seed2.json``); the
 title, authors and the original's reference from ``metadata.yaml``. Numbers are written
 as the strings the article prints (:func:`number`), so a test can look them up in the
 PDF's text.
@@ -379,12 +380,13 @@ def _comparison(comparison: Mapping | None) -> dict | None:
 
 def _calibration(name: str, path: Path) -> dict:
     """A calibration record's result: R (RMS of log ours / paper), how many Table 2
-    values are within the goal, the goal, the evaluations made and the best point."""
+    values are within the goal, the goal, the evaluations made, the seed of its coarse
+    samples and the best point."""
     record = json.loads(path.read_text(encoding="utf-8"))
     values = sum(len(v) for v in record["ratios"].values())
     return {"name": name, "path": path.as_posix(), "objective": record["objective"],
             "residual": number(record["best_residual"]),
             "within_goal": str(record["within_goal"]), "values": str(values),
             "goal": {k: number(v) for k, v in record["goal"].items()},
-            "evaluations": str(len(record["history"])),
+            "evaluations": str(len(record["history"])), "seed": str(record["seed"]),
             "best": [{"key": k, "value": _plain(v)} for k, v in record["best"].items()]}

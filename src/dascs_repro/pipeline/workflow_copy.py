@@ -14,7 +14,8 @@ __all__ = ["WORKFLOW_FILES", "copy_workflow"]
 #: the audit (part 3) and the article read, the example controller the config registers,
 #: and the article's template and metadata (rule ``article``).
 WORKFLOW_FILES = ("Snakefile", "workflow", "config", "docs/calibration_record.json",
-                  "docs/calibration_drives_record.json", "examples", "article/article.typ",
+                  "docs/calibration_drives_record.json",
+                  "docs/calibration_seeds/drives_seed2.json", "examples", "article/article.typ",
                   "metadata.yaml")
 
 
