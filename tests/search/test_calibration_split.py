@@ -369,3 +369,16 @@ def test_the_command_line_runs_a_records_best_point_again(monkeypatch, config, p
     assert main(["calibration-maxima", "--run-best", "--out", str(out)]) == 2
     assert "--run-best runs the best points of --records" in capsys.readouterr().err
 
+
+
+def test_the_best_points_maxima_are_those_of_its_own_evaluation():
+    """`best_point_maxima` reads the evaluation at the record's best point, not another;
+    None where that evaluation recorded no phases."""
+    from dascs_repro.audit.calibration_record import best_point_maxima
+
+    history = [{"point": {"alpha": a}, "maxima": {"DASCS": {"qe": {phase: 6}}}}
+               for a, phase in ((1.0, "start"), (2.0, "payload"), (3.0, "steady motion"))]
+    record = {"best": {"alpha": 2.0}, "history": history}
+    assert best_point_maxima(record) == {"DASCS": {"qe": {"payload": 6}}}
+    del history[1]["maxima"]
+    assert best_point_maxima(record) is None
