@@ -49,22 +49,31 @@ class _Edges:
     """A search whose loop survives every value below its condition's edge (no run)."""
 
     def __init__(self, edges: dict):
-        self.edges, self.jobs = edges, []
+        self.edges, self.jobs, self.replayed = edges, [], 0
 
-    def map(self, fn, jobs):
+    def map(self, fn, jobs, on_result=None):
         jobs = list(jobs)
         self.jobs += jobs
-        return ["" if value < self.edges[condition] else f"unstable at {value}"
-                for _, _, _, value, condition in jobs]
+        results = ["" if value < self.edges[condition] else f"unstable at {value}"
+                   for _, _, _, value, condition in jobs]
+        for i, result in enumerate(results):
+            on_result(i, result)
+        return results
 
 
 def test_each_condition_is_bisected_and_the_least_is_the_margin(config):
     spec = config["margins"]
     assert list(spec["conditions"]) == ["no_payload", "payload_from_start", "landing"]
     edges = {"no_payload": 3.1e-3, "payload_from_start": 5.0e-3, "landing": 1.3e-3}
-    search = _Edges(edges)
+    search, lines = _Edges(edges), io.StringIO()
     found = bisect_margins({"A": (config, "PID")}, ("lag",), spec, search,
-                           Progress(io.StringIO()))["A"]["lag"]
+                           Progress(lines), "lag margins")["A"]["lag"]
+    # a line per run of each round (the first: one run per condition), then the round's
+    first = [value >= edges[condition] for *_, value, condition in search.jobs[:3]]
+    text = lines.getvalue()
+    for k in (1, 2, 3):
+        assert f"lag margins, round 1's runs: {k}/3, {sum(first[:k])} failed" in text
+    assert "lag margins: 0/3, round 1" in text
     assert found["condition"] == "landing" and set(found["conditions"]) == set(edges)
     for condition, edge in edges.items():
         low, high = found["conditions"][condition]["bracket"]

@@ -203,7 +203,8 @@ def bisect_margins(subjects: dict, margins, spec: dict, search: Search, progress
     ``margins`` block). A bisection with a ``predicted`` margin (``{(label, margin,
     condition): value}``) starts around it (:meth:`Bisection.around`), the others at
     ``spec[margin]["start"]``. All bisections advance together, one round one batch of
-    ``search``."""
+    ``search``; a progress line per finished run (a round of 60 s margin runs can take
+    hours) and one per round."""
     conditions, predicted = list(spec["conditions"]), predicted or {}
     searches = {(s, m, c): Bisection.around(predicted[(s, m, c)], spec["tolerance"])
                 if (s, m, c) in predicted else Bisection(spec[m]["start"], spec["tolerance"])
@@ -211,8 +212,16 @@ def bisect_margins(subjects: dict, margins, spec: dict, search: Search, progress
     rounds = 0
     while active := [k for k, b in searches.items() if not b.done]:
         values = [searches[k].next_value() for k in active]
+        runs, replayed_before, failed = f"{part}, round {rounds + 1}'s runs", search.replayed, []
+
+        def show(_, failure):
+            failed.append(bool(failure))
+            progress(runs, len(failed), len(active), f"{sum(failed)} failed",
+                     replayed=min(len(failed), search.replayed - replayed_before))
+
         verdicts = search.map(survives, [(*subjects[s], MARGINS[m], v, c)
-                                         for (s, m, c), v in zip(active, values)])
+                                         for (s, m, c), v in zip(active, values)],
+                              on_result=show)
         for key, value, failure in zip(active, values, verdicts):
             searches[key].record(value, failure)
         rounds += 1
