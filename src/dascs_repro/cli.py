@@ -111,19 +111,25 @@ def _calibration_margin(args) -> None:
 
 
 def _calibration_maxima(args) -> None:
-    from dascs_repro.analysis.maxima_timing import maxima_timing, phase_counts, scenario_metrics
     from dascs_repro.atomic import atomic_output
-    from dascs_repro.search.calibration_space import CONTROLLERS
 
     if args.run_best and not args.records:
         raise ConfigError("--run-best runs the best points of --records: give them")
     if args.records:
         report = _record_maxima(args.records, load_config(args.config) if args.run_best else None)
-        Path(args.out).parent.mkdir(parents=True, exist_ok=True)
-        with atomic_output(args.out) as tmp:
-            tmp.write_text(json.dumps(report, indent=2) + "\n")
-        return
-    config = load_config(args.config)
+    else:
+        report = _scenario_maxima(load_config(args.config), args)
+    Path(args.out).parent.mkdir(parents=True, exist_ok=True)
+    with atomic_output(args.out) as tmp:
+        tmp.write_text(json.dumps(report, indent=2) + "\n")
+
+
+def _scenario_maxima(config: dict, args) -> dict:
+    """``calibration-maxima`` on the scenarios' runs: each leg maximum's time and phase,
+    printed per scenario and returned."""
+    from dascs_repro.analysis.maxima_timing import maxima_timing, phase_counts, scenario_metrics
+    from dascs_repro.search.calibration_space import CONTROLLERS
+
     unknown = [s for s in args.scenarios if s not in config["scenarios"]]
     if unknown:
         raise ConfigError(f"--scenarios {' '.join(unknown)}: not in `scenarios` of "
@@ -141,9 +147,7 @@ def _calibration_maxima(args) -> None:
         print(f"{scenario} (payload at {payload and payload['time']} s; start: t < "
               f"{window:g} s, payload: within {window:g} s after it):")
         print(counts.to_string(index=False, float_format=lambda v: f"{v:.3f}"))
-    Path(args.out).parent.mkdir(parents=True, exist_ok=True)
-    with atomic_output(args.out) as tmp:
-        tmp.write_text(json.dumps(report, indent=2) + "\n")
+    return report
 
 
 def _record_maxima(paths: list[str], config: dict | None) -> dict:
