@@ -133,10 +133,12 @@ baselines-update: $(STAMP)
 	$(BIN)/dascs-repro baselines update --metrics results/metrics --config config/config.yaml --baselines tests/baselines
 
 # The tables of docs/performance.md: a run's cost (run_benchmark.py), the solver's cost and error
-# per setting (solver_settings.py), the searches' executors (search_scaling.py).
+# per setting (solver_settings.py), where the restarted solver's time goes (restart_cost.py),
+# the searches' executors (search_scaling.py).
 benchmark: $(STAMP)
 	$(BIN)/python benchmarks/run_benchmark.py
 	$(BIN)/python benchmarks/solver_settings.py
+	$(BIN)/python benchmarks/restart_cost.py
 	$(BIN)/python benchmarks/search_scaling.py
 
 clean:

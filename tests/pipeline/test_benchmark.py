@@ -7,6 +7,7 @@ config of eight distinct runs.
 import copy
 import importlib.util
 import json
+import sys
 
 import pytest
 
@@ -134,3 +135,25 @@ def test_every_solver_variant_names_settings_that_exist(config):
             for part in parents:
                 target = getattr(target, part)
             assert hasattr(target, leaf), f"{name}: {path}"
+
+
+_spec_restart = importlib.util.spec_from_file_location("restart_cost",
+                                                       ROOT / "benchmarks" / "restart_cost.py")
+restart_cost = importlib.util.module_from_spec(_spec_restart)
+_spec_restart.loader.exec_module(restart_cost)
+
+
+@pytest.mark.exudyn
+def test_the_restart_breakdown_finds_both_exudyn_calls_in_a_short_run(tmp_path, monkeypatch):
+    """benchmarks/restart_cost.py on a 20 ms run: one profiled time for each of its two
+    Exudyn calls (a renamed call would be timed as 0 s) and the consistent-acceleration
+    solve timed with and without the velocities, written to its JSON."""
+    out = tmp_path / "restart_cost.json"
+    monkeypatch.setattr(sys, "argv", ["restart_cost.py", "--duration", "0.02", "--out", str(out)])
+    restart_cost.main()
+    record = json.loads(out.read_text())
+    assert record["steps"] == 20
+    assert set(record["exudyn_calls_s"]) == set(restart_cost.EXUDYN_CALLS)
+    assert all(s > 0 for s in record["exudyn_calls_s"].values())
+    assert set(record["consistent_acceleration_solve_s"]) == {"with_velocities_s", "velocities_zero_s"}
+    assert set(record["cpu_s"]) == {"restarted", "configured"}
