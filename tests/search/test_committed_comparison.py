@@ -10,7 +10,7 @@ import pytest
 
 from conftest import ROOT
 from dascs_repro.analysis.fronts import equal_margin_pick, front
-from dascs_repro.analysis.comparison_claims import COMMITTED_RUN
+from dascs_repro.analysis.comparison_claims import COMMITTED_RUN, committed_comparison
 from dascs_repro.search.comparison import COLUMNS, FRONT_CHECK_FACTORS
 
 
@@ -83,3 +83,16 @@ def test_each_refinement_converged_on_a_point_with_its_level_s_margins(config, t
         assert end["robust"] and end["ate_mm"] == search["ate_mm"], level
         assert end["delay_margin_s"] >= search["delay_margin_s"], level
         assert end["gain_margin"] >= search["gain_margin"], level
+
+
+def test_the_claims_name_the_delay_the_committed_run_measured(config, record):
+    """The audit's Part 4 says what the table's delay margin is: a first-order lag in a
+    run before issue 36 (its record holds no lag margin beside the delay), a transport
+    delay in a run since (the lag measured beside it, search.comparison.MEASURED_MARGINS).
+    The text keys on comparison.effort, so a rerun of this config's protocol that
+    replaces the committed run must change it too: this test then fails until it does."""
+    measured_lag = any("lag" in margins for margins in record["margins"].values())
+    conditions = committed_comparison(config, ROOT / COMMITTED_RUN)["conditions"]
+    assert ("transport delay" in conditions) == measured_lag
+    assert ("first-order actuator lag" in conditions) == (not measured_lag)
+
