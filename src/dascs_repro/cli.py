@@ -392,6 +392,21 @@ def _compare(args) -> None:
           "report")
 
 
+def _comparison_diff(args) -> None:
+    import pandas as pd
+
+    from dascs_repro.analysis.comparison_diff import diff_page
+    from dascs_repro.atomic import atomic_output
+
+    spec = load_config(args.config)["comparison"]
+    tables = [pd.read_csv(path) for path in (args.before, args.after)]
+    page = diff_page(*tables, spec.get("verdicts", {}), spec["matched_delay_margins"],
+                     spec["matched_gain_margins"], (args.before, args.after))
+    with atomic_output(args.out) as tmp:
+        tmp.write_text(page)
+    print(page, end="")
+
+
 def _verdicts(args) -> None:
     from dascs_repro.analysis.verdict_tables import scenario_ratio_table, win_rate_table
     from dascs_repro.outputs.verdicts_report import verdicts_markdown, write_verdicts
@@ -741,6 +756,16 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--comparison", help="a YAML file whose `comparison` section replaces "
                    "the config's (config/comparison_equal_effort.yaml: issue 37's rerun)")
     p.set_defaults(func=_compare)
+
+    p = sub.add_parser("comparison-diff", help="what a rerun of the comparison changed: the "
+                       "verdicts of config `comparison` in both tables, each that changed "
+                       "and why, and every candidate's margins in both "
+                       "(dascs_repro.analysis.comparison_diff; issue 36)")
+    p.add_argument("--config", default="config/config.yaml")
+    p.add_argument("--before", default="docs/comparison_front.csv")
+    p.add_argument("--after", required=True, help="the rerun's comparison_front.csv")
+    p.add_argument("--out", default="results/comparison/rerun_diff.md")
+    p.set_defaults(func=_comparison_diff)
 
     p = sub.add_parser("verdicts", help="each family's pick of a comparison record run on "
                        "the scenarios and the Monte Carlo draws of config `monte_carlo`: win "
