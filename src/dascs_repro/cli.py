@@ -110,6 +110,30 @@ def _calibration_margin(args) -> None:
         print(f"{r['controller']:6s} {r['change']}: {outcome}")
 
 
+def _calibration_cells(args) -> None:
+    from dascs_repro.audit.calibration_record import cell_reach
+    from dascs_repro.outputs.table2 import read_paper_table2
+    from dascs_repro.search.calibration import write_calibration
+
+    try:
+        reach = cell_reach([json.loads(Path(p).read_text()) for p in args.records],
+                           read_paper_table2(args.paper))
+    except ValueError as err:
+        raise ConfigError(str(err)) from None
+    write_calibration({"records": list(args.records), **reach}, args.out)
+    print(f"{reach['evaluations']} evaluations ran; values none has within the goal: "
+          + ("; ".join(_never_reached(c) for c in reach["never"]) or "none"))
+
+
+def _never_reached(cell: dict) -> str:
+    """A value no evaluation reaches, its closest ratio and its share of the other legs'."""
+    share = cell.get("leg_share")
+    legs = "" if share is None else (
+        f", over the other legs' mean {share['paper']:.3g} in the paper, ours "
+        f"{share['ours_least']:.3g}-{share['ours_largest']:.3g}")
+    return f"{cell['column']} {cell['row']} (closest x{cell['closest']:.3g}{legs})"
+
+
 def _calibration_maxima(args) -> None:
     from dascs_repro.atomic import atomic_output
 
@@ -651,6 +675,15 @@ def _parser() -> argparse.ArgumentParser:
                    "and --drives (default: docs/calibration_record.json, or the drive "
                    "record with --drives)")
     p.set_defaults(func=_calibration_margin)
+
+    p = sub.add_parser("calibration-cells", help="which of Table 2's values the "
+                       "evaluations of calibration records reach: per value, how many have "
+                       "it within the goal, the closest ratio, the best R of those that do "
+                       "(issue 38; dascs_repro.audit.calibration_record.cell_reach)")
+    p.add_argument("--records", nargs="+", required=True, metavar="RECORD")
+    p.add_argument("--paper", default="config/paper/table2.csv")
+    p.add_argument("--out", default="results/calibration/cells.json")
+    p.set_defaults(func=_calibration_cells)
 
     p = sub.add_parser("calibration-maxima", help="when each leg's max |q_e| and |eps| "
                        "occurs, per controller: the start, the payload or elsewhere "

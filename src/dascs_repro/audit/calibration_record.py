@@ -3,13 +3,15 @@
 
 The record is data, handed to the audit as it is; these helpers only read it: the
 identifiability steps of each parameter (part 3 of the report, and evidence for the
-unstated parameters of part 1), the outcomes of each value of a discrete choice, and the
-best evaluation whose maxima come from the payload (issue 38).
+unstated parameters of part 1), the outcomes of each value of a discrete choice, the
+best evaluation whose maxima come from the payload, and which of Table 2's values the
+evaluations of several records reach (issue 38).
 """
 
 from __future__ import annotations
 
 import math
+import re
 
 import numpy as np
 import pandas as pd
@@ -19,7 +21,7 @@ from dascs_repro.audit.records import format_number
 from dascs_repro.outputs.table2 import within_goal
 
 __all__ = ["scan_steps", "choice_outcomes", "failed_meaning", "payload_maxima_fit",
-           "best_point_maxima"]
+           "best_point_maxima", "cell_reach"]
 
 
 def scan_steps(record: dict) -> dict[str, list[tuple[float, float | None]]]:
@@ -87,6 +89,69 @@ def best_point_maxima(record: dict) -> dict | None:
     ``maxima``), or None if that evaluation did not record them."""
     entry = next((e for e in record["history"] if e["point"] == record["best"]), None)
     return entry and entry.get("maxima")
+
+
+def cell_reach(records, paper: pd.DataFrame | None = None) -> dict:
+    """Which of Table 2's values the evaluations that ran in ``records`` reach (issue 38
+    item 7: which values no point of the model family reaches): ``{"evaluations": how
+    many ran, "cells": one per value, column by column ({"column", "row", "within_goal":
+    how many evaluations have it within the goal
+    (:func:`~dascs_repro.outputs.table2.within_goal`), "closest": the ratio ours / paper
+    nearest 1 in log, "best_residual": the least R over all 60 values of those that have
+    it within the goal, or None}), "never": the cells of ``cells`` that none has}``.
+
+    With ``paper`` (Table 2 as :func:`~dascs_repro.outputs.table2.read_paper_table2`
+    reads it), a leg's row (q_e1 ... ε_6) also gets ``leg_share``: its value over the
+    mean of the other five legs' of the same row kind and column, the paper's and ours
+    (from each evaluation's ratio times the paper's value: least, median, largest), so
+    that a value whose pattern over the legs no point reproduces says so."""
+    ran = [e for record in records for e in record["history"] if e["ratios"] is not None]
+    if not ran:
+        raise ValueError("no evaluation of the records ran: nothing to read")
+    first = pd.DataFrame(ran[0]["ratios"])
+    frames = [pd.DataFrame(e["ratios"]).reindex(index=first.index, columns=first.columns)
+              for e in ran]
+    ratios = np.stack([f.to_numpy(float) for f in frames])
+    inside = np.stack([within_goal(f).to_numpy() for f in frames])
+    residuals = np.array([_residual(e) for e in ran])
+    cells = []
+    for j, column in enumerate(first.columns):
+        for i, row in enumerate(first.index):
+            reached = inside[:, i, j]
+            nearest = ratios[np.argmin(np.abs(np.log(ratios[:, i, j]))), i, j]
+            cells.append({"column": column, "row": row, "within_goal": int(reached.sum()),
+                          "closest": float(nearest),
+                          "best_residual": float(residuals[reached].min()) if reached.any()
+                          else None})
+            if paper is not None and _LEG_ROW.match(row):
+                cells[-1]["leg_share"] = _leg_share(ratios, paper_values(paper, first),
+                                                    list(first.index), i, j)
+    return {"evaluations": len(ran), "cells": cells,
+            "never": [c for c in cells if not c["within_goal"]]}
+
+
+#: A leg's row of Table 2: its kind (q_e, ε) and its leg.
+_LEG_ROW = re.compile(r"(qe|eps)([1-6])$")
+
+
+def paper_values(paper: pd.DataFrame, like: pd.DataFrame) -> np.ndarray:
+    """The paper's Table 2 values as floats, in the rows and columns of ``like``."""
+    return paper.set_index("quantity").loc[like.index, like.columns].astype(float).to_numpy()
+
+
+def _leg_share(ratios: np.ndarray, paper: np.ndarray, rows: list[str], i: int,
+               j: int) -> dict:
+    """Row ``i`` (of ``rows``)'s value over the mean of the other legs' rows of its kind,
+    in column ``j``: the paper's, and ours over the evaluations (``ratios``: evaluation,
+    row, column)."""
+    ours = ratios * paper
+    kind = _LEG_ROW.match(rows[i]).group(1)
+    others = [k for k, row in enumerate(rows) if _LEG_ROW.match(row)
+              and _LEG_ROW.match(row).group(1) == kind and k != i]
+    share = ours[:, i, j] / ours[:, others, j].mean(axis=1)
+    return {"paper": float(paper[i, j] / paper[others, j].mean()),
+            "ours_least": float(share.min()), "ours_median": float(np.median(share)),
+            "ours_largest": float(share.max())}
 
 
 def _at_payload(entry: dict, kinds) -> int:
