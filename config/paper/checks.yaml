@@ -33,6 +33,18 @@ duplicates:
   min_significant_digits: 4
   columns: [SMRAC_max, DASCS_max, SMRAC_mean, DASCS_mean]
 
+# A leg's value far from its other five legs' in one Table 2 column and row kind: the six
+# legs are alike (Table 1), so on the circle their errors differ by the motion alone
+# (elsewhere in Table 2 a leg is 0.38-1.78 of the others' mean). Below 1/factor or above
+# factor times that mean is suspicious (a misprint or an unstated asymmetry), not an
+# inconsistency.
+leg_outliers:
+  factor: 4
+  columns: [SMRAC_max, DASCS_max, SMRAC_mean, DASCS_mean]
+  rows:
+    q_e: [qe1, qe2, qe3, qe4, qe5, qe6]
+    eps: [eps1, eps2, eps3, eps4, eps5, eps6]
+
 # Dimension of each printed unit, and of each quantity by the paper's own definitions.
 units:
   printed:

@@ -12,7 +12,8 @@ import pandas as pd
 import pytest
 
 from dascs_repro.audit.paper.consistency import (check_counts, check_derived, check_duplicates,
-                                                 check_lists, check_text_vs_table, round_like)
+                                                 check_leg_outliers, check_lists,
+                                                 check_text_vs_table, round_like)
 from dascs_repro.audit.paper_data import paper_from_mappings
 from dascs_repro.audit.records import Finding, PassedCheck
 
@@ -214,3 +215,32 @@ def test_repeat_with_four_significant_digits_is_noted_not_a_finding():
     assert "Suspicious, not an inconsistency" in noted and "no finding" in noted
     assert "no value with 4 or more significant digits repeats" in \
         passed(results)["DUP-table2-A_max"].detail
+
+
+# --- a leg far from the others ----------------------------------------------------------
+
+def test_a_leg_far_from_the_others_is_noted_with_its_tenfold_reading_not_a_finding():
+    """q1 of B_mean is 0.002 against 0.02 and 0.03: 0.08 of their mean, below 1/4; ten
+    times it, 0.02, would be 0.8 of it. A_mean's legs are within 4x: passed plainly."""
+    spec = {"leg_outliers": {"factor": 4, "columns": ["A_mean", "B_mean"],
+                             "rows": {"q": ROWS}}}
+    results = check_leg_outliers(tiny_paper([], spec, A_mean=["0.3", "0.2", "0.5"],
+                                            B_mean=["0.002", "0.02", "0.03"]))
+    assert not findings(results)
+    noted = passed(results)["OUTLIER-table2-B_mean"].detail
+    assert noted.startswith("row q1 ('q1 (mm)'), 0.002, is 0.08 of the mean of the other 2 "
+                            "legs' (0.025) (0.02 would be 0.8 of it)")
+    assert "Suspicious, not an inconsistency" in noted and "no finding" in noted
+    assert passed(results)["OUTLIER-table2-A_mean"].detail == (
+        "every leg within 4x of its other legs' mean (0.5 to 2 of it)")
+
+
+def test_a_leg_far_above_the_others_is_noted_too_and_the_factor_is_the_config_s():
+    """With factor 2: 0.7 against 0.3 and 0.3 is 2.33 of their mean (noted, and neither
+    0.07 nor 7 would be within 2x); 0.3 is 0.6 of 0.5 (not noted)."""
+    spec = {"leg_outliers": {"factor": 2, "columns": ["A_mean"], "rows": {"q": ROWS}}}
+    detail = passed(check_leg_outliers(tiny_paper([], spec, A_mean=["0.3", "0.3", "0.7"])))[
+        "OUTLIER-table2-A_mean"].detail
+    assert detail.startswith("row q3 ('q3 (mm)'), 0.7, is 2.33 of the mean of the other 2 "
+                             "legs' (0.3): the six legs")
+    assert "row q1" not in detail and "row q2" not in detail

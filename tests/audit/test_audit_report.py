@@ -103,6 +103,21 @@ def test_real_paper_findings_and_passed_checks(audit):
     assert {i: severity[i] for i in SEVERITY} == SEVERITY
 
 
+def test_the_one_leg_far_from_the_others_is_dascs_mean_eps1(audit):
+    """Of Table 2's 48 leg values, one is below a quarter of its other legs' mean:
+    DASCS's mean eps1 (0.0021 against 0.0117-0.0211), noted as a question, not a finding."""
+    outliers = {p["id"]: p["detail"] for p in audit["passed_checks"]
+                if p["check"] == "leg_outliers"}
+    assert set(outliers) == {f"OUTLIER-table2-{c}"
+                             for c in ("SMRAC_max", "DASCS_max", "SMRAC_mean", "DASCS_mean")}
+    named = {i for i, detail in outliers.items() if detail.startswith("row ")}
+    assert named == {"OUTLIER-table2-DASCS_mean"}
+    assert outliers["OUTLIER-table2-DASCS_mean"].startswith(
+        "row eps1 ('ε_1 (mm)'), 0.0021, is 0.134 of the mean of the other 5 legs' (0.01564) "
+        "(0.021 would be 1.34 of it)")
+    assert "; row" not in outliers["OUTLIER-table2-DASCS_mean"]
+
+
 def test_merged_findings_carry_every_place(audit):
     """One defect, one finding: the stray 0.988 and the 321 % it gave; 'global' in all
     four places; 'bounded from (9)' in the boundedness gap only."""

@@ -113,7 +113,8 @@ def run_audit(paper_dir: Path, runs: Mapping[str, Mapping[str, pd.DataFrame]] | 
         statements.calibration_evidence(paper, extra.get("calibration")))
     results = [
         *consistency.check_lists(paper), *consistency.check_counts(paper),
-        *consistency.check_duplicates(paper), *figures.check_figures(paper),
+        *consistency.check_duplicates(paper), *consistency.check_leg_outliers(paper),
+        *figures.check_figures(paper),
         *unit_readings.check_units(paper), *physics.check_physics(paper),
         *statements.check_statements(paper), *statements.check_restatements(paper),
         *statements.check_index_ranges(paper),

@@ -111,6 +111,10 @@ _CHECKS = _obj({}, {
     }, {"alternatives": _obj({"numerator": _TEXT, "denominator": _TEXT})})},
     "duplicates": _obj({"min_significant_digits": {"type": "integer", "minimum": 1},
                         "columns": _ROWS}),
+    "leg_outliers": _obj({"factor": {"type": "number", "exclusiveMinimum": 1},
+                          "columns": _ROWS,
+                          "rows": {"type": "object", "minProperties": 1,
+                                   "additionalProperties": _ROWS}}),
     "units": _obj({
         "printed": {"type": "object", "additionalProperties": _TEXT},
         "quantities": {"type": "object",

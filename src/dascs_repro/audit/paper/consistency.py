@@ -20,7 +20,7 @@ from dascs_repro.audit.paper_data import TABLE2_HEADERS, TABLE2_LOCATION, PaperD
 from dascs_repro.audit.records import Finding, PassedCheck
 
 __all__ = ["ROUNDING_MODES", "check_lists", "check_text_vs_table", "check_counts",
-           "check_derived", "check_duplicates", "round_like"]
+           "check_derived", "check_duplicates", "check_leg_outliers", "round_like"]
 
 #: Rounding rules a derived number may have been printed with (checks.yaml names).
 ROUNDING_MODES = {"half_up": decimal.ROUND_HALF_UP, "half_even": decimal.ROUND_HALF_EVEN,
@@ -268,6 +268,53 @@ def check_duplicates(paper: PaperData) -> list[PassedCheck]:
             f"DUP-table2-{column}", "duplicates", f"{TABLE2_LOCATION}, column '{header}'",
             "; ".join(texts) + "." if texts
             else f"no value with {min_digits} or more significant digits repeats"))
+    return results
+
+
+def check_leg_outliers(paper: PaperData) -> list[PassedCheck]:
+    """A leg's value far from its other five legs' in one Table 2 column and row kind.
+
+    The mechanism's six legs are alike (Table 1), so on the circle their errors differ by
+    the motion alone; a leg below 1/``factor`` or above ``factor`` times the mean of the
+    other five suggests a misprinted cell or an asymmetry the paper does not state. It is
+    suspicious, not an inconsistency (no other number of the paper disagrees with the
+    cell), so the check passes and its record names the leg as a question for the
+    authors, with the share a value ten times as large or small would have (a dropped or
+    added digit) where that share is within ``factor``.
+    """
+    spec = paper.checks.get("leg_outliers")
+    if spec is None:
+        return []
+    factor = float(spec["factor"])
+    results = []
+    for column in spec["columns"]:
+        cells = paper.table2[column]
+        shares, texts = [], []
+        for rows in spec["rows"].values():
+            values = [float(cells[row]) for row in rows]
+            for k, row in enumerate(rows):
+                others = (sum(values) - values[k]) / (len(values) - 1)
+                share = values[k] / others
+                shares.append(share)
+                if 1 / factor <= share <= factor:
+                    continue
+                label = paper.table2.at[row, "printed_label"]
+                tenfold = [f"{values[k] * m:g} would be {values[k] * m / others:.3g} of it"
+                           for m in (10, 0.1) if 1 / factor <= share * m <= factor]
+                texts.append(
+                    f"row {row} ({label!r}), {cells[row]}, is {share:.3g} of the mean of the "
+                    f"other {len(values) - 1} legs' ({others:.4g})"
+                    + (f" ({'; '.join(tenfold)})" if tenfold else "")
+                    + ": the six legs are alike (Table 1), so a leg this far from the others "
+                    "suggests a misprinted cell or an unstated asymmetry. Suspicious, not an "
+                    "inconsistency: no other number of the paper disagrees with it, so it is "
+                    "no finding; a question for the authors")
+        header = TABLE2_HEADERS.get(column, column)
+        results.append(PassedCheck(
+            f"OUTLIER-table2-{column}", "leg_outliers", f"{TABLE2_LOCATION}, column '{header}'",
+            "; ".join(texts) + "." if texts
+            else f"every leg within {factor:g}x of its other legs' mean "
+                 f"({min(shares):.3g} to {max(shares):.3g} of it)"))
     return results
 
 
