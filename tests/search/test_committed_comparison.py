@@ -96,3 +96,29 @@ def test_the_claims_name_the_delay_the_committed_run_measured(config, record):
     assert ("transport delay" in conditions) == measured_lag
     assert ("first-order actuator lag" in conditions) == (not measured_lag)
 
+
+
+def test_every_front_candidate_holds_at_its_credited_margins_under_every_condition(config,
+                                                                                    table,
+                                                                                    record):
+    """Issue 36's bar, read from the committed record's replay (search.comparison: every
+    front candidate rerun at its credited delay margin and at its credited gain margin,
+    under each of margins.conditions: without the payload, with it from the start, and
+    the landing): no run failed the whole-run judge (margins.judge: every 0.5 s window
+    under 5 mm, no growth, no drift), each with a finite largest error under the bound.
+    The committed run predates the replay; the rerun on the new margins brings it."""
+    if "replay" not in record:
+        pytest.skip("the committed comparison predates issue 36's replay: the rerun in "
+                    "docs/comparison_rerun/ brings it")
+    front = table[table["on_front"]]
+    assert set(record["replay"]) == {f"{c}/{i}" for c, i in zip(front["controller"],
+                                                                 front["candidate"])}
+    bound = config["margins"]["judge"]["max_error_mm"]
+    for label, replay in record["replay"].items():
+        assert set(replay) == {"delay", "gain"}, label
+        for margin, runs in replay.items():
+            assert set(runs) == set(config["margins"]["conditions"]), (label, margin)
+            for condition, run in runs.items():
+                where = (label, margin, condition, run["value"])
+                assert run["failure"] == "", (*where, run["failure"])
+                assert run["max_error_mm"] is not None and 0 < run["max_error_mm"] <= bound, where
