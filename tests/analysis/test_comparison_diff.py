@@ -4,12 +4,10 @@ candidates both hold."""
 
 from __future__ import annotations
 
-import subprocess
-import sys
-
 import pandas as pd
 
 from conftest import ROOT
+from dascs_repro import cli
 from dascs_repro.analysis.comparison_diff import diff_page, margin_changes, verdict_changes
 
 PAIRS = {"A against B": {"first": ["A"], "other": ["B"]}}
@@ -80,15 +78,15 @@ def test_the_page_counts_the_changes_and_lists_every_robust_candidate(tmp_path):
     assert "3 candidates robust in either run" in page
 
 
-def test_the_command_writes_the_page(tmp_path, config):
+def test_the_command_writes_the_page(tmp_path, config, capsys, monkeypatch):
     """`dascs-repro comparison-diff` with the config's pairs and levels, on the committed
     run against itself: no verdict changed."""
+    monkeypatch.chdir(ROOT)
     out = tmp_path / "diff.md"
-    done = subprocess.run([sys.executable, "-m", "dascs_repro", "comparison-diff", "--after",
-                           "docs/comparison_front.csv", "--out", str(out)],
-                          capture_output=True, text=True, check=True, cwd=ROOT)
+    cli.main(["comparison-diff", "--after", "docs/comparison_front.csv", "--out", str(out)])
     levels = (len(config["comparison"]["matched_delay_margins"])
               * len(config["comparison"]["matched_gain_margins"]))
     verdicts = levels * 4 * len(config["comparison"]["verdicts"])
     assert f"Of {verdicts} verdicts" in out.read_text()
-    assert f"0 changed their word and 0 only their ratio; {verdicts} are the same" in done.stdout
+    assert (f"0 changed their word and 0 only their ratio; {verdicts} are the same"
+            in capsys.readouterr().out)
