@@ -593,7 +593,8 @@ comparison:
     "DASCS against SMRAC": {first: [DASCS], other: [SMRAC]}
     "adaptation against the fixed-gain baselines": {first: [SMRAC, DASCS], other: [PID, PID_FF]}
   # Each states all of its family's gains, so that a change of the config's own point
-  # leaves them (and their checkpointed runs) as they are.
+  # leaves the gains they run with as they are (not their checkpoint keys: every job
+  # holds the whole `controllers` block; docs/comparison.md, "Carrying the checkpoint over").
   by_hand:                         # measured beside the samples, the same way
     - controller: PID
       note: "the PID tuned by hand in three tries when the issue was filed: kp, kd about 10x the config's"

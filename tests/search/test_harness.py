@@ -124,6 +124,20 @@ def test_an_interrupted_search_resumed_from_its_checkpoint_ends_as_an_uninterrup
     assert rest.ran == whole_executor.ran[7:]  # nothing done twice
 
 
+def test_jobs_of_one_key_in_a_batch_run_once_and_each_gets_the_result():
+    """Two candidates with the same config in one round (the comparison's PID 0 and 35)
+    make one run: the later job takes the first one's result, in job order, as a replay."""
+    executor, seen = _Serial(), []
+    search = Search(executor)
+    jobs = [(1.0, 1.0, 0.0), (2.0, 1.0, 0.0), (1.0, 1.0, 0.0), (1.0, 1.0, 0.0)]
+    results = search.map(_bowl, jobs, on_result=lambda i, r: seen.append((i, r)))
+    assert results == [_bowl(j) for j in jobs]
+    assert seen == list(enumerate(results))
+    assert executor.ran == jobs[:2]
+    assert (search.evaluated, search.replayed) == (2, 2)
+    assert len(search.checkpoint) == 2
+
+
 def test_the_same_record_whatever_the_number_of_workers():
     jobs = [(a, b, math.inf) for a in (1.0, 3.0, 30.0) for b in (0.01, 0.1)]
     with LocalPool(1) as one, LocalPool(2) as two:

@@ -147,19 +147,24 @@ class Search:
         self.replayed = 0
 
     def map(self, fn: Callable, jobs: Iterable, on_result: Callable | None = None) -> list:
-        """``[fn(job) for job in jobs]``, each from the checkpoint or the executor.
+        """``[fn(job) for job in jobs]``, each from the checkpoint or the executor; jobs of
+        the same key (two candidates with the same config, say) run once, the later ones
+        taking the first one's result as a replay.
 
         ``on_result(index, result)`` runs as each result is known, in job order.
         """
         jobs = list(jobs)
         keys = [Checkpoint.key(fn, job) for job in jobs]
-        results, todo = [None] * len(jobs), []
+        results, todo, first = [None] * len(jobs), [], {}
         for i, key in enumerate(keys):
             found, value = self.checkpoint.get(key)
             if found:
                 results[i] = value
                 self.replayed += 1
+            elif key in first:
+                self.replayed += 1
             else:
+                first[key] = i
                 todo.append(i)
         fresh = self.executor.map(fn, [jobs[i] for i in todo]) if todo else iter(())
         pending = iter(todo)
@@ -170,6 +175,8 @@ class Search:
                 self.checkpoint.put(keys[i], results[i])
                 self.evaluated += 1
                 next_fresh = next(pending, None)
+            elif first.get(keys[i], i) != i:
+                results[i] = results[first[keys[i]]]
             if on_result is not None:
                 on_result(i, results[i])
         return results
