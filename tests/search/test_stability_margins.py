@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from dascs_repro.search import stability_margins as sm
-from dascs_repro.search.harness import Progress
+from dascs_repro.search.harness import Progress, Search
 from dascs_repro.search.stability_margins import (BRACKET_FACTOR, MAX_BRACKET_STEPS, Bisection,
                                                   bisect_margins, stability_margins, survives)
 
@@ -105,6 +105,62 @@ def test_a_condition_where_even_the_smallest_value_fails_has_the_least_margin(co
     found = bisect_margins({"A": (config, "PID")}, ("lag",), config["margins"],
                            _Edges(edges), Progress(io.StringIO()))["A"]["lag"]
     assert found["margin"] is None and found["condition"] == "no_payload"
+
+
+class _Verdicts:
+    """An executor judging each margin run by its condition's edge (no run), every run
+    failing, the configured loop's (stability_margins.NOMINAL) too, under the conditions
+    ``configured_fails`` (a drifting integrator fails at any value); it counts the runs
+    it makes."""
+
+    def __init__(self, edges: dict, configured_fails=()):
+        self.edges, self.configured_fails, self.ran = edges, set(configured_fails), []
+
+    def map(self, fn, jobs):
+        for job in jobs:
+            self.ran.append(job)
+            _, _, key, value, condition = job
+            if condition in self.configured_fails:
+                yield "int_qe drifts"
+            elif (key, value) == sm.NOMINAL:
+                yield ""
+            else:
+                yield "" if value < self.edges[condition] else f"unstable at {value}"
+
+
+def test_a_loop_failing_as_configured_has_no_margin_without_a_walk_down(config):
+    """Under `landing` the loop fails as configured (its integral drifts): its first value
+    fails, the configured loop is run once for both margins (the same job: one run) and
+    fails, so both margins are None there after one value each; where the first value
+    fails but the configured loop holds (no_payload's low edge), the bisection goes on
+    down as before, the configured loop's verdict recorded beside its runs."""
+    spec = config["margins"]
+    edges = {"no_payload": 0.2e-3, "payload_from_start": 5.0e-3, "landing": 5.0e-3}
+    executor = _Verdicts(edges, configured_fails={"landing"})
+    found = bisect_margins({"A": (config, "PID")}, ("lag", "delay"), spec, Search(executor),
+                           Progress(io.StringIO()))["A"]
+    for margin in ("lag", "delay"):
+        landing = found[margin]["conditions"]["landing"]
+        assert landing["margin"] is None and len(landing["runs"]) == 1
+        assert landing["nominal"] == {"failure": "int_qe drifts"}
+        assert found[margin]["margin"] is None and found[margin]["condition"] == "landing"
+        low = found[margin]["conditions"]["no_payload"]
+        assert low["nominal"] == {"failure": ""} and low["margin"] < 0.2e-3 <= low["bracket"][1]
+        assert "nominal" not in found[margin]["conditions"]["payload_from_start"]
+    configured = [job for job in executor.ran if (job[2], job[3]) == sm.NOMINAL]
+    assert sorted(job[4] for job in configured) == ["landing", "no_payload"]
+
+
+def test_a_gain_margin_starting_as_configured_needs_no_second_run_to_stop(config):
+    """The gain margin's start, a factor 1, is the configured loop's run: failing there,
+    the bisection stops on the checkpointed verdict, one run in all."""
+    spec = {**config["margins"], "gain": {**config["margins"]["gain"], "start": 1.0}}
+    executor = _Verdicts({c: 2.0 for c in spec["conditions"]}, configured_fails={"landing"})
+    found = bisect_margins({"A": (config, "PID")}, ("gain",), spec, Search(executor),
+                           Progress(io.StringIO()))["A"]["gain"]["conditions"]["landing"]
+    assert found["margin"] is None and found["runs"] == [{"value": 1.0,
+                                                          "failure": "int_qe drifts"}]
+    assert sum(job[4] == "landing" for job in executor.ran) == 1
 
 
 def test_a_value_survives_only_if_it_survives_every_condition(config, monkeypatch):

@@ -27,7 +27,11 @@ by the tolerance, and each further bracket step squares the factor up to
 :data:`BRACKET_FACTOR`, over the same range as from ``start``. A prediction changes which
 values are run, not the rule: the margin is still the largest value seen to survive, with a
 failing one within the tolerance. A condition's margin is the largest
-value seen to survive; the record keeps the bracket and every run's verdict. Every
+value seen to survive; the record keeps the bracket and every run's verdict. Where the
+first value fails, the loop is first run as configured (:data:`NOMINAL`: the same run for
+every margin, so it is made once per controller and condition): a loop that fails it has
+no margin (None) and is not walked down the range, whose every run would fail as well (a
+drifting integrator fails the whole run at any delay). Every
 bisection of every (controller, margin, condition) advances in the same round, so that a
 round is one batch of the search harness (parallel, checkpointed, with a progress line).
 """
@@ -46,13 +50,16 @@ from dascs_repro.search.harness import Checkpoint, Progress, Search
 from dascs_repro.search.margin_starts import predicted_margins
 from dascs_repro.search.objective import judged_run, tracking_errors_mm
 
-__all__ = ["MARGINS", "BRACKET_FACTOR", "MAX_BRACKET_STEPS", "Bisection", "survives",
+__all__ = ["MARGINS", "NOMINAL", "BRACKET_FACTOR", "MAX_BRACKET_STEPS", "Bisection", "survives",
            "condition_failure", "replayed", "early_stop", "least_margin", "bisect_margins",
            "stability_margins", "margin_settings"]
 
 #: margin name -> the plant key it moves.
 MARGINS = {"delay": "plant.actuator_delay", "lag": "plant.actuator_time_constant",
            "gain": "plant.actuator_gain"}
+#: The loop as configured, as a margin run: the gain margin's key at a factor of 1 on the
+#: force (no delay, no lag added), one job for every margin.
+NOMINAL = ("plant.actuator_gain", 1.0)
 #: Factor between two values while the bracket is sought.
 BRACKET_FACTOR = 2.0
 #: Steps of the bracket search in either direction before the margin is reported as
@@ -76,6 +83,7 @@ class Bisection:
     failed: float | None = None       # smallest value seen to fail
     runs: list = field(default_factory=list)   # (value, failure or "")
     steps: int = 0
+    nominal: str | None = None        # the verdict of the loop as configured, once run
 
     @classmethod
     def around(cls, predicted: float, tolerance: float) -> "Bisection":
@@ -85,7 +93,15 @@ class Bisection:
                    predicted)
 
     @property
+    def wants_nominal(self) -> bool:
+        """Whether the next run is the loop as configured (:data:`NOMINAL`): the first
+        value failed, nothing survived yet, and it has not been run."""
+        return self.survived is None and self.failed is not None and self.nominal is None
+
+    @property
     def done(self) -> bool:
+        if self.nominal:  # the loop fails as configured: no margin
+            return True
         if self.survived is not None and self.failed is not None:
             # (within rounding: a bracket made by one step of the factor 1 + tolerance)
             return self.failed / self.survived <= (1.0 + self.tolerance) * (1.0 + 1e-12)
@@ -119,6 +135,8 @@ class Bisection:
         found = {"margin": self.survived, "bracket": [self.survived, self.failed],
                  "beyond_range": self.failed is None,
                  "runs": [{"value": v, "failure": f} for v, f in self.runs]}
+        if self.nominal is not None:
+            found["nominal"] = {"failure": self.nominal}
         return found if self.predicted is None else {**found, "predicted": self.predicted}
 
 
@@ -211,7 +229,8 @@ def bisect_margins(subjects: dict, margins, spec: dict, search: Search, progress
                 for s in subjects for m in margins for c in conditions}
     rounds = 0
     while active := [k for k, b in searches.items() if not b.done]:
-        values = [searches[k].next_value() for k in active]
+        runs_of = [NOMINAL if searches[k].wants_nominal else (MARGINS[k[1]], searches[k].next_value())
+                   for k in active]
         runs, replayed_before, failed = f"{part}, round {rounds + 1}'s runs", search.replayed, []
 
         def show(_, failure):
@@ -219,11 +238,14 @@ def bisect_margins(subjects: dict, margins, spec: dict, search: Search, progress
             progress(runs, len(failed), len(active), f"{sum(failed)} failed",
                      replayed=min(len(failed), search.replayed - replayed_before))
 
-        verdicts = search.map(survives, [(*subjects[s], MARGINS[m], v, c)
-                                         for (s, m, c), v in zip(active, values)],
+        verdicts = search.map(survives, [(*subjects[s], plant_key, v, c)
+                                         for (s, _, c), (plant_key, v) in zip(active, runs_of)],
                               on_result=show)
-        for key, value, failure in zip(active, values, verdicts):
-            searches[key].record(value, failure)
+        for key, run, failure in zip(active, runs_of, verdicts):
+            if searches[key].wants_nominal:
+                searches[key].nominal = failure
+            else:
+                searches[key].record(run[1], failure)
         rounds += 1
         done = sum(b.done for b in searches.values())
         open_ones = [(k, b) for k, b in searches.items() if not b.done][:4]
