@@ -250,8 +250,11 @@ def _calibration_spread(args) -> None:
     if not (args.records or args.null):
         raise ConfigError("give --records (fits from several seeds) or --null (the null "
                           "model's record), or both")
-    records = {p: json.loads(Path(p).read_text())
-               for p in [*args.records, args.null, args.plain, args.drives] if p}
+    beside_null = [args.null, args.plain, args.drives] if args.null else []
+    missing = [p for p in [*args.records, *beside_null] if not Path(p).is_file()]
+    if missing:
+        raise ConfigError(f"no such record: {', '.join(missing)}")
+    records = {p: json.loads(Path(p).read_text()) for p in [*args.records, *beside_null]}
     try:
         report = {"seeds": seed_spread([records[p] for p in args.records])} if args.records \
             else {}
@@ -652,9 +655,10 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--records", nargs="*", default=[], metavar="RECORD",
                    help="calibration records of one search from different seeds")
     p.add_argument("--null", default=None, help="the null model's record")
-    p.add_argument("--plain", default="docs/calibration_record.json",
-                   help="with --null: the fit without drives")
-    p.add_argument("--drives", default="docs/calibration_drives_record.json",
+    p.add_argument("--plain", default="docs/calibration_seeds/plain_seed2026.json",
+                   help="with --null: the fit without drives (of the null model's seed, "
+                        "budget and config)")
+    p.add_argument("--drives", default="docs/calibration_seeds/drives_seed2026.json",
                    help="with --null: the drive fit")
     p.add_argument("--out", default="results/calibration/spread.json")
     p.set_defaults(func=_calibration_spread)

@@ -44,15 +44,42 @@ def test_a_spread_of_other_fits_is_refused(records, match):
         seed_spread(records)
 
 
+def _null_triple(null_residual=None, **plain_changes):
+    """A fit without drives, a null model and a drive fit of one seed, budget and config
+    (the committed drive record's), the null model's R ``null_residual``."""
+    plain = _slim(DRIVES, result="paper_calibrated", best_residual=1.0, within_goal=20,
+                  **plain_changes)
+    null = _slim(DRIVES, result="paper_drives_null_calibrated", best_residual=null_residual)
+    return plain, null, _slim(DRIVES)
+
+
 def test_the_null_model_s_share_of_the_drive_fit_s_gain():
-    null = _slim(PLAIN, result="paper_drives_null_calibrated",
-                 best_residual=PLAIN["best_residual"] - 0.25 * (PLAIN["best_residual"]
-                                                                - DRIVES["best_residual"]))
-    share = null_share(PLAIN, null, DRIVES)
+    gain = 1.0 - DRIVES["best_residual"]
+    share = null_share(*_null_triple(null_residual=1.0 - 0.25 * gain))
     assert share["catalog_share"] == pytest.approx(0.25)
     assert share["fits"]["drives"]["within_goal"] == DRIVES["within_goal"]
+    plain, _, drives = _null_triple()
     with pytest.raises(ValueError, match="'paper_drives_null_calibrated' is expected"):
-        null_share(PLAIN, PLAIN, DRIVES)
+        null_share(plain, plain, drives)
+
+
+@pytest.mark.parametrize("changes, match", [
+    ({"seed": 7}, "different seeds"),
+    ({"budget": {"coarse": 128, "local": 320, "scan_per_direction": 4}}, "different budgets"),
+    ({"scenario_values": PLAIN["scenario_values"]}, "different controller configs")])
+def test_the_null_model_compares_only_with_fits_of_its_seed_budget_and_config(changes, match):
+    """The committed fit without drives ran before the retune of issue 23 (its integral
+    rates b and c a third of today's): beside today's null model and drive fit it is
+    refused, as a fit of another seed or budget is."""
+    with pytest.raises(ValueError, match=match):
+        null_share(*_null_triple(null_residual=0.9, **changes))
+
+
+def test_seeds_under_different_controller_configs_do_not_spread():
+    other = _slim(DRIVES, seed=7, scenario_values={**DRIVES["scenario_values"],
+                                                   "controllers.common.integral_rates.b": 8.1e6})
+    with pytest.raises(ValueError, match="different controller configs"):
+        seed_spread([_slim(DRIVES), other])
 
 
 def test_the_command_line_writes_the_spread(tmp_path, capsys):
@@ -68,3 +95,6 @@ def test_the_command_line_writes_the_spread(tmp_path, capsys):
     assert "beta: x1 across the seeds, 2 on a bound" in capsys.readouterr().out
     assert main(["calibration-spread", "--out", str(out)]) == 2
     assert "give --records" in capsys.readouterr().err
+    assert main(["calibration-spread", "--null", str(paths[0]), "--plain",
+                 str(tmp_path / "none.json"), "--out", str(out)]) == 2
+    assert "no such record: " in capsys.readouterr().err

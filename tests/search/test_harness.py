@@ -71,6 +71,8 @@ def test_checkpoint_keeps_values_exactly_and_skips_a_line_cut_by_a_crash(tmp_pat
         assert again.get(key) == (True, value)
     assert again.get("e") == (False, None)
     assert Checkpoint(None).get("a") == (False, None)
+    again.put("e", 2.5)  # the next session's first evaluation: a line of its own
+    assert Checkpoint(path).get("e") == (True, 2.5) and len(Checkpoint(path)) == 5
 
 
 def test_a_key_names_the_function_and_the_whole_job():

@@ -33,6 +33,7 @@ def seed_spread(records: list[dict]) -> dict:
         if r["budget"] != first["budget"]:
             raise ValueError(f"--records: fits of different budgets ({first['budget']} and "
                              f"{r['budget']}): the seeds compare at one budget")
+    _same_rates(records, "--records")
     seeds = [r["seed"] for r in records]
     if len(set(seeds)) < len(seeds):
         raise ValueError(f"--records: seeds {seeds} repeat: the same fit twice")
@@ -58,11 +59,23 @@ def null_share(plain: dict, null: dict, drives: dict) -> dict:
     :data:`~dascs_repro.search.calibration_space.RESULT`), the null model and the drive
     fit, and ``catalog_share``: (R_plain - R_null) / (R_plain - R_drives), the share of
     the drive fit's gain that the catalog drive gives with no drive value free (1: all
-    of it; 0 or less: none; None if the drive fit gains nothing)."""
+    of it; 0 or less: none; above 1: the catalog drive alone fits better than the free
+    one; None if the drive fit gains nothing). The three must be of one seed, one budget
+    and one controller config (:func:`_same_rates`): the null model's coarse samples are
+    then those of the fit without drives, point by point, and R differs by the drive
+    alone. One seed's share is one draw: the drive fits' R differs more between seeds than
+    the gain shared here (docs/calibration.md)."""
     for record, expected in ((plain, RESULT), (null, RESULT_NULL), (drives, RESULT_DRIVES)):
         if _result(record) != expected:
             raise ValueError(f"a record of {_result(record)!r} where one of {expected!r} "
                              "is expected")
+    named = {"--plain": plain, "--null": null, "--drives": drives}
+    for key in ("seed", "budget"):
+        values = {name: record[key] for name, record in named.items()}
+        if len({str(v) for v in values.values()}) > 1:
+            raise ValueError(f"--plain, --null and --drives of different {key}s ({values}): "
+                             "the null model compares with fits of its seed and budget")
+    _same_rates(list(named.values()), "--plain, --null and --drives")
     r = {name: rec["best_residual"] for name, rec in
          (("plain", plain), ("null", null), ("drives", drives))}
     gain = r["plain"] - r["drives"]
@@ -70,6 +83,24 @@ def null_share(plain: dict, null: dict, drives: dict) -> dict:
                             "seed": rec["seed"]}
                      for name, rec in (("plain", plain), ("null", null), ("drives", drives))},
             "catalog_share": None if gain <= 0 else (r["plain"] - r["null"]) / gain}
+
+
+#: The controller config a calibration builds on and does not search: the adaptive law's
+#: integral rates, from which its proportional rates follow (``proportional_time``).
+_FIXED_PREFIX = "controllers.common.integral_rates."
+
+
+def _same_rates(records: list[dict], names: str) -> None:
+    """ValueError unless ``records`` ran with the same integral rates (their best point's
+    ``scenario_values``): fits made under different configs (the committed fit without
+    drives predates the retune of issue 23, its rates b and c a third of today's) do not
+    compare."""
+    rates = [{k: v for k, v in r["scenario_values"].items() if k.startswith(_FIXED_PREFIX)}
+             for r in records]
+    if any(r != rates[0] for r in rates[1:]):
+        raise ValueError(f"{names}: fits under different controller configs "
+                         f"({_FIXED_PREFIX}*: {rates}); rerun the older one under this "
+                         "config")
 
 
 def _result(record: dict) -> str:

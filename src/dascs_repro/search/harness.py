@@ -57,21 +57,25 @@ class Checkpoint:
     """Finished evaluations of a search in a JSON-lines file, one ``{"key", "value"}``
     per line, ``key`` the sha256 of the evaluating function's name and its job.
 
-    A line cut short by a crash is ignored (that evaluation runs again). ``path=None``
-    keeps nothing. Values must be JSON (floats round-trip exactly; infinity is written
-    as ``Infinity``).
+    A line cut short by a crash is ignored (that evaluation runs again), and ended, so
+    that the next evaluation's line does not join it. ``path=None`` keeps nothing. Values
+    must be JSON (floats round-trip exactly; infinity is written as ``Infinity``).
     """
 
     def __init__(self, path: str | os.PathLike | None = None):
         self.path = None if path is None else Path(path)
         self._done: dict[str, object] = {}
         if self.path is not None and self.path.is_file():
-            for line in self.path.read_text().splitlines():
+            text = self.path.read_text()
+            for line in text.splitlines():
                 try:
                     entry = json.loads(line)
                 except json.JSONDecodeError:
                     continue
                 self._done[entry["key"]] = entry["value"]
+            if text and not text.endswith("\n"):  # a line cut short: end it
+                with open(self.path, "a") as fh:
+                    fh.write("\n")
 
     def __len__(self) -> int:
         return len(self._done)
