@@ -70,6 +70,16 @@ def test_a_leg_s_row_gets_its_share_of_the_other_legs_mean_paper_s_and_ours():
     assert "leg_share" not in cells["X"]
 
 
+def test_a_point_failing_the_robustness_set_counts_as_failed_though_it_has_ratios():
+    """In a robust fit a point that fails a member keeps its ratios (R = 10): it reaches
+    nothing; one whose members all held counts."""
+    held = {**_evaluation(1.2, 1.2, 1.2, 1.2), "robust": {"SMRAC": "", "DASCS": ""}}
+    failed = {**_evaluation(1.0, 3.0, 1.0, 1.0), "robust": {"SMRAC": "", "DASCS": "diverged"}}
+    reach = cell_reach([{"history": [held, failed]}])
+    assert reach["evaluations"] == 1
+    assert all(c["within_goal"] == 1 and c["closest"] == 1.2 for c in reach["cells"])
+
+
 def test_records_without_a_running_evaluation_are_refused():
     with pytest.raises(ValueError, match="no evaluation of the records ran"):
         cell_reach([{"history": [FAILED]}])

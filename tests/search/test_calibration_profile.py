@@ -14,7 +14,7 @@ from dascs_repro.search import calibration, calibration_profile
 from dascs_repro.search.calibration import FAILED_RESIDUAL
 from dascs_repro.search.calibration_profile import (
     WIDENED, check_profile, on_bound, profile, profile_grid, profile_points, refit_space)
-from dascs_repro.search.calibration_space import ALL_PARAMETERS, Parameter
+from dascs_repro.search.calibration_space import ALL_PARAMETERS, RESULT, Parameter
 from conftest import PAPER_DIR, ROOT
 
 DRIVE_RECORD = json.loads((ROOT / "docs" / "calibration_drives_record.json").read_text())
@@ -162,6 +162,20 @@ def test_a_profile_runs_the_calibration_s_evaluations_through_the_harness(
     ran = len(RAN)
     again = _profile(monkeypatch, config, tmp_path / "a.jsonl")
     assert len(RAN) == ran and again["points"] == result["points"]   # all replayed
+
+
+def test_a_profile_of_a_record_written_before_records_named_their_result(monkeypatch, config,
+                                                                        tmp_path):
+    """docs/calibration_record.json, the fit without drives, names no result (it predates
+    the field): its profile's start is of calibration_space.RESULT, not a KeyError after
+    every run."""
+    monkeypatch.setattr(calibration, "_run", _paper_run)
+    monkeypatch.setattr(calibration_profile, "open_executor",
+                        lambda *a, **k: contextlib.nullcontext(_Serial()))
+    unnamed = {k: v for k, v in DRIVE_RECORD.items() if k != "result"}
+    result = profile(config, read_paper_table2(PAPER_DIR / "table2.csv"), unnamed, "beta",
+                     [30.0], 1, checkpoint=tmp_path / "c.jsonl", stream=open("/dev/null", "w"))
+    assert result["start_result"] == RESULT
 
 
 @pytest.mark.parametrize("section, value", [

@@ -34,7 +34,7 @@ def scan_steps(record: dict) -> dict[str, list[tuple[float, float | None]]]:
             name = stage[1]
             steps.setdefault(name, []).append(
                 (entry["point"][name] / best[name],
-                 None if entry["ratios"] is None else entry["residual"]))
+                 entry["residual"] if _ran(entry) else None))
     return steps
 
 
@@ -47,7 +47,7 @@ def choice_outcomes(record: dict, name: str) -> list[dict]:
         tried = [e for e in record["history"]
                  if not e["stage"].startswith("scan") and e["point"].get(name) == value]
         residuals = [e["residual"] for e in tried
-                     if e["ratios"] is not None and math.isfinite(e["residual"])]
+                     if _ran(e) and math.isfinite(e["residual"])]
         outcomes.append({"value": value, "evaluations": len(tried),
                          "failed": len(tried) - len(residuals),
                          "best_residual": min(residuals) if residuals else None})
@@ -72,7 +72,7 @@ def payload_maxima_fit(record: dict, kinds=("qe",)) -> dict:
     or None}``. ``best`` is ``{stage, point, residual, within_goal}`` with R over all 60
     values from its ratios (to their 6 decimals), whatever the stage fitted; ``closest``
     adds ``at_payload`` and ``maxima`` (how many of the ``kinds`` maxima there are)."""
-    timed = [e for e in record["history"] if e.get("maxima") and e["ratios"] is not None]
+    timed = [e for e in record["history"] if e.get("maxima") and _ran(e)]
     scored = [(e, _at_payload(e, kinds), _residual(e)) for e in timed]
     everyone = [item for item in scored if item[1] == _maxima_count(item[0], kinds)]
     best = min(everyone, key=lambda item: item[2], default=None)
@@ -105,7 +105,7 @@ def cell_reach(records, paper: pd.DataFrame | None = None) -> dict:
     mean of the other five legs' of the same row kind and column, the paper's and ours
     (from each evaluation's ratio times the paper's value: least, median, largest), so
     that a value whose pattern over the legs no point reproduces says so."""
-    ran = [e for record in records for e in record["history"] if e["ratios"] is not None]
+    ran = [e for record in records for e in record["history"] if _ran(e)]
     if not ran:
         raise ValueError("no evaluation of the records ran: nothing to read")
     first = pd.DataFrame(ran[0]["ratios"])
@@ -128,6 +128,13 @@ def cell_reach(records, paper: pd.DataFrame | None = None) -> dict:
                                                     list(first.index), i, j)
     return {"evaluations": len(ran), "cells": cells,
             "never": [c for c in cells if not c["within_goal"]]}
+
+
+def _ran(entry: dict) -> bool:
+    """Whether an evaluation of a record ran: its runs held (it has ratios) and, in a
+    robust fit, every member of the robustness set held too (a point failing one keeps
+    its ratios but counts as failed, R = 10)."""
+    return entry["ratios"] is not None and not any((entry.get("robust") or {}).values())
 
 
 #: A leg's row of Table 2: its kind (q_e, ε) and its leg.

@@ -36,6 +36,7 @@ from dascs_repro.search.calibration import (
 from dascs_repro.search.calibration_space import (
     ALL_PARAMETERS,
     DRIVE_KEY,
+    RESULT,
     Parameter,
     Stage,
 )
@@ -166,7 +167,7 @@ def profile(config: dict, paper: pd.DataFrame, record: dict, name: str, grid,
         points = profile_points(ev, record["best"], name, list(grid), free, evaluations)
     return {"profiled": name, "grid": list(grid), "evaluations_per_point": evaluations,
             "robust": robust, "start": record["best"],
-            "start_residual": record["best_residual"], "start_result": record["result"],
+            "start_residual": record["best_residual"], "start_result": record.get("result", RESULT),
             "refit_ranges": {p.name: [p.low, p.high] for p in free},
             "widened": {p.name: record["parameters"][p.name][:2] for p in free
                         if [p.low, p.high] != record["parameters"][p.name][:2]},
