@@ -12,8 +12,10 @@ import pytest
 
 from dascs_repro.errors import ConfigError
 from dascs_repro.analysis.fronts import front, matched
-from dascs_repro.search.comparison import (COLUMNS, Candidate, _Refinement, candidate_config,
-                                           candidates, check_comparison, compare)
+from dascs_repro.search.comparison import (COLUMNS, Candidate, _credit_levels, _Refinement,
+                                           candidate_config, candidates, check_comparison,
+                                           compare)
+from dascs_repro.search.stability_margins import least_margin
 
 
 def test_candidates_are_the_config_point_then_seeded_samples_inside_the_log_ranges(config):
@@ -136,6 +138,34 @@ def test_matched_margins_take_the_least_ate_at_or_above_each_margin():
     table.loc[1, "gain_margin"] = 4.0
     best = matched(table, [0.5e-3], gain_margin=3.0).set_index("controller")
     assert best.loc["A", "candidate@0.5ms"] == 1 and pd.isna(best.loc["B", "ate_mm@0.5ms"])
+
+
+def _bisected(margin, failed):
+    return least_margin({"landing": {"margin": margin, "bracket": [margin, failed],
+                                     "beyond_range": False, "runs": []}})
+
+
+def test_a_refined_end_is_credited_with_the_level_its_search_checked_it_at():
+    """PID/40, refined at 1.5 ms and gain 2 and checked there, bisected at 1.48 ms and 2.1:
+    credited 1.5 ms (its bisection stopped within the tolerance below the edge) and 2.1;
+    reported again at 1.6 ms, not credited with it (1.55 ms failed). An end that did not
+    move (its start, not new) and one whose bisection failed at 1.45 ms keep their
+    bisected margins."""
+    margins = {"PID/40": {"delay": _bisected(1.48e-3, 1.55e-3), "gain": _bisected(2.1, 2.2)},
+               "PID/3": {"delay": _bisected(1.48e-3, 1.55e-3), "gain": _bisected(2.1, 2.2)},
+               "PID/41": {"delay": _bisected(1.40e-3, 1.45e-3), "gain": _bisected(2.1, 2.2)}}
+    refinement = [{"family": "PID", "delay_margin_s": 1.5e-3, "gain_margin": 2.0, "result": r}
+                  for r in ("PID/40", "PID/3", "PID/41")]
+    refinement.append({"family": "PID", "delay_margin_s": 1.2e-3, "gain_margin": 1.0,
+                       "start": None})
+    _credit_levels(margins, refinement, ["PID/40", "PID/41"])
+    assert margins["PID/40"]["delay"]["margin"] == 1.5e-3
+    assert margins["PID/40"]["gain"]["margin"] == 2.1
+    assert margins["PID/3"]["delay"]["margin"] == 1.48e-3
+    assert margins["PID/41"]["delay"]["margin"] == 1.40e-3
+    _credit_levels(margins, [{"family": "PID", "delay_margin_s": 1.6e-3, "gain_margin": 1.0,
+                              "result": "PID/40"}], ["PID/40"])
+    assert margins["PID/40"]["delay"]["margin"] == 1.5e-3  # 1.55 ms failed: 1.6 not credited
 
 
 @pytest.mark.slow

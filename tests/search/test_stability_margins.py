@@ -163,6 +163,30 @@ def test_a_gain_margin_starting_as_configured_needs_no_second_run_to_stop(config
     assert sum(job[4] == "landing" for job in executor.ran) == 1
 
 
+def _result(margin, failed):
+    return {"margin": margin, "bracket": [margin, failed], "beyond_range": failed is None,
+            "runs": []}
+
+
+def test_a_value_verified_under_every_condition_is_credited_where_nothing_below_failed():
+    """A refinement checked the point at 1.5 ms under every condition; its bisections
+    stopped at 1.477 ms (the edge within 5 %), 1.6 ms, and, in one condition, at a failure
+    of 1.45 ms (the loop not monotonic there: that failure stands). The credited margin
+    is the least again."""
+    found = sm.least_margin({"a": _result(1.477e-3, 1.54e-3), "b": _result(1.6e-3, 1.66e-3),
+                             "c": _result(None, 2.0e-3)})
+    credited = sm.with_verified(found, 1.5e-3)
+    assert credited["conditions"]["a"]["margin"] == 1.5e-3
+    assert credited["conditions"]["a"]["bracket"] == [1.5e-3, 1.54e-3]
+    assert credited["conditions"]["a"]["verified"] == 1.5e-3
+    assert credited["conditions"]["b"]["margin"] == 1.6e-3
+    assert "verified" not in credited["conditions"]["b"]
+    assert credited["conditions"]["c"]["margin"] == 1.5e-3  # nothing at or below 1.5 failed
+    assert credited["margin"] == 1.5e-3 and credited["condition"] == "a"
+    stands = sm.with_verified(sm.least_margin({"a": _result(1.4e-3, 1.45e-3)}), 1.5e-3)
+    assert stands["margin"] == 1.4e-3 and "verified" not in stands["conditions"]["a"]
+
+
 def test_a_value_survives_only_if_it_survives_every_condition(config, monkeypatch):
     """Without a condition, survives judges every condition in config order and names
     the first that fails; with one, only that one, unnamed."""

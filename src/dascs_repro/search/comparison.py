@@ -57,7 +57,7 @@ from dascs_repro.search.objective import (effort_n, judged_run, member_scenarios
                                          tracking_errors_mm)
 from dascs_repro.search.refinement import pattern_search
 from dascs_repro.search.stability_margins import (MARGINS, bisect_margins, margin_settings,
-                                                  replayed, survives)
+                                                  replayed, survives, with_verified)
 
 __all__ = ["COLUMNS", "EFFORT_COLUMNS", "Candidate", "check_comparison", "candidates",
            "runs_as", "with_comparison", "candidate_config", "nominal_and_robust", "compare"]
@@ -230,6 +230,7 @@ def compare(config: dict, workers: int = 2, executor: str = "local", checkpoint=
         rows += search.map(nominal_and_robust, [(*runs[c.label], skipped) for c in refined])
         measure({c.label: runs[c.label] for c, r in zip(found, rows)
                  if c.label in new and r["robust"]})
+        _credit_levels(margins, refinement, new)
         labels = [c.label for c in found]
         checked = _front_check(_table(found, rows, margins), labels, runs, search, progress)
         replay = _replay(_table(found, rows, margins), labels, runs,
@@ -246,6 +247,19 @@ def compare(config: dict, workers: int = 2, executor: str = "local", checkpoint=
     table["on_front_mte"] = front(table, "mte_mm")
     record["effort"] = _effort_used(spec, found, refinement)
     return table[EFFORT_COLUMNS], record
+
+
+def _credit_levels(margins: dict, refinement: list, new: list[str]) -> None:
+    """Each new refined end's margins with the level its search checked it at (it
+    survived that delay and that gain under every condition:
+    :func:`~dascs_repro.search.stability_margins.with_verified`), so that a point found at
+    a level is credited with it; an end two levels found takes each margin's larger."""
+    for entry in refinement:
+        label = entry.get("result")
+        if label not in new or label not in margins:
+            continue
+        for margin, value in (("delay", entry["delay_margin_s"]), ("gain", entry["gain_margin"])):
+            margins[label][margin] = with_verified(margins[label][margin], value)
 
 
 def _refine_with_effort(config: dict, table: pd.DataFrame, search: Search,

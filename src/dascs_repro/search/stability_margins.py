@@ -51,7 +51,8 @@ from dascs_repro.search.margin_starts import predicted_margins
 from dascs_repro.search.objective import judged_run, tracking_errors_mm
 
 __all__ = ["MARGINS", "NOMINAL", "BRACKET_FACTOR", "MAX_BRACKET_STEPS", "Bisection", "survives",
-           "condition_failure", "replayed", "early_stop", "least_margin", "bisect_margins",
+           "condition_failure", "replayed", "early_stop", "least_margin", "with_verified",
+           "bisect_margins",
            "stability_margins", "margin_settings"]
 
 #: margin name -> the plant key it moves.
@@ -211,6 +212,23 @@ def least_margin(by_condition: dict) -> dict:
     worst = min(by_condition, key=lambda c: -math.inf if by_condition[c]["margin"] is None
                 else by_condition[c]["margin"])
     return {**by_condition[worst], "condition": worst, "conditions": by_condition}
+
+
+def with_verified(result: dict, value: float) -> dict:
+    """A margin's :func:`least_margin` result with ``value`` seen to survive under every
+    condition (a refinement's check at its level, run apart from the bisections): each
+    condition's margin, the largest value seen to survive, becomes ``value`` where that is
+    larger and no value at or below it failed there (``verified`` names it); the least over
+    the conditions again. A bisection stops within the tolerance of the edge, below it, so
+    without this a point checked at a level could be credited just under it."""
+    conditions = {}
+    for name, found in result["conditions"].items():
+        failed = found["bracket"][1]
+        if (found["margin"] is None or found["margin"] < value) and \
+                (failed is None or failed > value):
+            found = {**found, "margin": value, "bracket": [value, failed], "verified": value}
+        conditions[name] = found
+    return least_margin(conditions)
 
 
 def bisect_margins(subjects: dict, margins, spec: dict, search: Search, progress: Progress,
