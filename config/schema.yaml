@@ -47,6 +47,21 @@ $defs:
                                  description: "scale on plant.platform.inertia; 1: exact"}
               leg_mass: {$ref: "#/$defs/positive", default: 1.0,
                          description: "scale on plant.leg.cylinder_mass and piston_mass, their inertias with them; 1: exact"}
+      model_drive:
+        description: >-
+          optional, pid_feedforward only (issue 37): the leg drives its nominal model believes,
+          friction and actuator as plant.friction and plant.actuator state them (each null:
+          none); null or absent: the run's own plant's. The verdicts' plant draws set it to the
+          undrawn scenario's drives, so that the model does not know the drawn ones
+        default: null
+        anyOf:
+          - {type: "null"}
+          - type: object
+            additionalProperties: false
+            required: [friction, actuator]
+            properties:
+              friction: {$ref: "#/properties/plant/properties/friction"}
+              actuator: {$ref: "#/properties/plant/properties/actuator"}
   range:
     description: "[low, high], each a finite number >= 0"
     type: array

@@ -71,6 +71,7 @@ def test_the_schema_states_the_defaults_the_descriptions_give():
         "$defs.built_in_controller.model_error.platform_mass": 1.0,
         "$defs.built_in_controller.model_error.platform_inertia": 1.0,
         "$defs.built_in_controller.model_error.leg_mass": 1.0,
+        "$defs.built_in_controller.model_drive": None,
         "plant.actuator_gain": None, "plant.actuator_delay": None, "plant.friction": None,
         "plant.actuator": None, "solver.restart_each_step": False, "margins.solver": {},
         "scenarios.*.trajectory.phase_deg": 0, "scenarios.*.sensor_noise": None,

@@ -93,6 +93,10 @@ BAD_INPUTS = [
          (("set", "controllers.PID.model_error", {"leg_mass": 1.2}),),
          "config key `controllers.PID.model_error`: only a controller of type "
          "pid_feedforward has a model to be wrong, not pid"),
+    Case("model-drive-without-a-model",
+         (("set", "controllers.PID.model_drive", {"friction": None, "actuator": None}),),
+         "config key `controllers.PID.model_drive`: only a controller of type "
+         "pid_feedforward has a model of the drives, not pid"),
     Case("monte-carlo-range-reversed", (("set", "monte_carlo.payload_mass", [60.0, 0.0]),),
          "config key `monte_carlo.payload_mass` = [60.0, 0.0]: must be [low, high] with "
          "low <= high (kg)"),
@@ -573,6 +577,14 @@ def test_doc_table_lists_every_case():
     assert doc_rows == expected, "docs/bad_inputs.md table should read:\n" + "\n".join(expected)
 
 
+def _pointer(schema: dict, ref: str) -> dict:
+    """The schema node a ``$ref`` (``#/...``) points at."""
+    node = schema
+    for part in ref.lstrip("#/").split("/"):
+        node = node[part]
+    return node
+
+
 def test_every_schema_key_is_documented():
     """Every property of config/schema.yaml carries a description (or its $ref's)."""
     schema = yaml.safe_load(SCHEMA_PATH.read_text())
@@ -580,7 +592,7 @@ def test_every_schema_key_is_documented():
 
     def walk(node, path):
         for name, child in node.get("properties", {}).items():
-            target = schema["$defs"][child["$ref"].split("/")[-1]] if "$ref" in child else child
+            target = _pointer(schema, child["$ref"]) if "$ref" in child else child
             if "description" not in child and "description" not in target:
                 undocumented.append(".".join([*path, name]))
             walk(target, [*path, name])

@@ -109,3 +109,18 @@ def test_the_plan_carries_the_controllers_own_model(config, geometry):
                                   plan.acceleration, {"platform_mass": HEAVY})
     assert np.array_equal(plan.nominal_forces, expected)
     assert not np.array_equal(plan.nominal_forces, exact.nominal_forces)
+
+
+def test_the_plan_s_model_takes_the_drives_of_its_model_drive(config):
+    """On the drives of `paper_drives`, PID_FF's model believes them (the run's plant);
+    with `model_drive` naming none, its forces are those of the ideal legs of `paper`, bit
+    for bit, as the verdicts' draws keep the model on the undrawn drive."""
+    cfg = copy.deepcopy(config)
+    for name in ("paper", "paper_drives"):
+        cfg["scenarios"][name]["duration"] = 0.2
+    on_drives = motion_plan(run_config(cfg, "paper_drives", "PID_FF"))
+    ideal = motion_plan(run_config(cfg, "paper", "PID_FF"))
+    cfg["controllers"]["PID_FF"]["model_drive"] = {"friction": None, "actuator": None}
+    believed = motion_plan(run_config(cfg, "paper_drives", "PID_FF"))
+    assert np.array_equal(believed.nominal_forces, ideal.nominal_forces)
+    assert not np.allclose(on_drives.nominal_forces, ideal.nominal_forces)

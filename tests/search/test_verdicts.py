@@ -15,6 +15,7 @@ import pytest
 from dascs_repro.cli import main
 from dascs_repro.errors import ConfigError
 from dascs_repro.search.harness import Checkpoint
+from dascs_repro.search import verdicts
 from dascs_repro.search.verdicts import (DRAW_COLUMNS, SCENARIO_COLUMNS, check_verdicts,
                                          picks, run_job, run_verdicts, verdict_run)
 from workflow_helpers import ROOT
@@ -189,3 +190,38 @@ def test_a_pick_on_paper_gives_the_record_s_own_errors(config):
     outcome = verdict_run(run_job(config, scenario, "paper-DASCS-12", "DASCS"))
     assert (outcome["ate_mm"], outcome["mte_mm"]) == (row["ate_mm"], row["mte_mm"])
     assert not outcome["failed"]
+
+
+def test_a_feedforward_s_model_keeps_the_undrawn_drive_in_every_draw(config, monkeypatch):
+    """A draw changes the plant's friction and reflected mass, not what PID_FF's nominal
+    model believes: each PID_FF draw job sets controllers.PID_FF.model_drive to the base
+    scenario's drives (`paper`: none), the PID's jobs nothing of the kind; the named
+    scenarios run as configured. No run is made."""
+    cfg = _short(config)
+    cfg["monte_carlo"]["pairs"] = [["SMRAC", "PID_FF"]]
+    table = pd.concat([_table(), pd.DataFrame([{
+        "controller": "PID_FF", "candidate": 0, "overrides": "{}", "robust": True,
+        "ate_mm": 0.04, "mte_mm": 0.3, "delay_margin_s": 0.0025, "gain_margin": 2.5}])],
+        ignore_index=True)
+    seen = []
+
+    def no_runs(keys, *args):
+        seen.extend(json.loads(k) for k in keys)
+        return [{"ate_mm": 1.0, "mte_mm": 2.0, "effort_hf_n": 0.0, "failed": False,
+                 "failure": ""}] * len(keys)
+
+    monkeypatch.setattr(verdicts, "_run_all", no_runs)
+    run_verdicts(cfg, table, _record(), stream=io.StringIO())
+    overrides = [(job["scenario"], next(iter(job["config"]["scenarios"].values()))
+                  .get("overrides", {})) for job in seen]
+    drawn = [o for label, o in overrides if "-draw" in label and label.endswith("PID_FF-0")]
+    assert len(drawn) == 2 * 3  # two levels, three draws
+    for o in drawn:
+        assert o["controllers.PID_FF.model_drive"] == {"friction": None, "actuator": None}
+        assert o["plant.friction"]["coulomb"] > 0  # the draw's drive, the plant's alone
+    assert not any("model_drive" in k for label, o in overrides
+                   if "PID_FF" not in label or "-draw" not in label for k in o)
+    assert verdicts._undrawn_model(cfg, "paper_drives", "PID_FF")[
+        "controllers.PID_FF.model_drive"] == {
+        "friction": config["scenarios"]["paper_drives"]["overrides"]["plant.friction"],
+        "actuator": config["scenarios"]["paper_drives"]["overrides"]["plant.actuator"]}

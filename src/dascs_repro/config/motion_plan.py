@@ -20,8 +20,9 @@ def motion_plan(rc: dict) -> MotionPlan:
     duration / sample_period - 1, the desired pose, rate and acceleration there, and the
     nominal inverse dynamics of its plant along them
     (:func:`~dascs_repro.model.nominal_dynamics.nominal_leg_forces`), with the model error
-    of a built-in controller's ``model_error`` (absent: the exact model; a controller of
-    one's own owns its parameters, so its plan is always the exact model).
+    of a built-in controller's ``model_error`` and the drives of its ``model_drive`` (absent:
+    the exact model, the run's own plant; a controller of one's own owns its parameters, so
+    its plan is always the exact model).
 
     ``rc`` is a resolved run config (:func:`~dascs_repro.config.resolve.run_config`); its
     ``plant``, ``controller_config``, ``trajectory``, ``duration`` and ``sample_period``
@@ -36,10 +37,12 @@ def motion_plan(rc: dict) -> MotionPlan:
     pose, rate, acceleration = desired_pose(rc["trajectory"], t)
     geometry = geometry_from_config(rc["plant"]["geometry"])
     entry = rc.get("controller_config")   # absent in the pre-run check of one's own
-    model_error = None if entry is None or is_external(entry["type"]) \
-        else entry.get("model_error")
+    own = entry is None or is_external(entry["type"])
+    model_error = None if own else entry.get("model_error")
+    drive = None if own else entry.get("model_drive")
+    plant = rc["plant"] if drive is None else {**rc["plant"], **drive}
     return MotionPlan(t, pose, rate, acceleration, nominal_leg_forces(
-        geometry, rc["plant"], t, pose, rate, acceleration, model_error))
+        geometry, plant, t, pose, rate, acceleration, model_error))
 
 
 def prepared(controller, rc: dict):

@@ -162,6 +162,9 @@ def _controller_errors(config):
         if block.get("model_error") is not None and block["type"] != "pid_feedforward":
             yield (f"config key `controllers.{name}.model_error`: only a controller of type "
                    f"pid_feedforward has a model to be wrong, not {block['type']}")
+        if block.get("model_drive") is not None and block["type"] != "pid_feedforward":
+            yield (f"config key `controllers.{name}.model_drive`: only a controller of type "
+                   f"pid_feedforward has a model of the drives, not {block['type']}")
         if not block["type"].startswith("dascs"):
             continue
         for key in ("alpha", "beta"):

@@ -38,7 +38,7 @@ import pandas as pd
 
 from dascs_repro.analysis.fronts import matched
 from dascs_repro.analysis.run_verdict import run_failure
-from dascs_repro.config.overrides import variant_scenario
+from dascs_repro.config.overrides import config_for, variant_scenario
 from dascs_repro.config.plant_draws import base_problems, plant_draws, range_problems
 from dascs_repro.config.resolve import run_config
 from dascs_repro.errors import ConfigError
@@ -201,10 +201,11 @@ def run_verdicts(config: dict, table: pd.DataFrame, record: dict, workers: int =
             label = f"{name}-{pick['family']}-{pick['candidate']}"
             job = run_job(config, variant_scenario(scenario, values, label), label, controller)
             rows["scenarios"].append(({**pick, "scenario": name}, _job_id(jobs, job)))
+        undrawn = _undrawn_model(config, spec["base_scenario"], controller)
         for k, draw in enumerate(draws[pick["delay_margin_s"]]):
             label = f"{spec['base_scenario']}-draw{k}-{pick['family']}-{pick['candidate']}"
-            job = run_job(config, variant_scenario(base, {**draw, **values}, label), label,
-                          controller)
+            job = run_job(config, variant_scenario(base, {**draw, **values, **undrawn}, label),
+                          label, controller)
             rows["draws"].append(({**pick, "draw": k, **_draw_columns(draw, base)},
                                   _job_id(jobs, job)))
     outcomes = _run_all(list(jobs), workers, executor, checkpoint, stream)
@@ -217,6 +218,19 @@ def run_verdicts(config: dict, table: pd.DataFrame, record: dict, workers: int =
                 "judge": config["margins"]["judge"]}
     return (frames["draws"].reindex(columns=DRAW_COLUMNS),
             frames["scenarios"].reindex(columns=SCENARIO_COLUMNS), settings)
+
+
+def _undrawn_model(config: dict, base: str, controller: str) -> dict:
+    """For a controller with a nominal model (type pid_feedforward), the config value that
+    makes its model's drives those of scenario ``base`` as configured
+    (``controllers.<name>.model_drive``), so that a draw changes the plant's drives and not
+    the model's (built from the drawn plant, the model would know each draw's friction and
+    reflected mass); for any other controller none."""
+    if config["controllers"][controller]["type"] != "pid_feedforward":
+        return {}
+    plant = config_for(config, config["scenarios"][base], f"scenarios.{base}.overrides")["plant"]
+    return {f"controllers.{controller}.model_drive": {"friction": plant.get("friction"),
+                                                      "actuator": plant.get("actuator")}}
 
 
 def _pick_values(table: pd.DataFrame, record: dict, pick: dict) -> tuple[str, dict]:
