@@ -225,3 +225,33 @@ def test_a_feedforward_s_model_keeps_the_undrawn_drive_in_every_draw(config, mon
         "controllers.PID_FF.model_drive"] == {
         "friction": config["scenarios"]["paper_drives"]["overrides"]["plant.friction"],
         "actuator": config["scenarios"]["paper_drives"]["overrides"]["plant.actuator"]}
+
+
+def test_picks_run_with_the_controllers_the_record_measured_them_with(config, monkeypatch):
+    """A record carrying its controllers block (settings.controllers): a config point (no
+    overrides) runs with the record's gains, not those the config has at verdict time; a
+    record without the block runs with the config's."""
+    cfg = _short(config)
+    cfg["monte_carlo"]["pairs"] = [["SMRAC", "PID"]]
+    table = _table()
+    table.loc[table["controller"] == "PID", ["robust", "delay_margin_s", "gain_margin"]] = \
+        [True, 0.0025, 2.5]
+    seen = []
+
+    def no_runs(keys, *args):
+        seen.extend(json.loads(k) for k in keys)
+        return [{"ate_mm": 1.0, "mte_mm": 2.0, "effort_hf_n": 0.0, "failed": False,
+                 "failure": ""}] * len(keys)
+
+    monkeypatch.setattr(verdicts, "_run_all", no_runs)
+    measured = copy.deepcopy(cfg["controllers"])
+    measured["PID"]["kp"] = 12345.0
+    record = _record()
+    record["settings"]["controllers"] = measured
+    run_verdicts(cfg, table, record, stream=io.StringIO())
+    kps = {job["config"]["controllers"]["PID"]["kp"] for job in seen if job["controller"] == "PID"}
+    assert kps == {12345.0}
+    seen.clear()
+    run_verdicts(cfg, table, _record(), stream=io.StringIO())
+    assert {job["config"]["controllers"]["PID"]["kp"] for job in seen
+            if job["controller"] == "PID"} == {cfg["controllers"]["PID"]["kp"]}

@@ -239,7 +239,9 @@ def compare(config: dict, workers: int = 2, executor: str = "local", checkpoint=
     record = {"settings": {"comparison": spec,
                            "margins": margin_settings(config["margins"], MEASURED_MARGINS,
                                                       predicted=True),
-                           "robustness": config["tuning"]["robustness"]},
+                           "robustness": config["tuning"]["robustness"],
+                           # each candidate's base: its overrides set only what it searches
+                           "controllers": config["controllers"]},
               "margins": margins, "front_check": checked, "replay": replay,
               "refinement": refinement}
     if "effort" not in spec:

@@ -183,8 +183,14 @@ def run_verdicts(config: dict, table: pd.DataFrame, record: dict, workers: int =
     """Every pick run on every scenario and draw: the draws table (:data:`DRAW_COLUMNS`),
     the scenarios table (:data:`SCENARIO_COLUMNS`) and the settings they were run with.
     The config is checked first (:func:`check_verdicts`); a pick shared by several levels
-    or objectives is run once per distinct plant."""
+    or objectives is run once per distinct plant. Each pick runs with the controllers the
+    comparison measured it with: the record's ``settings.controllers`` where it has them
+    (a pick's overrides set only its searched values; the rest, and a config point's
+    whole entry, are the record's, not those of the config at verdict time), else the
+    config's (a record written before records carried them)."""
     levels = check_verdicts(config, table, record)
+    config = {**config, "controllers": record["settings"].get("controllers",
+                                                              config["controllers"])}
     spec = verdict_settings(config)
     families = list(dict.fromkeys(f for pair in spec["pairs"] for f in pair))
     chosen = [p for p in picks(table, levels, families) if p["candidate"] is not None]
