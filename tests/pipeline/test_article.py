@@ -29,7 +29,8 @@ from workflow_helpers import copy_run, snakemake
 pytestmark = [pytest.mark.acceptance, pytest.mark.workflow]
 CALIBRATIONS = {"tables": ROOT / "docs" / "calibration_record.json",
                 "drives": ROOT / "docs" / "calibration_drives_record.json",
-                "drives_seed2": ROOT / "docs" / "calibration_seeds" / "drives_seed2.json"}
+                "drives_seed2": ROOT / "docs" / "calibration_seeds" / "drives_seed2.json",
+                "drives_seed3": ROOT / "docs" / "calibration_seeds" / "drives_seed3.json"}
 
 
 def pdf_text(path) -> str:

@@ -26,6 +26,7 @@ if ARTICLE_SCENARIO in SCENARIOS:
                 "docs/calibration_record.json",
                 "docs/calibration_drives_record.json",
                 "docs/calibration_seeds/drives_seed2.json",
+                "docs/calibration_seeds/drives_seed3.json",
             ],
             still=f"results/animation/{STILL_STEM}.png",
         output:
@@ -40,7 +41,7 @@ if ARTICLE_SCENARIO in SCENARIOS:
         params:
             code=CODE["pipeline"],
             compared_with_paper=compares_with_paper(config["scenarios"][ARTICLE_SCENARIO]),
-            calibration_names=["tables", "drives", "drives_seed2"],
+            calibration_names=["tables", "drives", "drives_seed2", "drives_seed3"],
             # what the still's caption prints (workflow/rules/animation.smk)
             animation={
                 "magnification": ANIMATION_MAGNIFICATION,

@@ -8,7 +8,8 @@ from ``results/audit/paper_audit.json``; the paper's figure captions and the sen
 that describe them, each beside what our figure shows in the headline run, from the
 claims file's ``figure_descriptions`` (:mod:`dascs_repro.audit.figure_descriptions`); the calibration from its committed
 records (``docs/calibration_record.json``, ``docs/calibration_drives_record.json``, the
-drive search from another seed, ``docs/calibration_seeds/drives_seed2.json``); the
+drive search from two other seeds, ``docs/calibration_seeds/drives_seed2.json`` and
+``drives_seed3.json``); the
 title, authors and the original's reference from ``metadata.yaml``. Numbers are written
 as the strings the article prints (:func:`number`), so a test can look them up in the
 PDF's text.
