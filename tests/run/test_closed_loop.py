@@ -400,6 +400,29 @@ def test_a_diverging_loop_is_named_unstable_with_its_frequency_and_growth(config
     assert float(found.group(1)) >= 50 and float(found.group(2)) >= 2
 
 
+@pytest.mark.parametrize("steps", [0, "all"])
+def test_a_solver_that_returns_unfinished_without_raising_fails_the_run(config, monkeypatch,
+                                                                        steps):
+    """Exudyn's solver may report an unfinished run by its return value alone, no
+    exception and no cause recorded: before the first sample (`steps` 0) or after every
+    sample was logged (its last step's Newton failing). Either way the run fails, its
+    message naming the last sample logged and the non-convergence."""
+    import dascs_repro.run.closed_loop as closed_loop
+    solve = closed_loop.solve
+
+    def unfinished(plant, settings, pre_step, *how):
+        if steps == "all":
+            solve(plant, settings, pre_step, *how)
+        return False
+
+    monkeypatch.setattr(closed_loop, "solve", unfinished)
+    cfg = copy.deepcopy(config)
+    cfg["scenarios"]["paper"]["duration"] = 0.05
+    why = _stopped(run_config(cfg, "paper", "SMRAC"))
+    last = "0.0490" if steps == "all" else "0.0000"
+    assert f"(solver stopped after t = {last} s (Newton did not converge))" in why, why
+
+
 @pytest.mark.slow
 def test_a_solver_stop_with_the_loop_calm_is_a_numerical_failure(config, monkeypatch):
     """The paper scenario's SMRAC, its solver made to stop at t = 1.5 s as Exudyn does on
