@@ -192,6 +192,20 @@ def test_a_pick_on_paper_gives_the_record_s_own_errors(config):
     assert not outcome["failed"]
 
 
+def _jobs_without_runs(monkeypatch) -> list:
+    """The verdicts' jobs, collected as the harness would get them, none run (each held,
+    ATE 1 mm, MTE 2 mm)."""
+    seen = []
+
+    def no_runs(keys, *args):
+        seen.extend(json.loads(k) for k in keys)
+        return [{"ate_mm": 1.0, "mte_mm": 2.0, "effort_hf_n": 0.0, "failed": False,
+                 "failure": ""}] * len(keys)
+
+    monkeypatch.setattr(verdicts, "_run_all", no_runs)
+    return seen
+
+
 def test_a_feedforward_s_model_keeps_the_undrawn_drive_in_every_draw(config, monkeypatch):
     """A draw changes the plant's friction and reflected mass, not what PID_FF's nominal
     model believes: each PID_FF draw job sets controllers.PID_FF.model_drive to the base
@@ -203,14 +217,7 @@ def test_a_feedforward_s_model_keeps_the_undrawn_drive_in_every_draw(config, mon
         "controller": "PID_FF", "candidate": 0, "overrides": "{}", "robust": True,
         "ate_mm": 0.04, "mte_mm": 0.3, "delay_margin_s": 0.0025, "gain_margin": 2.5}])],
         ignore_index=True)
-    seen = []
-
-    def no_runs(keys, *args):
-        seen.extend(json.loads(k) for k in keys)
-        return [{"ate_mm": 1.0, "mte_mm": 2.0, "effort_hf_n": 0.0, "failed": False,
-                 "failure": ""}] * len(keys)
-
-    monkeypatch.setattr(verdicts, "_run_all", no_runs)
+    seen = _jobs_without_runs(monkeypatch)
     run_verdicts(cfg, table, _record(), stream=io.StringIO())
     overrides = [(job["scenario"], next(iter(job["config"]["scenarios"].values()))
                   .get("overrides", {})) for job in seen]
@@ -236,14 +243,7 @@ def test_picks_run_with_the_controllers_the_record_measured_them_with(config, mo
     table = _table()
     table.loc[table["controller"] == "PID", ["robust", "delay_margin_s", "gain_margin"]] = \
         [True, 0.0025, 2.5]
-    seen = []
-
-    def no_runs(keys, *args):
-        seen.extend(json.loads(k) for k in keys)
-        return [{"ate_mm": 1.0, "mte_mm": 2.0, "effort_hf_n": 0.0, "failed": False,
-                 "failure": ""}] * len(keys)
-
-    monkeypatch.setattr(verdicts, "_run_all", no_runs)
+    seen = _jobs_without_runs(monkeypatch)
     measured = copy.deepcopy(cfg["controllers"])
     measured["PID"]["kp"] = 12345.0
     record = _record()
