@@ -40,6 +40,13 @@ comparison:
     evaluations: 10
     starts: 3           # the issue's "at least three"
     best_starts: 2      # the two best coarse candidates at the level, then random ones
+    # Fresh random points measured, at most, to find the starts after the coarse ones
+    # (each a nominal run and, if it holds the measure, the level's checks); counted beside
+    # the budget, so that a family whose ranges are mostly unstable gets its starts too
+    # (PID: about 3 in 11 coarse samples passed the robustness set). With no coarse start
+    # at a level, 60 draws find fewer than three starts with a chance of 1e-5 at a pass
+    # rate of 1 in 4, 0.004 at 0.15, 0.05 at 0.1 (binomial); the record says how many.
+    fresh_starts: 60
     seed: 37
     levels: [[0.001, 1.0], [0.00125, 1.0], [0.0015, 1.0], [0.00175, 1.0], [0.002, 1.0],
              [0.001, 2.0], [0.00125, 2.0], [0.0015, 2.0], [0.00175, 2.0], [0.002, 2.0]]

@@ -535,13 +535,14 @@ properties:
         description: "equal effort (issue 37; dascs_repro.search.effort, search.equal_effort): the budget rule of the samples and of a multistart refinement of every family at every level and objective; replaces samples, samples_by_family, refine and points by hand"
         type: object
         additionalProperties: false
-        required: [rule, samples, evaluations, starts, best_starts, seed, levels, objectives, first_step, last_step, min_gain, max_moves, check_batch]
+        required: [rule, samples, evaluations, starts, best_starts, fresh_starts, seed, levels, objectives, first_step, last_step, min_gain, max_moves, check_batch]
         properties:
           rule: {enum: [per_parameter, equal], description: "per_parameter: samples and evaluations times the family's number of searched parameters; equal: the same for every family"}
           samples: {type: integer, minimum: 1, maximum: 1000, description: "Latin-hypercube samples (per parameter under per_parameter)"}
           evaluations: {type: integer, minimum: 1, maximum: 100000, description: "points measured (one nominal run each) per family, level and objective (per parameter under per_parameter)"}
           starts: {type: integer, minimum: 3, maximum: 100, description: "searches owed a share of the budget per family, level and objective (issue 37: at least three)"}
           best_starts: {type: integer, minimum: 0, maximum: 100, description: "the first starts: the family's best coarse candidates at the level; then the others in a seeded random order, then seeded random points"}
+          fresh_starts: {type: integer, minimum: 0, maximum: 10000, description: "the most fresh random points measured per family, level and objective to find starts that hold the level (counted beside the budget, as the checks)"}
           seed: {type: integer, minimum: 0, description: "seed of the random starts"}
           levels:
             description: "[delay margin (s), gain margin (>= 1)] pairs at which every family is refined"

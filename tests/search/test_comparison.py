@@ -241,31 +241,42 @@ def test_a_tiny_comparison_measures_every_candidate_and_the_margins_of_the_robus
 
 class _RecordingSearch:
     """A search that answers from ``robust`` and ``failing`` (sets of kp values: the
-    points that pass the robustness set, and whose delay margin run fails) and records
-    each batch it is given."""
+    points that pass the robustness set, and the condition under which their delay margin
+    run fails) and records each batch it is given (its jobs in ``jobs``)."""
 
     def __init__(self, robust, failing):
-        self.robust, self.failing, self.batches = robust, failing, []
+        self.robust, self.failing, self.batches, self.jobs = robust, failing, [], []
 
     def map(self, fn, jobs):
         jobs = list(jobs)
+        self.jobs.append(jobs)
         self.batches.append((fn.__name__, [job[0]["controllers"]["PID"]["kp"] for job in jobs]))
         if fn.__name__ == "nominal_and_robust":
             return [{"robust": job[0]["controllers"]["PID"]["kp"] in self.robust}
                     for job in jobs]
-        return ["too late" if job[0]["controllers"]["PID"]["kp"] in self.failing
+        return ["too late" if self.failing.get(job[0]["controllers"]["PID"]["kp"]) == job[4]
                 and job[2] == "plant.actuator_delay" else "" for job in jobs]
 
 
 def test_a_move_runs_its_margins_only_if_it_passes_the_robustness_set(config):
     """Phase 4's check of a move: the robustness set first, then the level's delay and
-    gain margin runs of the points that passed it, and a point holds if it passed all."""
-    search = _RecordingSearch(robust={1.0, 3.0}, failing={3.0})
+    gain margin runs of the points that passed it, one condition after the other for the
+    points still holding; a point holds if it passed all. Each margin run is the job a
+    bisection makes at that value and condition (so that the bisection replays it)."""
+    conditions = list(config["margins"]["conditions"])
+    assert len(conditions) == 3
+    search = _RecordingSearch(robust={1.0, 3.0, 4.0},
+                              failing={3.0: conditions[0], 4.0: conditions[1]})
     refinement = _Refinement(config, search, "PID", 0.001, 2.0, lambda *a: None, (0, 1))
-    points = [{"kp": kp, "ki": 1e5, "kd": 3e3} for kp in (1.0, 2.0, 3.0)]
-    assert refinement.holds(points) == [True, False, False]
-    assert search.batches == [("nominal_and_robust", [1.0, 2.0, 3.0]),
-                              ("survives", [1.0, 1.0, 3.0, 3.0])]
+    points = [{"kp": kp, "ki": 1e5, "kd": 3e3} for kp in (1.0, 2.0, 3.0, 4.0)]
+    assert refinement.holds(points) == [True, False, False, False]
+    assert search.batches == [("nominal_and_robust", [1.0, 2.0, 3.0, 4.0]),
+                              ("survives", [1.0, 1.0, 3.0, 3.0, 4.0, 4.0]),
+                              ("survives", [1.0, 1.0, 4.0, 4.0]),
+                              ("survives", [1.0, 1.0])]
+    cfg = refinement._config(points[0])
+    assert search.jobs[-1] == [(cfg, "PID", "plant.actuator_delay", 0.001, conditions[2]),
+                               (cfg, "PID", "plant.actuator_gain", 2.0, conditions[2])]
 
 
 def test_the_outputs_render_from_the_table_alone(tmp_path):

@@ -60,7 +60,9 @@ def test_the_rerun_s_budgets_are_equal_by_the_rule_and_there_are_no_points_by_ha
         assert (budget.parameters, budget.samples, budget.evaluations) == (
             d, effort["samples"] * d, effort["evaluations"] * d)
         own = [c for c in found if c.controller == family]
-        assert [c.source for c in own] == ["config"] + ["sample"] * budget.samples
+        # no config point either: it was tuned by hand (a variant's is its controller's)
+        assert [c.source for c in own] == ["sample"] * budget.samples
+        assert [c.index for c in own] == list(range(1, budget.samples + 1))
         assert budget.evaluations >= effort["starts"] * (2 * d + 2)
 
 
@@ -77,7 +79,8 @@ def _with_effort(config):
         spec.pop(key)
     spec.update(by_hand=[], effort={
         "rule": "per_parameter", "samples": 2, "evaluations": 12, "starts": 3,
-        "best_starts": 1, "seed": 7, "levels": [[0.001, 1.0]], "objectives": ["ate_mm"],
+        "best_starts": 1, "fresh_starts": 20, "seed": 7, "levels": [[0.001, 1.0]],
+        "objectives": ["ate_mm"],
         "first_step": 2.0, "last_step": 1.4, "min_gain": 0.02, "max_moves": 5,
         "check_batch": 2})
     return cfg
@@ -125,6 +128,29 @@ def test_a_variant_s_candidates_run_its_controller_with_its_values(rerun):
     assert controller == "DASCS" and cfg["controllers"]["DASCS"]["type"] == "dascs"
 
 
+def test_under_effort_a_candidate_s_jobs_hold_only_its_own_controller(config, rerun):
+    """An edit to another controller's values keeps an equal-effort candidate's config
+    (its jobs' keys); a refinement's point runs with the config of the candidate it would
+    be, so that its margin checks are the jobs a bisection of it makes. The committed
+    protocol's candidates keep the whole `controllers` section, as its checkpoint was
+    keyed."""
+    from dascs_repro.search.comparison import _candidate_run, _Refinement
+    point = {"controllers.DASCS.alpha": 7.0}
+    cfg, _ = _candidate_run(rerun, "DASCS_beta0", point)
+    assert set(cfg["controllers"]) == {"common", "DASCS"}
+    edited = copy.deepcopy(rerun)
+    edited["controllers"]["PID"]["kp"] *= 2
+    assert _candidate_run(edited, "DASCS_beta0", point)[0] == cfg
+    refinement = _Refinement(rerun, None, "DASCS_beta0", 0.001, 1.0, None, (0, 1))
+    assert refinement._config(refinement.point_of(pd.Series(
+        {"overrides": json.dumps(point)}))) == cfg
+    committed, _ = _candidate_run(config, "DASCS", {})
+    assert set(committed["controllers"]) == set(config["controllers"])
+    edited = copy.deepcopy(config)
+    edited["controllers"]["PID"]["kp"] *= 2
+    assert _candidate_run(edited, "DASCS", {})[0] != committed
+
+
 def test_a_comparison_file_must_hold_one_section(config, tmp_path):
     (tmp_path / "c.yaml").write_text("comparison: {}\nmargins: {}\n")
     with pytest.raises(ConfigError, match="must hold one key, `comparison`"):
@@ -162,11 +188,13 @@ class _Plant:
         pass
 
 
-def test_every_family_spends_exactly_its_budget_from_three_different_starts(config):
+def test_every_family_spends_its_budget_from_three_different_starts(config):
     """refine_with_effort on the synthetic probe: per family, level and objective, the
-    points measured are the family's budget by the rule, from at least three different
-    starts (the best coarse candidate first, then random ones); each search says where
-    its end meets a range bound (tests/search/test_refinement_multistart.py checks it)."""
+    searches' points are the family's budget by the rule but less than one poll, from at
+    least three different starts (the best coarse candidate first, then random ones),
+    each search at least a poll; the fresh points measured to find starts are counted
+    beside; each search says where its end meets a range bound
+    (tests/search/test_refinement_multistart.py checks it)."""
     cfg = _with_effort(config)
     spec = cfg["comparison"]
     spec["effort"].update(objectives=["ate_mm", "mte_mm"], levels=[[0.001, 1.0], [0.002, 2.0]])
@@ -189,7 +217,10 @@ def test_every_family_spends_exactly_its_budget_from_three_different_starts(conf
     assert len(record) == len(spec["families"]) * 2 * 2 == len(ends)
     for entry in record:
         budget = allotted[entry["family"]].evaluations
-        assert entry["used"] == entry["budget"] == budget
+        poll = 2 * len(spec["families"][entry["family"]]) + 2
+        assert entry["budget"] == budget == entry["used"] + entry["unspent"]
+        assert 0 <= entry["unspent"] < poll
+        assert all(s["evaluations"] >= poll for s in entry["searches"])
         starts = [json.dumps(s["start"], sort_keys=True) for s in entry["searches"]]
         assert len(starts) >= 3 and len(set(starts)) == len(starts)
         assert entry["searches"][0]["origin"].startswith("best coarse")
@@ -198,20 +229,22 @@ def test_every_family_spends_exactly_its_budget_from_three_different_starts(conf
         assert all(set(s["on_bound"]) <= set(spec["families"][entry["family"]])
                    for s in entry["searches"])
     for family, points in measured.items():
-        assert len(points) == 2 * 2 * allotted[family].evaluations
+        entries = [e for e in record if e["family"] == family]
+        assert len(points) == sum(e["used"] + e["screened"] for e in entries)
 
 
 def test_the_record_names_each_family_s_budget_use_and_its_ends_on_a_bound(config):
     from dascs_repro.search.comparison import Candidate, _effort_used
     spec = _with_effort(config)["comparison"]
-    found = [Candidate("PID", 0, {}, "config"), Candidate("PID", 1, {"x": 1.0}, "sample")]
+    found = [Candidate("PID", 1, {"x": 1.0}, "sample")]
     searches = [{"on_bound": []}, {"on_bound": ["kd"]}]
     refinement = [{"family": "PID", "delay_margin_s": 0.001, "gain_margin": 2.0,
-                   "objective": "mte_mm", "used": 36, "checks": 5, "best": 1,
-                   "searches": searches}]
+                   "objective": "mte_mm", "used": 33, "unspent": 3, "screened": 4,
+                   "checks": 5, "best": 1, "searches": searches}]
     used = _effort_used(spec, found, refinement)["families"]
     assert used["PID"] == {"parameters": 3, "samples_budget": 6, "samples": 1, "by_hand": 0,
-                           "evaluations_budget": 36, "evaluations": {"1 ms, 2, mte_mm": 36},
+                           "evaluations_budget": 36, "evaluations": {"1 ms, 2, mte_mm": 33},
+                           "unspent": {"1 ms, 2, mte_mm": 3}, "screened": 4,
                            "best_on_bound": {"1 ms, 2, mte_mm": ["kd"]}, "checks": 5,
                            "starts": 2}
     assert used["SMRAC"]["evaluations"] == {} and used["SMRAC"]["starts"] == 0
@@ -222,9 +255,9 @@ def test_a_tiny_equal_effort_comparison_through_the_harness(config, tmp_path):
     """One family, DASCS with beta = 0 on alpha (a variant: its runs are DASCS's with the
     variant's values), one level, refined for MTE (the ATE path is test_comparison.py's
     refinement), 0.3 s runs: the table has the MTE front and the effort, the record the
-    family's budget spent exactly from three starts, and the search's end is a candidate
-    measured like the others, with the level's margin and an MTE no worse than its
-    start's. About 20 s on 2 quiet cores (one poll per search, one move checked at a
+    family's budget spent (but less than a poll) from three starts, and the search's end
+    is a candidate measured like the others, with the level's margin and an MTE no worse
+    than its start's. About 20 s on 2 quiet cores (one poll per search, one move checked at a
     time); the budget rule across families is the synthetic test's above."""
     cfg = _with_effort(config)
     cfg["scenarios"]["paper"].update(duration=0.3)
@@ -246,7 +279,9 @@ def test_a_tiny_equal_effort_comparison_through_the_harness(config, tmp_path):
     for family, used in effort["families"].items():
         assert used["parameters"] == 1 and used["samples"] == used["samples_budget"] == 1
         assert used["by_hand"] == 0 and used["starts"] >= 3
-        assert set(used["evaluations"].values()) == {used["evaluations_budget"]} == {12}
+        assert used["evaluations_budget"] == 12
+        assert all(0 <= used["unspent"][level] < 4 and spent + used["unspent"][level] == 12
+                   for level, spent in used["evaluations"].items())
         assert set(used["best_on_bound"]) <= set(used["evaluations"])
         assert all(names == ["alpha"] for names in used["best_on_bound"].values())
     for entry in record["refinement"]:
@@ -257,5 +292,6 @@ def test_a_tiny_equal_effort_comparison_through_the_harness(config, tmp_path):
         assert row.iloc[0]["delay_margin_s"] >= 0.0005
         best = entry["searches"][entry["best"]]
         assert row.iloc[0]["mte_mm"] == best["mte_mm"] <= best["start_mte_mm"]
-        assert entry["objective"] == "mte_mm" and entry["used"] == entry["budget"]
+        assert entry["objective"] == "mte_mm"
+        assert entry["used"] + entry["unspent"] == entry["budget"]
     assert (table["source"] != "by hand").all()

@@ -34,7 +34,7 @@ def _coarse():
     return [Start(p, _landscape(p), f"coarse {k}") for k, p in enumerate(points)]
 
 
-def _run(starts, budget=400, min_starts=3):
+def _run(starts, budget=400, min_starts=3, fresh_starts=100):
     counted = []
 
     def errors(points):
@@ -42,7 +42,7 @@ def _run(starts, budget=400, min_starts=3):
         return [_landscape(p) for p in points]
 
     result = multistart(starts, budget, min_starts, RANGES, errors,
-                        lambda ps: [True] * len(ps), SPEC)
+                        lambda ps: [True] * len(ps), SPEC, fresh_starts=fresh_starts)
     return result, counted
 
 
@@ -70,23 +70,51 @@ def test_random_starts_find_the_planted_basin_within_the_budget():
     assert found >= 8, found
 
 
-def test_the_budget_is_spent_exactly_and_the_starts_differ():
+def test_the_budget_is_spent_but_less_than_a_poll_and_the_starts_differ():
+    """The searches' points are the budget but less than one poll (2d + 2 = 6 here),
+    each search has at least a poll, and the fresh points measured to find starts are
+    counted beside the budget."""
     result, counted = _run(itertools.chain(_coarse()[:2], random_starts(RANGES, 3)))
-    assert result["used"] == len(counted) == result["budget"] == 400
+    assert result["budget"] == 400 == result["used"] + result["unspent"]
+    assert 0 <= result["unspent"] < 6
+    assert result["used"] == sum(s["evaluations"] for s in result["searches"])
+    assert all(s["evaluations"] >= 6 for s in result["searches"])
+    fresh = sum(s["origin"].startswith("random") for s in result["searches"])
+    assert result["screened"] == fresh + len(result["passed_over"])
+    assert len(counted) == result["used"] + result["screened"]
     starts = [tuple(sorted(s["start"].items())) for s in result["searches"]]
     assert len(starts) >= 3 and len(set(starts)) == len(starts)
-    assert result["used"] == sum(s["evaluations"] for s in result["searches"]) + sum(
-        1 for s in result["searches"] if s["origin"].startswith("random")) + len(
-        result["passed_over"])
 
 
-def test_a_start_given_twice_is_one_search_and_a_fresh_start_that_fails_is_passed_over():
-    twice = [_coarse()[0], _coarse()[0], Start({"kp": 1.0, "kd": 1.0}, None, "fresh"),
-             _coarse()[1]]
-    result = multistart(iter(twice), 200, 3, RANGES, lambda ps: [_landscape(p) for p in ps],
-                        lambda ps: [p["kp"] != 1.0 for p in ps], SPEC)
-    assert [s["origin"] for s in result["searches"]] == ["coarse 0", "coarse 1"]
-    assert result["passed_over"] == ["fresh"]
+def test_a_family_whose_fresh_points_mostly_fail_gets_its_starts_and_its_budget():
+    """Fresh points that fail the level cost nothing of the budget: with one coarse
+    start and three in four random points failing (the level holds for kp < 0.1, a
+    quarter of kp's log range), a budget of three polls still buys three searches of a
+    poll each (the PID's case: about 3 in 11 coarse samples pass the robustness
+    set)."""
+    coarse = _coarse()[0]
+    result = multistart(itertools.chain([coarse], random_starts(RANGES, 5)), 18, 3, RANGES,
+                        lambda ps: [_landscape(p) for p in ps],
+                        lambda ps: [p["kp"] < 0.1 or p == coarse.point for p in ps],
+                        SPEC, fresh_starts=100)
+    assert len(result["searches"]) == 3 and len(result["passed_over"]) >= 1
+    assert all(s["evaluations"] == 6 for s in result["searches"])      # a poll each
+    assert result["used"] == 18 and result["unspent"] == 0
+    assert result["screened"] == len(result["searches"]) - 1 + len(result["passed_over"])
+
+
+def test_fresh_points_run_out_at_their_limit_and_a_share_under_a_poll_starts_nothing():
+    """An endless supply of fresh points that all fail ends at ``fresh_starts``; a
+    budget smaller than one poll makes no search."""
+    def never(points):
+        return [False] * len(points)
+
+    result = multistart(random_starts(RANGES, 1), 400, 3, RANGES,
+                        lambda ps: [_landscape(p) for p in ps], never, SPEC, fresh_starts=7)
+    assert result["screened"] == 7 == len(result["passed_over"])
+    assert result["searches"] == [] and result["best"] is None and result["used"] == 0
+    result, counted = _run(iter(_coarse()), budget=5, min_starts=1)
+    assert result["searches"] == [] and counted == [] and result["unspent"] == 5
 
 
 def test_an_end_on_a_range_bound_is_flagged():

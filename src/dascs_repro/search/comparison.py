@@ -100,7 +100,9 @@ class Candidate(NamedTuple):
 
 def candidates(config: dict) -> list[Candidate]:
     """Every :class:`Candidate` of the comparison: per family, index 0
-    is the config's own point (no override, source "config"), then
+    is the config's own point (no override, source "config"; not under
+    ``comparison.effort``, which has no point by hand: a config point was tuned by hand,
+    and a variant's is its controller's), then
     ``comparison.samples`` (or the family's ``samples_by_family``, or its budget's under
     ``comparison.effort``) Latin-hypercube points on the log ranges (seeded by
     ``comparison.seed`` and the family's order; "sample"), then the family's points of
@@ -109,7 +111,8 @@ def candidates(config: dict) -> list[Candidate]:
     allotted = budgets(spec) if "effort" in spec else {}
     found = []
     for k, (controller, params) in enumerate(spec["families"].items()):
-        found.append(Candidate(controller, 0, {}, "config"))
+        if not allotted:
+            found.append(Candidate(controller, 0, {}, "config"))
         names = list(params)
         n = (allotted[controller].samples if allotted else
              spec.get("samples_by_family", {}).get(controller, spec["samples"]))
@@ -150,8 +153,16 @@ def runs_as(spec: dict, family: str) -> tuple[str, dict]:
 
 
 def _candidate_run(config: dict, family: str, overrides: dict) -> tuple[dict, str]:
-    """The config and controller of a candidate of ``family`` with ``overrides``."""
+    """The config and controller of a candidate of ``family`` with ``overrides``. Under
+    ``comparison.effort`` its ``controllers`` hold only the controller it runs and
+    ``common``, the paper's controllers' shared gains: an edit to another controller keeps
+    its jobs' keys (the committed protocol's jobs keep the whole section, as its
+    checkpoint was keyed)."""
     controller, fixed = runs_as(config["comparison"], family)
+    if "effort" in config["comparison"]:
+        config = {**config, "controllers": {
+            name: entry for name, entry in config["controllers"].items()
+            if name in (controller, "common")}}
     return candidate_config(config, {**fixed, **overrides}), controller
 
 
@@ -292,7 +303,8 @@ def _refine_with_effort(config: dict, table: pd.DataFrame, search: Search,
 
 def _effort_used(spec: dict, found: list[Candidate], refinement: list) -> dict:
     """Per family: its budget by the rule of ``comparison.effort``, the samples it got,
-    the points each multistart measured, the points checked, the fewest starts of its
+    the points each multistart measured and left unspent (less than a poll), the fresh
+    points measured to find starts, the points checked, the fewest starts of its
     multistarts, and the levels whose best end is on a range bound (its parameters
     there: widen their ranges)."""
     used = {}
@@ -304,6 +316,8 @@ def _effort_used(spec: dict, found: list[Candidate], refinement: list) -> dict:
             "by_hand": sum(c.source == "by hand" for c in found if c.controller == family),
             "evaluations_budget": budget.evaluations,
             "evaluations": {_level(e): e["used"] for e in searches},
+            "unspent": {_level(e): e["unspent"] for e in searches},
+            "screened": sum(e["screened"] for e in searches),
             "best_on_bound": {_level(e): e["searches"][e["best"]]["on_bound"]
                               for e in searches
                               if e["best"] is not None and e["searches"][e["best"]]["on_bound"]},
@@ -401,18 +415,23 @@ class _Refinement:
                 for r in self.search.map(nominal_and_robust, jobs)]
 
     def holds(self, points: list[dict]) -> list[bool]:
-        """Whether each point passes the robustness set and survives both margins; the
-        margin runs, the costly ones (60 s each under every condition), only for the
-        points that pass the set."""
+        """Whether each point passes the robustness set and survives both margins under
+        every condition of ``margins.conditions``; the margin runs, the costly ones (60 s
+        each), only for the points that pass the set, one condition after the other
+        for the points still holding (in config order, as a margin's verdict stops at its
+        first failing condition). Each is the job a bisection makes at that value
+        (:func:`~dascs_repro.search.stability_margins.survives` with its condition), so
+        that a bisection of the end passing through the level's value replays it."""
         cfgs = [self._config(p) for p in points]
         skipped = tuple(self.config["comparison"]["skip_members"])
-        robust = [k for k, r in enumerate(self.search.map(
-            nominal_and_robust, [(c, self.controller, skipped) for c in cfgs])) if r["robust"]]
-        failures = self.search.map(survives, [
-            (cfgs[k], self.controller, MARGINS[m], v) for k in robust
-            for m, v in (("delay", self.delay), ("gain", self.gain))])
-        held = {k for i, k in enumerate(robust) if not failures[2 * i] and not failures[2 * i + 1]}
-        return [k in held for k in range(len(points))]
+        alive = {k for k, r in enumerate(self.search.map(
+            nominal_and_robust, [(c, self.controller, skipped) for c in cfgs])) if r["robust"]}
+        for condition in self.config["margins"]["conditions"]:
+            jobs = [(k, (cfgs[k], self.controller, MARGINS[m], v, condition))
+                    for k in sorted(alive) for m, v in (("delay", self.delay), ("gain", self.gain))]
+            failures = self.search.map(survives, [job for _, job in jobs])
+            alive -= {k for (k, _), failure in zip(jobs, failures) if failure}
+        return [k in alive for k in range(len(points))]
 
     def report(self, text: str) -> None:
         """The progress line of a step of this search."""
@@ -420,7 +439,8 @@ class _Refinement:
         self.progress("refinements", done, total, f"{self.level}: {text}")
 
     def _config(self, point: dict) -> dict:
-        return candidate_config(self.config, {**self.fixed, **self.overrides(point)})
+        """The config of ``point``'s runs: that of the candidate it would be."""
+        return _candidate_run(self.config, self.family, self.overrides(point))[0]
 
 
 def _value(config: dict, key: str):

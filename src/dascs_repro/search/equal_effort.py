@@ -7,9 +7,11 @@ MTE) by a :func:`~dascs_repro.search.multistart.multistart` within its
 :class:`~dascs_repro.search.effort.Budget`: its starts are the family's best
 ``effort.best_starts`` coarse candidates with the level's margins, then its other coarse
 candidates there in a seeded random order, then fresh seeded random points of its ranges
-(:func:`~dascs_repro.search.multistart.random_starts`). The record keeps every search, the
-budget each family used at each level and objective, and the parameters on which a
-search's end met a range bound (widen that range in ``comparison.families``).
+(:func:`~dascs_repro.search.multistart.random_starts`; at most ``effort.fresh_starts`` of
+them measured, counted beside the budget). The record keeps every search, the budget each
+family used at each level and objective, the fresh points it measured to find starts, and
+the parameters on which a search's end met a range bound (widen that range in
+``comparison.families``).
 
 The plant is behind ``probe(family, delay, gain, measure, step)``, an object with
 ``ranges``, ``point_of(row)``, ``overrides(point)``, ``errors``, ``holds`` and ``report``
@@ -70,7 +72,8 @@ def refine_with_effort(spec: dict, table: pd.DataFrame, probe: Callable,
                           p.point_of, [*seed, 0]),
             random_starts(p.ranges, [*seed, 1]))
         result = multistart(starts, allotted[family].evaluations, effort["starts"],
-                            p.ranges, p.errors, p.holds, effort, measure, p.report)
+                            p.ranges, p.errors, p.holds, effort, measure, p.report,
+                            effort["fresh_starts"])
         entry = {"family": family, "delay_margin_s": delay, "gain_margin": gain,
                  "objective": measure, **result}
         if result["best"] is not None:
@@ -82,5 +85,6 @@ def refine_with_effort(spec: dict, table: pd.DataFrame, probe: Callable,
             f"best {result['searches'][result['best']][measure]:.4g} mm"
         progress("equal-effort refinements", done + 1, len(plan),
                  f"{family} at {delay * 1e3:g} ms, {gain:g}, {measure}: {shown}, "
-                 f"{result['used']}/{result['budget']} points")
+                 f"{result['used']}/{result['budget']} points, "
+                 f"{len(result['searches'])} starts")
     return ends, record

@@ -5,12 +5,16 @@ The starts come in the order the caller gives (the comparison: the family's best
 candidates at the level, then its other coarse candidates there in a seeded random
 order, then fresh seeded random points of its ranges). A start whose point was started
 before is passed over; a start not yet known to hold the level (a fresh point) is
-measured and checked first, and passed over if it fails (its measurement counts against
-the budget). Each search gets what is left of the budget shared among the starts still
-owed (``min_starts``), so that an early search cannot spend the later ones' share, and a
-search that converges early leaves its rest to the next. The multistart ends when the
-budget is spent (or the starts run out): with an endless supply of random points, every
-family spends exactly its budget.
+measured and checked first, and passed over if it fails. Finding a start is counted
+beside the budget, as the level's checks are (``screened``, at most ``fresh_starts``
+fresh points per multistart): the budget buys the searches' own points, so that a family
+whose ranges are mostly unstable (PID: about 3 in 11 coarse samples pass the robustness
+set) gets as many real starts as any other. Each search gets what is left of the budget
+shared among the starts still owed (``min_starts``), so that an early search cannot
+spend the later ones' share, and a search that converges early leaves its rest to the
+next; a search starts only with at least one poll's points (2d + 2), so every search
+counted as a start has polled its every move. The multistart ends when less than a
+poll is left (``unspent``), or the starts or the fresh points run out.
 
 Why this guards against a better point found by hand (issue 37's "done when"): the best
 coarse starts refine where the samples already are, the random ones look elsewhere, and
@@ -60,45 +64,50 @@ def random_starts(ranges: dict, seed) -> Iterator[Start]:
 def multistart(starts: Iterable[Start], budget: int, min_starts: int, ranges: dict,
                errors: Callable[[list], list], holds: Callable[[list], list], spec: dict,
                measure: str = "ate_mm",
-               report: Callable[[str], None] = lambda text: None) -> dict:
+               report: Callable[[str], None] = lambda text: None,
+               fresh_starts: int = 0) -> dict:
     """Pattern searches (:func:`~dascs_repro.search.refinement.pattern_search`, ``spec``)
-    from ``starts`` as the module says, ``errors`` measuring at most ``budget`` points in
-    all.
+    from ``starts`` as the module says, ``errors`` measuring at most ``budget`` points for
+    the searches and at most ``fresh_starts`` fresh points to find starts.
 
-    Returns ``budget``, ``used`` (points measured), ``checks`` (points checked), ``searches``
-    (per search: origin, start, its end as pattern_search gives it, ``on_bound``, the
-    parameters its end could not move past a range bound), ``passed_over`` (the origins of
-    the fresh starts that failed) and ``best``, the index in ``searches`` of the least
-    end (None: no search)."""
-    used = checks = 0
+    Returns ``budget``, ``used`` (the searches' points), ``unspent`` (budget - used),
+    ``screened`` (fresh points measured to find starts), ``checks`` (points checked),
+    ``searches`` (per search: origin, start, its end as pattern_search gives it,
+    ``on_bound``, the parameters its end could not move past a range bound),
+    ``passed_over`` (the origins of the fresh starts that failed) and ``best``, the index
+    in ``searches`` of the least end (None: no search)."""
+    poll = 2 * len(ranges) + 2
+    used = screened = checks = 0
     searches, passed_over, seen = [], [], set()
     for start in starts:
-        if used >= budget:
+        share = (budget - used) // max(min_starts - len(searches), 1)
+        if share < poll:
             break
         key = json.dumps(start.point, sort_keys=True)
         if key in seen:
             continue
         value = start.value
         if value is None:
-            used += 1
+            if screened >= fresh_starts:
+                break
+            screened += 1
             value = errors([start.point])[0]
             checks += value is not None
             if value is None or not holds([start.point])[0]:
                 passed_over.append(start.origin)
                 continue
         seen.add(key)
-        share = (budget - used) // max(min_starts - len(searches), 1)
         report(f"start {len(searches) + 1} ({start.origin}), {share} points")
         result = pattern_search(start.point, value, ranges, errors, holds, spec, report,
                                 measure, budget=share)
         used += result["evaluations"]
         checks += result["checks"]
         searches.append({"origin": start.origin, "start": dict(start.point),
-                         f"start_{measure}": value, **result, "on_bound": on_bound(result["point"], ranges,
-                                                        _last_factor(spec))})
+                         f"start_{measure}": value, **result,
+                         "on_bound": on_bound(result["point"], ranges, _last_factor(spec))})
     best = min(range(len(searches)), key=lambda k: searches[k][measure], default=None)
-    return {"budget": budget, "used": used, "checks": checks, "searches": searches,
-            "passed_over": passed_over, "best": best}
+    return {"budget": budget, "used": used, "unspent": budget - used, "screened": screened,
+            "checks": checks, "searches": searches, "passed_over": passed_over, "best": best}
 
 
 def _last_factor(spec: dict) -> float:
