@@ -7,16 +7,18 @@ Usage (from the repository root, inside the project venv; `make benchmark` runs 
 
 The `paper` scenario under SMRAC, cut to ``--duration`` s, in closed loop:
 
-* CPU time of the run restarted at every step and of the configured run;
-* of the restarted run, the time inside Exudyn's two calls of each step (cProfile's own
-  time of each C++ call): ``InitializeSolverInitialConditions``, the accelerations
-  consistent with the force just set, and ``SolveSteps``, the step itself, whose Newton
-  starts with a new Jacobian at every call (Exudyn requests one at the start of
-  ``SolveSteps``);
-* the consistent-acceleration solve alone, repeated at the run's last state, with its
-  velocities and with them set to zero: Exudyn skips the derivative of the constraint
-  Jacobian times the velocities, (C_q v)_q, which it differentiates numerically joint by
-  joint, when the velocities are zero, so the difference is that derivative's cost.
+* CPU time of the run restarted at every step as the runs make it (one Newmark run
+  whose start-of-step accelerations are set to the consistent ones,
+  ``dascs_repro.model.solver``), of the same run restarted step by step as the runs made
+  it until Dec 25 (``restarted_step_by_step``: the same numbers to Newton's tolerance,
+  ``tests/model/test_solver.py``), and of the configured run (one generalized-alpha run,
+  not restarted);
+* of the restarted run, the time inside the consistent-acceleration solve of each step
+  (cProfile's own time of ``InitializeSolverInitialConditions``);
+* that solve alone, repeated at the run's last state, with its velocities and with them
+  set to zero: Exudyn skips the derivative of the constraint Jacobian times the
+  velocities, (C_q v)_q, which it differentiates numerically joint by joint, when the
+  velocities are zero, so the difference is that derivative's cost.
 
 CPU time (``time.process_time``), so that the shares hold on a machine doing other work.
 """
@@ -33,13 +35,15 @@ from pathlib import Path
 
 import exudyn as exu
 
+import dascs_repro.model.solver as solver_module
 from dascs_repro.config.loading import load_config
 from dascs_repro.config.resolve import run_config
 from dascs_repro.run.closed_loop import SampleLoop, run_closed_loop
-from dascs_repro.model.solver import simulation_settings, solve
+from dascs_repro.model.solver import restarted_step_by_step, simulation_settings, solve
 
 ROOT = Path(__file__).resolve().parents[1]
-EXUDYN_CALLS = ("InitializeSolverInitialConditions", "SolveSteps")
+#: The consistent-acceleration solve, the restart's own cost.
+CONSISTENT_SOLVE = "InitializeSolverInitialConditions"
 
 
 def _run_config(duration: float, restart: bool) -> dict:
@@ -55,13 +59,22 @@ def _cpu(function) -> float:
     return time.process_time() - start
 
 
-def _exudyn_call_times(rc: dict) -> dict:
-    """Own CPU time of each of :data:`EXUDYN_CALLS` in one restarted run, s."""
+def _step_by_step_cpu(rc: dict) -> float:
+    """CPU time of the run restarted step by step (:func:`restarted_step_by_step`), s."""
+    fast = solver_module._solve_restarting
+    solver_module._solve_restarting = restarted_step_by_step
+    try:
+        return _cpu(lambda: run_closed_loop(copy.deepcopy(rc)))
+    finally:
+        solver_module._solve_restarting = fast
+
+
+def _consistent_solve_time(rc: dict) -> float:
+    """Own CPU time of :data:`CONSISTENT_SOLVE` in one restarted run, s."""
     profile = cProfile.Profile(time.process_time)
     profile.runcall(run_closed_loop, copy.deepcopy(rc))
     stats = pstats.Stats(profile).stats
-    return {name: sum(row[2] for (_, _, function), row in stats.items() if name in function)
-            for name in EXUDYN_CALLS}
+    return sum(row[2] for (_, _, function), row in stats.items() if CONSISTENT_SOLVE in function)
 
 
 def _consistent_acceleration_solve(rc: dict, repeat: int) -> dict:
@@ -70,9 +83,10 @@ def _consistent_acceleration_solve(rc: dict, repeat: int) -> dict:
     loop = SampleLoop(copy.deepcopy(rc))
     settings = simulation_settings(rc["solver"], rc["duration"])
     solve(loop.plant, settings, loop.pre_step, restart_each_step=True)
-    mbs, solver = loop.plant.mbs, loop.plant.mbs.sys["dynamicSolver"]
+    mbs, solver = loop.plant.mbs, exu.MainSolverImplicitSecondOrder()
     data, initial = mbs.systemData, exu.ConfigurationType.Initial
     settings.timeIntegration.generalizedAlpha.computeInitialAccelerations = True
+    data.SetSystemState(data.GetSystemState(), configuration=initial)
     solver.InitializeSolver(mbs, settings)
 
     def per_solve() -> float:
@@ -96,22 +110,27 @@ def main() -> None:
     steps = int(round(args.duration / float(restarted["solver"]["step"])))
     cpu = {name: min(_cpu(lambda: run_closed_loop(copy.deepcopy(rc))) for _ in range(2))
            for name, rc in (("restarted", restarted), ("configured", configured))}
-    calls = _exudyn_call_times(restarted)
+    cpu["restarted_step_by_step"] = min(_step_by_step_cpu(restarted) for _ in range(2))
+    consistent = _consistent_solve_time(restarted)
     solve_alone = _consistent_acceleration_solve(restarted, repeat=300)
-    ms = {"restarted run": cpu["restarted"] / steps, "configured run": cpu["configured"] / steps,
-          **{f"  {name}": s / steps for name, s in calls.items()},
+    ms = {"restarted run": cpu["restarted"] / steps,
+          f"  of it: {CONSISTENT_SOLVE}": consistent / steps,
+          "restarted step by step (until Dec 25)": cpu["restarted_step_by_step"] / steps,
+          "configured run": cpu["configured"] / steps,
           "consistent accelerations alone": solve_alone["with_velocities_s"],
           "  with the velocities zero": solve_alone["velocities_zero_s"]}
     print(f"The restarted solver's cost, SMRAC on paper cut to {args.duration:g} s "
           f"({steps} steps), CPU ms a step:")
     for name, s in ms.items():
-        print(f"  {name:<36} {1e3 * s:7.3f}")
-    print(f"  restarted over configured: {cpu['restarted'] / cpu['configured']:.2f}x")
+        print(f"  {name:<44} {1e3 * s:7.3f}")
+    print(f"  restarted over configured: {cpu['restarted'] / cpu['configured']:.2f}x; "
+          f"step by step over restarted: {cpu['restarted_step_by_step'] / cpu['restarted']:.2f}x")
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps({"duration_s": args.duration, "steps": steps, "cpu_s": cpu,
-                               "exudyn_calls_s": calls, "consistent_acceleration_solve_s":
-                               solve_alone}, indent=2) + "\n")
+                               "consistent_solve_in_run_s": consistent,
+                               "consistent_acceleration_solve_s": solve_alone},
+                              indent=2) + "\n")
 
 
 if __name__ == "__main__":

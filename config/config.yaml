@@ -81,8 +81,8 @@ solver:                            # Exudyn implicit generalized-alpha, fixed st
   # notice (< 2 % from T_s to T_s/4), four of DASCS's Table 2 maxima do (12-16 %), and the
   # margins of stiff loops do most: restarted, they are converged at h = T_s and the
   # exact zero-order hold's within 5 % (docs/frequency.md). Off for the nominal runs (the
-  # baselines), on for the margin runs (margins.solver). It costs 3.5x the solver's time
-  # (benchmarks/solver_settings.py).
+  # baselines), on for the margin runs (margins.solver). It costs 2.6x the solver's time
+  # (benchmarks/restart_cost.py; 3.3x when restarted step by step, before Dec 25).
 
 controllers:
   # Gains shared by every controller, so the comparison is fair: DASCS adds only alpha
@@ -490,7 +490,7 @@ margins:
   # force acts as a zero-order hold. One generalized-alpha run blends each new force with
   # the last, and its gain margins were converged at none of 1-16 steps a sample
   # (PID 37: 1.56 at T_s, 2.01 at T_s/16, 1.87 held exactly); restarted, every margin of
-  # five fixed-gain rows is converged at T_s (docs/frequency.md). 3.5x a run's solver.
+  # five fixed-gain rows is converged at T_s (docs/frequency.md). 2.6x a run's solver.
   solver: {restart_each_step: true}
   # Where the fixed-gain loops' bisections start: around their frequency-domain margins
   # (the sampled loop on the plant linearised at 4 poses, stepped as the restarted solver

@@ -144,16 +144,17 @@ _spec_restart.loader.exec_module(restart_cost)
 
 
 @pytest.mark.exudyn
-def test_the_restart_breakdown_finds_both_exudyn_calls_in_a_short_run(tmp_path, monkeypatch):
-    """benchmarks/restart_cost.py on a 20 ms run: one profiled time for each of its two
-    Exudyn calls (a renamed call would be timed as 0 s) and the consistent-acceleration
-    solve timed with and without the velocities, written to its JSON."""
+def test_the_restart_breakdown_times_the_consistent_solve_in_a_short_run(tmp_path, monkeypatch):
+    """benchmarks/restart_cost.py on a 20 ms run: the profiled time of the consistent-
+    acceleration solve inside the restarted run (a renamed call would be timed as 0 s),
+    the three runs' CPU times, and the solve alone with and without the velocities,
+    written to its JSON."""
     out = tmp_path / "restart_cost.json"
     monkeypatch.setattr(sys, "argv", ["restart_cost.py", "--duration", "0.02", "--out", str(out)])
     restart_cost.main()
     record = json.loads(out.read_text())
     assert record["steps"] == 20
-    assert set(record["exudyn_calls_s"]) == set(restart_cost.EXUDYN_CALLS)
-    assert all(s > 0 for s in record["exudyn_calls_s"].values())
+    assert record["consistent_solve_in_run_s"] > 0
     assert set(record["consistent_acceleration_solve_s"]) == {"with_velocities_s", "velocities_zero_s"}
-    assert set(record["cpu_s"]) == {"restarted", "configured"}
+    assert set(record["cpu_s"]) == {"restarted", "configured", "restarted_step_by_step"}
+    assert all(s > 0 for s in record["cpu_s"].values())

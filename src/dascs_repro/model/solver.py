@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import exudyn as exu
 
-__all__ = ["simulation_settings", "solve", "newton_statistics"]
+__all__ = ["simulation_settings", "solve", "restarted_step_by_step", "newton_statistics"]
 
 
 def simulation_settings(solver_cfg: dict, duration: float) -> exu.SimulationSettings:
@@ -67,10 +67,9 @@ def solve(plant, settings: exu.SimulationSettings, pre_step=None,
 
 
 def _solve_restarting(mbs, settings: exu.SimulationSettings, pre_step) -> bool:
-    """One generalized-alpha step at a time, each started from the state the last one
-    ended in with accelerations consistent with the force the pre-step has just set
-    (``computeInitialAccelerations``), as ``exudyn.artificialIntelligence`` steps its
-    environments.
+    """The integrator restarted at every step: each generalized-alpha step starts from the
+    state the last one ended in with accelerations consistent with the force the pre-step
+    has just set, as ``exudyn.artificialIntelligence`` restarts its environments.
 
     Within a step the force is then constant and the step second-order accurate, so the
     plant sees the held force as a zero-order hold (issue 36: on the linearised plant the
@@ -78,22 +77,75 @@ def _solve_restarting(mbs, settings: exu.SimulationSettings, pre_step) -> bool:
     ``analysis.solver_step.generalized_alpha_plant(restart=True)``). Without it, the
     algorithmic acceleration carried over from the last step blends the old force into
     the new one, a lag of about a third of a step that converges only at first order as
-    the step shrinks. It costs about 3.5x the solver's time (a consistent-acceleration
-    solve and a fresh Jacobian every step; ``benchmarks/solver_settings.py``).
+    the step shrinks.
+
+    How it is stepped (issue 40): a restarted step, whose algorithmic acceleration starts
+    equal to the consistent one, is algebraically a Newmark step with beta' = beta c and
+    gamma' = gamma c, c = (1 - alpha_f) / (1 - alpha_m), of the generalized-alpha
+    parameters of ``spectralRadius`` (its update, a_alg = c0 a_n + c a_{n+1} with
+    c0 + c = 1, put into the generalized-alpha formulas). Exudyn's Newmark predictor reads
+    the start-of-step accelerations, which Python can set, where generalized-alpha reads its
+    algorithmic acceleration, which it cannot. So one Newmark(beta', gamma') run takes the
+    steps, and before each, after the pre-step, a second solver object solves for the
+    consistent accelerations (``InitializeSolverInitialConditions``, what a restart
+    computes) and sets them as the current and the start-of-step ones (the modified
+    Newton's restart of a step reads the latter). Against Exudyn restarted step by step the
+    leg errors agree to 5e-12 m (``tests/model/test_solver.py``); it keeps the Jacobian
+    across steps, and so costs about 0.7 of a restart (``benchmarks/restart_cost.py``). A
+    pre-step that stops the run stops it after the coming step, as in one run.
     ``settings`` is restored on return.
     """
+    ga = settings.timeIntegration.generalizedAlpha
+    saved = (ga.useNewmark, ga.newmarkBeta, ga.newmarkGamma, ga.computeInitialAccelerations)
+    rho = ga.spectralRadius
+    alpha_m, alpha_f = (2 * rho - 1) / (rho + 1), rho / (rho + 1)
+    gamma = 0.5 - alpha_m + alpha_f
+    beta = 0.25 * (gamma + 0.5) ** 2
+    c = (1 - alpha_f) / (1 - alpha_m)
+    ga.useNewmark, ga.newmarkBeta, ga.newmarkGamma = True, beta * c, gamma * c
+    ga.computeInitialAccelerations = True
+    data = mbs.systemData
+    current, initial = exu.ConfigurationType.Current, exu.ConfigurationType.Initial
+    start_of_step = exu.ConfigurationType.StartOfStep
+    consistent = exu.MainSolverImplicitSecondOrder()
+
+    def restarted(mbs_, t) -> bool:
+        if pre_step is not None and not pre_step(mbs_, t):
+            return False
+        data.SetSystemState(data.GetSystemState(), configuration=initial)
+        consistent.InitializeSolverInitialConditions(mbs, settings)
+        accelerations = data.GetODE2Coordinates_tt()
+        data.SetODE2Coordinates_tt(accelerations, configuration=start_of_step)
+        return True
+
+    try:
+        consistent.InitializeSolver(mbs, settings)
+        mbs.SetPreStepUserFunction(restarted)
+        return bool(mbs.SolveDynamic(settings, solverType=exu.DynamicSolverType.GeneralizedAlpha))
+    finally:
+        ga.useNewmark, ga.newmarkBeta, ga.newmarkGamma, ga.computeInitialAccelerations = saved
+
+
+def restarted_step_by_step(mbs, settings: exu.SimulationSettings, pre_step) -> bool:
+    """What :func:`_solve_restarting` computes, by its definition: Exudyn's
+    generalized-alpha solver started afresh at every step from the state the last step
+    ended in, its accelerations consistent with the force the pre-step has just set
+    (``computeInitialAccelerations``); a pre-step that stops the run stops it before the
+    coming step. The reference that ``tests/model/test_solver.py`` checks it against and
+    ``benchmarks/restart_cost.py`` times it against (it was the runs' until Dec 25);
+    ``settings`` is restored on return."""
     ti = settings.timeIntegration
     start, end, n = ti.startTime, ti.endTime, int(ti.numberOfSteps)
     h = (end - start) / n
     ti.generalizedAlpha.computeInitialAccelerations = True
     solver = exu.MainSolverImplicitSecondOrder()
-    mbs.sys["dynamicSolver"] = solver  # where newton_statistics reads the counts
+    mbs.sys["dynamicSolver"] = solver
     initial = exu.ConfigurationType.Initial
     done = 0
     try:
         for k in range(n):
             ti.startTime, ti.endTime, ti.numberOfSteps = start + k * h, start + (k + 1) * h, 1
-            if pre_step is not None and not pre_step(mbs, ti.endTime):
+            if not pre_step(mbs, ti.endTime):
                 break
             if k == 0:
                 solver.InitializeSolver(mbs, settings)
@@ -106,15 +158,13 @@ def _solve_restarting(mbs, settings: exu.SimulationSettings, pre_step) -> bool:
         solver.FinalizeSolver(mbs, settings)
     finally:
         ti.startTime, ti.endTime, ti.numberOfSteps = start, end, n
-    mbs.sys["restarted_step_index"] = done + 1  # as Exudyn's it.currentStepIndex counts
     return done == n
 
 
 def newton_statistics(plant) -> dict:
     """Newton iteration counts of the last run; ``steps`` is Exudyn's step index at its
-    end, one more than the steps of a finished run (:func:`_solve_restarting` counts
-    alike)."""
+    end, one more than the steps of a finished run."""
     it = plant.mbs.sys["dynamicSolver"].it
-    steps = plant.mbs.sys.get("restarted_step_index", it.currentStepIndex)
+    steps = it.currentStepIndex
     return {"newton_iterations": int(it.newtonStepsCount), "jacobian_updates": int(it.newtonJacobiCount),
             "steps": int(steps)}

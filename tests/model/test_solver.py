@@ -1,0 +1,44 @@
+"""The restarted solver (``solver.restart_each_step``, dascs_repro.model.solver): one
+Newmark(beta', gamma') run whose start-of-step accelerations are set to the consistent
+ones is the generalized-alpha integrator restarted at every step, on the real plant,
+through a payload landing, a transport delay, a drive lag and a gain on the force."""
+
+import copy
+
+import numpy as np
+import pytest
+
+import dascs_repro.model.solver as solver_module
+from dascs_repro.config.resolve import run_config
+from dascs_repro.model.solver import restarted_step_by_step
+from dascs_repro.run.closed_loop import run_closed_loop
+
+pytestmark = pytest.mark.exudyn
+
+
+@pytest.mark.parametrize("controller, plant", [
+    ("DASCS", {"actuator_delay": 0.0005}),                  # a delay of half a step
+    ("PID", {"actuator_time_constant": 0.001, "actuator_gain": 2.0}),
+])
+def test_the_restarted_solver_is_the_integrator_restarted_at_every_step(
+        config, monkeypatch, controller, plant):
+    """0.3 s of the paper scenario with the 40 kg landing at 0.1 s: leg errors within
+    1e-9 m of the step-by-step restart's (measured 5e-12 m, Newton's tolerance; errors of
+    about 0.5 mm), forces within 1e-6 of their scale; one generalized-alpha run is off by
+    more than 1e-7 m."""
+    rc = run_config(config, "paper", controller)
+    rc.update(duration=0.3, payload=dict(rc["payload"], time=0.1))
+    rc["plant"] = dict(rc["plant"], **plant)
+    rc["solver"] = dict(rc["solver"], restart_each_step=True)
+    ours, _ = run_closed_loop(copy.deepcopy(rc))
+    monkeypatch.setattr(solver_module, "_solve_restarting", restarted_step_by_step)
+    reference, _ = run_closed_loop(copy.deepcopy(rc))
+    errors = [f"qe{i}" for i in range(1, 7)]
+    forces = [f"force{i}" for i in range(1, 7)]
+    assert np.abs(reference[errors]).to_numpy().max() > 1e-4
+    assert np.abs(ours[errors] - reference[errors]).to_numpy().max() < 1e-9
+    scale = np.abs(reference[forces]).to_numpy().max()
+    assert np.abs(ours[forces] - reference[forces]).to_numpy().max() < 1e-6 * scale
+    blended, _ = run_closed_loop(dict(copy.deepcopy(rc), solver=dict(
+        rc["solver"], restart_each_step=False)))
+    assert np.abs(blended[errors] - reference[errors]).to_numpy().max() > 1e-7
