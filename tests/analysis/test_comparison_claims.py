@@ -80,8 +80,8 @@ def test_without_a_committed_run_or_section_there_are_no_claims(tmp_path):
 
 
 def test_the_conditions_state_the_margins_the_config_measured_with():
-    def conditions(margins):
-        return comparison_claims(_table(), SETTINGS, margins, "x")["conditions"]
+    def conditions(margins, delay_key="plant.actuator_time_constant"):
+        return comparison_claims(_table(), SETTINGS, margins, "x", delay_key)["conditions"]
 
     assert ("the largest first-order actuator lag survived for 60 s) and the gain margin "
             "(the largest factor on the commanded force survived; 1 asks nothing, 2 is the "
@@ -89,3 +89,18 @@ def test_the_conditions_state_the_margins_the_config_measured_with():
             "'on a par'.") in conditions(MARGINS)
     other = conditions({"duration": 30.0, "tolerance": 0.02})
     assert "survived for 30 s)" in other and "each bisected to 2 %;" in other
+    assert ("the largest transport delay of the commanded force survived for 60 s)"
+            in conditions(MARGINS, "plant.actuator_delay"))
+
+
+def test_the_committed_claims_name_the_delay_their_record_measured(tmp_path):
+    """The kind of the delay margin is the record's (the plant key its delay runs moved,
+    beside the table), and this code's transport delay without a record."""
+    path = tmp_path / "front.csv"
+    _table().to_csv(path, index=False)
+    config = {"comparison": SETTINGS, "margins": MARGINS}
+    assert "transport delay of the commanded force" in committed_comparison(
+        config, path)["conditions"]
+    path.with_suffix(".json").write_text(json.dumps({"settings": {"margins": {"keys": {
+        "delay": "plant.actuator_time_constant", "gain": "plant.actuator_gain"}}}}))
+    assert "first-order actuator lag" in committed_comparison(config, path)["conditions"]

@@ -89,8 +89,8 @@ def test_the_claims_name_the_delay_the_committed_run_measured(config, record):
     """The audit's Part 4 says what the table's delay margin is: a first-order lag in a
     run before issue 36 (its record holds no lag margin beside the delay), a transport
     delay in a run since (the lag measured beside it, search.comparison.MEASURED_MARGINS).
-    The text keys on comparison.effort, so a rerun of this config's protocol that
-    replaces the committed run must change it too: this test then fails until it does."""
+    The text reads the kind from the record's margin keys, so a rerun that replaces the
+    committed run changes it with the record."""
     measured_lag = any("lag" in margins for margins in record["margins"].values())
     conditions = committed_comparison(config, ROOT / COMMITTED_RUN)["conditions"]
     assert ("transport delay" in conditions) == measured_lag

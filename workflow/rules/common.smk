@@ -134,10 +134,12 @@ COMPARISON_FRONT = COMMITTED_RUN
 
 
 def comparison_inputs():
-    """The committed comparison run, once there is one (and a `comparison` section)."""
+    """The committed comparison run, once there is one (and a `comparison` section): its
+    table first, then its record (what its delay margin moved)."""
     if "comparison" not in config or not Path(COMPARISON_FRONT).is_file():
         return []
-    return [COMPARISON_FRONT]
+    record = Path(COMPARISON_FRONT).with_suffix(".json")
+    return [COMPARISON_FRONT] + ([str(record)] if record.is_file() else [])
 
 
 def comparison_verdict_settings():

@@ -6,6 +6,7 @@ plant, and their conditions are the config's (``comparison`` and ``margins``).""
 
 from __future__ import annotations
 
+import json
 import os
 from collections.abc import Mapping
 from pathlib import Path
@@ -15,17 +16,25 @@ import pandas as pd
 from dascs_repro.analysis.fronts import PAR_BAND, verdicts
 from dascs_repro.analysis.record_paths import COMMITTED_RUN
 
-__all__ = ["COMMITTED_RUN", "comparison_claims", "committed_comparison"]
+__all__ = ["COMMITTED_RUN", "DELAY_KINDS", "comparison_claims", "committed_comparison"]
+
+
+#: What the table's delay margin is, by the plant key its runs moved (the record's
+#: ``settings.margins.keys.delay``): the first-order lag of the run of issue 24, the
+#: transport delay since issue 36.
+DELAY_KINDS = {"plant.actuator_time_constant": "first-order actuator lag",
+               "plant.actuator_delay": "transport delay of the commanded force"}
 
 
 def comparison_claims(table: pd.DataFrame, comparison: Mapping, margins: Mapping,
-                      source: str) -> dict:
+                      source: str, delay_key: str = "plant.actuator_delay") -> dict:
     """Per verdict pair of ``comparison.verdicts`` (name -> {first, other} families), its
     verdict at each of ``comparison.matched_gain_margins`` and
     ``comparison.matched_delay_margins`` for each measure, with both sides' best robust
     candidate and the ratio; ``conditions`` says what "robust", "best" and "on a par"
     mean, with the margins' run length and bisection tolerance (``margins.duration``,
-    ``margins.tolerance``) the table was measured with; ``source`` names the table."""
+    ``margins.tolerance``) the table was measured with and what its delay margin moved
+    (``delay_key``, :data:`DELAY_KINDS`); ``source`` names the table."""
     delays, gains = comparison["matched_delay_margins"], comparison["matched_gain_margins"]
     pairs = {}
     for name, pair in comparison.get("verdicts", {}).items():
@@ -39,19 +48,12 @@ def comparison_claims(table: pd.DataFrame, comparison: Mapping, margins: Mapping
             "conditions": (
                 "On the paper scenario; each side's best is its least value among the "
                 "candidates that pass the robustness set (comparison.skip_members left out) "
-                f"and have at least the delay margin (the largest {_delay_text(comparison)} "
+                f"and have at least the delay margin (the largest {DELAY_KINDS[delay_key]} "
                 f"survived for {margins['duration']:g} s) and the gain margin (the largest "
                 "factor on the commanded force survived; 1 asks nothing, 2 is the textbook "
                 f"6 dB), each bisected to {margins['tolerance'] * 100:g} %; within "
                 f"{PAR_BAND:.0%} of each other the two are 'on a par'. "
                 + _search_text(comparison))}
-
-
-def _delay_text(comparison: Mapping) -> str:
-    """What the table's delay margin is: the first-order lag of the committed run of
-    issue 24, the transport delay of issue 36 in a run under ``comparison.effort``."""
-    return ("transport delay of the commanded force" if "effort" in comparison
-            else "first-order actuator lag")
 
 
 def _search_text(comparison: Mapping) -> str:
@@ -75,8 +77,13 @@ def _search_text(comparison: Mapping) -> str:
 
 def committed_comparison(config: Mapping, path: str | os.PathLike) -> dict | None:
     """:func:`comparison_claims` of the table at ``path`` under ``config``'s ``comparison``
-    and ``margins``, or None without the table (or without a ``comparison`` section)."""
+    and ``margins``, its delay margin's kind read from the record beside it (``.json``;
+    without one, this code's transport delay), or None without the table (or without a
+    ``comparison`` section)."""
     if "comparison" not in config or not Path(path).is_file():
         return None
+    record = Path(path).with_suffix(".json")
+    delay_key = (json.loads(record.read_text())["settings"]["margins"]["keys"]["delay"]
+                 if record.is_file() else "plant.actuator_delay")
     return comparison_claims(pd.read_csv(path), config["comparison"], config["margins"],
-                             COMMITTED_RUN)
+                             COMMITTED_RUN, delay_key)
