@@ -105,8 +105,7 @@ def _solve_restarting(mbs, settings: exu.SimulationSettings, pre_step) -> bool:
     ga.useNewmark, ga.newmarkBeta, ga.newmarkGamma = True, beta * c, gamma * c
     ga.computeInitialAccelerations = True
     data = mbs.systemData
-    current, initial = exu.ConfigurationType.Current, exu.ConfigurationType.Initial
-    start_of_step = exu.ConfigurationType.StartOfStep
+    initial, start_of_step = exu.ConfigurationType.Initial, exu.ConfigurationType.StartOfStep
     consistent = exu.MainSolverImplicitSecondOrder()
 
     def restarted(mbs_, t) -> bool:
