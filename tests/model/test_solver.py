@@ -4,13 +4,15 @@ ones is the generalized-alpha integrator restarted at every step, on the real pl
 through a payload landing, a transport delay, a drive lag and a gain on the force."""
 
 import copy
+from types import SimpleNamespace
 
+import exudyn as exu
 import numpy as np
 import pytest
 
 import dascs_repro.model.solver as solver_module
 from dascs_repro.config.resolve import run_config
-from dascs_repro.model.solver import restarted_step_by_step
+from dascs_repro.model.solver import restarted_step_by_step, simulation_settings, solve
 from dascs_repro.run.closed_loop import run_closed_loop
 
 pytestmark = pytest.mark.exudyn
@@ -42,3 +44,41 @@ def test_the_restarted_solver_is_the_integrator_restarted_at_every_step(
     blended, _ = run_closed_loop(dict(copy.deepcopy(rc), solver=dict(
         rc["solver"], restart_each_step=False)))
     assert np.abs(blended[errors] - reference[errors]).to_numpy().max() > 1e-7
+
+
+def _point_mass_under_a_load_of_time(config, monkeypatch, reference: bool):
+    """Positions at each step's start of a point mass under a force that is a function
+    of time, evaluated by Exudyn in every Newton iteration at the system's time, beside
+    a held force set in the pre-step."""
+    solver_cfg = dict(config["solver"])
+    h = solver_cfg["step"]
+    mbs = exu.SystemContainer().AddSystem()
+    body = mbs.CreateMassPoint(referencePosition=[0, 0, 0], mass=2.0)
+    mbs.CreateForce(itemNumber=body, loadVector=[0, 0, 0],
+                    loadVectorUserFunction=lambda mbs, t, load: [np.sin(300.0 * t), 0, 0])
+    held = mbs.CreateForce(itemNumber=body, loadVector=[0, 0, 0])
+    node = mbs.GetObject(body)["nodeNumber"]
+    mbs.Assemble()
+    positions = []
+
+    def pre_step(mbs, t):
+        positions.append(mbs.GetNodeOutput(node, exu.OutputVariableType.Position)[0])
+        mbs.SetLoadParameter(held, "loadVector", [(-1.0) ** round(t / h), 0, 0])
+        return True
+
+    if reference:
+        monkeypatch.setattr(solver_module, "_solve_restarting", restarted_step_by_step)
+    assert solve(SimpleNamespace(mbs=mbs), simulation_settings(solver_cfg, 20 * h), pre_step,
+                 restart_each_step=True)
+    return np.array(positions)
+
+
+def test_a_load_of_time_sees_each_step_s_time(config, monkeypatch):
+    """The restart's consistent solve sets the system's time to the run's start; each
+    step's time is put back, so that a load of time acts as when restarted step by step
+    (to 1e-9 of the motion; a load evaluated at t = 0 moves it by far more)."""
+    ours = _point_mass_under_a_load_of_time(config, monkeypatch, reference=False)
+    reference = _point_mass_under_a_load_of_time(config, monkeypatch, reference=True)
+    scale = np.abs(reference).max()
+    assert scale > 0
+    np.testing.assert_allclose(ours, reference, rtol=0, atol=1e-9 * scale)

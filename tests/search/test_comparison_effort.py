@@ -60,9 +60,11 @@ def test_the_rerun_s_budgets_are_equal_by_the_rule_and_there_are_no_points_by_ha
         assert (budget.parameters, budget.samples, budget.evaluations) == (
             d, effort["samples"] * d, effort["evaluations"] * d)
         own = [c for c in found if c.controller == family]
-        # no config point either: it was tuned by hand (a variant's is its controller's)
-        assert [c.source for c in own] == ["sample"] * budget.samples
-        assert [c.index for c in own] == list(range(1, budget.samples + 1))
+        # no config point but the baseline pick's references' (the paper's controllers as
+        # configured): a PID's was tuned by hand, a variant's is its controller's
+        config_point = ["config"] if family in spec["baseline_pick"]["references"] else []
+        assert [c.source for c in own] == config_point + ["sample"] * budget.samples
+        assert [c.index for c in own] == list(range(1 - len(config_point), budget.samples + 1))
         assert budget.evaluations >= effort["starts"] * (2 * d + 2)
 
 
@@ -126,6 +128,19 @@ def test_a_variant_s_candidates_run_its_controller_with_its_values(rerun):
         "platform_mass": 1.2, "platform_inertia": 1.2, "leg_mass": 0.8}
     cfg, controller = _candidate_run(rerun, "DASCS", {})
     assert controller == "DASCS" and cfg["controllers"]["DASCS"]["type"] == "dascs"
+
+
+def test_a_config_point_is_no_start_of_the_equal_effort_search():
+    """The baseline pick's references keep their config point under effort (the pick is
+    made against its margins), but no multistart starts from it."""
+    from dascs_repro.search.equal_effort import coarse_starts
+    table = pd.DataFrame([
+        {"controller": "SMRAC", "candidate": 0, "source": "config", "robust": True,
+         "ate_mm": 0.01, "delay_margin_s": 0.003, "gain_margin": 3.0, "overrides": "{}"},
+        {"controller": "SMRAC", "candidate": 1, "source": "sample", "robust": True,
+         "ate_mm": 0.02, "delay_margin_s": 0.003, "gain_margin": 3.0, "overrides": "{}"}])
+    starts = list(coarse_starts(table, "SMRAC", 0.001, 1.0, "ate_mm", 2, lambda row: {}, 1))
+    assert [s.origin for s in starts] == ["best coarse SMRAC/1"]
 
 
 def test_under_effort_a_candidate_s_jobs_hold_only_its_own_controller(config, rerun):
@@ -242,7 +257,8 @@ def test_the_record_names_each_family_s_budget_use_and_its_ends_on_a_bound(confi
                    "objective": "mte_mm", "used": 33, "unspent": 3, "screened": 4,
                    "checks": 5, "best": 1, "searches": searches}]
     used = _effort_used(spec, found, refinement)["families"]
-    assert used["PID"] == {"parameters": 3, "samples_budget": 6, "samples": 1, "by_hand": 0,
+    assert used["PID"] == {"parameters": 3, "samples_budget": 6, "samples": 1, "config": 0,
+                           "by_hand": 0,
                            "evaluations_budget": 36, "evaluations": {"1 ms, 2, mte_mm": 33},
                            "unspent": {"1 ms, 2, mte_mm": 3}, "screened": 4,
                            "best_on_bound": {"1 ms, 2, mte_mm": ["kd"]}, "checks": 5,

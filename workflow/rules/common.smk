@@ -144,9 +144,10 @@ def comparison_inputs():
 
 def comparison_verdict_settings():
     """What the comparison's verdicts depend on: its matched margins and verdict pairs,
-    and the margins' run length and bisection tolerance that their conditions state."""
+    the effort its conditions describe (if any), and the margins' run length and
+    bisection tolerance that their conditions state."""
     spec, margins = config.get("comparison", {}), config.get("margins", {})
-    keys = ("matched_delay_margins", "matched_gain_margins", "verdicts")
+    keys = ("matched_delay_margins", "matched_gain_margins", "verdicts", "effort")
     return {
         "comparison": {k: spec[k] for k in keys if k in spec},
         "margins": {k: margins[k] for k in ("duration", "tolerance") if k in margins},

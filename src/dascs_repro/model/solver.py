@@ -95,8 +95,10 @@ def _solve_restarting(mbs, settings: exu.SimulationSettings, pre_step) -> bool:
     pre-step that stops the run stops it after the coming step, as in one run.
     ``settings`` is restored on return.
     """
-    ga = settings.timeIntegration.generalizedAlpha
+    ti = settings.timeIntegration
+    ga = ti.generalizedAlpha
     saved = (ga.useNewmark, ga.newmarkBeta, ga.newmarkGamma, ga.computeInitialAccelerations)
+    start, step = ti.startTime, (ti.endTime - ti.startTime) / ti.numberOfSteps
     rho = ga.spectralRadius
     alpha_m, alpha_f = (2 * rho - 1) / (rho + 1), rho / (rho + 1)
     gamma = 0.5 - alpha_m + alpha_f
@@ -111,10 +113,17 @@ def _solve_restarting(mbs, settings: exu.SimulationSettings, pre_step) -> bool:
     def restarted(mbs_, t) -> bool:
         if pre_step is not None and not pre_step(mbs_, t):
             return False
+        # The solve sets the current and start-of-step states to the initial one, whose
+        # time is the solve's start time: the step's start, as a restart at it has; the
+        # states' times are put back after it.
+        times = data.GetTime(), data.GetTime(start_of_step)
         data.SetSystemState(data.GetSystemState(), configuration=initial)
+        ti.startTime = t - step
         consistent.InitializeSolverInitialConditions(mbs, settings)
-        accelerations = data.GetODE2Coordinates_tt()
-        data.SetODE2Coordinates_tt(accelerations, configuration=start_of_step)
+        ti.startTime = start
+        data.SetTime(times[0])
+        data.SetTime(times[1], start_of_step)
+        data.SetODE2Coordinates_tt(data.GetODE2Coordinates_tt(), configuration=start_of_step)
         return True
 
     try:
@@ -123,6 +132,7 @@ def _solve_restarting(mbs, settings: exu.SimulationSettings, pre_step) -> bool:
         return bool(mbs.SolveDynamic(settings, solverType=exu.DynamicSolverType.GeneralizedAlpha))
     finally:
         ga.useNewmark, ga.newmarkBeta, ga.newmarkGamma, ga.computeInitialAccelerations = saved
+        ti.startTime = start
 
 
 def restarted_step_by_step(mbs, settings: exu.SimulationSettings, pre_step) -> bool:
@@ -144,7 +154,7 @@ def restarted_step_by_step(mbs, settings: exu.SimulationSettings, pre_step) -> b
     try:
         for k in range(n):
             ti.startTime, ti.endTime, ti.numberOfSteps = start + k * h, start + (k + 1) * h, 1
-            if not pre_step(mbs, ti.endTime):
+            if pre_step is not None and not pre_step(mbs, ti.endTime):
                 break
             if k == 0:
                 solver.InitializeSolver(mbs, settings)

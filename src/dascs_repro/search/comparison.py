@@ -100,9 +100,10 @@ class Candidate(NamedTuple):
 
 def candidates(config: dict) -> list[Candidate]:
     """Every :class:`Candidate` of the comparison: per family, index 0
-    is the config's own point (no override, source "config"; not under
-    ``comparison.effort``, which has no point by hand: a config point was tuned by hand,
-    and a variant's is its controller's), then
+    is the config's own point (no override, source "config"; under ``comparison.effort``,
+    which has no point by hand, only for the families of ``baseline_pick.references``,
+    the paper's controllers as configured, against whose margins the pick is made: they
+    are not starts of the search, and the record counts them), then
     ``comparison.samples`` (or the family's ``samples_by_family``, or its budget's under
     ``comparison.effort``) Latin-hypercube points on the log ranges (seeded by
     ``comparison.seed`` and the family's order; "sample"), then the family's points of
@@ -110,8 +111,9 @@ def candidates(config: dict) -> list[Candidate]:
     spec = config["comparison"]
     allotted = budgets(spec) if "effort" in spec else {}
     found = []
+    references = spec.get("baseline_pick", {}).get("references", ())
     for k, (controller, params) in enumerate(spec["families"].items()):
-        if not allotted:
+        if not allotted or controller in references:
             found.append(Candidate(controller, 0, {}, "config"))
         names = list(params)
         n = (allotted[controller].samples if allotted else
@@ -313,6 +315,7 @@ def _effort_used(spec: dict, found: list[Candidate], refinement: list) -> dict:
         used[family] = {
             "parameters": budget.parameters, "samples_budget": budget.samples,
             "samples": sum(c.source == "sample" for c in found if c.controller == family),
+            "config": sum(c.source == "config" for c in found if c.controller == family),
             "by_hand": sum(c.source == "by hand" for c in found if c.controller == family),
             "evaluations_budget": budget.evaluations,
             "evaluations": {_level(e): e["used"] for e in searches},

@@ -38,8 +38,10 @@ __all__ = ["coarse_starts", "refine_with_effort"]
 def coarse_starts(table: pd.DataFrame, family: str, delay: float, gain: float, measure: str,
                   best: int, point_of: Callable, seed) -> Iterator[Start]:
     """The starts of ``family``'s coarse candidates with at least the level's margins: the
-    ``best`` of least ``measure`` first, then the others in an order seeded by ``seed``."""
-    ok = with_margins(table[table["controller"] == family], delay, gain)
+    ``best`` of least ``measure`` first, then the others in an order seeded by ``seed``.
+    A config point (source "config": a reference of the baseline pick) is not a start."""
+    own = table[(table["controller"] == family) & (table.get("source", "sample") != "config")]
+    ok = with_margins(own, delay, gain)
     ok = ok[ok[measure].notna()].sort_values([measure, "candidate"], kind="stable")
     rest = ok.iloc[best:]
     order = np.random.default_rng(seed).permutation(len(rest))
