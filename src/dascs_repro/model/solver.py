@@ -89,9 +89,10 @@ def _solve_restarting(mbs, settings: exu.SimulationSettings, pre_step) -> bool:
     steps, and before each, after the pre-step, a second solver object solves for the
     consistent accelerations (``InitializeSolverInitialConditions``, what a restart
     computes) and sets them as the current and the start-of-step ones (the modified
-    Newton's restart of a step reads the latter). Against Exudyn restarted step by step the
-    leg errors agree to 5e-12 m (``tests/model/test_solver.py``); it keeps the Jacobian
-    across steps, and so costs about 0.7 of a restart (``benchmarks/restart_cost.py``). A
+    Newton's restart of a step reads the latter), at the step's start time. Against
+    Exudyn restarted step by step the leg errors agree to Newton's tolerance (5e-12 m on
+    the runs of ``tests/model/test_solver.py``); it keeps the Jacobian across steps, and
+    so costs about 0.8 of the step-by-step restart (``benchmarks/restart_cost.py``). A
     pre-step that stops the run stops it after the coming step, as in one run.
     ``settings`` is restored on return.
     """
