@@ -1,7 +1,9 @@
 """The restarted solver (``solver.restart_each_step``, dascs_repro.model.solver): one
 Newmark(beta', gamma') run whose start-of-step accelerations are set to the consistent
 ones is the generalized-alpha integrator restarted at every step, on the real plant,
-through a payload landing, a transport delay, a drive lag and a gain on the force."""
+through a payload landing, a transport delay, a drive lag and a gain on the force, with
+the drives' friction and reflected mass at two solver steps a sample, and under a load
+that is a function of time."""
 
 import copy
 from types import SimpleNamespace
@@ -18,29 +20,40 @@ from dascs_repro.run.closed_loop import run_closed_loop
 pytestmark = pytest.mark.exudyn
 
 
-@pytest.mark.parametrize("controller, plant", [
-    ("DASCS", {"actuator_delay": 0.0005}),                  # a delay of half a step
-    ("PID", {"actuator_time_constant": 0.001, "actuator_gain": 2.0}),
+#: Newton's tolerances tight enough that the two ways of stepping reach the same
+#: discrete solution to far below the bound (at the configured 1e-8 relative they differ
+#: by up to 4.5e-10 m, Newton's tolerance: the fast way keeps its Jacobian across steps).
+CONVERGED = {"newton_relative_tolerance": 1e-11, "newton_absolute_tolerance": 1e-13}
+
+
+@pytest.mark.parametrize("scenario, controller, changes", [
+    ("paper", "DASCS", {"plant.actuator_delay": 0.0005}),          # a delay of half a step
+    ("paper", "PID", {"plant.actuator_time_constant": 0.001, "plant.actuator_gain": 2.0}),
+    # the drives (friction law, reflected mass) and two solver steps a sample
+    ("paper_drives", "SMRAC", {"sample_period": 0.002}),
 ])
 def test_the_restarted_solver_is_the_integrator_restarted_at_every_step(
-        config, monkeypatch, controller, plant):
-    """0.3 s of the paper scenario with the 40 kg landing at 0.1 s: leg errors within
-    1e-9 m of the step-by-step restart's (measured 5e-12 m, Newton's tolerance; errors of
-    about 0.5 mm), forces within 1e-6 of their scale; one generalized-alpha run is off by
-    more than 1e-7 m."""
-    rc = run_config(config, "paper", controller)
+        config, monkeypatch, scenario, controller, changes):
+    """0.3 s with the 40 kg landing at 0.1 s, Newton converged: leg errors within 1e-10 m
+    of the step-by-step restart's (errors of about 0.5 mm), forces within 1e-7 of their
+    scale; one generalized-alpha run is off by more than 1e-7 m."""
+    rc = run_config(config, scenario, controller)
     rc.update(duration=0.3, payload=dict(rc["payload"], time=0.1))
-    rc["plant"] = dict(rc["plant"], **plant)
-    rc["solver"] = dict(rc["solver"], restart_each_step=True)
+    for key, value in changes.items():
+        if key.startswith("plant."):
+            rc["plant"] = dict(rc["plant"], **{key.removeprefix("plant."): value})
+        else:
+            rc[key] = value
+    rc["solver"] = dict(rc["solver"], restart_each_step=True, **CONVERGED)
     ours, _ = run_closed_loop(copy.deepcopy(rc))
     monkeypatch.setattr(solver_module, "_solve_restarting", restarted_step_by_step)
     reference, _ = run_closed_loop(copy.deepcopy(rc))
     errors = [f"qe{i}" for i in range(1, 7)]
     forces = [f"force{i}" for i in range(1, 7)]
     assert np.abs(reference[errors]).to_numpy().max() > 1e-4
-    assert np.abs(ours[errors] - reference[errors]).to_numpy().max() < 1e-9
+    assert np.abs(ours[errors] - reference[errors]).to_numpy().max() < 1e-10
     scale = np.abs(reference[forces]).to_numpy().max()
-    assert np.abs(ours[forces] - reference[forces]).to_numpy().max() < 1e-6 * scale
+    assert np.abs(ours[forces] - reference[forces]).to_numpy().max() < 1e-7 * scale
     blended, _ = run_closed_loop(dict(copy.deepcopy(rc), solver=dict(
         rc["solver"], restart_each_step=False)))
     assert np.abs(blended[errors] - reference[errors]).to_numpy().max() > 1e-7
