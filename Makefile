@@ -26,6 +26,11 @@ SEARCH  = --executor $(EXECUTOR) --workers $(WORKERS)
 
 .PHONY: reproduce article animation test test-acceptance lint baselines-check baselines-update benchmark report tune calibrate calibrate-drives calibration-margin compare verdicts margins frequency solver-step studies study studies-list docs docs-check clean cluster-test mutation
 
+# Extras installed in the venv's own pip run, each stamped as if its rule had run: one
+# resolution instead of one per extra (CI: `make .venv/.installed WITH=article,lint`: 52 s
+# from no venv, against 59 s for the three rules one after the other; one busy machine).
+WITH ?=
+comma := ,
 # Measured on fresh clones (2 shared cores, pip's cache warm): 33 s idle, 62 s busy.
 $(STAMP): requirements.lock pyproject.toml
 	@echo "Setting up $(VENV) with the versions pinned in requirements.lock: about 30 s to a"
@@ -33,8 +38,8 @@ $(STAMP): requirements.lock pyproject.toml
 	@test -x $(BIN)/python || test -n "$(PYTHON)" || sh tools/find-python
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -c requirements.lock -e '.[test]'
-	touch $(STAMP)
+	$(BIN)/python -m pip install --quiet -c requirements.lock -e '.[test$(if $(WITH),$(comma)$(WITH))]'
+	touch $(STAMP) $(foreach extra,$(subst $(comma), ,$(WITH)),$(VENV)/.installed-$(extra))
 	@echo "$(VENV) is ready."
 
 $(ARTICLE_STAMP): $(STAMP)
