@@ -34,6 +34,8 @@
   [*A replication of* #d.original.cite \ DOI: #link(d.original.url)[#d.original.doi]],
   [*Code* #d.code \ *Title's verdict* #if d.prefix == "" [none: no claim of the paper could be tested in scenario #raw(d.scenario)] else [#d.prefix: #d.tally.holds of #d.tally.testable testable claims hold in scenario #raw(d.scenario)].])
 
+*Abstract.* #d.abstract
+
 #block(inset: (left: 8pt), stroke: (left: 2pt + luma(180)))[
   #set text(size: 8.5pt)
   *Rule of the title.* #d.title_rule
@@ -59,7 +61,12 @@ as below; "on the paper's own Table 2" says whether the paper's numbers support 
 = What was reproduced and how <method>
 The plant is an Exudyn multibody model of the manipulator; both controllers run the
 paper's control law with its adaptation laws, the SMRAC with $r = q_e$ and $u = q_d$
-(the DASCS without synchronization). #if d.conditions == none [
+(the DASCS without synchronization)#if d.conditions != none and d.conditions.leakage != "" [,
+*plus a leakage on the adapted gains that the paper does not have* (rates
+#d.conditions.leakage, 1/s, in the shared gains below): without it k0 and k1 drift under
+sensor noise until the loop fails; it also keeps the errors from shrinking to zero after the
+payload, so the settling verdicts below turn on this choice as much as on the paper's laws].
+#if d.conditions == none [
   The audit tested no claim on scenario #raw(d.scenario) in this run, so its conditions
   are not recorded here (see the run's config).
 
@@ -168,7 +175,7 @@ Each verdict's evidence row by row is in Part 2 of the audit's report
       [#v.brief#if v.ratios.len() > 0 [: #v.ratios.join(", ")]])).flatten())
 ]
 
-= The fair comparison
+= The fair comparison#if d.comparison != none and d.comparison.caveat != "" [ (provisional)]
 #if d.comparison == none [
   No committed comparison run: no verdict.
 ] else [
@@ -177,7 +184,7 @@ Each verdict's evidence row by row is in Part 2 of the audit's report
   #for p in d.comparison.pairs [
     *#p.name* (ratio: the other's / the first's; above 1 the first is better)
     #table(columns: 2 + p.measures.len(),
-      table.header([*gain margin ≥*], [*delay margin ≥ (ms)*], ..p.measures.map(m => [*#m*])),
+      table.header([*gain margin ≥*], [*#d.comparison.margin margin ≥ (ms)*], ..p.measures.map(m => [*#m*])),
       ..p.rows.map(r => ([#r.gain_margin], [#r.delay_margin_ms],
         ..r.cells.map(c => if c == none [–] else [#verdict(c.verdict) ×#c.ratio: #c.first against #c.other]))).flatten())
   ]
@@ -189,8 +196,8 @@ The calibration searches the values the paper leaves open against Table 2; its r
 are committed. R is the #d.calibrations.first().objective.
 
 #table(columns: (1fr, auto, auto, auto, auto),
-  table.header([*record*], [*R*], [*within the goal*], [*evaluations*], [*seed*]),
-  ..d.calibrations.map(c => ([#raw(c.path)], [#c.residual], [#c.within_goal of #c.values (mean within ×#c.goal.mean, max within ×#c.goal.max)], [#c.evaluations], [#c.seed],
+  table.header([*record*], [*R*], [*within the goal*], [*evaluations (budget)*], [*seed*]),
+  ..d.calibrations.map(c => ([#raw(c.path)], [#c.residual], [#c.within_goal of #c.values (mean within ×#c.goal.mean, max within ×#c.goal.max)], [#c.evaluations (#c.budget)], [#c.seed],
     table.cell(colspan: 5)[_best point:_ #c.best.map(b => [#b.key #b.value]).join(", ")])).flatten())
 
 Records of the same search from different seeds that end at different best points say

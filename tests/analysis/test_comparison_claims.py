@@ -9,15 +9,24 @@ import json
 import pandas as pd
 
 from conftest import PAPER_DIR
-from dascs_repro.analysis.comparison_claims import comparison_claims, committed_comparison
+from dascs_repro.analysis.comparison_claims import (CURRENT_DELAY, comparison_claims,
+                                                    committed_comparison, measured_margins)
 from dascs_repro.audit.report import audit_markdown, write_audit
 from dascs_repro.audit.runner import run_audit
 from dascs_repro.pipeline.front_page import _comparison_lines
+from dascs_repro.search.stability_margins import MARGINS as MARGIN_KEYS
 
 SETTINGS = {"matched_delay_margins": [1e-3, 2e-3], "matched_gain_margins": [1.0, 3.0],
             "verdicts": {"DASCS against SMRAC": {"first": ["DASCS"], "other": ["SMRAC"]}}}
-#: The margins' run length (s) and bisection tolerance, as config/config.yaml has them.
-MARGINS = {"duration": 60.0, "tolerance": 0.05}
+#: The margins' run length (s), bisection tolerance and conditions, as
+#: config/config.yaml has them.
+MARGINS = {"duration": 60.0, "tolerance": 0.05,
+           "conditions": {"no_payload": {}, "payload_from_start": {}, "landing": {}}}
+#: As this code measures them; and as the committed run of issue 24 recorded them.
+MEASURED = measured_margins(MARGINS)
+LAG_RUN = {"duration_s": 60.0, "judged_by": "tuning.growth_check", "tolerance": 0.05,
+           "keys": {"delay": "plant.actuator_time_constant", "gain": "plant.actuator_gain"},
+           "scenario": "paper"}
 
 
 def _table():
@@ -32,7 +41,7 @@ def _table():
 
 
 def test_the_claims_compare_each_side_s_best_robust_candidate_at_each_margin():
-    claims = comparison_claims(_table(), SETTINGS, MARGINS, "docs/comparison_front.csv")
+    claims = comparison_claims(_table(), SETTINGS, MEASURED, "docs/comparison_front.csv")
     rows = {(v["gain_margin"], v["delay_margin_s"], v["measure"]): v
             for v in claims["pairs"]["DASCS against SMRAC"]["verdicts"]}
     ate = rows[(1.0, 1e-3, "ATE")]
@@ -49,11 +58,11 @@ def test_the_claims_compare_each_side_s_best_robust_candidate_at_each_margin():
 
 
 def test_the_audit_reports_them_in_part_4_and_its_claims_file(tmp_path):
-    claims = comparison_claims(_table(), SETTINGS, MARGINS, "docs/comparison_front.csv")
+    claims = comparison_claims(_table(), SETTINGS, MEASURED, "docs/comparison_front.csv")
     result = run_audit(PAPER_DIR, extra={"comparison": claims})
     text = audit_markdown(result)
     assert "## Part 4: this reproduction's claims: the fair comparison" in text
-    assert "| 1 | 1 ms | ATE | better | 0.05 (DASCS) | 0.08 (SMRAC) | 1.6 |" in text
+    assert "| 1 | 1 ms | ATE | better | 0.05 (DASCS 0) | 0.08 (SMRAC 0) | 1.6 |" in text
     _, _, claims_path = write_audit(result, tmp_path / "a.json", tmp_path / "a.md",
                                     tmp_path / "c.json")
     written = json.loads(claims_path.read_text())["comparison"]
@@ -62,7 +71,7 @@ def test_the_audit_reports_them_in_part_4_and_its_claims_file(tmp_path):
 
 
 def test_the_summary_gives_each_pair_a_row_per_margin(tmp_path):
-    claims = comparison_claims(_table(), SETTINGS, MARGINS, "docs/comparison_front.csv")
+    claims = comparison_claims(_table(), SETTINGS, MEASURED, "docs/comparison_front.csv")
     lines = _comparison_lines(claims)
     assert "| 1, 1 ms | better ×1.60 | on a par ×0.900 | on a par ×1.02 | on a par ×0.900 |" in lines
     assert "| 1, 2 ms | untested | untested | untested | untested |" in lines
@@ -79,18 +88,32 @@ def test_without_a_committed_run_or_section_there_are_no_claims(tmp_path):
     assert committed_comparison(config, path)["source"] == "docs/comparison_front.csv"
 
 
-def test_the_conditions_state_the_margins_the_config_measured_with():
-    def conditions(margins, delay_key="plant.actuator_time_constant"):
-        return comparison_claims(_table(), SETTINGS, margins, "x", delay_key)["conditions"]
+def test_the_conditions_state_how_the_record_measured_its_margins():
+    """The conditions read the margins' run, judge, conditions and tolerance from what
+    the table was measured with (the record's settings.margins), not from the config."""
+    def claims(measured):
+        return comparison_claims(_table(), SETTINGS, measured, "x")
 
-    assert ("the largest first-order actuator lag survived for 60 s) and the gain margin "
-            "(the largest factor on the commanded force survived; 1 asks nothing, 2 is the "
-            "textbook 6 dB), each bisected to 5 %; within 10% of each other the two are "
-            "'on a par'.") in conditions(MARGINS)
-    other = conditions({"duration": 30.0, "tolerance": 0.02})
-    assert "survived for 30 s)" in other and "each bisected to 2 %;" in other
-    assert ("the largest transport delay of the commanded force survived for 60 s)"
-            in conditions(MARGINS, "plant.actuator_delay"))
+    now = claims(MEASURED)
+    assert ("(the largest transport delay of the commanded force under which each run "
+            "held for its whole 60 s (no window over its bound, no growth, no drift) under "
+            "each of the payload conditions no_payload, payload_from_start, landing (the "
+            "least of them)) and the gain margin (the largest factor on the commanded force "
+            "under which it held likewise; 1 asks nothing, 2 is the textbook 6 dB), each "
+            "bisected to 5 %;") in now["conditions"]
+    assert "each measure picks its own best" in now["conditions"]
+    assert now["current"] and now["delay_kind"] == "transport delay of the commanded force"
+    other = claims(measured_margins({"duration": 30.0, "tolerance": 0.02}))["conditions"]
+    assert "for its whole 30 s (no window over its bound, no growth, no drift))" in other
+    assert "each bisected to 2 %;" in other
+    lag = claims(LAG_RUN)
+    assert ("the largest first-order actuator lag under which the landing run of 60 s "
+            "passed tuning.growth_check, which compares only its last two windows)"
+            in lag["conditions"])
+    assert not lag["current"]
+    assert not claims({**MEASURED, "judged_by": "tuning.growth_check"})["current"]
+    # this code's delay key is the one the margin runs move
+    assert CURRENT_DELAY == MARGIN_KEYS["delay"]
 
 
 def test_the_committed_claims_name_the_delay_their_record_measured(tmp_path):
@@ -99,8 +122,10 @@ def test_the_committed_claims_name_the_delay_their_record_measured(tmp_path):
     path = tmp_path / "front.csv"
     _table().to_csv(path, index=False)
     config = {"comparison": SETTINGS, "margins": MARGINS}
-    assert "transport delay of the commanded force" in committed_comparison(
-        config, path)["conditions"]
-    path.with_suffix(".json").write_text(json.dumps({"settings": {"margins": {"keys": {
-        "delay": "plant.actuator_time_constant", "gain": "plant.actuator_gain"}}}}))
-    assert "first-order actuator lag" in committed_comparison(config, path)["conditions"]
+    without = committed_comparison(config, path)
+    assert "transport delay of the commanded force" in without["conditions"]
+    assert without["current"]
+    path.with_suffix(".json").write_text(json.dumps({"settings": {"margins": LAG_RUN}}))
+    recorded = committed_comparison(config, path)
+    assert "first-order actuator lag under which the landing run" in recorded["conditions"]
+    assert not recorded["current"]

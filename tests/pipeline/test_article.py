@@ -29,6 +29,7 @@ from workflow_helpers import copy_run, snakemake
 pytestmark = [pytest.mark.acceptance, pytest.mark.workflow]
 CALIBRATIONS = {"tables": ROOT / "docs" / "calibration_record.json",
                 "drives": ROOT / "docs" / "calibration_drives_record.json",
+                "drives_seed2026": ROOT / "docs" / "calibration_seeds" / "drives_seed2026.json",
                 "drives_seed2": ROOT / "docs" / "calibration_seeds" / "drives_seed2.json",
                 "drives_seed3": ROOT / "docs" / "calibration_seeds" / "drives_seed3.json"}
 

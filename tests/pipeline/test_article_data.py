@@ -10,7 +10,7 @@ import pandas as pd
 import pytest
 
 from conftest import ROOT
-from dascs_repro.pipeline.article_data import (COMPARISON_CAVEAT, NOT_REPRODUCED, REPRODUCED,
+from dascs_repro.pipeline.article_data import (NOT_REPRODUCED, REPRODUCED, SUPERSEDED_CAVEAT,
                                                claim_tally, gather_article_data, number,
                                                title_prefix, write_article_data)
 
@@ -99,15 +99,18 @@ def results(tmp_path):
                             "setup": [{"key": "plant.platform.mass", "paper": "4.92 kg",
                                        "ours": 4.92, "same": True}]}}
     comparison = {"conditions": "On the paper scenario.", "source": "docs/comparison_front.csv",
+                  "current": False, "delay_kind": "first-order actuator lag",
                   "pairs": {"DASCS against SMRAC": {"first": ["DASCS"], "other": ["SMRAC"],
                             "verdicts": [
                                 {"gain_margin": 1.0, "delay_margin_s": 0.0005, "measure": "ATE",
                                  "first_best_mm": 0.0335161, "first_family": "DASCS",
-                                 "other_best_mm": 0.0477151, "other_family": "SMRAC",
+                                 "first_candidate": 12, "other_best_mm": 0.0477151,
+                                 "other_family": "SMRAC", "other_candidate": 12,
                                  "ratio": 1.42365, "verdict": "better"},
                                 {"gain_margin": 1.0, "delay_margin_s": 0.0005, "measure": "MTE",
                                  "first_best_mm": 0.494453, "first_family": "DASCS",
-                                 "other_best_mm": 0.430952, "other_family": "SMRAC",
+                                 "first_candidate": 4, "other_best_mm": 0.430952,
+                                 "other_family": "SMRAC", "other_candidate": 12,
                                  "ratio": 0.871574, "verdict": "worse"}]}}}
     claims = {"claims": [claim("ate-ratio", verdict("paper", FAILS, ratio=1.593)),
                          claim("mean-lower", verdict("paper", HOLDS))],
@@ -133,6 +136,7 @@ def results(tmp_path):
     (folder / "calibration.json").write_text(json.dumps({
         "objective": "RMS of log(ours / paper)", "best_residual": 0.93997369,
         "within_goal": 23, "goal": {"max": 2.0, "mean": 1.5}, "history": [{}, {}, {}], "seed": 7,
+        "budget": {"coarse": 2, "local": 1, "scan_per_direction": 0},
         "ratios": {"DASCS_max": {"X": 2.8, "Y": 0.5}, "SMRAC_max": {"X": 1.0}},
         "best": {"alpha": 2.1476636, "initial_condition": "desired"}}))
     figure = tmp_path / "paper_figures" / "paper" / "fig08_sync_errors_both.png"
@@ -183,6 +187,9 @@ def test_the_title_counts_and_the_claims_verdicts(results):
     assert data["title"] == ("[¬Re] Decentralized Adaptive Control of Closed-Kinematic "
                              "Chain Mechanism Manipulators")
     assert data["tally"] == {"scenario": "paper", "holds": "1", "testable": "2"}
+    # metadata.yaml's abstract, its lines joined
+    assert data["abstract"].startswith("A reproduction of Section 4 of 'Decentralized")
+    assert "\n" not in data["abstract"] and "  " not in data["abstract"]
     ratio_claim = data["claims"][0]
     assert ratio_claim["verdicts"][0]["ratios"] == ["qe1 1.593"]
     assert data["not_reproduced"]["claims"] == [
@@ -213,6 +220,19 @@ def test_the_conditions_of_the_headline_scenario(results):
                                           "common": "k0 1.113e+04"}]
     assert conditions["setup"] == [{"key": "plant.platform.mass", "paper": "4.92 kg",
                                     "ours": "4.92", "same": "yes"}]
+    assert conditions["leakage"] == ""    # no leakage: the paper's laws as they are
+
+
+def test_a_leakage_the_paper_does_not_have_is_named(results):
+    path = results / "results" / "claims.json"
+    claims = json.loads(path.read_text())
+    claims["conditions"]["paper"]["controllers"]["DASCS"]["common_gains"]["leakage"] = {
+        "a": 3.0, "c": 0.0, "k0": 0.1}
+    # a fixed-gain controller shares no gains
+    claims["conditions"]["paper"]["controllers"]["PID"] = {
+        "common_gains": None, "controller_config": {"type": "pid", "kp": 1.0}}
+    path.write_text(json.dumps(claims))
+    assert gather(results)["conditions"]["leakage"] == "a 3, k0 0.1"   # the nonzero rates
 
 
 def test_each_figure_is_set_beside_the_papers_sentences_and_our_run(results):
@@ -254,13 +274,17 @@ def test_a_figure_that_is_not_the_papers_is_refused(results):
 
 def test_the_comparison_verdicts_carry_their_margins_and_ratios(results):
     comparison = gather(results)["comparison"]
-    assert comparison["caveat"] == COMPARISON_CAVEAT and "issue 36" in COMPARISON_CAVEAT
+    # a run whose margins are not this code's (a lag, the growth check) is provisional
+    assert comparison["caveat"] == SUPERSEDED_CAVEAT and "Provisional" in SUPERSEDED_CAVEAT
+    assert comparison["margin"] == "lag"
     (pair,) = comparison["pairs"]
     assert pair["measures"] == ["ATE", "MTE"]
     (row,) = pair["rows"]
     assert (row["gain_margin"], row["delay_margin_ms"]) == ("1.00", "0.500")
+    # each measure's own pick, named by family and candidate
     assert row["cells"][0] == {"verdict": "better", "ratio": "1.42",
-                               "first": "0.0335 (DASCS)", "other": "0.0477 (SMRAC)"}
+                               "first": "0.0335 (DASCS 12)", "other": "0.0477 (SMRAC 12)"}
+    assert row["cells"][1]["first"] == "0.494 (DASCS 4)"
     # the delay margins after it with the same cells join its row; one that differs not
     path = results / "results" / "claims.json"
     claims = json.loads(path.read_text())
@@ -272,6 +296,16 @@ def test_the_comparison_verdicts_carry_their_margins_and_ratios(results):
     (pair,) = gather(results)["comparison"]["pairs"]
     assert [r["delay_margin_ms"] for r in pair["rows"]] == ["0.500–2.00", "3.00"]
     assert pair["rows"][1]["cells"][0]["ratio"] == "2.00"
+
+
+def test_a_comparison_measured_as_this_code_measures_is_not_provisional(results):
+    path = results / "results" / "claims.json"
+    claims = json.loads(path.read_text())
+    claims["comparison"].update(current=True,
+                                delay_kind="transport delay of the commanded force")
+    path.write_text(json.dumps(claims))
+    comparison = gather(results)["comparison"]
+    assert (comparison["caveat"], comparison["margin"]) == ("", "delay")
 
 
 def test_without_a_comparison_run_there_is_no_comparison(results):
@@ -288,6 +322,7 @@ def test_the_calibration_record(results):
                                    "seed")} \
         == {"name": "tables", "residual": "0.940", "within_goal": "23", "values": "3",
             "evaluations": "3", "seed": "7"}
+    assert record["budget"] == "coarse 2, local 1, scan_per_direction 0"
     assert record["goal"] == {"max": "2.00", "mean": "1.50"}
     assert record["best"][0] == {"key": "alpha", "value": "2.148"}
 

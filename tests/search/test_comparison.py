@@ -309,6 +309,10 @@ def test_verdicts_compare_each_side_s_best_at_each_margin():
         ["delay_margin_s", "measure"])
     assert v.loc[(1e-3, "ATE"), "verdict"] == "better" and v.loc[(1e-3, "ATE"), "ratio"] == 2.0
     assert v.loc[(1e-3, "MTE"), "verdict"] == "worse"         # B's 0.3 below A's best 0.4
+    # each measure names its own pick: A 0 has the least ATE, A 1 the least MTE
+    assert v.loc[(1e-3, "ATE"), "first_candidate"] == 0
+    assert v.loc[(1e-3, "MTE"), "first_candidate"] == 1
+    assert v.loc[(1e-3, "MTE"), ["other_family", "other_candidate"]].tolist() == ["B", 0]
     assert v.loc[(1e-3, "ATE after the payload"), "verdict"] == "on a par"  # 0.21 / 0.2
     assert v.loc[(2.5e-3, "ATE"), "verdict"] == "untested"    # B has no margin of 2.5 ms
     assert pd.isna(v.loc[(5e-3, "ATE"), "first_best_mm"])

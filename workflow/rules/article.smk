@@ -25,6 +25,7 @@ if ARTICLE_SCENARIO in SCENARIOS:
             calibrations=[
                 "docs/calibration_record.json",
                 "docs/calibration_drives_record.json",
+                "docs/calibration_seeds/drives_seed2026.json",
                 "docs/calibration_seeds/drives_seed2.json",
                 "docs/calibration_seeds/drives_seed3.json",
             ],
@@ -41,7 +42,13 @@ if ARTICLE_SCENARIO in SCENARIOS:
         params:
             code=CODE["pipeline"],
             compared_with_paper=compares_with_paper(config["scenarios"][ARTICLE_SCENARIO]),
-            calibration_names=["tables", "drives", "drives_seed2", "drives_seed3"],
+            calibration_names=[
+                "tables",
+                "drives",
+                "drives_seed2026",
+                "drives_seed2",
+                "drives_seed3",
+            ],
             # what the still's caption prints (workflow/rules/animation.smk)
             animation={
                 "magnification": ANIMATION_MAGNIFICATION,

@@ -76,17 +76,20 @@ def best_candidate(table: pd.DataFrame, families, column: str, delay_margin: flo
 
 def best_at(table: pd.DataFrame, families, column: str, delay_margin: float,
             gain_margin: float = 1.0):
-    """:func:`best_candidate`'s ``column`` and family; ``(None, None)`` if none."""
+    """:func:`best_candidate`'s ``column``, family and candidate number; ``(None, None,
+    None)`` if none."""
     best = best_candidate(table, families, column, delay_margin, gain_margin)
     if best is None:
-        return None, None
-    return float(best[column]), best["controller"]
+        return None, None, None
+    return float(best[column]), best["controller"], int(best["candidate"])
 
 
 def verdicts(table: pd.DataFrame, delay_margins, first, other,
              gain_margins=(1.0,)) -> pd.DataFrame:
     """Families ``first`` against families ``other``, at each gain margin and delay margin
-    and for each measure of :data:`VERDICT_MEASURES`: both sides' best, the ratio other /
+    and for each measure of :data:`VERDICT_MEASURES`: both sides' best (value, family and
+    candidate number: each measure picks its own, so one margin's measures may compare
+    different candidates), the ratio other /
     first (above 1: ``first`` is better) and the verdict "better", "worse", "on a par"
     (within :data:`PAR_BAND`) or "untested" (a side has no robust candidate with those
     margins)."""
@@ -100,14 +103,16 @@ def verdicts(table: pd.DataFrame, delay_margins, first, other,
 def _verdict_rows(table, first, other, d: float, g: float) -> list[dict]:
     rows = []
     for name, column, _ in VERDICT_MEASURES:
-        a, a_family = best_at(table, first, column, d, g)
-        b, b_family = best_at(table, other, column, d, g)
+        a, a_family, a_candidate = best_at(table, first, column, d, g)
+        b, b_family, b_candidate = best_at(table, other, column, d, g)
         verdict = ("untested" if a is None or b is None else
                    "on a par" if abs(b / a - 1.0) <= PAR_BAND else
                    "better" if a < b else "worse")
         rows.append({"gain_margin": g, "delay_margin_s": d, "measure": name,
-                     "first_best_mm": a, "first_family": a_family, "other_best_mm": b,
-                     "other_family": b_family, "ratio": None if verdict == "untested" else b / a,
+                     "first_best_mm": a, "first_family": a_family,
+                     "first_candidate": a_candidate, "other_best_mm": b,
+                     "other_family": b_family, "other_candidate": b_candidate,
+                     "ratio": None if verdict == "untested" else b / a,
                      "verdict": verdict})
     return rows
 

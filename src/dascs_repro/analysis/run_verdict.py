@@ -35,7 +35,10 @@ import pandas as pd
 from dascs_repro.analysis.metrics import LEGS
 from dascs_repro.run.effort import high_frequency, window_means, window_rms, windows
 
-__all__ = ["run_failure", "early_failure"]
+__all__ = ["WHOLE_RUN", "run_failure", "early_failure"]
+
+#: How a margin record names this judge (its ``settings.margins.judged_by``).
+WHOLE_RUN = "analysis.run_verdict over the whole run"
 
 
 def run_failure(series: pd.DataFrame, gains: dict | None, judge: dict,

@@ -257,15 +257,17 @@ def _comparison_part(claims: dict) -> list[str]:
                          "first's best (mm)", "other's best (mm)", "ratio"),
                         [(f"{v['gain_margin']:g}", f"{v['delay_margin_s'] * 1e3:g} ms",
                           v["measure"], v["verdict"],
-                          _best_text(v["first_best_mm"], v["first_family"]),
-                          _best_text(v["other_best_mm"], v["other_family"]),
+                          _best_text(v, "first"), _best_text(v, "other"),
                           "–" if v["ratio"] is None else f"{v['ratio']:.3g}")
                          for v in pair["verdicts"]])
     return lines
 
 
-def _best_text(value, family) -> str:
-    return "–" if value is None else f"{value:.3g} ({family})"
+def _best_text(verdict: dict, side: str) -> str:
+    """A side's best: value (family candidate), each measure's own pick."""
+    value = verdict[f"{side}_best_mm"]
+    return ("–" if value is None else
+            f"{value:.3g} ({verdict[f'{side}_family']} {verdict[f'{side}_candidate']})")
 
 
 def _conditions_lines(scenario: str, measured: dict) -> list[str]:

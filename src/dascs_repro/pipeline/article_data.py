@@ -8,7 +8,8 @@ from ``results/audit/paper_audit.json``; the paper's figure captions and the sen
 that describe them, each beside what our figure shows in the headline run, from the
 claims file's ``figure_descriptions`` (:mod:`dascs_repro.audit.figure_descriptions`); the calibration from its committed
 records (``docs/calibration_record.json``, ``docs/calibration_drives_record.json``, the
-drive search from two other seeds, ``docs/calibration_seeds/drives_seed2.json`` and
+drive search at the default budget from three seeds,
+``docs/calibration_seeds/drives_seed2026.json``, ``drives_seed2.json`` and
 ``drives_seed3.json``); the
 title, authors and the original's reference from ``metadata.yaml``. Numbers are written
 as the strings the article prints (:func:`number`), so a test can look them up in the
@@ -65,9 +66,13 @@ _UNSTATED = "unstated_parameter"     # the kind of KINDS for a value the paper o
 _CHOICE = "Our choice"
 #: Keys of a scenario's audit conditions that are not one of its settings.
 _NOT_SETTINGS = ("controllers", "setup", "scenario")
-#: What the fair comparison's delay margins measure, and that it is being revised.
-COMPARISON_CAVEAT = ("The delay margins here are those of a first-order lag on the "
-                     "applied force, a model of the drive under revision by issue 36.")
+#: What the article says of a comparison whose margins were not measured as this code
+#: measures them (``comparison.current`` false; the committed run of issue 24).
+SUPERSEDED_CAVEAT = ("Provisional: these margins were measured before this code's "
+                     "margins (a transport delay; every run judged over its whole length "
+                     "under each payload condition), which the committed run is being "
+                     "remeasured with; a verdict here may change with it (the README's "
+                     "comparison paragraph names the ones already known to).")
 #: How Table 2 reads the synchronization errors (docs/data-contracts.md, Metrics).
 EPS_UNIT_NOTE = ("1e-3 for the synchronization errors: 1000·ε, the only reading under "
                  "which the paper's 'mm' for ε is numerically meaningful; the audit flags it")
@@ -168,6 +173,7 @@ def gather_article_data(*, scenario: str, table2: str | os.PathLike,
         "tally": {k: str(v) for k, v in tally.items()},
         "authors": [a["name"] for a in metadata["authors"]],
         "keywords": metadata["keywords"],
+        "abstract": " ".join(metadata["abstract"].split()),
         "code": metadata["code"][0]["url"] or "not yet published",
         "original": _original(metadata),
         "scenario": scenario,
@@ -206,8 +212,9 @@ def _original(metadata: Mapping) -> dict:
 def _conditions(conditions: Mapping | None) -> dict | None:
     """A scenario's conditions as the audit records them: its settings, each
     controller's own constants (the shared gains are in ``common_gains``) and the
-    values the paper states beside ours (``setup``), one line each; None if the audit
-    tested no claim on it."""
+    values the paper states beside ours (``setup``), one line each, and the leakage on the
+    adapted gains that the shared gains add to the paper's laws (``leakage``, the nonzero
+    rates, 1/s; empty without one); None if the audit tested no claim on it."""
     if conditions is None:
         return None
     settings = [{"key": k, "value": _plain(v)} for k, v in conditions.items()
@@ -220,7 +227,10 @@ def _conditions(conditions: Mapping | None) -> dict | None:
                             "common": _plain(controller["common_gains"])})
     setup = [{"key": s["key"], "paper": s["paper"], "ours": _plain(s["ours"]),
               "same": "yes" if s["same"] else "no"} for s in conditions.get("setup", [])]
-    return {"settings": settings, "controllers": controllers, "setup": setup}
+    leakage = {k: v for c in conditions["controllers"].values()
+               for k, v in ((c["common_gains"] or {}).get("leakage") or {}).items() if v}
+    return {"settings": settings, "controllers": controllers, "setup": setup,
+            "leakage": _plain(leakage) if leakage else ""}
 
 
 def _plain(value) -> str:
@@ -365,8 +375,7 @@ def _comparison(comparison: Mapping | None) -> dict | None:
             rows.setdefault(key, {})[v["measure"]] = {
                 "verdict": v["verdict"],
                 "ratio": "–" if v["ratio"] is None else number(v["ratio"]),
-                "first": f"{number(v['first_best_mm'])} ({v['first_family']})",
-                "other": f"{number(v['other_best_mm'])} ({v['other_family']})"}
+                "first": _best(v, "first"), "other": _best(v, "other")}
         keyed = [(key, [cells.get(m) for m in measures]) for key, cells in rows.items()]
         pairs.append({"name": name, "measures": measures, "rows": [
             {"gain_margin": number(g),
@@ -375,14 +384,21 @@ def _comparison(comparison: Mapping | None) -> dict | None:
              "cells": cells}
             for g, first, last, cells in delay_runs(keyed)]})
     return {"conditions": comparison["conditions"], "source": str(comparison["source"]),
-            "caveat": COMPARISON_CAVEAT,
+            "caveat": "" if comparison["current"] else SUPERSEDED_CAVEAT,
+            "margin": "lag" if "lag" in comparison["delay_kind"] else "delay",
             "pairs": pairs}
+
+
+def _best(verdict: Mapping, side: str) -> str:
+    """One side's best of a verdict as the article prints it: value (family candidate)."""
+    return (f"{number(verdict[f'{side}_best_mm'])} ({verdict[f'{side}_family']} "
+            f"{verdict[f'{side}_candidate']})")
 
 
 def _calibration(name: str, path: Path) -> dict:
     """A calibration record's result: R (RMS of log ours / paper), how many Table 2
-    values are within the goal, the goal, the evaluations made, the seed of its coarse
-    samples and the best point."""
+    values are within the goal, the goal, the evaluations made and the budget they were
+    allowed (per stage), the seed of its coarse samples and the best point."""
     record = json.loads(path.read_text(encoding="utf-8"))
     values = sum(len(v) for v in record["ratios"].values())
     return {"name": name, "path": path.as_posix(), "objective": record["objective"],
@@ -390,4 +406,5 @@ def _calibration(name: str, path: Path) -> dict:
             "within_goal": str(record["within_goal"]), "values": str(values),
             "goal": {k: number(v) for k, v in record["goal"].items()},
             "evaluations": str(len(record["history"])), "seed": str(record["seed"]),
+            "budget": ", ".join(f"{stage} {n}" for stage, n in record["budget"].items()),
             "best": [{"key": k, "value": _plain(v)} for k, v in record["best"].items()]}

@@ -15,6 +15,7 @@ __all__ = ["WORKFLOW_FILES", "copy_workflow"]
 #: and the article's template and metadata (rule ``article``).
 WORKFLOW_FILES = ("Snakefile", "workflow", "config", "docs/calibration_record.json",
                   "docs/calibration_drives_record.json",
+                  "docs/calibration_seeds/drives_seed2026.json",
                   "docs/calibration_seeds/drives_seed2.json",
                   "docs/calibration_seeds/drives_seed3.json", "examples", "article/article.typ",
                   "metadata.yaml")

@@ -42,7 +42,7 @@ import math
 import sys
 from dataclasses import dataclass, field
 
-from dascs_repro.analysis.run_verdict import early_failure, run_failure
+from dascs_repro.analysis.run_verdict import WHOLE_RUN, early_failure, run_failure
 from dascs_repro.config.resolve import margin_run_config
 from dascs_repro.run.closed_loop import Watch
 from dascs_repro.search.executors import open_executor
@@ -295,7 +295,7 @@ def margin_settings(spec: dict, margins, predicted: bool = False) -> dict:
             "solver": spec.get("solver", {}), **starts,
             "tolerance": spec["tolerance"], "keys": {m: MARGINS[m] for m in margins},
             "conditions": spec["conditions"], "reported": "the least over the conditions",
-            "judged_by": "analysis.run_verdict over the whole run", "judge": spec["judge"]}
+            "judged_by": WHOLE_RUN, "judge": spec["judge"]}
 
 
 def _shown(b: Bisection) -> str:
