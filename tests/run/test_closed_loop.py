@@ -23,6 +23,7 @@ import copy
 import re
 import time
 from importlib import metadata
+from types import SimpleNamespace
 
 import numpy as np
 import pandas as pd
@@ -36,8 +37,8 @@ from dascs_repro.model.geometry import geometry_from_config, leg_lengths
 from dascs_repro.model.plant import StewartPlant
 from dascs_repro.model.trajectories import desired_leg_motion, desired_pose
 from dascs_repro.run.closed_loop import (GAIN_RECORD_PERIOD, RECORDED_PACKAGES, GainTrace,
-                                         Watch, apply_payload_if_due, initial_plant,
-                                         run_closed_loop)
+                                         Watch, _check_state, apply_payload_if_due,
+                                         initial_plant, run_closed_loop)
 from dascs_repro.run.series import TIME_SERIES_COLUMNS
 
 pytestmark = pytest.mark.exudyn
@@ -125,7 +126,10 @@ def test_columns_and_metadata_are_their_definitions(config, solver_step, time_co
     assert record["names"] == ["f", "k0", "k1", "a", "b", "c"]
     every = int(round(GAIN_RECORD_PERIOD / rc["sample_period"]))
     assert record["t"] == series["t"].to_numpy()[::every].tolist()
-    assert np.asarray(record["values"]).shape == (len(record["t"]), 6, 6)
+    values = np.asarray(record["values"])
+    assert values.shape == (len(record["t"]), 6, 6) and len(values) > 1
+    # each record holds its own sample's gains: the adaptive ones move during the run
+    assert not np.array_equal(values[0], values[-1])
 
 
 class _Gains:
@@ -444,3 +448,26 @@ def test_a_solver_stop_with_the_loop_calm_is_a_numerical_failure(config, monkeyp
     assert "numerical failure with the loop calm" in why and "gains steady" in why, why
     growth = float(re.search(r"\(x([0-9.e+]+)\)", why).group(1))
     assert growth < 2
+
+
+@pytest.mark.parametrize("lengths, message", [
+    ((0.6, 0.6, 0.6, 0.6, 0.6, 0.4401), "leg 6 is 0.4401 m long"),     # below the stroke
+    ((0.6, 0.7512, 0.6, 0.6, 0.6, 0.6), "leg 2 is 0.7512 m long"),     # above it
+    ((0.449, 0.6, 0.6, 0.6, 0.6, 0.76), "leg 6 is 0.7600 m long"),     # both: the farther
+    ((0.45, 0.6, 0.6, 0.6, 0.6, 0.75), None),                          # on the bounds: inside
+])
+def test_the_stroke_check_names_the_leg_farthest_outside(lengths, message):
+    """The run's stop at the leg stroke (plant.leg.min_length, max_length) names the leg
+    farthest outside it and its length; a state on a bound is inside; a non-finite rate
+    stops the run first."""
+    state = SimpleNamespace(q=np.array(lengths), q_dot=np.zeros(6))
+    if message is None:
+        _check_state(state, (0.45, 0.75))
+    else:
+        with pytest.raises(SimulationError) as stop:
+            _check_state(state, (0.45, 0.75))
+        assert str(stop.value) == (f"leg stroke limit: {message}, outside [plant.leg.min_length, "
+                                   "plant.leg.max_length] = [0.45, 0.75] m")
+    state.q_dot[3] = np.nan
+    with pytest.raises(SimulationError, match="^non-finite plant state$"):
+        _check_state(state, (0.45, 0.75))
