@@ -156,7 +156,8 @@ def test_ate_ratio_bounds_come_from_table2(paper, conditions, rules, smrac_level
                          metrics_table(smrac_level, False))
     ate = [c for c in claims if c.id == "ate-ratio"][0]
     assert ate.verdicts[0].verdict == verdict
-    assert "bounds of the ratio: [3.498, 3.978]" in ate.verdicts[0].detail
+    assert "needs ratio 3.498–3.978" in ate.verdicts[0].detail
+    assert ate.verdicts[0].criterion == "ratio 3.498–3.978"
     assert ate.paper_verdict == "consistent with Table 2"
     assert ate.paper_rows[2]["paper"]["ratio"] == pytest.approx(0.318 / 0.0909, rel=1e-12)
 
@@ -170,7 +171,8 @@ def test_much_smaller_is_measured_by_table2s_own_ratios(paper, conditions, rules
                          metrics_table(3.7, False, eps_level=0.1 * eps_ratio))
     ase = [c for c in claims if c.id == "ase-much-smaller"][0]
     assert ase.verdicts[0].verdict == verdict
-    assert f"bounds of the ratio: [{0.3961 / 0.0117:.4g}, inf]" in ase.verdicts[0].detail
+    assert ase.verdicts[0].criterion == f"ratio ≥ {0.3961 / 0.0117:.4g}"   # no upper bound
+    assert f"needs {ase.verdicts[0].criterion}" in ase.verdicts[0].detail
 
 
 def test_path_deviation_not_a_single_axis(paper, conditions, rules):
@@ -234,7 +236,7 @@ def test_smallness_and_convergence_are_separate_claims(paper, conditions, rules,
         assert (v["dascs-sync-small"], v["dascs-sync-converges"]) == (small, converges)
     flat = [c for c in evaluate(paper, conditions, rules, flat_inside, smrac)[0]
             if c.id == "dascs-sync-converges"][0].verdicts[0]
-    assert "converging: tail ratio <= 0.5" in flat.detail
+    assert "needs tail ratio ≤ 0.5" in flat.detail
     assert {r["ours"]["converging"] for r in flat.rows} == {False}
 
 
@@ -251,6 +253,8 @@ def test_convergence_rule(paper, conditions, rules, envelope, ratio, converging)
     assert {r["ours"]["converging"] for r in claim.rows} == {converging}
     expected = {True: FAILS, False: HOLDS, None: UNTESTED}[converging]
     assert claim.verdict == expected
+    # the claim is that SMRAC does not converge: what it needs is the test's negation
+    assert claim.criterion == ("last envelope outside the absolute band and tail ratio > 0.5")
 
 
 # --- missing numbers ---------------------------------------------------------------------

@@ -81,7 +81,9 @@ class ClaimVerdict:
     the gains of the controllers the claim reads. ``rows`` hold the compared numbers,
     one dict per quantity and metric with keys ``quantity, metric, unit, ours, ok``;
     ``ours`` maps a controller (or ``ratio``, ``settled``...) to a value and ``ok`` says
-    whether the row holds (None: cannot be tested).
+    whether the row holds (None: cannot be tested). ``criterion`` is what every row must
+    show for the verdict to hold, briefly ("" where the statement says it, as "lower on
+    every row").
     """
 
     scenario: str
@@ -90,6 +92,7 @@ class ClaimVerdict:
     detail: str
     conditions: dict
     rows: list[dict] = field(default_factory=list)
+    criterion: str = ""
 
     def __post_init__(self):
         if self.verdict not in VERDICTS:

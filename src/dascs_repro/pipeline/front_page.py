@@ -188,9 +188,16 @@ def _headline_table(tables: Mapping[str, pd.DataFrame]) -> list[str]:
 
 def rows_brief(verdict: Mapping) -> str:
     """What a claim's verdict's rows say, briefly (the front page's and the article's
-    words): the range of a ratio, the settling times, or the rows that fail; "" when
-    every row simply holds."""
-    rows = verdict.get("rows", [])
+    words): the range of a ratio, the settling times, or the rows that fail, then what
+    they need to hold (the verdict's ``criterion``); "" when every row simply holds."""
+    shown = _rows_shown(verdict.get("rows", []))
+    criterion = verdict.get("criterion")
+    return f"{shown}; needs {criterion}" if shown and criterion else shown
+
+
+def _rows_shown(rows: list[Mapping]) -> str:
+    """The rows' values (a ratio's range, the settling times, the last envelope and tail
+    ratio) or the rows that fail; "" when every row simply holds."""
     ours = [r.get("ours", {}) for r in rows]
     if ours and all("ratio" in o for o in ours):
         return "ratio " + value_range(o["ratio"] for o in ours)

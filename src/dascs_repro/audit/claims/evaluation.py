@@ -97,8 +97,9 @@ def _verdict(paper, spec, scenario, tables, conditions, rule_name, rule) -> Clai
                                                     "description": rule["description"]},
         "controllers": {c: conditions["controllers"].get(c, "no run") for c in controllers},
     }
-    return ClaimVerdict(scenario, rule_name, verdict, _detail(paper, spec, rows, tables,
-                                                              controllers), measured, rows)
+    return ClaimVerdict(scenario, rule_name, verdict,
+                        _detail(paper, spec, rows, tables, controllers), measured, rows,
+                        _criterion(paper, spec))
 
 
 def _paper_verdict(oks: list) -> str:
@@ -118,22 +119,37 @@ def _detail(paper, spec, rows, tables, controllers) -> str:
     untested = [r["quantity"] for r in rows if r["ok"] is None]
     if untested and not missing:
         parts.append(f"no finite value for {', '.join(dict.fromkeys(untested))}")
-    if spec["test"] == "ratio":
-        low, high = ratio_bounds(paper, spec)
-        parts.append(f"bounds of the ratio: [{format_number(low)}, {format_number(high)}]")
-    if spec["test"] == "settling_within":
-        parts.append(f"bound: {paper.printed(spec['bound'])} s after the payload "
-                     f"({spec['bound']})")
-    if spec["test"] == "converges":
-        band = "last envelope within the absolute band"
-        trend = f"tail ratio <= {spec.get('max_tail_ratio')}"
-        parts.append("converging: " + {"band": band, "trend": trend,
-                                        "either": f"{band}, or {trend}"}[spec["criterion"]])
+    criterion = _criterion(paper, spec)
+    if criterion:   # a settling bound with the statement it comes from
+        parts.append(f"needs {criterion}" + (f" ({spec['bound']})"
+                                             if spec["test"] == "settling_within" else ""))
     failing = [r for r in rows if r["ok"] is False]
     if failing:
         parts.append(f"failing ({len(failing)} of {len(rows)} rows): "
                      + "; ".join(_row_text(r, "ours") for r in failing))
     return "; ".join(parts) + "." if parts else "all rows compared."
+
+
+def _criterion(paper, spec) -> str:
+    """What every row must show for the claim to hold, briefly: a ratio's bounds, a
+    settling time's, a convergence test's (its negation for a claim that an error does not
+    converge, ``expected: false``); "" for the other tests, whose statement says it (lower
+    on every row, settled or not)."""
+    if spec["test"] == "ratio":
+        low, high = ratio_bounds(paper, spec)
+        return (f"ratio ≥ {format_number(low)}" if high == float("inf")
+                else f"ratio {format_number(low)}–{format_number(high)}")
+    if spec["test"] == "settling_within":
+        return f"≤ {paper.printed(spec['bound'])} s after the payload"
+    if spec["test"] == "converges":
+        tail = spec.get("max_tail_ratio")
+        if spec.get("expected", True):
+            band, trend, either = "within", f"tail ratio ≤ {tail}", " or "
+        else:
+            band, trend, either = "outside", f"tail ratio > {tail}", " and "
+        band = f"last envelope {band} the absolute band"
+        return {"band": band, "trend": trend, "either": band + either + trend}[spec["criterion"]]
+    return ""
 
 
 def _row_text(row: dict, side: str) -> str:
