@@ -179,7 +179,13 @@ Each verdict's evidence row by row is in Part 2 of the audit's report
 #if d.comparison == none [
   No committed comparison run: no verdict.
 ] else [
-  #d.comparison.conditions (Source: #d.comparison.source.) #d.comparison.caveat
+  Besides the paper's two controllers, the fixed-gain baselines an engineer would build
+  first (neither is in the paper): *PID*, a decentralized PID on each leg's error, and
+  *PID_FF*, the same PID plus a feedforward of the plant's inverse dynamics along the
+  desired motion, without the payload; unless its name says it has a model error, that
+  model is the simulated plant's own, an oracle no engineer has, so PID_FF bounds what a
+  model-based baseline reaches. #d.comparison.conditions (Source:
+  #d.comparison.source.) #d.comparison.caveat
 
   #for p in d.comparison.pairs [
     *#p.name* (ratio: the other's / the first's; above 1 the first is better)
