@@ -226,3 +226,19 @@ What the paper's transcription cannot check (it has the captions but no image):
 #for u in d.not_reproduced.unchecked [
   - "#u.quote": #u.why
 ]
+
+// The works the article leans on; the original's reference is the data file's (metadata.yaml).
+= References
+#set text(size: 8.5pt)
++ The original: #d.original.cite DOI: #link(d.original.url)[#d.original.doi].
++ H. Seraji, "Decentralized adaptive control of manipulators: theory, simulation, and
+  experimentation", _IEEE Transactions on Robotics and Automation_ 5(2), 183–201 (1989):
+  the SMRAC, the original's reference [30].
++ J.-J. E. Slotine and W. Li, _Applied Nonlinear Control_, Prentice Hall (1991): Barbalat's
+  lemma as the audit states it.
++ J. Gerstmayr, "Exudyn – a C++-based Python package for flexible multibody systems",
+  _Multibody System Dynamics_ (2023): the multibody solver of the plant.
++ F. Mölder et al., "Sustainable data analysis with Snakemake", _F1000Research_ 10, 33
+  (2021): the pipeline.
++ S. Fuller et al., "The Python Control Systems Library (python-control)", _60th IEEE
+  Conference on Decision and Control_ (2021): the frequency-domain margins.
