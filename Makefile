@@ -153,14 +153,17 @@ clean:
 # [tool.mutmut] in pyproject.toml and runs the tests that are neither slow nor workflow
 # runs on each mutant, one at a time (the machine's 2 cores are shared). MODULES narrows
 # the run, e.g. `make mutation MODULES="model.plant analysis.metrics"`;
-# `.venv/bin/mutmut results` lists survivors.
+# `.venv/bin/mutmut results` lists survivors. A second run resumes the first: it names
+# only the mutants without a verdict in mutants/ (tools/mutation_names.py; mutmut reruns
+# any mutant it is given by name or pattern).
 MODULES ?= model.plant run.closed_loop control.controllers control.registry control.adaptive_law control.synchronization analysis.metrics
 $(VENV)/.mutation-installed: $(STAMP)
 	$(BIN)/python -m pip install --quiet -c requirements.lock -e '.[test,mutation]'
 	touch $@
 
 mutation: $(VENV)/.mutation-installed
-	nice -n 10 $(BIN)/mutmut run --max-children 1 $(foreach m,$(MODULES),'dascs_repro.$(m).*')
+	$(BIN)/python tools/mutation_names.py $(MODULES) \
+		| xargs -r -d '\n' nice -n 10 $(BIN)/mutmut run --max-children 1
 	$(BIN)/mutmut export-cicd-stats
 	$(BIN)/mutmut results
 
