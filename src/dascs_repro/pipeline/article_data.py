@@ -68,11 +68,11 @@ _CHOICE = "Our choice"
 _NOT_SETTINGS = ("controllers", "setup", "scenario")
 #: What the article says of a comparison whose margins were not measured as this code
 #: measures them (``comparison.current`` false; the committed run of issue 24).
-SUPERSEDED_CAVEAT = ("Provisional: these margins were measured before this code's "
-                     "margins (a transport delay; every run judged over its whole length "
-                     "under each payload condition), which the committed run is being "
-                     "remeasured with; a verdict here may change with it (the README's "
-                     "comparison paragraph names the ones already known to).")
+SUPERSEDED_CAVEAT = ("Provisional: these margins were not measured as this code measures "
+                     "them (a transport delay, every run judged over its whole length "
+                     "under each payload condition); the committed run is being remeasured "
+                     "so, and a verdict here may change (the README's comparison paragraph "
+                     "names those already known to).")
 #: How Table 2 reads the synchronization errors (docs/data-contracts.md, Metrics).
 EPS_UNIT_NOTE = ("1e-3 for the synchronization errors: 1000·ε, the only reading under "
                  "which the paper's 'mm' for ε is numerically meaningful; the audit flags it")
