@@ -31,14 +31,15 @@ import pytest
 
 from dascs_repro.config.resolve import run_config
 from dascs_repro.config.plugins import load_class
+from dascs_repro.control.contract import ContractError
 from dascs_repro.control.registry import make_controller
 from dascs_repro.errors import SimulationError
 from dascs_repro.model.geometry import geometry_from_config, leg_lengths
 from dascs_repro.model.plant import StewartPlant
 from dascs_repro.model.trajectories import desired_leg_motion, desired_pose
 from dascs_repro.run.closed_loop import (GAIN_RECORD_PERIOD, RECORDED_PACKAGES, GainTrace,
-                                         Watch, _check_state, apply_payload_if_due,
-                                         initial_plant, run_closed_loop)
+                                         Watch, _check_forces, _check_state,
+                                         apply_payload_if_due, initial_plant, run_closed_loop)
 from dascs_repro.run.series import TIME_SERIES_COLUMNS
 
 pytestmark = pytest.mark.exudyn
@@ -130,6 +131,16 @@ def test_columns_and_metadata_are_their_definitions(config, solver_step, time_co
     assert values.shape == (len(record["t"]), 6, 6) and len(values) > 1
     # each record holds its own sample's gains: the adaptive ones move during the run
     assert not np.array_equal(values[0], values[-1])
+
+
+def test_gains_of_another_shape_break_the_contract_by_name():
+    class Ragged:
+        def gains(self):
+            return {"k0": np.ones(3)}
+
+    with pytest.raises(ContractError, match=r"^gains\(\) gave \['k0'\] with shapes other than "
+                                            r"\(6,\) or a scalar"):
+        GainTrace(Ragged(), 4).take(0)
 
 
 class _Gains:
@@ -228,6 +239,15 @@ def test_payload_of_any_positive_mass_lands_once_on_its_sample(mass):
     for k in range(6):
         apply_payload_if_due(probe, payload, k * 0.001, 0.001)
         assert probe.calls == ([] if k < 3 else [(mass, [0.0, 0.0, 0.0])])
+
+
+def test_a_payload_of_no_mass_adds_nothing():
+    """Mass 0 is a payload event that adds nothing (config schema), its inertia included."""
+    probe = _PayloadProbe()
+    for k in range(6):
+        apply_payload_if_due(probe, {"mass": 0.0, "time": 0.003, "inertia": [0.1, 0.1, 0.2]},
+                             k * 0.001, 0.001)
+    assert probe.calls == []
 
 
 @contextlib.contextmanager
@@ -471,3 +491,17 @@ def test_the_stroke_check_names_the_leg_farthest_outside(lengths, message):
     state.q_dot[3] = np.nan
     with pytest.raises(SimulationError, match="^non-finite plant state$"):
         _check_state(state, (0.45, 0.75))
+
+
+def test_the_force_check_names_the_largest_force_above_the_limit():
+    """The run's stop at plant.actuator_force_limit: a force of the limit's size is
+    allowed; above it the largest (in magnitude) is named with its leg; non-finite first."""
+    at_limit = np.array([100.0, -500.0, 0.0, 500.0, 20.0, 0.0])
+    _check_forces(at_limit, 500.0)
+    _check_forces(at_limit * 10, None)                  # no limit: any finite force
+    with pytest.raises(SimulationError) as stop:
+        _check_forces(np.array([100.0, -500.5, 0.0, 500.2, 20.0, 0.0]), 500.0)
+    assert str(stop.value) == ("actuator force -500.5 N on leg 2 exceeds "
+                               "plant.actuator_force_limit = 500.0 N")
+    with pytest.raises(SimulationError, match="^non-finite actuator force$"):
+        _check_forces(np.array([0.0, np.inf, 0.0, 0.0, 0.0, 0.0]), None)
