@@ -107,10 +107,11 @@ def test_the_conditions_state_how_the_record_measured_its_margins():
     assert "for its whole 30 s (no window over its bound, no growth, no drift))" in other
     assert "each bisected to 2 %;" in other
     lag = claims(LAG_RUN)
-    assert ("the largest first-order actuator lag under which the landing run of 60 s "
+    assert ("at least the lag margin (the largest first-order actuator lag under which the "
+            "landing run of 60 s "
             "passed tuning.growth_check, which compares only its last two windows)"
             in lag["conditions"])
-    assert not lag["current"]
+    assert not lag["current"] and lag["margin"] == "lag" and now["margin"] == "delay"
     assert not claims({**MEASURED, "judged_by": "tuning.growth_check"})["current"]
     # this code's delay key is the one the margin runs move
     assert CURRENT_DELAY == MARGIN_KEYS["delay"]

@@ -99,7 +99,7 @@ def results(tmp_path):
                             "setup": [{"key": "plant.platform.mass", "paper": "4.92 kg",
                                        "ours": 4.92, "same": True}]}}
     comparison = {"conditions": "On the paper scenario.", "source": "docs/comparison_front.csv",
-                  "current": False, "delay_kind": "first-order actuator lag",
+                  "current": False, "delay_kind": "first-order actuator lag", "margin": "lag",
                   "pairs": {"DASCS against SMRAC": {"first": ["DASCS"], "other": ["SMRAC"],
                             "verdicts": [
                                 {"gain_margin": 1.0, "delay_margin_s": 0.0005, "measure": "ATE",
@@ -301,7 +301,7 @@ def test_the_comparison_verdicts_carry_their_margins_and_ratios(results):
 def test_a_comparison_measured_as_this_code_measures_is_not_provisional(results):
     path = results / "results" / "claims.json"
     claims = json.loads(path.read_text())
-    claims["comparison"].update(current=True,
+    claims["comparison"].update(current=True, margin="delay",
                                 delay_kind="transport delay of the commanded force")
     path.write_text(json.dumps(claims))
     comparison = gather(results)["comparison"]

@@ -39,7 +39,8 @@ def comparison_claims(table: pd.DataFrame, comparison: Mapping, measured: Mappin
     ``comparison.matched_delay_margins`` for each measure, with both sides' best robust
     candidate and the ratio; ``conditions`` says what "robust", "best" and "on a par"
     mean and how the table's margins were measured (``measured``: a record's
-    ``settings.margins``, :func:`measured_margins`); ``current`` whether that is how this
+    ``settings.margins``, :func:`measured_margins`; ``delay_kind`` and ``margin``, "lag"
+    or "delay", what its delay margin moved); ``current`` whether that is how this
     code measures them (:data:`CURRENT_DELAY`, :data:`WHOLE_RUN`); ``source`` names the
     table."""
     delays, gains = comparison["matched_delay_margins"], comparison["matched_gain_margins"]
@@ -55,11 +56,12 @@ def comparison_claims(table: pd.DataFrame, comparison: Mapping, measured: Mappin
     return {"source": source, "pairs": pairs,
             "robust_candidates": {c: int(n) for c, n in robust.items()},
             "delay_kind": DELAY_KINDS[measured["keys"]["delay"]],
+            "margin": _margin_word(measured),
             "current": is_current(measured),
             "conditions": (
                 "On the paper scenario; each side's best is its least value among the "
                 "candidates that pass the robustness set (comparison.skip_members left out) "
-                f"and have at least the delay margin (the largest "
+                f"and have at least the {_margin_word(measured)} margin (the largest "
                 f"{DELAY_KINDS[measured['keys']['delay']]} under which {_judged(measured)}) "
                 "and the gain margin (the largest factor on the commanded force under which "
                 "it held likewise; 1 asks nothing, 2 is the textbook 6 dB), each bisected to "
@@ -81,6 +83,11 @@ def is_current(measured: Mapping) -> bool:
     """Whether margins measured with ``measured`` are measured as this code does: a
     transport delay, every run judged over its whole length."""
     return measured["keys"]["delay"] == CURRENT_DELAY and measured["judged_by"] == WHOLE_RUN
+
+
+def _margin_word(measured: Mapping) -> str:
+    """What the table's delay-margin column measures, in one word: a lag or a delay."""
+    return "lag" if measured["keys"]["delay"] == "plant.actuator_time_constant" else "delay"
 
 
 def _judged(measured: Mapping) -> str:

@@ -385,7 +385,7 @@ def _comparison(comparison: Mapping | None) -> dict | None:
             for g, first, last, cells in delay_runs(keyed)]})
     return {"conditions": comparison["conditions"], "source": str(comparison["source"]),
             "caveat": "" if comparison["current"] else SUPERSEDED_CAVEAT,
-            "margin": "lag" if "lag" in comparison["delay_kind"] else "delay",
+            "margin": comparison["margin"],
             "pairs": pairs}
 
 
