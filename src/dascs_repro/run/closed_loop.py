@@ -292,13 +292,12 @@ def _per_leg_rows(gains: list) -> np.ndarray:
 
 
 class _Desired(NamedTuple):
-    """The desired motion at the control samples: pose (rows of x, y, z, roll, pitch,
-    yaw), its rates and accelerations, and the legs' (eq. 41 and its derivatives)."""
+    """The desired motion at the control samples: the pose (rows of x, y, z, roll, pitch,
+    yaw; the series' ``*_d`` columns) and the legs' lengths, rates and accelerations (eq.
+    41 and its derivatives), which the controller reads."""
 
     t: np.ndarray
     pose: np.ndarray
-    rate: np.ndarray
-    acc: np.ndarray
     q: np.ndarray
     q_dot: np.ndarray
     q_ddot: np.ndarray
@@ -307,7 +306,7 @@ class _Desired(NamedTuple):
 def _desired_motion(rc: dict, geometry, t: np.ndarray) -> _Desired:
     """The run's desired motion at the sample times ``t`` (eqs. 41-43)."""
     pose, rate, acc = desired_pose(rc["trajectory"], t)
-    return _Desired(t, pose, rate, acc, *desired_leg_motion(geometry, pose, rate, acc))
+    return _Desired(t, pose, *desired_leg_motion(geometry, pose, rate, acc))
 
 
 class _NamedStop(SimulationError):
