@@ -163,6 +163,14 @@ conditions of its scenario (@method for #raw(d.scenario)) and, for a settling cl
 under each settling rule. Ratios are SMRAC / DASCS per row where the claim reads one.
 Each verdict's evidence row by row is in Part 2 of the audit's report
 (#raw("results/audit/paper_audit.md")).
+#if d.scenarios.len() > 0 [
+  The other scenarios, as they differ from #raw(d.scenario) (their values are in the
+  config; the README says what each is for and how far its verdicts reach):
+
+  #table(columns: (auto, 1fr),
+    table.header([*scenario*], [*differs from #raw(d.scenario) in*]),
+    ..d.scenarios.map(s => ([#raw(s.name)], [#s.differs])).flatten())
+]
 
 #if d.claims.all(c => c.verdicts.len() == 0) [
   No claim was tested in this run (no scenario reproduces the paper's experiment).

@@ -223,6 +223,24 @@ def test_the_conditions_of_the_headline_scenario(results):
     assert conditions["leakage"] == ""    # no leakage: the paper's laws as they are
 
 
+def test_the_other_scenarios_are_told_by_how_they_differ(results):
+    assert gather(results)["scenarios"] == []       # the headline scenario only
+    path = results / "results" / "claims.json"
+    claims = json.loads(path.read_text())
+    other = json.loads(json.dumps(claims["conditions"]["paper"]))
+    other["sample_period"] = 0.002
+    dascs = other["controllers"]["DASCS"]
+    dascs["controller_config"]["alpha"] = 2.5
+    dascs["common_gains"]["k1"] = 100.0
+    claims["conditions"]["paper_calibrated"] = other
+    claims["conditions"]["paper_again"] = claims["conditions"]["paper"]
+    path.write_text(json.dumps(claims))
+    assert gather(results)["scenarios"] == [
+        {"name": "paper_calibrated",
+         "differs": "sample_period 0.002; DASCS: alpha 2.5, other shared gains (k1)"},
+        {"name": "paper_again", "differs": "nothing"}]
+
+
 def test_a_leakage_the_paper_does_not_have_is_named(results):
     path = results / "results" / "claims.json"
     claims = json.loads(path.read_text())

@@ -187,6 +187,7 @@ def gather_article_data(*, scenario: str, table2: str | os.PathLike,
         "animation": None if animation is None else _animation(animation, root),
         "audit": _audit(findings, len(claims.get("passed_checks", []))),
         "claims": [_claim(c) for c in claims["claims"]],
+        "scenarios": _scenarios(claims["conditions"], scenario),
         "not_reproduced": _not_reproduced(claims, scenario),
         "comparison": _comparison(claims.get("comparison")),
         "calibrations": [_calibration(name, Path(p)) for name, p in calibrations.items()],
@@ -231,6 +232,34 @@ def _conditions(conditions: Mapping | None) -> dict | None:
                for k, v in ((c["common_gains"] or {}).get("leakage") or {}).items() if v}
     return {"settings": settings, "controllers": controllers, "setup": setup,
             "leakage": _plain(leakage) if leakage else ""}
+
+
+def _scenarios(conditions: Mapping, headline: str) -> list[dict]:
+    """How each other scenario the claims were tested on differs from ``headline``: its
+    settings, each controller's own constants, and the names of the shared gains that
+    differ (their values are in the config); [] without the headline's conditions."""
+    base = conditions.get(headline)
+    if base is None:
+        return []
+    rows = []
+    for name, measured in conditions.items():
+        if name == headline:
+            continue
+        parts = [f"{k} {_plain(v)}" for k, v in measured.items()
+                 if k not in _NOT_SETTINGS and v != base.get(k)]
+        for controller, used in measured["controllers"].items():
+            ref = base["controllers"].get(controller, {})
+            own = {k: v for k, v in used["controller_config"].items()
+                   if ref.get("controller_config", {}).get(k) != v}
+            gains, ref_gains = used["common_gains"] or {}, ref.get("common_gains") or {}
+            shared = sorted(k for k in gains.keys() | ref_gains.keys()
+                            if gains.get(k) != ref_gains.get(k))
+            if own or shared:
+                parts.append(f"{controller}: " + ", ".join(
+                    ([_plain(own)] if own else [])
+                    + ([f"other shared gains ({', '.join(shared)})"] if shared else [])))
+        rows.append({"name": name, "differs": "; ".join(parts) or "nothing"})
+    return rows
 
 
 def _plain(value) -> str:
