@@ -154,16 +154,18 @@ clean:
 # runs on each mutant, one at a time (the machine's 2 cores are shared). MODULES narrows
 # the run, e.g. `make mutation MODULES="model.plant analysis.metrics"`;
 # `.venv/bin/mutmut results` lists survivors. A second run resumes the first: it names
-# only the mutants without a verdict in mutants/ (tools/mutation_names.py; mutmut reruns
-# any mutant it is given by name or pattern).
+# only the mutants without a verdict in mutants/ and those of functions changed since
+# (tools/mutation_names.py; mutmut reruns any mutant it is given by name or pattern).
 MODULES ?= model.plant run.closed_loop control.controllers control.registry control.adaptive_law control.synchronization analysis.metrics
 $(VENV)/.mutation-installed: $(STAMP)
 	$(BIN)/python -m pip install --quiet -c requirements.lock -e '.[test,mutation]'
 	touch $@
 
 mutation: $(VENV)/.mutation-installed
-	$(BIN)/python tools/mutation_names.py $(MODULES) \
-		| xargs -r -d '\n' nice -n 10 $(BIN)/mutmut run --max-children 1
+	@names=$$($(BIN)/python tools/mutation_names.py $(MODULES)) || exit 1; \
+	if [ -n "$$names" ]; then \
+		printf '%s\n' "$$names" | xargs -d '\n' nice -n 10 $(BIN)/mutmut run --max-children 1; \
+	else echo "every mutant of $(MODULES) has its verdict"; fi
 	$(BIN)/mutmut export-cicd-stats
 	$(BIN)/mutmut results
 

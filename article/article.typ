@@ -63,9 +63,10 @@ The plant is an Exudyn multibody model of the manipulator; both controllers run 
 paper's control law with its adaptation laws, the SMRAC with $r = q_e$ and $u = q_d$
 (the DASCS without synchronization)#if d.conditions != none and d.conditions.leakage != "" [,
 *plus a leakage on the adapted gains that the paper does not have* (rates
-#d.conditions.leakage, 1/s, in the shared gains below): without it k0 and k1 drift under
-sensor noise until the loop fails; it also keeps the errors from shrinking to zero after the
-payload, so the settling verdicts below turn on this choice as much as on the paper's laws].
+#d.conditions.leakage, 1/s, in the shared gains below): without it the adapted gains
+multiplying the errors drift under sensor noise until the loop fails; it also keeps the
+errors from shrinking to zero after the payload, so the settling verdicts below turn on
+this choice as much as on the paper's laws].
 #if d.conditions == none [
   The audit tested no claim on scenario #raw(d.scenario) in this run, so its conditions
   are not recorded here (see the run's config).
@@ -190,9 +191,9 @@ Each verdict's evidence row by row is in Part 2 of the audit's report
   Besides the paper's two controllers, the fixed-gain baselines an engineer would build
   first (neither is in the paper): *PID*, a decentralized PID on each leg's error, and
   *PID_FF*, the same PID plus a feedforward of the plant's inverse dynamics along the
-  desired motion, without the payload; unless its name says it has a model error, that
-  model is the simulated plant's own, an oracle no engineer has, so PID_FF bounds what a
-  model-based baseline reaches. #d.comparison.conditions (Source:
+  desired motion, without the payload; unless the family is configured with a model error
+  (`model_error`), that model is the simulated plant's own, an oracle no engineer has, so
+  PID_FF bounds what a model-based baseline reaches. #d.comparison.conditions (Source:
   #d.comparison.source.) #d.comparison.caveat
 
   #for p in d.comparison.pairs [

@@ -1,11 +1,12 @@
 """Rescore mutmut's survivors against today's tests, without mutmut: each survivor's
 mutated function (from the ``mutants/`` folder a ``make mutation`` run left) replaces the
 original in a copy of the tracked files, and the given tests run there; a survivor that
-makes them fail is KILLED by a test written after mutmut scored it.
+makes them fail (pytest's exit code 1) is KILLED by a test written after mutmut scored it.
 
-mutmut 3.8.1 reruns every mutant a new test covers, so the verdicts of a long run go
-stale as soon as a test is added for one of its survivors (docs/mutation.md). This
-replays only the survivors, each in a few seconds.
+mutmut reruns every mutant it is named, so asking it to rescore a survivor reruns its
+statistics and its whole selection of tests; this replays only the survivors, each in
+seconds to a minute. A survivor whose function has changed since its mutants were made
+(``tools/mutmut_state.py``) is refused: its mutant is of other code.
 
 Usage (from the repository root, inside the project venv; the tests' pytest arguments,
 then ``--`` and the survivors' names as ``mutmut results`` prints them)::
@@ -13,7 +14,8 @@ then ``--`` and the survivors' names as ``mutmut results`` prints them)::
     .venv/bin/python tools/rescore_survivors.py src/dascs_repro/run/closed_loop.py \\
         tests/run/test_closed_loop.py -m "not slow" -- x__check_state__mutmut_8
 
-Exit code 1 if the tests fail unmutated (nothing is rescored) or a survivor survives.
+Exit code 1 if the tests fail unmutated (nothing is rescored), a survivor survives or a
+test run errs (collection error, no test, timeout: neither killed nor survived).
 """
 
 from __future__ import annotations
@@ -26,52 +28,41 @@ import sys
 import tempfile
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[1]
+from mutmut_state import ROOT, find, qualified, source_of, stale_functions
 
-
-def function(tree: ast.Module, name: str) -> ast.FunctionDef:
-    """The module-level function or the method of a class called ``name``."""
-    for node in tree.body:
-        if isinstance(node, ast.FunctionDef) and node.name == name:
-            return node
-        if isinstance(node, ast.ClassDef):
-            for member in node.body:
-                if isinstance(member, ast.FunctionDef) and member.name == name:
-                    return member
-    raise SystemExit(f"no function {name!r} found")
-
-
-def original_name(mutant: str) -> str:
-    """mutmut's mutant name -> the function it mutates: ``x_f__mutmut_3`` -> ``f``,
-    ``xǁClassǁmethod__mutmut_3`` -> ``method``."""
-    stem = mutant.rsplit(".", 1)[-1].split("__mutmut_")[0]
-    return stem.split("ǁ")[-1] if "ǁ" in stem else stem[2:]
+#: A run of the tests on one mutant longer than this is stopped (s): an endless loop.
+TIMEOUT = 600
 
 
 def mutated_source(source: str, mutants_source: str, mutant: str) -> str:
-    """``source`` with the function ``mutant`` mutates replaced by the mutant's body
-    (renamed, re-indented; decorators kept)."""
-    short = mutant.rsplit(".", 1)[-1]
-    name = original_name(short)
-    new = function(ast.parse(mutants_source), short)
-    old = function(ast.parse(source), name)
-    body = ast.get_source_segment(mutants_source, new, padded=True)
-    body = body.replace(f"def {short}(", f"def {name}(", 1)
+    """``source`` with the function ``mutant`` mutates (that method of that class, or that
+    module-level function) replaced by the mutant's body, renamed; decorators kept."""
+    cls, name = qualified(mutant)
+    new = find(ast.parse(mutants_source), cls, mutant.rsplit(".", 1)[-1])
+    old = find(ast.parse(source), cls, name)
+    if new is None or old is None:
+        raise SystemExit(f"{mutant}: no such mutant in mutants/ or function in src/")
+    body = source_of(mutants_source, new, name)
     indent = " " * old.col_offset
-    body = "\n".join(indent + line[new.col_offset:] if line.strip() else line
-                     for line in body.splitlines()) + "\n"
+    body = "\n".join(indent + line if line.strip() else line for line in body.splitlines())
     lines = source.splitlines(keepends=True)
-    return "".join(lines[:old.lineno - 1]) + body + "".join(lines[old.end_lineno:])
+    return "".join(lines[:old.lineno - 1]) + body + "\n" + "".join(lines[old.end_lineno:])
 
 
-def run_tests(copy: Path, tests: list[str]) -> tuple[int, str]:
-    """pytest ``tests`` in ``copy``, stopping at the first failure: (exit code, last line)."""
-    done = subprocess.run([sys.executable, "-m", "pytest", "-q", "-x", "-p", "no:cacheprovider",
-                           *tests], cwd=copy, capture_output=True, text=True,
-                          env={**os.environ, "PYTHONPATH": str(copy / "src"),
-                               "MPLBACKEND": "Agg"})
+def run_tests(copy: Path, tests: list[str]) -> tuple[str, str]:
+    """pytest ``tests`` in ``copy``, stopping at the first failure: ("passes", "fails" or
+    "errs": a collection error, no test, a timeout), and pytest's last line."""
+    try:
+        done = subprocess.run([sys.executable, "-m", "pytest", "-q", "-x", "-p",
+                               "no:cacheprovider", *tests], cwd=copy, capture_output=True,
+                              text=True, timeout=TIMEOUT,
+                              env={**os.environ, "PYTHONPATH": str(copy / "src"),
+                                   "MPLBACKEND": "Agg"})
+    except subprocess.TimeoutExpired:
+        return "errs", f"no end within {TIMEOUT} s"
     lines = done.stdout.strip().splitlines()
-    return done.returncode, lines[-1] if lines else done.stderr.strip()[-200:]
+    outcome = {0: "passes", 1: "fails"}.get(done.returncode, "errs")
+    return outcome, lines[-1] if lines else done.stderr.strip()[-200:]
 
 
 def main(argv: list[str]) -> int:
@@ -79,9 +70,11 @@ def main(argv: list[str]) -> int:
         print(__doc__)
         return 2
     cut = argv.index("--")
-    module, tests, names = argv[0], argv[1:cut], argv[cut + 1:]
-    source = (ROOT / module).read_text(encoding="utf-8")
-    mutants_source = (ROOT / "mutants" / module).read_text(encoding="utf-8")
+    path, tests, names = argv[0], argv[1:cut], argv[cut + 1:]
+    module = path.removeprefix("src/dascs_repro/").removesuffix(".py").replace("/", ".")
+    source = (ROOT / path).read_text(encoding="utf-8")
+    mutants_source = (ROOT / "mutants" / path).read_text(encoding="utf-8")
+    stale = stale_functions(module)
     tracked = subprocess.run(["git", "ls-files", "-z"], cwd=ROOT, capture_output=True,
                              check=True).stdout.decode().split("\0")
     with tempfile.TemporaryDirectory() as tmp:
@@ -89,19 +82,24 @@ def main(argv: list[str]) -> int:
         for name in filter(None, tracked):
             (copy / name).parent.mkdir(parents=True, exist_ok=True)
             shutil.copy(ROOT / name, copy / name)
-        code, last = run_tests(copy, tests)
-        print(f"unmutated: {'passes' if code == 0 else 'FAILS'} ({last})", flush=True)
-        if code:
+        outcome, last = run_tests(copy, tests)
+        print(f"unmutated: {outcome} ({last})", flush=True)
+        if outcome != "passes":
             return 1
-        survived = 0
+        verdicts = {"fails": "KILLED", "passes": "SURVIVED", "errs": "NOT RESCORED"}
+        unsure = 0
         for name in names:
-            (copy / module).write_text(mutated_source(source, mutants_source, name),
-                                            encoding="utf-8")
-            code, last = run_tests(copy, tests)
-            survived += code == 0
-            print(f"{name}: {'KILLED' if code else 'SURVIVED'} ({last})", flush=True)
-        (copy / module).write_text(source, encoding="utf-8")
-    return 1 if survived else 0
+            if name.rsplit(".", 1)[-1].split("__mutmut_")[0] in stale:
+                print(f"{name}: NOT RESCORED (its function changed since its mutants were "
+                      "made)", flush=True)
+                unsure += 1
+                continue
+            (copy / path).write_text(mutated_source(source, mutants_source, name),
+                                     encoding="utf-8")
+            outcome, last = run_tests(copy, tests)
+            unsure += outcome != "fails"
+            print(f"{name}: {verdicts[outcome]} ({last})", flush=True)
+    return 1 if unsure else 0
 
 
 if __name__ == "__main__":

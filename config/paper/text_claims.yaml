@@ -267,7 +267,7 @@ restatements:
   - id: EQ-barbalat-lemma
     kind: equation
     severity: major
-    what: "Barbalat's lemma, on which the convergence ε_i → 0 rests and which is false as printed (f(t) = sin t is uniformly continuous with a bounded derivative and does not tend to 0),"
+    what: "Barbalat's lemma, on which the convergence ε_i → 0 rests and which is false as printed (f(t) = sin t is uniformly continuous with a bounded derivative and does not tend to 0)"
     printed: 'suppose that $f: [0, \infty] \rightarrow \mathbb{R}$ is uniformly continuous and its derivative is bounded. Then, $f(t) \rightarrow 0$ as $t \rightarrow \infty$ holds.'
     location: "Section 3, sentence 'From Barbalat's Lemma [36], suppose that f: [0, ∞] → R is uniformly continuous and its derivative is bounded. Then, f(t) → 0 as t → ∞ holds.'"
     quote: 'From Barbalat''s Lemma [36], suppose that $f: [0, \infty] \rightarrow \mathbb{R}$ is uniformly continuous and its derivative is bounded. Then, $f(t) \rightarrow 0$ as $t \rightarrow \infty$ holds.'

@@ -14,7 +14,7 @@ from dascs_repro.analysis.comparison_claims import (CURRENT_DELAY, comparison_cl
 from dascs_repro.audit.report import audit_markdown, write_audit
 from dascs_repro.audit.runner import run_audit
 from dascs_repro.pipeline.front_page import _comparison_lines
-from dascs_repro.search.stability_margins import MARGINS as MARGIN_KEYS
+from dascs_repro.search.stability_margins import MARGINS as MARGIN_KEYS, margin_settings
 
 SETTINGS = {"matched_delay_margins": [1e-3, 2e-3], "matched_gain_margins": [1.0, 3.0],
             "verdicts": {"DASCS against SMRAC": {"first": ["DASCS"], "other": ["SMRAC"]}}}
@@ -113,8 +113,14 @@ def test_the_conditions_state_how_the_record_measured_its_margins():
             in lag["conditions"])
     assert not lag["current"] and lag["margin"] == "lag" and now["margin"] == "delay"
     assert not claims({**MEASURED, "judged_by": "tuning.growth_check"})["current"]
-    # this code's delay key is the one the margin runs move
+    # this code's delay key is the one the margin runs move, and a record as the margin
+    # search writes it reads as this code's
     assert CURRENT_DELAY == MARGIN_KEYS["delay"]
+    spec = {"scenario": "paper", "duration": 60.0, "tolerance": 0.05,
+            "conditions": MARGINS["conditions"], "judge": {}}
+    recorded = claims(margin_settings(spec, ["delay", "lag", "gain"], predicted=True))
+    assert recorded["current"] and recorded["margin"] == "delay"
+    assert recorded["conditions"] == now["conditions"]
 
 
 def test_the_committed_claims_name_the_delay_their_record_measured(tmp_path):

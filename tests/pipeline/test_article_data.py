@@ -234,11 +234,16 @@ def test_the_other_scenarios_are_told_by_how_they_differ(results):
     dascs["common_gains"]["k1"] = 100.0
     claims["conditions"]["paper_calibrated"] = other
     claims["conditions"]["paper_again"] = claims["conditions"]["paper"]
+    # a setting only the headline has, and a controller it runs that another does not
+    fewer = json.loads(json.dumps(claims["conditions"]["paper"]))
+    del fewer["duration"], fewer["controllers"]["DASCS"]
+    claims["conditions"]["paper_fewer"] = fewer
     path.write_text(json.dumps(claims))
     assert gather(results)["scenarios"] == [
         {"name": "paper_calibrated",
          "differs": "sample_period 0.002; DASCS: alpha 2.5, other shared gains (k1)"},
-        {"name": "paper_again", "differs": "nothing"}]
+        {"name": "paper_again", "differs": "nothing"},
+        {"name": "paper_fewer", "differs": "duration none; no DASCS run"}]
 
 
 def test_a_leakage_the_paper_does_not_have_is_named(results):
@@ -314,6 +319,19 @@ def test_the_comparison_verdicts_carry_their_margins_and_ratios(results):
     (pair,) = gather(results)["comparison"]["pairs"]
     assert [r["delay_margin_ms"] for r in pair["rows"]] == ["0.500–2.00", "3.00"]
     assert pair["rows"][1]["cells"][0]["ratio"] == "2.00"
+
+
+def test_a_side_without_a_candidate_at_the_margins_prints_no_value(results):
+    path = results / "results" / "claims.json"
+    claims = json.loads(path.read_text())
+    verdicts = claims["comparison"]["pairs"]["DASCS against SMRAC"]["verdicts"]
+    verdicts[0].update(verdict="untested", ratio=None, other_best_mm=None,
+                       other_family=None, other_candidate=None)
+    path.write_text(json.dumps(claims))
+    (pair,) = gather(results)["comparison"]["pairs"]
+    cell = pair["rows"][0]["cells"][0]
+    assert (cell["verdict"], cell["ratio"], cell["other"]) == ("untested", "–", "–")
+    assert cell["first"] == "0.0335 (DASCS 12)"
 
 
 def test_a_comparison_measured_as_this_code_measures_is_not_provisional(results):

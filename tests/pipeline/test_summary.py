@@ -18,7 +18,7 @@ import pandas as pd
 import pytest
 
 from conftest import ROOT
-from dascs_repro.pipeline.front_page import SUMMARY
+from dascs_repro.pipeline.front_page import SUMMARY, rows_brief
 from dascs_repro.pipeline.quotes import baseline_contents, cited_verdicts, quoted_blocks
 from dascs_repro.pipeline.studies_overview import STUDIES_SUMMARY, build_studies_summary
 from dascs_repro.studies.plan import plan_studies, studies_fingerprint
@@ -117,3 +117,13 @@ def test_studies_summary_from_points():
     assert "| `s`: a test | `x` | 2 | at 1 of 1 | 2.00 | 0.833 | DASCS 1 |" in text
     assert "| `mean-errors-lower` | – | 100% |" in text
     assert "| `dascs-legs-settle` | relative | – |" in text
+
+
+def test_a_verdict_says_what_its_rows_show_and_what_they_need():
+    ratio = {"rows": [{"ours": {"ratio": 1.26}}, {"ours": {"ratio": 1.87}}],
+             "criterion": "ratio 3.498–3.978"}
+    assert rows_brief(ratio) == "ratio 1.26–1.87; needs ratio 3.498–3.978"
+    assert rows_brief({**ratio, "criterion": ""}) == "ratio 1.26–1.87"
+    # rows that simply hold show nothing, their criterion neither
+    holding = {"rows": [{"quantity": "qe1", "ok": True, "ours": {}}], "criterion": "x"}
+    assert rows_brief(holding) == ""

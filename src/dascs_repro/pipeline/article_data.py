@@ -245,8 +245,11 @@ def _scenarios(conditions: Mapping, headline: str) -> list[dict]:
     for name, measured in conditions.items():
         if name == headline:
             continue
-        parts = [f"{k} {_plain(v)}" for k, v in measured.items()
-                 if k not in _NOT_SETTINGS and v != base.get(k)]
+        parts = [f"{k} {_plain(measured.get(k))}" for k in dict.fromkeys([*base, *measured])
+                 if k not in _NOT_SETTINGS and measured.get(k) != base.get(k)]
+        missing = [c for c in base["controllers"] if c not in measured["controllers"]]
+        if missing:
+            parts.append(f"no {', '.join(missing)} run")
         for controller, used in measured["controllers"].items():
             ref = base["controllers"].get(controller, {})
             own = {k: v for k, v in used["controller_config"].items()
@@ -419,7 +422,10 @@ def _comparison(comparison: Mapping | None) -> dict | None:
 
 
 def _best(verdict: Mapping, side: str) -> str:
-    """One side's best of a verdict as the article prints it: value (family candidate)."""
+    """One side's best of a verdict as the article prints it: value (family candidate);
+    "–" where the side has no candidate with the margins (an untested verdict)."""
+    if verdict[f"{side}_best_mm"] is None:
+        return "–"
     return (f"{number(verdict[f'{side}_best_mm'])} ({verdict[f'{side}_family']} "
             f"{verdict[f'{side}_candidate']})")
 

@@ -143,7 +143,7 @@ def _criterion(paper, spec) -> str:
         return f"≤ {paper.printed(spec['bound'])} s after the payload"
     if spec["test"] == "converges":
         tail = spec.get("max_tail_ratio")
-        if spec.get("expected", True):
+        if spec["expected"]:
             band, trend, either = "within", f"tail ratio ≤ {tail}", " or "
         else:
             band, trend, either = "outside", f"tail ratio > {tail}", " and "
