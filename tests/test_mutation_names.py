@@ -64,6 +64,16 @@ def test_nothing_is_named_when_every_mutant_has_its_verdict(tmp_path):
     assert mutation_names.names_to_run(["run.closed_loop"], mutants, root) == []
 
 
+def test_a_fresh_checkout_with_the_verdicts_only_resumes_at_the_unscored(tmp_path):
+    """docs/mutation_progress/ holds the .meta files, not mutmut's mutated copies: without
+    them nothing can be told stale, and the unscored mutants are what is left."""
+    root, mutants = _layout(tmp_path, {"dascs_repro.run.closed_loop.x_f__mutmut_1": 1,
+                                       "dascs_repro.run.closed_loop.xǁLoopǁstep__mutmut_1": None})
+    (mutants / mutmut_state.module_path("run.closed_loop")).unlink()
+    assert mutation_names.names_to_run(["run.closed_loop"], mutants, root) == [
+        "dascs_repro.run.closed_loop.xǁLoopǁstep__mutmut_1"]
+
+
 def test_a_mutant_names_its_function_and_class():
     assert mutmut_state.qualified("dascs_repro.run.closed_loop.x__check_state__mutmut_8") == (
         None, "_check_state")

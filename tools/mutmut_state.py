@@ -57,10 +57,15 @@ def source_of(source: str, node: ast.FunctionDef, renamed: str | None = None) ->
 def stale_functions(module: str, mutants: Path = MUTANTS, root: Path = ROOT) -> list[str]:
     """The stems of the functions of ``module`` whose mutants in ``mutants`` were made
     from other code than today's, or that have none (new functions): every function of
-    ``src/`` whose source differs from mutmut's ``__mutmut_orig`` copy of it."""
+    ``src/`` whose source differs from mutmut's ``__mutmut_orig`` copy of it. None where
+    ``mutants`` holds no mutated copy of the module (only its ``.meta``, copied back from
+    docs/mutation_progress/ into a fresh checkout): mutmut, making the mutants again,
+    resets the verdicts of the functions it finds changed, and the next run names them."""
     path = mutants / module_path(module)
+    if not path.is_file():
+        return []
     source = (root / module_path(module)).read_text(encoding="utf-8")
-    copied = path.read_text(encoding="utf-8") if path.is_file() else ""
+    copied = path.read_text(encoding="utf-8")
     today, then = ast.parse(source), ast.parse(copied)
     stale = []
     for cls, node in _functions(today):
