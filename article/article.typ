@@ -213,7 +213,7 @@ are committed. R is the #d.calibrations.first().objective.
 #table(columns: (1fr, auto, auto, auto, auto),
   table.header([*record*], [*R*], [*within the goal*], [*evaluations*], [*seed*]),
   ..d.calibrations.map(c => ([#raw(c.path)], [#c.residual], [#c.within_goal of #c.values (mean within ×#c.goal.mean, max within ×#c.goal.max)], [#c.evaluations], [#c.seed],
-    table.cell(colspan: 5)[_budget:_ #(c.budget); _best point:_ #c.best.map(b => [#b.key #b.value]).join(", ")])).flatten())
+    table.cell(colspan: 5)[_budget:_ #c.budget\; _best point:_ #c.best.map(b => [#b.key #b.value]).join(", ")])).flatten())
 
 Records of the same search from different seeds that end at different best points say
 that Table 2 does not pin those values down.
