@@ -12,6 +12,7 @@ Table 2's paper, ours and ratio cells, the ratios of the claims' verdicts, the a
 counts, and the title's [Re]/[¬Re], which the committed metadata.yaml must carry."""
 from __future__ import annotations
 
+import contextlib
 import json
 import re
 import shutil
@@ -101,13 +102,18 @@ def baseline_article(tmp_path_factory):
     baseline_contents(ROOT, folder)
     (folder / "article").mkdir()
     shutil.copy2(ROOT / "article" / "article.typ", folder / "article" / "article.typ")
-    build_article(folder / "article.pdf", folder / "article_data.json",
-                  folder / "article" / "article.typ", root=folder, scenario=HEADLINE,
-                  table2=folder / f"table2_{HEADLINE}.csv",
-                  claims_json=folder / "paper_audit_claims.json",
-                  audit_json=folder / "paper_audit.json", figures=[],
-                  metadata_yaml=ROOT / "metadata.yaml",
-                  calibrations=CALIBRATIONS, compared_with_paper=True)
+    # the records by their repository paths, as the rule passes them (from the checkout's
+    # root): the article prints them so, whatever the checkout's own path
+    with contextlib.chdir(ROOT):
+        build_article(folder / "article.pdf", folder / "article_data.json",
+                      folder / "article" / "article.typ", root=folder, scenario=HEADLINE,
+                      table2=folder / f"table2_{HEADLINE}.csv",
+                      claims_json=folder / "paper_audit_claims.json",
+                      audit_json=folder / "paper_audit.json", figures=[],
+                      metadata_yaml=ROOT / "metadata.yaml",
+                      calibrations={name: path.relative_to(ROOT)
+                                    for name, path in CALIBRATIONS.items()},
+                      compared_with_paper=True)
     claims = json.loads((folder / "paper_audit_claims.json").read_text(encoding="utf-8"))
     return folder, *pdf_text(folder / "article.pdf"), claims
 
